@@ -1,0 +1,132 @@
+"""The category registry: what kinds of objects exist and what can be done with them."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from coactive_torch.errors import DataError
+from coactive_torch.yaml_io import read_yaml
+
+AFFORDANCES = frozenset(
+    {"pickable", "surface", "container", "openable", "switchable", "pourable", "receptacle"}
+)
+KINDS = frozenset({"furniture", "appliance", "item"})
+
+
+@dataclass(frozen=True)
+class Category:
+    """One object category.
+
+    Attributes:
+        key: Identifier used in scene files (``coffee_table``).
+        kind: ``furniture``, ``appliance`` or ``item``.
+        affordances: Subset of :data:`AFFORDANCES`.
+        fragile: Default fragility of objects of this category.
+        has_front: Whether the object's local +x axis is a meaningful front.
+        collides: False for wall fixtures (window, door) that get no collision body.
+        name: Canonical English noun phrase (``coffee table``); the seed lexicon's word.
+    """
+
+    key: str
+    kind: str
+    affordances: frozenset[str]
+    fragile: bool
+    has_front: bool
+    collides: bool
+    name: str
+
+    def can(self, affordance: str) -> bool:
+        """Whether this category has ``affordance``."""
+        return affordance in self.affordances
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """Everything a scene file may name: categories, attribute values, activities.
+
+    Attributes:
+        categories: Category key → :class:`Category`.
+        attributes: Attribute name (``colour``) → allowed values.
+        activities: Allowed person activities.
+        postures: Allowed person postures.
+        room_types: Allowed room types.
+        source: The file this vocabulary was read from.
+    """
+
+    categories: Mapping[str, Category]
+    attributes: Mapping[str, tuple[str, ...]]
+    activities: tuple[str, ...]
+    postures: tuple[str, ...]
+    room_types: tuple[str, ...]
+    source: str = "<memory>"
+
+    def category(self, key: str) -> Category:
+        """The category ``key``; raises ``KeyError`` naming the known ones."""
+        try:
+            return self.categories[key]
+        except KeyError:
+            raise KeyError(f"unknown category {key!r}") from None
+
+
+def default_vocabulary_path() -> Path:
+    """``scenes/categories.yaml`` of this checkout."""
+    return Path(__file__).resolve().parents[2] / "scenes" / "categories.yaml"
+
+
+def _require(mapping: Mapping[str, Any], key: str, file: str, field: str) -> Any:
+    if not isinstance(mapping, Mapping) or key not in mapping:
+        raise DataError(file, f"{field}.{key}" if field else key, "missing required field")
+    return mapping[key]
+
+
+def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
+    """Read a category file (see ``scenes/categories.yaml`` for the format).
+
+    Args:
+        path: The YAML file; defaults to :func:`default_vocabulary_path`.
+
+    Raises:
+        DataError: naming the file, field and problem when the file is malformed.
+    """
+    path = Path(path) if path is not None else default_vocabulary_path()
+    file = str(path)
+    raw = read_yaml(path)
+    if not isinstance(raw, Mapping):
+        raise DataError(file, "<file>", "expected a mapping at the top level")
+    cats_raw = _require(raw, "categories", file, "")
+    if not isinstance(cats_raw, Mapping) or not cats_raw:
+        raise DataError(file, "categories", "expected a non-empty mapping")
+    categories: dict[str, Category] = {}
+    for key, spec in cats_raw.items():
+        field = f"categories.{key}"
+        kind = _require(spec, "kind", file, field)
+        if kind not in KINDS:
+            raise DataError(file, f"{field}.kind", f"{kind!r} is not one of {sorted(KINDS)}")
+        affs = spec.get("affordances", [])
+        unknown = set(affs) - AFFORDANCES
+        if unknown:
+            raise DataError(
+                file, f"{field}.affordances", f"unknown {sorted(unknown)}; known {sorted(AFFORDANCES)}"
+            )
+        categories[str(key)] = Category(
+            key=str(key),
+            kind=kind,
+            affordances=frozenset(affs),
+            fragile=bool(spec.get("fragile", False)),
+            has_front=bool(spec.get("has_front", False)),
+            collides=bool(spec.get("collides", True)),
+            name=str(spec.get("name", str(key).replace("_", " "))),
+        )
+    attrs_raw = raw.get("attributes", {})
+    attributes = {str(k): tuple(str(v) for v in vals) for k, vals in attrs_raw.items()}
+    return Vocabulary(
+        categories=categories,
+        attributes=attributes,
+        activities=tuple(raw.get("activities", ())),
+        postures=tuple(raw.get("postures", ())),
+        room_types=tuple(raw.get("room_types", ())),
+        source=file,
+    )
