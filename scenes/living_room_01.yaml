@@ -14,7 +14,7 @@ objects:
      pose: [5.75, 2.5, 180], extents: [0.12, 1.2, 0.7], state: {on: true}}
   - {id: armchair_1, category: armchair, attributes: {colour: red, material: leather},
      pose: [1.0, 0.7, 45], extents: [0.85, 0.85, 0.9]}
-  - {id: lamp_1, category: lamp, attributes: {colour: white}, pose: [0.35, 0.35, 0],
+  - {id: lamp_1, category: lamp, attributes: {colour: white}, pose: [0.3, 4.3, 0],
      extents: [0.35, 0.35, 1.6], state: {on: false}}
   - {id: bookshelf_1, category: bookshelf, attributes: {colour: white, material: wood},
      pose: [3.2, 4.78, -90], extents: [0.4, 1.4, 1.9]}

@@ -1,0 +1,81 @@
+"""How far apart two behaviours are: the distance the consistency check uses.
+
+D(τ_a, τ_b) aligns the two trajectories' stops in order (as a person compares where the
+robot went and what it did there): a matched pair costs the distance between the stops'
+points (base (x, y) for plain stops, gripper (x, y, z) otherwise; capped at
+``DIST_CAP``) plus ``KIND_MISMATCH`` if they did different things; an unmatched stop
+costs ``GAP``. A small path term — the mean distance between the base paths, resampled
+to the same length — breaks ties between trajectories whose stops agree.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.robot import RobotModel
+from coactive_torch.world.stops import Stop, read_stops
+
+DIST_CAP = 2.0
+KIND_MISMATCH = 1.0
+GAP = 1.5
+PATH_WEIGHT = 0.2
+
+
+def stop_distance(a: Stop, b: Stop) -> float:
+    """Cost of matching stop ``a`` with stop ``b``."""
+    if a.kind == "stop" and b.kind == "stop":
+        d = float(np.linalg.norm(a.base[:2] - b.base[:2]))
+    else:
+        d = float(np.linalg.norm(a.gripper - b.gripper))
+    return min(d, DIST_CAP) + (0.0 if a.kind == b.kind else KIND_MISMATCH)
+
+
+def align_stops(a: list[Stop], b: list[Stop]) -> tuple[list[tuple[int, int]], list[int], list[int], float]:
+    """Order-preserving alignment: (pairs, unmatched in a, unmatched in b, total cost)."""
+    n, m = len(a), len(b)
+    cost = np.zeros((n + 1, m + 1))
+    back = np.zeros((n + 1, m + 1), dtype=np.int8)
+    cost[1:, 0] = np.arange(1, n + 1) * GAP
+    back[1:, 0] = 1
+    cost[0, 1:] = np.arange(1, m + 1) * GAP
+    back[0, 1:] = 2
+    for i in range(1, n + 1):
+        for j in range(1, m + 1):
+            opts = (cost[i - 1, j - 1] + stop_distance(a[i - 1], b[j - 1]), cost[i - 1, j] + GAP, cost[i, j - 1] + GAP)
+            k = int(np.argmin(opts))
+            cost[i, j], back[i, j] = opts[k], k
+    pairs, only_a, only_b = [], [], []
+    i, j = n, m
+    while i > 0 or j > 0:
+        if i > 0 and j > 0 and back[i, j] == 0:
+            pairs.append((i - 1, j - 1))
+            i, j = i - 1, j - 1
+        elif i > 0 and (j == 0 or back[i, j] == 1):
+            only_a.append(i - 1)
+            i -= 1
+        else:
+            only_b.append(j - 1)
+            j -= 1
+    return list(reversed(pairs)), list(reversed(only_a)), list(reversed(only_b)), float(cost[n, m])
+
+
+def resampled_base_path(trajectory: Trajectory, n: int = 32) -> torch.Tensor:
+    """(n, 2) base positions at evenly spaced fractions of the waypoint sequence."""
+    xy = trajectory.q[:, 0:2].detach().double()
+    if xy.shape[0] == 1:
+        return xy.expand(n, 2)
+    t = torch.linspace(0, xy.shape[0] - 1, n, dtype=torch.float64)
+    i0 = t.floor().long().clamp(max=xy.shape[0] - 2)
+    w = (t - i0)[:, None]
+    return xy[i0] * (1 - w) + xy[i0 + 1] * w
+
+
+def behaviour_distance(a: Trajectory, b: Trajectory, robot: RobotModel) -> float:
+    """D(a, b) >= 0; 0 for identical trajectories."""
+    sa = read_stops(a.q, a.keyframes, robot)
+    sb = read_stops(b.q, b.keyframes, robot)
+    _, _, _, stop_cost = align_stops(sa, sb)
+    path = float((resampled_base_path(a) - resampled_base_path(b)).norm(dim=-1).mean())
+    return stop_cost + PATH_WEIGHT * path

@@ -1,0 +1,192 @@
+"""The co-active user: hands back the shown trajectory, slightly improved (Shivaswamy & Joachims 2012).
+
+The user looks at the shown trajectory, considers the single edits a person would make
+in a top-down view (:mod:`.edits`) and returns the one that helps most under their
+hidden utility — not the optimum:
+
+* drag a stop part of the way (``informativeness``) toward where the step should have
+  happened (wrong object, wrong spot, wrong side);
+* add a stop the robot skipped, or remove one it should not have made;
+* drag one waypoint part of the way away from what they dislike about the path
+  (down the gradient of their hidden path cost θ*·ψ).
+
+Candidate edits that do not improve U* are discarded; if none does, the user is
+satisfied and returns ``None``. The returned :class:`Correction` holds a trajectory and
+nothing else.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from coactive_torch.feedback.base import Query, SimulatedUser
+from coactive_torch.feedback.edits import delete_stop, drag_stop, drag_waypoint, insert_stop
+from coactive_torch.feedback.types import Correction, Feedback
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.domain import Action
+from coactive_torch.world.robot import GRIPPER_CLOSED, GRIPPER_OPEN, RobotModel
+from coactive_torch.world.stops import ACTION_KIND, POUR_ROLL, read_stops
+
+STOP_TOLERANCE = {"stop": 0.25, "reach": 0.08}
+"""A stop closer than this to its goal (m) is left alone: base stops / gripper stops."""
+
+
+@dataclass(frozen=True)
+class Edit:
+    """A candidate correction and what it is worth to the user.
+
+    Attributes:
+        kind: ``drag_stop``, ``insert_stop``, ``delete_stop`` or ``drag_waypoint``.
+        trajectory: The edited trajectory.
+        gain: U*(edited) − U*(shown).
+    """
+
+    kind: str
+    trajectory: Trajectory
+    gain: float
+
+
+def stop_configs(robot: RobotModel, step_action: Action, goal: tuple[float, ...], prev: torch.Tensor,
+                 scene_object_xy: np.ndarray, holding: bool) -> torch.Tensor:
+    """Waypoints (n, 9) that perform a gold step a user adds by hand.
+
+    A base stop stands at the goal facing the object with the arm tucked. A reach keeps
+    the previous base if the goal is within reach of it, else steps toward the goal, and
+    finds the arm pose by IK; the gripper then closes (grasp), opens (release) or the
+    wrist rolls (pour).
+    """
+    dtype = prev.dtype
+    kind = ACTION_KIND[step_action.name]
+    grip = GRIPPER_CLOSED if holding else GRIPPER_OPEN
+    if kind == "stop":
+        yaw = math.atan2(scene_object_xy[1] - goal[1], scene_object_xy[0] - goal[0])
+        base = torch.tensor([goal[0], goal[1], yaw], dtype=dtype)
+        q = robot.carry(base, grip) if holding else robot.stow(base, grip)
+        return q.to(dtype)[None]
+    g = torch.tensor(goal, dtype=dtype)
+    base = prev[0:3].clone()
+    d = g[:2] - base[:2]
+    dist = float(d.norm())
+    if dist > 0.75 or dist < 0.3:
+        # Stand 0.6 m from the goal, on the side the robot came from.
+        direction = d / max(dist, 1e-6) if dist > 1e-6 else torch.tensor([1.0, 0.0], dtype=dtype)
+        base[:2] = g[:2] - 0.6 * direction
+    base[2] = math.atan2(float(g[1] - base[1]), float(g[0] - base[0]))
+    ik = robot.solve_arm_ik(base[None].to(robot.dtype), g[None].to(robot.dtype))
+    arm = ik.arm[0].to(dtype)
+    if kind == "grasp":
+        return torch.stack([robot.compose(base, arm, GRIPPER_OPEN), robot.compose(base, arm, GRIPPER_CLOSED)]).to(dtype)
+    if kind == "release":
+        return torch.stack([robot.compose(base, arm, GRIPPER_CLOSED), robot.compose(base, arm, GRIPPER_OPEN)]).to(dtype)
+    if kind == "pour":
+        poured = arm.clone()
+        poured[4] = POUR_ROLL + 0.6
+        return torch.stack([robot.compose(base, arm, GRIPPER_CLOSED), robot.compose(base, poured, GRIPPER_CLOSED)]).to(dtype)
+    return robot.compose(base, arm, grip).to(dtype)[None]
+
+
+class CoactiveUser(SimulatedUser):
+    """Returns a slightly better trajectory.
+
+    Args:
+        informativeness: Fraction (0, 1] of the way a drag goes toward what the user wants.
+        waypoint_step: Largest waypoint drag (m) at informativeness 1.
+        min_gain: Smallest improvement in U* worth the user's effort.
+    """
+
+    name = "coactive"
+
+    def __init__(self, *, informativeness: float = 0.8, waypoint_step: float = 0.6, min_gain: float = 0.05) -> None:
+        if not 0.0 < informativeness <= 1.0:
+            raise ValueError(f"informativeness must lie in (0, 1], got {informativeness}")
+        self.informativeness = informativeness
+        self.waypoint_step = waypoint_step
+        self.min_gain = min_gain
+
+    # --------------------------------------------------------------- options
+    def candidate_edits(self, query: Query) -> list[Edit]:
+        """Every single edit this user would consider, with its gain (unsorted)."""
+        u = query.utility
+        shown = query.shown
+        base_u = u(shown)
+        stops = read_stops(shown.q, shown.keyframes, query.robot)
+        al = u.alignment(shown)
+        gold = query.instruction.gold
+        out: list[Edit] = []
+
+        def consider(kind: str, traj: Trajectory) -> None:
+            out.append(Edit(kind, traj, u(traj) - base_u))
+
+        # 1. Drag a stop toward where its step should happen.
+        for s_idx, g_idx in al.pairs:
+            step, stop = gold[g_idx], stops[s_idx]
+            goal = np.asarray(step.goal)
+            point = stop.base[:2] if ACTION_KIND[step.action.name] == "stop" else stop.gripper
+            tol = STOP_TOLERANCE["stop" if ACTION_KIND[step.action.name] == "stop" else "reach"]
+            delta = goal[:2] - point[:2]
+            if float(np.linalg.norm(goal - point[: len(goal)])) > tol and float(np.linalg.norm(delta)) > 1e-3:
+                consider("drag_stop", drag_stop(shown, s_idx, torch.as_tensor(self.informativeness * delta)))
+        # 2. Add a stop the robot skipped.
+        matched_gold = dict((g, s) for s, g in al.pairs)
+        for g_idx in al.missing:
+            prev_stop = max((s for g, s in matched_gold.items() if g < g_idx), default=-1)
+            prev_q = shown.q[shown.keyframes[prev_stop]] if prev_stop >= 0 else shown.q[0]
+            step = gold[g_idx]
+            holding = bool(stops[prev_stop].holding) if prev_stop >= 0 else False
+            if ACTION_KIND[step.action.name] == "grasp":
+                holding = False
+            try:
+                obj_xy = query.ctx.scene.object(step.action.target).xy
+                cfgs = stop_configs(query.robot, step.action, step.goal, prev_q, obj_xy, holding)
+                consider("insert_stop", insert_stop(shown, prev_stop, cfgs))
+            except (ValueError, KeyError):
+                continue
+        # 3. Remove a stop nobody asked for.
+        for s_idx in al.extra:
+            consider("delete_stop", delete_stop(shown, s_idx))
+        # 4. Drag the waypoint the path preference objects to most.
+        edit = self._waypoint_edit(query)
+        if edit is not None:
+            consider("drag_waypoint", edit)
+        return out
+
+    def _waypoint_edit(self, query: Query) -> Trajectory | None:
+        shown = query.shown
+        inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
+        if not inner:
+            return None
+        q = shown.q.detach().clone().double().requires_grad_(True)
+        cost = query.utility.path_cost(Trajectory(q, shown.keyframes))
+        (grad,) = torch.autograd.grad(cost, q)
+        g_xy = grad[:, 0:2]
+        norms = g_xy.norm(dim=-1)
+        mask = torch.zeros_like(norms, dtype=torch.bool)
+        mask[inner] = True
+        norms = torch.where(mask, norms, torch.zeros_like(norms))
+        t = int(norms.argmax())
+        if float(norms[t]) < 1e-6:
+            return None
+        direction = -g_xy[t] / norms[t]
+        base = query.utility(shown)
+        best, best_gain = None, 0.0
+        # A person drags until it looks better: try a few lengths, keep the best.
+        for frac in (1.0, 0.5, 0.25):
+            step = frac * self.informativeness * self.waypoint_step
+            cand = drag_waypoint(shown, t, (direction * step).to(shown.q.dtype))
+            if not query.ctx.grid.is_free(float(cand.q[t, 0]), float(cand.q[t, 1]), 0.2):
+                continue
+            gain = query.utility(cand) - base
+            if gain > best_gain:
+                best, best_gain = cand, gain
+        return best
+
+    def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        edits = [e for e in self.candidate_edits(query) if e.gain > self.min_gain]
+        if not edits:
+            return None
+        best = max(edits, key=lambda e: e.gain)
+        return Correction(trajectory=best.trajectory.detach())

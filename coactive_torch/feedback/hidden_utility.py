@@ -1,0 +1,155 @@
+"""A simulated user's hidden utility U*(x, τ): the task they meant plus how they like it done.
+
+U*(x, τ) = −W_TASK · A(stops(τ), gold(x)) − θ*·ψ(τ)
+
+* ``A`` aligns the trajectory's stops with the gold steps (order-preserving, like an
+  edit distance over stops): a matched pair costs the distance between the stop's point
+  and the step's goal (capped) plus a penalty if the stop's kind is not the step's
+  (a grasp where a release was meant); an unmatched gold step costs ``GAP_MISSING``,
+  an unmatched stop ``GAP_EXTRA``.
+* ``ψ`` are the planner's trajectory features (shared definitions); ``θ*`` is the user's
+  own weighting, hidden from the learner.
+
+Only simulated users, the expert and the metrics hold a :class:`HiddenUtility`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from coactive_torch.data.instructions import LabeledInstruction
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.robot import RobotModel
+from coactive_torch.world.stops import ACTION_KIND, Stop, read_stops
+
+W_TASK = 10.0
+"""Weight of the task term against the path preference (per metre of goal error)."""
+DIST_CAP = 2.0
+"""A matched stop never costs more than this (m): beyond it, it is simply the wrong place."""
+KIND_MISMATCH = 1.0
+"""Extra cost of matching a stop of the wrong kind."""
+GAP_MISSING = 2.5
+"""Cost of a gold step no stop performs."""
+GAP_EXTRA = 1.5
+"""Cost of a stop no gold step asks for."""
+
+FeatureFn = Callable[[Trajectory, SceneContext], torch.Tensor]
+"""Per-segment trajectory features: (trajectory, scene) -> (S, F), differentiable in ``trajectory.q``."""
+
+
+@dataclass(frozen=True)
+class Alignment:
+    """Stops matched to gold steps.
+
+    Attributes:
+        pairs: (stop index, gold index) matches in order.
+        missing: Gold steps no stop performs.
+        extra: Stops no gold step asks for.
+        cost: Total alignment cost A.
+        pair_costs: Cost of each matched pair.
+    """
+
+    pairs: tuple[tuple[int, int], ...]
+    missing: tuple[int, ...]
+    extra: tuple[int, ...]
+    cost: float
+    pair_costs: tuple[float, ...]
+
+
+def match_cost(stop: Stop, goal: tuple[float, ...], action_name: str) -> float:
+    """Cost of letting ``stop`` perform the gold step with ``goal``."""
+    kind = ACTION_KIND[action_name]
+    if kind == "stop":
+        d = float(np.linalg.norm(stop.base[:2] - np.asarray(goal[:2])))
+    else:
+        d = float(np.linalg.norm(stop.gripper - np.asarray(goal)))
+    return min(d, DIST_CAP) + (0.0 if stop.kind == kind else KIND_MISMATCH)
+
+
+def align(stops: list[Stop], instruction: LabeledInstruction) -> Alignment:
+    """Order-preserving alignment of stops with gold steps (Needleman–Wunsch with fixed gaps)."""
+    gold = instruction.gold
+    n, m = len(stops), len(gold)
+    cost = np.zeros((n + 1, m + 1))
+    back = np.zeros((n + 1, m + 1), dtype=np.int8)  # 0 match, 1 extra stop, 2 missing gold
+    cost[1:, 0] = np.arange(1, n + 1) * GAP_EXTRA
+    back[1:, 0] = 1
+    cost[0, 1:] = np.arange(1, m + 1) * GAP_MISSING
+    back[0, 1:] = 2
+    pair = np.zeros((n, m))
+    for i in range(n):
+        for j in range(m):
+            pair[i, j] = match_cost(stops[i], gold[j].goal, gold[j].action.name)
+    for i in range(1, n + 1):
+        for j in range(1, m + 1):
+            opts = (cost[i - 1, j - 1] + pair[i - 1, j - 1], cost[i - 1, j] + GAP_EXTRA, cost[i, j - 1] + GAP_MISSING)
+            k = int(np.argmin(opts))
+            cost[i, j], back[i, j] = opts[k], k
+    pairs, missing, extra, pcs = [], [], [], []
+    i, j = n, m
+    while i > 0 or j > 0:
+        b = back[i, j]
+        if i > 0 and j > 0 and b == 0:
+            pairs.append((i - 1, j - 1))
+            pcs.append(float(pair[i - 1, j - 1]))
+            i, j = i - 1, j - 1
+        elif i > 0 and (j == 0 or b == 1):
+            extra.append(i - 1)
+            i -= 1
+        else:
+            missing.append(j - 1)
+            j -= 1
+    return Alignment(tuple(reversed(pairs)), tuple(reversed(missing)), tuple(reversed(extra)), float(cost[n, m]), tuple(reversed(pcs)))
+
+
+class HiddenUtility:
+    """U*(x, ·) for one instruction, held by a simulated user (never by the learner).
+
+    Args:
+        instruction: The instruction with its gold steps.
+        ctx: Its scene.
+        theta_star: (F,) the user's hidden path-preference weights over ``features`` columns.
+        features: Per-segment trajectory features (the planner's definitions).
+        robot: Kinematics (to read where the gripper is).
+    """
+
+    def __init__(
+        self,
+        instruction: LabeledInstruction,
+        ctx: SceneContext,
+        theta_star: torch.Tensor,
+        features: FeatureFn,
+        robot: RobotModel,
+    ) -> None:
+        self.instruction = instruction
+        self.ctx = ctx
+        self.theta_star = theta_star.detach().double()
+        self.features = features
+        self.robot = robot
+
+    def stops(self, trajectory: Trajectory) -> list[Stop]:
+        """The trajectory's stops."""
+        return read_stops(trajectory.q, trajectory.keyframes, self.robot)
+
+    def alignment(self, trajectory: Trajectory) -> Alignment:
+        """How the trajectory's stops line up with the gold steps."""
+        return align(self.stops(trajectory), self.instruction)
+
+    def path_cost(self, trajectory: Trajectory) -> torch.Tensor:
+        """θ*·ψ(τ) summed over segments; differentiable in ``trajectory.q``."""
+        psi = self.features(trajectory, self.ctx)
+        return (psi.double() * self.theta_star).sum()
+
+    def task_cost(self, trajectory: Trajectory) -> float:
+        """W_TASK · A(stops, gold)."""
+        return W_TASK * self.alignment(trajectory).cost
+
+    def __call__(self, trajectory: Trajectory) -> float:
+        """U*(x, τ) (higher is better)."""
+        with torch.no_grad():
+            return -self.task_cost(trajectory) - float(self.path_cost(trajectory))

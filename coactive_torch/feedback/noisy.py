@@ -1,0 +1,79 @@
+"""Noise on top of any user: a fraction of answers replaced by adversarial or random corrections."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from coactive_torch.feedback.base import Query, SimulatedUser
+from coactive_torch.feedback.edits import drag_stop, drag_waypoint
+from coactive_torch.feedback.random_user import random_edit
+from coactive_torch.feedback.types import Correction, Demonstration, Feedback, Judgement
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.stops import read_stops
+
+
+def adversarial_edit(query: Query, *, step: float = 0.8) -> Trajectory | None:
+    """The single drag that lowers the hidden utility most.
+
+    Considers dragging each stop toward the nearest *other* object (misleading the
+    learner about the target) and dragging the worst waypoint up the path-cost gradient.
+    """
+    shown = query.shown
+    if shown.num_waypoints < 2:
+        return None
+    u = query.utility
+    stops = read_stops(shown.q, shown.keyframes, query.robot)
+    cands: list[Trajectory] = []
+    objs = [o for o in query.ctx.scene.objects if o.category.collides or o.category.kind == "item"]
+    for i, s in enumerate(stops):
+        point = s.point[:2]
+        others = sorted(objs, key=lambda o: float(np.linalg.norm(o.xy - point)))
+        for o in others[1:3]:
+            d = o.xy - point
+            n = float(np.linalg.norm(d))
+            if n > 1e-6:
+                cands.append(drag_stop(shown, i, torch.as_tensor(d / n * min(step, n), dtype=shown.q.dtype)))
+    inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
+    if inner:
+        q = shown.q.detach().clone().double().requires_grad_(True)
+        (g,) = torch.autograd.grad(u.path_cost(Trajectory(q, shown.keyframes)), q)
+        g_xy = g[:, 0:2]
+        t = max(inner, key=lambda i: float(g_xy[i].norm()))
+        if float(g_xy[t].norm()) > 1e-9:
+            cands.append(drag_waypoint(shown, t, (g_xy[t] / g_xy[t].norm() * step).to(shown.q.dtype)))
+    if not cands:
+        return None
+    return min(cands, key=u)
+
+
+class NoisyUser(SimulatedUser):
+    """Wraps a user; with probability ``fraction`` answers with a harmful correction instead.
+
+    A boolean user's noisy answer is the flipped verdict; an expert is never corrupted.
+
+    Args:
+        user: The honest user.
+        fraction: Probability of a noisy answer per interaction (e.g. 0.10, 0.15).
+        adversarial: Share of noisy answers that are adversarial (the rest are random edits).
+    """
+
+    def __init__(self, user: SimulatedUser, *, fraction: float, adversarial: float = 1.0) -> None:
+        if not 0.0 <= fraction <= 1.0 or not 0.0 <= adversarial <= 1.0:
+            raise ValueError(f"fraction and adversarial must lie in [0, 1], got {fraction}, {adversarial}")
+        self.user = user
+        self.fraction = fraction
+        self.adversarial = adversarial
+        self.name = f"{user.name}+noise{int(round(fraction * 100))}"
+
+    def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        honest = self.user.respond(query, rng)
+        if rng.random() >= self.fraction or isinstance(honest, Demonstration):
+            return honest  # an expert's demonstration is never corrupted
+        if isinstance(honest, Judgement):
+            return Judgement(good=not honest.good)
+        if rng.random() < self.adversarial:
+            bad = adversarial_edit(query)
+        else:
+            bad = random_edit(query.shown, rng) if query.shown.num_waypoints > 1 else None
+        return Correction(trajectory=bad.detach()) if bad is not None else None

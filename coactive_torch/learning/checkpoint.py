@@ -1,0 +1,140 @@
+"""Checkpoints: state dicts plus the recipe (resolved config) and data fingerprint, written atomically.
+
+A checkpoint is two files in a checkpoint directory:
+
+* ``step_000120.pt``   — ``torch.save`` of plain state dicts and tensors only (loaded back
+  with ``weights_only=True``, so no pickled modules or arbitrary objects);
+* ``step_000120.json`` — metadata: step, resolved config, dataset fingerprint, metrics,
+  the ``.pt`` file's SHA-256.
+
+``latest.json`` names the newest checkpoint. Every file is written to a temporary file
+in the same directory, flushed, fsynced and ``os.replace``d, so a crash leaves either
+the old or the new version, never a torn one; a checksum mismatch is reported as a
+corrupt checkpoint.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from coactive_torch.errors import CheckpointError
+
+FORMAT_VERSION = 1
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically (temp file + fsync + rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    try:  # make the rename itself durable
+        dir_fd = os.open(path.parent, os.O_RDONLY)
+        try:
+            os.fsync(dir_fd)
+        finally:
+            os.close(dir_fd)
+    except OSError:
+        pass
+
+
+def atomic_write_json(path: Path, obj: Any) -> None:
+    """Write ``obj`` as pretty JSON, atomically."""
+    atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n").encode())
+
+
+@dataclass(frozen=True)
+class Checkpoint:
+    """A loaded checkpoint.
+
+    Attributes:
+        state: The saved state (plain dicts, tensors, numbers, strings).
+        meta: Its metadata (step, config, dataset fingerprint, metrics...).
+        path: The ``.pt`` file.
+    """
+
+    state: dict[str, Any]
+    meta: dict[str, Any]
+    path: Path
+
+
+def save_checkpoint(directory: str | Path, step: int, state: dict[str, Any], meta: dict[str, Any]) -> Path:
+    """Save a checkpoint atomically and point ``latest.json`` at it; returns the ``.pt`` path."""
+    directory = Path(directory)
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    data = buf.getvalue()
+    name = f"step_{step:06d}"
+    pt = directory / f"{name}.pt"
+    atomic_write_bytes(pt, data)
+    full_meta = {**meta, "step": step, "format_version": FORMAT_VERSION, "sha256": hashlib.sha256(data).hexdigest(), "file": pt.name}
+    atomic_write_json(directory / f"{name}.json", full_meta)
+    atomic_write_json(directory / "latest.json", {"checkpoint": pt.name, "step": step})
+    return pt
+
+
+def resolve_checkpoint(path: str | Path) -> Path:
+    """The ``.pt`` file for a checkpoint path, a ``.json`` beside it, or a checkpoint directory (its latest)."""
+    path = Path(path)
+    if path.is_dir():
+        latest = path / "latest.json"
+        if not latest.exists():
+            raise CheckpointError(f"{path}: no latest.json - not a checkpoint directory, or nothing saved yet")
+        try:
+            name = json.loads(latest.read_text())["checkpoint"]
+        except (json.JSONDecodeError, KeyError, TypeError) as exc:
+            raise CheckpointError(f"{latest}: unreadable ({exc})") from None
+        return path / name
+    if path.suffix == ".json":
+        return path.with_suffix(".pt")
+    return path
+
+
+def load_checkpoint(path: str | Path) -> Checkpoint:
+    """Load and verify a checkpoint.
+
+    Raises:
+        CheckpointError: if a file is missing, truncated, fails its checksum, or holds
+            something other than plain state.
+    """
+    pt = resolve_checkpoint(path)
+    meta_path = pt.with_suffix(".json")
+    if not pt.exists():
+        raise CheckpointError(f"{pt}: checkpoint file not found")
+    if not meta_path.exists():
+        raise CheckpointError(f"{meta_path}: checkpoint metadata not found (expected beside {pt.name})")
+    try:
+        meta = json.loads(meta_path.read_text())
+    except json.JSONDecodeError as exc:
+        raise CheckpointError(f"{meta_path}: corrupt metadata ({exc})") from None
+    data = pt.read_bytes()
+    digest = hashlib.sha256(data).hexdigest()
+    if meta.get("sha256") != digest:
+        raise CheckpointError(f"{pt}: corrupt checkpoint (checksum {digest[:12]}… does not match {str(meta.get('sha256'))[:12]}…)")
+    if meta.get("format_version") != FORMAT_VERSION:
+        raise CheckpointError(f"{meta_path}: format version {meta.get('format_version')} (this code reads {FORMAT_VERSION})")
+    try:
+        state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
+    except Exception as exc:  # noqa: BLE001 - torch raises many types for bad files
+        raise CheckpointError(f"{pt}: cannot be loaded ({type(exc).__name__}: {exc})") from None
+    if not isinstance(state, dict):
+        raise CheckpointError(f"{pt}: expected a dict of state, got {type(state).__name__}")
+    return Checkpoint(state=state, meta=meta, path=pt)

@@ -1,0 +1,1 @@
+"""The world: robot (URDF + pytorch-kinematics), scenes, pybullet, symbolic domain, pictures."""

@@ -1,0 +1,110 @@
+"""Reading a trajectory's stops as a person would: where the robot stood and what its hand did.
+
+A :class:`~coactive_torch.planning.trajectory.Trajectory` carries no labels. Its
+keyframes are where the robot stops to act, and what it did there is visible:
+
+* ``stop``    - the arm is tucked (stowed or carrying): the robot only went somewhere;
+* ``grasp``   - the gripper closes at the keyframe;
+* ``release`` - the gripper opens at the keyframe;
+* ``pour``    - the wrist is rolled over while holding;
+* ``touch``   - the arm reaches out without opening or closing the gripper (a handle or switch).
+
+The simulated users and the feedback decomposition read stops through this one
+definition; the planner produces trajectories that follow it (tests check both).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from coactive_torch.world.robot import ARM, CARRY_ARM, GRIPPER, STOW_ARM, RobotModel
+
+GRIPPER_CLOSED_BELOW = 0.02
+"""A gripper opening (m) below this counts as closed."""
+GRIPPER_OPEN_ABOVE = 0.04
+"""A gripper opening (m) above this counts as open."""
+POUR_ROLL = 1.2
+"""Wrist roll (rad) beyond which a holding gripper is pouring."""
+TUCKED_TOLERANCE = 0.35
+"""Joint-space distance (rad) to the stow or carry posture within which the arm counts as tucked."""
+
+STOP_KINDS = ("stop", "grasp", "release", "pour", "touch")
+ACTION_KIND = {
+    "NAVIGATE": "stop",
+    "PICK": "grasp",
+    "PLACE": "release",
+    "POUR": "pour",
+    "OPEN": "touch",
+    "CLOSE": "touch",
+    "TURN_ON": "touch",
+    "TURN_OFF": "touch",
+}
+"""The stop kind each action produces."""
+
+
+@dataclass(frozen=True)
+class Stop:
+    """One keyframe as seen from outside.
+
+    Attributes:
+        index: Waypoint index of the keyframe.
+        kind: One of :data:`STOP_KINDS`.
+        base: (3,) base pose (x, y, yaw).
+        gripper: (3,) gripper position in the world.
+        holding: Whether the gripper is closed after the stop.
+    """
+
+    index: int
+    kind: str
+    base: np.ndarray
+    gripper: np.ndarray
+    holding: bool
+
+    @property
+    def point(self) -> np.ndarray:
+        """Where the stop happened: base (x, y) for a ``stop``, the gripper (x, y, z) otherwise."""
+        return self.base[:2] if self.kind == "stop" else self.gripper
+
+
+def _tucked(arm: torch.Tensor) -> bool:
+    a = arm.double()
+    d = min(float((a - torch.tensor(p, dtype=torch.float64)).norm()) for p in (STOW_ARM, CARRY_ARM))
+    return d < TUCKED_TOLERANCE
+
+
+def classify_stop(q_before: torch.Tensor, q_at: torch.Tensor) -> str:
+    """The kind of a keyframe ``q_at`` (9,) reached from waypoint ``q_before`` (9,)."""
+    g0, g1 = float(q_before[GRIPPER]), float(q_at[GRIPPER])
+    if g0 > GRIPPER_OPEN_ABOVE and g1 < GRIPPER_CLOSED_BELOW:
+        return "grasp"
+    if g0 < GRIPPER_CLOSED_BELOW and g1 > GRIPPER_OPEN_ABOVE:
+        return "release"
+    if g1 < GRIPPER_CLOSED_BELOW and abs(float(q_at[ARM][4])) > POUR_ROLL:
+        return "pour"
+    if _tucked(q_at[ARM]):
+        return "stop"
+    return "touch"
+
+
+def read_stops(q: torch.Tensor, keyframes: tuple[int, ...], robot: RobotModel) -> list[Stop]:
+    """Every keyframe of a trajectory ``q: (T, 9)`` as a :class:`Stop`."""
+    q = q.detach()
+    idx = list(keyframes)
+    grip = robot.fk(q[idx].to(robot.dtype)).gripper.double().numpy()
+    stops = []
+    for n, k in enumerate(idx):
+        before = q[k - 1] if k > 0 else q[k]
+        kind = classify_stop(before, q[k])
+        stops.append(
+            Stop(
+                index=k,
+                kind=kind,
+                base=q[k, 0:3].double().numpy().copy(),
+                gripper=grip[n],
+                holding=float(q[k, GRIPPER]) < GRIPPER_CLOSED_BELOW,
+            )
+        )
+    return stops
