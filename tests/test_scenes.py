@@ -144,7 +144,8 @@ def test_render_command_unknown_scene_is_a_clear_error(tmp_path):
 def test_grid_clearance_is_differentiable(scenes):
     ctx = SceneContext(scenes["living_room_01"])
     try:
-        xy = torch.tensor([[4.0, 1.0], [2.5, 0.9]], dtype=torch.float64, requires_grad=True)
+        # Off the cell lines: bilinear interpolation has kinks on them.
+        xy = torch.tensor([[4.013, 1.027], [2.531, 0.912]], dtype=torch.float64, requires_grad=True)
         c = ctx.grid.clearance(xy)
         (g,) = torch.autograd.grad(c.sum(), xy)
         eps = 1e-4

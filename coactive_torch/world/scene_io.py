@@ -1,6 +1,6 @@
 """Reading scene files (``scenes/*.yaml``) into :class:`~coactive_torch.world.scene.Scene`.
 
-The schema is documented in ``docs/scene_format.md``. Every problem raises
+The schema is documented in ``docs/scene_format.md`` (with its conventions). Every problem raises
 :class:`~coactive_torch.errors.DataError` naming the file, the field and what is wrong.
 """
 
@@ -278,6 +278,24 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
         return obj
 
     objects = tuple(build(oid) for oid in specs)
+
+    # Supported things must fit on/in their support, and not interpenetrate each other.
+    for o in objects:
+        if o.support is None:
+            continue
+        sup = built[o.support[1]]
+        i = specs[o.id][0]
+        if not bool(np.all(sup.contains_xy(o.footprint(), margin=EPS))):
+            raise r.fail(f"objects[{i}].pose", f"{o.id!r} does not fit on/in its support {sup.id!r} (its footprint sticks out)")
+    supported = [o for o in objects if o.support is not None]
+    for a_i, a in enumerate(supported):
+        for b in supported[a_i + 1 :]:
+            if a.support != b.support:
+                continue
+            overlap_z = a.bottom_z < b.top_z and b.bottom_z < a.top_z
+            if overlap_z and _polygon_overlap(_shrunk(a, 0.002), _shrunk(b, 0.002)):
+                i = specs[b.id][0]
+                raise r.fail(f"objects[{i}].pose", f"{b.id!r} overlaps {a.id!r} on {a.support[1]!r}")
 
     # Free-standing bodies may not interpenetrate (1 cm slack): the planner would
     # have no consistent picture of the room.

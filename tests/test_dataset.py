@@ -1,0 +1,71 @@
+"""The instruction dataset: sizes, split, executability, coverage and variety of phrasing."""
+
+from __future__ import annotations
+
+import re
+from collections import Counter
+
+from coactive_torch.world.domain import Domain
+
+
+def words(text: str) -> list[str]:
+    return re.findall(r"[a-z']+", text.lower())
+
+
+def test_split_sizes_and_unique_ids(dataset):
+    assert len(dataset.train) == 60 and len(dataset.test) == 30
+    ids = [i.id for i in dataset.train + dataset.test]
+    assert len(set(ids)) == len(ids)
+
+
+def test_every_gold_sequence_is_executable_and_names_existing_objects(dataset):
+    for ins in dataset.train + dataset.test:
+        scene = dataset.scenes[ins.task.scene_id]
+        for step in ins.gold:
+            for oid in step.action.objects:
+                assert scene.has(oid), (ins.id, oid)
+            assert len(step.goal) == (2 if step.action.name == "NAVIGATE" else 3)
+        assert Domain(scene).check(ins.gold_sequence) == [], ins.id
+        # Gold sequences are domain-complete: completing them again changes nothing.
+        assert Domain(scene).complete(ins.gold_sequence) == ins.gold_sequence, ins.id
+
+
+def test_test_split_has_unseen_scenes_and_phrasings(dataset):
+    train_scenes = {i.task.scene_id for i in dataset.train}
+    test_scenes = {i.task.scene_id for i in dataset.test}
+    assert len(test_scenes - train_scenes) >= 3
+    train_vocab = {w for i in dataset.train for w in words(i.task.text)}
+    with_new_words = [i for i in dataset.test if set(words(i.task.text)) - train_vocab]
+    assert len(with_new_words) >= 20
+
+
+def test_coverage_of_phenomena(dataset):
+    tags = Counter(t for i in dataset.train + dataset.test for t in i.tags)
+    for tag, least in {"navigation": 15, "multi_step": 45, "synonym": 20, "attribute": 10,
+                       "spatial_relation": 8, "missing_step": 10, "sequencing": 8, "chatty": 8}.items():
+        assert tags[tag] >= least, (tag, tags[tag])
+    for split in (dataset.train, dataset.test):
+        kinds = Counter(a.name for i in split for a in i.gold_sequence)
+        assert {"NAVIGATE", "PICK", "PLACE", "OPEN"} <= set(kinds)
+        assert any(len(i.gold) == 1 for i in split), "simple navigation in every split"
+        assert any(len(i.gold) >= 6 for i in split), "long household tasks in every split"
+    # Missing steps are really missing from the text: OPEN appears in the gold without "open" in the words.
+    implicit = [i for i in dataset.train + dataset.test
+                if any(a.name == "OPEN" for a in i.gold_sequence) and "open" not in words(i.task.text)]
+    assert len(implicit) >= 10
+
+
+def test_phrasing_is_not_one_template(dataset, vocab):
+    texts = [i.task.text for i in dataset.train + dataset.test]
+    content = {w for c in vocab.categories.values() for w in c.name.split()}
+    content |= {v for vals in vocab.attributes.values() for v in vals}
+
+    def template(t: str) -> str:
+        return " ".join("X" if w in content else w for w in words(t))
+
+    templates = Counter(template(t) for t in texts)
+    assert max(templates.values()) <= 2, templates.most_common(3)
+    openings = Counter(words(t)[0] for t in texts)
+    assert len(openings) >= 25, openings.most_common(10)
+    lengths = [len(words(t)) for t in texts]
+    assert min(lengths) <= 3 and max(lengths) >= 18
