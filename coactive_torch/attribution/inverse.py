@@ -109,6 +109,10 @@ def _candidates(scene: Scene, affordance: str | None, exclude: set[str]) -> list
     return [o for o in scene.objects if o.id not in exclude and (affordance is None or o.is_(affordance))]
 
 
+KEEP_TARGET_BONUS = 0.1
+"""Metres of residual the current target is forgiven before a drag re-targets a release."""
+
+
 def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarray) -> tuple[Action, str] | None:
     """The action with the argument the drag points at, or ``None`` if it points at the same target."""
     arg, aff = _RETARGET[action.name]
@@ -116,6 +120,8 @@ def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarra
     drag = float(np.linalg.norm(after - before))
     if drag < MOVED:
         return None
+    if action.name == "PLACE":
+        return _retarget_release(scene, action, before, after)
     best: tuple[float, Action] | None = None
     current_owner = footprint_owner(scene, scene.object(current)).id if scene.has(current) else None
     for o in _candidates(scene, aff, exclude={a for i, a in enumerate(action.args) if i != arg}):
@@ -140,6 +146,34 @@ def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarra
     if best is None or best[1].args[arg] == current:
         return None
     return best[1], f"{current} -> {best[1].args[arg]}"
+
+
+def _retarget_release(scene: Scene, action: Action, before: np.ndarray, after: np.ndarray) -> tuple[Action, str] | None:
+    """Re-target a release: the (target, relation) whose placing point best explains ``after``.
+
+    The current target keeps a small bonus, so a release dragged from "in the sink" to
+    "beside the sink" reads as a relation change rather than "on the counter next to it".
+    """
+    held, current = action.args[0], action.args[2]
+    drag = float(np.linalg.norm(after - before))
+    best: tuple[float, Action] | None = None
+    for o in scene.objects:
+        if o.id == held or not (o.is_("surface") or o.is_("container")):
+            continue
+        for rel in RELATIONS:
+            if (rel == "on" and not o.is_("surface")) or (rel == "in" and not o.is_("container")):
+                continue
+            trial = Action("PLACE", (held, rel, o.id))
+            p = interaction_point(scene, trial)
+            d_after = float(np.linalg.norm(after - p))
+            if o.id != current and float(np.linalg.norm(before - p)) - d_after < TOWARD * drag:
+                continue
+            score = d_after - (KEEP_TARGET_BONUS if o.id == current else 0.0)
+            if best is None or score < best[0]:
+                best = (score, trial)
+    if best is None or best[1].args[2] == current:
+        return None
+    return best[1], f"{current} -> {best[1].args[2]}"
 
 
 def _best_relation(scene: Scene, action: Action, point: np.ndarray) -> str:

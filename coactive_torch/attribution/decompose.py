@@ -1,0 +1,211 @@
+"""F(ȳ_N, y_N) → {(ȳ_i, y_i)}: the feedback decomposition, its consistency check and the weights.
+
+Steps, for one correction ȳ_N of a shown trajectory y_N planned from y_lang:
+
+1. **Inverse mapping** φ (:mod:`.inverse`): read the corrected stops through the scene
+   graph and the domain → ȳ_lang (or no symbolic change), and which stops kept their
+   target.
+2. **Planning targets**: every segment whose action kept its target but whose waypoints
+   or stop the user moved gives a pair (y_plan segment, ȳ_plan segment).
+3. **Consistency check** (the paper's §4: apply ȳ_i alone, re-run what follows):
+   * language: plan ȳ_lang with the current planner; keep ȳ_lang only if the result is
+     closer to ȳ_N than y_N was, by ``lang_margin`` (relative, :func:`behaviour_distance`);
+   * planning: take the tentative update θ' = θ + η·Δθ; keep the planning targets only if
+     re-ranking the same candidates under θ' does not move the chosen segments farther
+     from the corrected ones (mean base-path distance plus stop distance).
+4. **Responsibility weights** per module: the heuristic (language if φ inferred a
+   symbolic change; planning if same-target segments changed, halved when language is
+   also blamed), the attribution network's prediction, or their mean — multiplied by
+   the consistency gate. The network then takes one training step on the outcomes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import torch
+
+from coactive_torch.attribution.distance import behaviour_distance
+from coactive_torch.attribution.inverse import Inference, infer_sequence
+from coactive_torch.attribution.network import AttributionNetwork, DeviationFeatures
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.domain import Action
+
+MODES = ("heuristic", "learned", "combined")
+
+
+def _resample(seg: torch.Tensor, n: int = 16) -> torch.Tensor:
+    xy = seg[:, 0:2].detach().double()
+    if xy.shape[0] == 1:
+        return xy.expand(n, 2)
+    t = torch.linspace(0, xy.shape[0] - 1, n, dtype=torch.float64)
+    i0 = t.floor().long().clamp(max=xy.shape[0] - 2)
+    w = (t - i0)[:, None]
+    return xy[i0] * (1 - w) + xy[i0 + 1] * w
+
+
+def segment_distance(a: torch.Tensor, b: torch.Tensor) -> float:
+    """Mean base-path distance plus end-point distance (m) between two segments (T, 9)."""
+    ra, rb = _resample(a), _resample(b)
+    return float((ra - rb).norm(dim=-1).mean() + (ra[-1] - rb[-1]).norm())
+
+
+@dataclass
+class Decomposition:
+    """What F made of one correction.
+
+    Attributes:
+        inference: φ's reading (edits, stop matches, same-target flags).
+        lang_target: ȳ_lang if inferred (before gating), else ``None``.
+        plan_pairs: (segment of y, segment of ȳ) pairs for the planner.
+        features: The attribution network's input.
+        heuristic: Module → heuristic responsibility.
+        learned: Module → network responsibility (before its training step).
+        consistent: Module → consistency outcome (only modules with a target).
+        weights: Module → final update weight w_i (0 = no update).
+        distances: ``before`` D(y_N, ȳ_N), ``lang`` D(replanned ȳ_lang, ȳ_N), ``plan_before``/``plan_after``.
+        network_loss: The network's loss on this correction.
+    """
+
+    inference: Inference
+    lang_target: tuple[Action, ...] | None
+    plan_pairs: list[tuple[int, int]]
+    features: DeviationFeatures
+    heuristic: dict[str, float]
+    learned: dict[str, float]
+    consistent: dict[str, bool] = field(default_factory=dict)
+    weights: dict[str, float] = field(default_factory=dict)
+    distances: dict[str, float] = field(default_factory=dict)
+    network_loss: float = 0.0
+
+
+class Attributor:
+    """Credit assignment for corrections: heuristic F, consistency check, attribution network.
+
+    Args:
+        mode: ``heuristic``, ``learned`` or ``combined`` (how responsibility weights are formed).
+        hidden: Attribution network hidden units.
+        lr: Attribution network learning rate.
+        seed: Attribution network initialisation seed.
+        lang_margin: Relative improvement D must show for ȳ_lang to pass the check.
+        check: Whether to run the consistency check at all (off = keep every inferred target).
+    """
+
+    def __init__(self, *, mode: str = "combined", hidden: int = 16, lr: float = 0.02, seed: int = 0,
+                 lang_margin: float = 0.05, check: bool = True) -> None:
+        if mode not in MODES:
+            raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
+        self.mode = mode
+        self.network = AttributionNetwork(hidden=hidden, lr=lr, seed=seed)
+        self.lang_margin = lang_margin
+        self.check = check
+
+    # ------------------------------------------------------------- features
+    @staticmethod
+    def deviation_features(inf: Inference, shown: Trajectory, corrected: Trajectory,
+                           parse_margin: float, plan_margin: float) -> DeviationFeatures:
+        """Features of the deviation between y_N and ȳ_N (see ``network.FEATURE_NAMES``)."""
+        shift = max(inf.moved, default=0.0)
+        symbolic = [e for e in inf.edits if e.kind in ("substitute", "relation", "insert", "delete")]
+        path = 0.0
+        if shown.q.shape == corrected.q.shape:
+            inner = [i for i in range(shown.num_waypoints) if i not in shown.keyframes]
+            if inner:
+                path = float((shown.q[inner, 0:2] - corrected.q[inner, 0:2]).norm(dim=-1).mean())
+        clip = lambda v: float(min(v, 5.0)) if math.isfinite(v) else 5.0  # noqa: E731
+        vals = torch.tensor([
+            min(shift, 5.0),
+            1.0 if symbolic else 0.0,
+            float(len(symbolic)),
+            min(path, 5.0),
+            clip(parse_margin),
+            clip(plan_margin),
+            float(abs(corrected.num_segments - shown.num_segments)),
+        ])
+        return DeviationFeatures(vals)
+
+    # ----------------------------------------------------------- decompose
+    def decompose(self, *, interaction, corrected: Trajectory, planner, robot, plan_step: float,
+                  train_network: bool = True) -> Decomposition:
+        """Run F on one correction of ``interaction`` (a :class:`~coactive_torch.learning.learner.Interaction`).
+
+        Args:
+            interaction: What the learner did (its grounding, sequence, plan, trajectory).
+            corrected: ȳ_N.
+            planner: The learner's planner (to re-plan ȳ_lang, and re-rank under θ').
+            robot: Kinematics.
+            plan_step: η_plan·(nominal weight) used for the tentative planning update.
+            train_network: Take the network's online step on this correction's outcomes.
+        """
+        shown: Trajectory = interaction.trajectory
+        ctx = interaction.ctx
+        inf = infer_sequence(shown_sequence=interaction.sequence, shown=shown, corrected=corrected, ctx=ctx, robot=robot)
+        pairs: list[tuple[int, int]] = []
+        for i, j in inf.stop_pairs:
+            if i < len(inf.same_target) and inf.same_target[i] and j < corrected.num_segments:
+                if segment_distance(shown.segment(i), corrected.segment(j)) > 0.02:
+                    pairs.append((i, j))
+        feats = self.deviation_features(inf, shown, corrected, interaction.parse_margin, interaction.plan.margin)
+        h_lang = 1.0 if inf.sequence is not None else 0.0
+        h_plan = (1.0 if pairs else 0.0) * (0.5 if h_lang else 1.0)
+        dec = Decomposition(
+            inference=inf, lang_target=inf.sequence, plan_pairs=pairs, features=feats,
+            heuristic={"lang": h_lang, "plan": h_plan}, learned=self.network.predict(feats),
+        )
+        before = behaviour_distance(shown, corrected, robot)
+        dec.distances["before"] = before
+        if inf.sequence is not None:
+            if self.check:
+                replanned = planner.plan(inf.sequence, ctx).trajectory
+                after = behaviour_distance(replanned, corrected, robot)
+                dec.distances["lang"] = after
+                dec.consistent["lang"] = bool(after < (1.0 - self.lang_margin) * before)
+            else:
+                dec.consistent["lang"] = True
+        if pairs:
+            dec.consistent["plan"] = self._plan_consistent(dec, interaction, corrected, planner, plan_step) if self.check else True
+        if train_network:
+            dec.network_loss = self.network.train_step(feats, dec.consistent)
+        for m in ("lang", "plan"):
+            if m not in dec.consistent or not dec.consistent[m]:
+                dec.weights[m] = 0.0
+                continue
+            h, p = dec.heuristic[m], dec.learned[m]
+            w = h if self.mode == "heuristic" else p if self.mode == "learned" else 0.5 * (h + p)
+            dec.weights[m] = float(w)
+        return dec
+
+    def _plan_consistent(self, dec: Decomposition, interaction, corrected: Trajectory, planner, step: float) -> bool:
+        """Does the tentative θ' keep (or bring) the chosen segments at least as close to ȳ's?"""
+        shown: Trajectory = interaction.trajectory
+        ctx = interaction.ctx
+        with torch.no_grad():
+            psi_y = planner.segment_features(shown, ctx)
+            psi_c = planner.segment_features(corrected, ctx)
+            delta = torch.zeros_like(planner.cost.theta)
+            for i, j in dec.plan_pairs:
+                delta += (psi_y[i] - psi_c[j]).to(delta.dtype)
+            theta_new = planner.cost.theta.detach() + step * delta
+            d_before = d_after = 0.0
+            for i, j in dec.plan_pairs:
+                seg = interaction.plan.segments[i]
+                target = corrected.segment(j)
+                costs = (seg.features * theta_new.to(seg.features.dtype)).sum(-1)
+                costs = costs + 1e6 * (~seg.reached).to(costs.dtype)
+                new_choice = int(torch.argmin(costs))
+                d_before += segment_distance(seg.candidates[seg.chosen], target)
+                d_after += segment_distance(seg.candidates[new_choice], target)
+        dec.distances["plan_before"] = d_before
+        dec.distances["plan_after"] = d_after
+        return bool(d_after <= d_before + 1e-9)
+
+    # ---------------------------------------------------------------- state
+    def state_dict(self) -> dict:
+        """The network's parameters and optimiser state."""
+        return {"network": self.network.state_dict()}
+
+    def load_state_dict(self, state: dict) -> None:
+        """Restore from :meth:`state_dict`."""
+        self.network.load_state_dict(state["network"])
+

@@ -1,0 +1,79 @@
+"""``python -m coactive_torch.eval checkpoint=PATH [split=test]``: evaluate a checkpoint.
+
+Rebuilds every module from the checkpoint's saved config (the recipe), loads its state
+dicts, checks the dataset fingerprint, and prints as its last line one JSON object
+with the metric keys training reports (``ied``, ``ied_raw``, ``end_m``, ``end_success``,
+``ndcg@1``, ``ndcg@3``). A missing or corrupt checkpoint is a clear error, exit code 2.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import hydra
+import torch
+from omegaconf import DictConfig
+
+from coactive_torch.errors import CheckpointError, DataError
+from coactive_torch.learning.evaluate import METRIC_KEYS
+
+CONF_DIR = str(Path(__file__).resolve().parents[1] / "conf")
+
+
+def evaluate_checkpoint(path: str | Path, split: str = "test", limit: int | None = None) -> dict:
+    """Metrics of the checkpoint at ``path`` on ``split``."""
+    from coactive_torch.learning.checkpoint import load_checkpoint
+    from coactive_torch.learning.evaluate import evaluate
+    from coactive_torch.learning.factory import build, load_data
+
+    torch.set_num_threads(1)
+    if split not in ("train", "test"):
+        raise DataError("<command line>", "split", f"expected 'train' or 'test', got {split!r}")
+    ck = load_checkpoint(path)
+    cfg = ck.meta.get("config")
+    if not isinstance(cfg, dict):
+        raise CheckpointError(f"{ck.path}: metadata has no config (cannot rebuild the modules)")
+    dataset = load_data(cfg)
+    try:
+        fp = dataset.fingerprint()
+        if ck.meta.get("dataset_fingerprint") != fp:
+            raise CheckpointError(f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)")
+        run = build(cfg, dataset)
+        try:
+            run.learner.load_state_dict(ck.state["learner"])
+        except (KeyError, RuntimeError) as exc:
+            raise CheckpointError(f"{ck.path}: state does not fit the configured modules ({exc})") from None
+        items = dataset.split(split)
+        if limit is None and split == "test":
+            limit = cfg["train"].get("test_limit")
+        if limit is None and split == "train":
+            limit = cfg["train"].get("train_limit")
+        if limit:
+            items = items[: int(limit)]
+        metrics = evaluate(run.learner, dataset, items, run.oracle)
+    finally:
+        dataset.close()
+    out = {k: metrics[k] for k in METRIC_KEYS}
+    out.update({"checkpoint": str(ck.path), "split": split, "n": int(metrics["n"]), "step": ck.meta.get("step")})
+    return out
+
+
+@hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="eval")
+def _hydra_main(cfg: DictConfig) -> None:
+    try:
+        out = evaluate_checkpoint(cfg.checkpoint, cfg.split, cfg.limit)
+    except (DataError, CheckpointError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)
+    print(json.dumps(out))
+
+
+def main() -> None:
+    """Console entry point."""
+    _hydra_main()
+
+
+if __name__ == "__main__":
+    main()

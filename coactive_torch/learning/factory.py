@@ -1,0 +1,126 @@
+"""Builds every part of a run from its (resolved) config — the one place configs become objects.
+
+A checkpoint's saved config is the recipe: :func:`build` on it rebuilds the same modules,
+user, oracle and learner, and the checkpoint's state dicts fill them in.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+from hydra.utils import get_class, instantiate
+from omegaconf import DictConfig, OmegaConf
+
+from coactive_torch.attribution.decompose import Attributor
+from coactive_torch.data.dataset import Dataset, load_dataset
+from coactive_torch.errors import DataError
+from coactive_torch.feedback.base import SimulatedUser
+from coactive_torch.feedback.noisy import NoisyUser
+from coactive_torch.learning.learner import CoactiveLearner
+from coactive_torch.learning.oracle import Oracle
+from coactive_torch.planning.config import PlannerConfig
+from coactive_torch.planning.cost import PlanCost, weights_to_tensor
+from coactive_torch.planning.planner import TrajectoryPlanner
+from coactive_torch.world.paths import SCENES_DIR
+from coactive_torch.world.robot import RobotModel
+
+
+def make_planner(*, k: int = 5, candidates: int = 8, arm_candidates: int = 5,
+                 base_planners: Sequence[str] = ("RRTConnect", "BITstar"),
+                 arm_planners: Sequence[str] = ("RRTConnect", "BITstar"), seed: int = 0,
+                 initial_weights: Mapping[str, float] | None = None) -> TrajectoryPlanner:
+    """A :class:`TrajectoryPlanner` from plain config values."""
+    cost = PlanCost.from_dict(dict(initial_weights)) if initial_weights else PlanCost()
+    config = PlannerConfig(k=int(k), candidates=int(candidates), arm_candidates=int(arm_candidates),
+                           base_planners=tuple(base_planners), arm_planners=tuple(arm_planners), seed=int(seed))
+    return TrajectoryPlanner(cost, config=config)
+
+
+def make_user(feedback_cfg: Mapping[str, Any]) -> SimulatedUser:
+    """The configured simulated user, wrapped in noise if ``noise.fraction`` > 0."""
+    user = instantiate(feedback_cfg["user"])
+    noise = feedback_cfg.get("noise") or {}
+    fraction = float(noise.get("fraction", 0.0))
+    if fraction > 0:
+        user = NoisyUser(user, fraction=fraction, adversarial=float(noise.get("adversarial", 1.0)))
+    return user
+
+
+def make_grounder(grounding_cfg: Mapping[str, Any]):
+    """The language module named by ``_target_`` (``k`` is the learner's, not the module's)."""
+    spec = dict(grounding_cfg)
+    cls = get_class(spec.pop("_target_"))
+    spec.pop("k", None)
+    return cls(**spec)
+
+
+def persona_theta(persona_cfg: Mapping[str, Any]) -> torch.Tensor:
+    """θ* (F,) of the configured persona.
+
+    Raises:
+        DataError: naming the unknown feature.
+    """
+    try:
+        return weights_to_tensor(dict(persona_cfg["theta"]))
+    except ValueError as exc:
+        raise DataError(f"conf/persona/{persona_cfg.get('name', '?')}.yaml", "theta", str(exc)) from None
+
+
+@dataclass
+class Run:
+    """Everything a training or evaluation run needs.
+
+    Attributes:
+        dataset: Scenes and instructions.
+        learner: Modules, attributor and update rule.
+        user: The simulated user.
+        theta_star: The user's hidden path weights.
+        oracle: y* and hidden-utility rankings.
+        robot: Kinematics.
+    """
+
+    dataset: Dataset
+    learner: CoactiveLearner
+    user: SimulatedUser
+    theta_star: torch.Tensor
+    oracle: Oracle
+    robot: RobotModel
+
+
+def load_data(cfg: DictConfig | Mapping[str, Any]) -> Dataset:
+    """The dataset named by ``cfg.data`` (repository data when unset)."""
+    data = cfg["data"]
+    scenes = data.get("scenes_dir") or SCENES_DIR
+    files = data.get("instruction_files")
+    return load_dataset(Path(scenes), [Path(f) for f in files] if files else None)
+
+
+def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -> Run:
+    """Build a run from a resolved config (see ``conf/config.yaml``)."""
+    if isinstance(cfg, DictConfig):
+        cfg = OmegaConf.to_container(cfg, resolve=True)
+    dataset = dataset or load_data(cfg)
+    robot = RobotModel()
+    grounder = make_grounder(cfg["grounding"])
+    planner_cfg = dict(cfg["planner"])
+    planner_cfg.pop("_target_", None)
+    planner = make_planner(**planner_cfg)
+    attributor = instantiate(cfg["attribution"])
+    if not isinstance(attributor, Attributor):
+        raise TypeError(f"attribution._target_ must build an Attributor, got {type(attributor).__name__}")
+    lcfg = dict(cfg["learning"])
+    learner = CoactiveLearner(
+        grounder=grounder, planner=planner, attributor=attributor, robot=robot,
+        lr_lang=lcfg["lr_lang"], lr_plan=lcfg["lr_plan"], update_lang=lcfg["update_lang"],
+        update_plan=lcfg["update_plan"], mode=lcfg["mode"], batch_size=lcfg["batch_size"],
+        boolean_weight=lcfg["boolean_weight"], k=int(cfg["grounding"].get("k", 5)),
+    )
+    theta_star = persona_theta(cfg["persona"])
+    # The oracle ranks with the same candidate generator the learner's planner uses.
+    oracle = Oracle(planner=planner, theta_star=theta_star, robot=robot)
+    return Run(dataset=dataset, learner=learner, user=make_user(cfg["feedback"]), theta_star=theta_star,
+               oracle=oracle, robot=robot)

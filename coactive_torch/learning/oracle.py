@@ -1,0 +1,107 @@
+"""The user's optimum y* and per-candidate hidden utilities (for the expert, regret and nDCG).
+
+The oracle plans the *gold* sequence with the planner's own candidate generation
+(θ-independent) and, segment by segment, keeps the candidate the user's hidden utility
+prefers: U*_seg = −W_TASK·(goal error of the segment's stop) − θ*·ψ(segment). It is part
+of the experiment harness; the learner never calls it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from coactive_torch.data.instructions import GoldStep, LabeledInstruction
+from coactive_torch.feedback.hidden_utility import W_TASK, match_cost
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.planning.workspace import workspace_for
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.domain import SymbolicState
+from coactive_torch.world.robot import GRIPPER_OPEN, RobotModel, default_robot
+from coactive_torch.world.stops import Stop, classify_stop
+
+
+def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:
+    """The stop at the end of each candidate segment ``(K, T, 9)``."""
+    ends = candidates[:, -1]
+    before = candidates[:, -2] if candidates.shape[1] > 1 else ends
+    grip = robot.fk(ends.to(robot.dtype)).gripper.double().numpy()
+    out = []
+    for k in range(candidates.shape[0]):
+        out.append(Stop(index=candidates.shape[1] - 1, kind=classify_stop(before[k], ends[k]),
+                        base=ends[k, 0:3].double().numpy(), gripper=grip[k], holding=float(ends[k, 8]) < 0.02))
+    return out
+
+
+def segment_hidden_utilities(features: torch.Tensor, candidates: torch.Tensor, step: GoldStep,
+                             theta_star: torch.Tensor, robot: RobotModel) -> torch.Tensor:
+    """U*_seg (K,) of candidate segments for gold ``step``."""
+    path = (features.double() * theta_star.double()).sum(-1)
+    task = torch.tensor([match_cost(s, step.goal, step.action.name) for s in candidate_stops(candidates, robot)],
+                        dtype=torch.float64)
+    return -W_TASK * task - path
+
+
+@dataclass
+class Oracle:
+    """Plans the user's optimal trajectory for an instruction.
+
+    Args:
+        planner: The planner whose candidate generator is used (its θ is ignored).
+        theta_star: (F,) the user's hidden path weights.
+        robot: Kinematics.
+    """
+
+    planner: object
+    theta_star: torch.Tensor
+    robot: RobotModel
+
+    def __post_init__(self) -> None:
+        self._cache: dict[str, Trajectory] = {}
+
+    def optimal(self, instruction: LabeledInstruction, ctx: SceneContext) -> Trajectory:
+        """y*: the gold sequence with each segment's best candidate under U* (cached per instruction)."""
+        if instruction.id in self._cache:
+            return self._cache[instruction.id]
+        ws = workspace_for(ctx)
+        seq = instruction.gold_sequence
+        q = default_robot().stow(ctx.scene.robot_start, GRIPPER_OPEN).double().numpy()
+        state = SymbolicState.initial(ctx.scene)
+        prev_exempt: frozenset[str] = frozenset()
+        segments = []
+        for i, (action, step) in enumerate(zip(seq, instruction.gold, strict=True)):
+            nxt = seq[i + 1] if i + 1 < len(seq) else None
+            cs = self.planner.candidates(ws, action, state, q, nxt, prev_exempt)
+            u = segment_hidden_utilities(cs.features, cs.q, step, self.theta_star, self.robot)
+            best = int(torch.argmax(u))
+            seg = cs.q[best].clone()
+            seg[0] = torch.as_tensor(q, dtype=seg.dtype)
+            segments.append(seg)
+            q = seg[-1].double().numpy()
+            state = ctx.domain.apply(state, action)
+            prev_exempt = cs.goal.exempt
+        traj = Trajectory.from_segments(segments)
+        self._cache[instruction.id] = traj
+        return traj
+
+    def ranking_quality(self, plan_result, instruction: LabeledInstruction, ks: Sequence[int] = (1, 3)) -> dict[int, list[float]]:
+        """nDCG@k per segment of a plan of the *gold* sequence (segments with ≥ 2 candidates)."""
+        from coactive_torch.metrics.ranking import ndcg_at_k
+
+        out: dict[int, list[float]] = {k: [] for k in ks}
+        for seg, step in zip(plan_result.segments, instruction.gold, strict=True):
+            if len(seg.costs) < 2:
+                continue
+            u = segment_hidden_utilities(seg.features, seg.candidates, step, self.theta_star, self.robot)
+            scores = -(seg.costs.double() + 1e6 * (~seg.reached).double())
+            for k in ks:
+                out[k].append(ndcg_at_k(scores, u, k))
+        return out
+
+
+def mean(xs: Sequence[float]) -> float:
+    """Mean, NaN for no values."""
+    return float(np.mean(xs)) if len(xs) else float("nan")

@@ -1,0 +1,104 @@
+"""``python -m coactive_torch.train``: co-active training (Hydra; see ``conf/config.yaml``).
+
+Examples::
+
+    python -m coactive_torch.train                         # co-active defaults
+    python -m coactive_torch.train +exp=ablation_nolang    # an experiment from conf/exp/
+    python -m coactive_torch.train feedback=boolean seed=3 # swap one part
+    python -m coactive_torch.train resume=true             # continue from the last checkpoint
+
+The run directory (Hydra's output dir) receives ``tb/`` (TensorBoard event files) and
+``result.json``; checkpoints go to ``checkpoint_dir`` (``checkpoints/NAME/seedN``). The
+last line on stdout is one JSON object with the final test metrics, ``checkpoint`` and
+``run_dir``.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import hydra
+import torch
+from omegaconf import DictConfig, OmegaConf
+
+from coactive_torch.errors import CheckpointError, DataError
+from coactive_torch.learning.checkpoint import atomic_write_json, resolve_checkpoint
+from coactive_torch.learning.evaluate import METRIC_KEYS
+
+CONF_DIR = str(Path(__file__).resolve().parents[1] / "conf")
+
+
+def run_training(cfg: DictConfig, run_dir: str | Path) -> dict:
+    """Train as configured; returns the result record (also written to ``run_dir/result.json``)."""
+    from coactive_torch.learning.factory import build, load_data
+    from coactive_torch.learning.logger import TensorBoardLogger
+    from coactive_torch.learning.loop import LoopConfig, Trainer
+
+    torch.set_num_threads(1)
+    resolved = OmegaConf.to_container(cfg, resolve=True)
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    dataset = load_data(resolved)
+    run = build(resolved, dataset)
+    t = resolved["train"]
+    loop_cfg = LoopConfig(passes=int(t["passes"]), eval_every=int(t["eval_every"]),
+                          checkpoint_every=int(t["checkpoint_every"]), image_every=int(t["image_every"]),
+                          train_limit=t["train_limit"], test_limit=t["test_limit"], progress=bool(t["progress"]),
+                          stop_after=t["stop_after"])
+    ckpt_dir = Path(resolved["checkpoint_dir"])
+    resume_from = None
+    if resolved.get("resume"):
+        if not (ckpt_dir / "latest.json").exists():
+            raise CheckpointError(f"resume=true but {ckpt_dir} holds no checkpoint (no latest.json)")
+        resume_from = resolve_checkpoint(ckpt_dir)
+    meta = {"config": {k: v for k, v in resolved.items() if k != "run_dir"}, "name": resolved["name"]}
+    # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed step.
+    logger = TensorBoardLogger(run_dir / "tb")
+    try:
+        trainer = Trainer(learner=run.learner, user=run.user, dataset=dataset, theta_star=run.theta_star,
+                          oracle=run.oracle, config=loop_cfg, seed=int(resolved["seed"]), logger=logger,
+                          checkpoint_dir=ckpt_dir, meta=meta)
+        if resume_from is not None:
+            trainer.resume(resume_from)
+        final = trainer.run()
+    finally:
+        logger.close()
+        dataset.close()
+    result = {k: final[k] for k in METRIC_KEYS}
+    result.update({
+        "checkpoint": str(trainer.last_checkpoint),
+        "run_dir": str(run_dir),
+        "name": resolved["name"],
+        "seed": int(resolved["seed"]),
+        "steps": trainer.state.step,
+        "corrections": trainer.state.corrections,
+        "regret": trainer.state.regret.average,
+        "history": trainer.state.history,
+    })
+    atomic_write_json(run_dir / "result.json", result)
+    return result
+
+
+@hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
+def _hydra_main(cfg: DictConfig) -> None:
+    from hydra.core.hydra_config import HydraConfig
+
+    run_dir = HydraConfig.get().runtime.output_dir
+    try:
+        result = run_training(cfg, run_dir)
+    except (DataError, CheckpointError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)
+    summary = {k: v for k, v in result.items() if k != "history"}
+    print(json.dumps(summary))
+
+
+def main() -> None:
+    """Console entry point."""
+    _hydra_main()
+
+
+if __name__ == "__main__":
+    main()

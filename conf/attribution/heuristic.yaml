@@ -1,0 +1,8 @@
+# Credit assignment: F (φ inverse mapping + consistency check) with heuristic responsibility weights.
+_target_: coactive_torch.attribution.decompose.Attributor
+mode: heuristic
+hidden: 16                # attribution network hidden units
+lr: 0.02                  # attribution network learning rate (online Adam)
+seed: ${seed}
+lang_margin: 0.05         # relative improvement ȳ_lang must show in the consistency check
+check: true               # run the consistency check

@@ -1,0 +1,5 @@
+# @package _global_
+# Table 1, baseline row: no feedback, no learning.
+defaults:
+  - override /feedback: none
+name: baseline

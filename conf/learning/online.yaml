@@ -1,0 +1,8 @@
+# Co-active updates after every piece of feedback.
+mode: online
+batch_size: 1
+lr_lang: 1.0              # η for θ_lang
+lr_plan: 0.1              # η for θ_plan
+update_lang: true
+update_plan: true
+boolean_weight: 0.3       # weight of a boolean judgement's pseudo-correction

@@ -1,0 +1,9 @@
+# PlanIt-style planner: OMPL candidates ranked by θ_plan·ψ (coactive_torch.planning).
+_target_: coactive_torch.learning.factory.make_planner
+k: 5                      # candidates kept (ranked) per action segment
+candidates: 8             # candidates generated per base-moving segment
+arm_candidates: 5         # candidates generated per arm-only segment
+base_planners: [RRTConnect, BITstar]
+arm_planners: [RRTConnect, BITstar]
+seed: ${seed}             # every OMPL solve's seed derives from it
+initial_weights: null     # null = the engineering default (length, clearance, smoothness)

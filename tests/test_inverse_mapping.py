@@ -1,0 +1,109 @@
+"""φ_lang on hand-built corrections: wrong object, wrong relation, missing step, path shape."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from coactive_torch.attribution.inverse import infer_sequence
+from coactive_torch.feedback.coactive import stop_configs
+from coactive_torch.feedback.edits import delete_stop, drag_stop, drag_waypoint, insert_stop
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.domain import format_sequence, parse_action
+from coactive_torch.world.interaction import interaction_point
+from coactive_torch.world.stops import read_stops
+
+from handmade import handmade_trajectory
+
+
+def acts(*texts):
+    return [parse_action(t) for t in texts]
+
+
+@pytest.fixture(scope="module")
+def kitchen(scenes):
+    ctx = SceneContext(scenes["kitchen_01"])
+    yield ctx
+    ctx.close()
+
+
+def gripper_at(traj, robot, stop):
+    return read_stops(traj.q, traj.keyframes, robot)[stop].gripper
+
+
+def test_handmade_stops_read_back_as_their_actions(kitchen, robot):
+    seq = acts("NAVIGATE(mug_1)", "PICK(mug_1)", "NAVIGATE(sink_1)", "PLACE(mug_1,in,sink_1)")
+    traj = handmade_trajectory(kitchen, robot, seq)
+    kinds = [s.kind for s in read_stops(traj.q, traj.keyframes, robot)]
+    assert kinds == ["stop", "grasp", "stop", "release"]
+    p = interaction_point(kitchen.scene, seq[1])
+    assert np.linalg.norm(gripper_at(traj, robot, 1) - p) < 0.02
+
+
+def test_wrong_object_is_a_target_substitution(kitchen, robot):
+    seq = acts("NAVIGATE(mug_1)", "PICK(mug_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    want = interaction_point(kitchen.scene, parse_action("PICK(mug_2)"))
+    have = gripper_at(shown, robot, 1)
+    # The user drags the grasp 80 % of the way to the other mug.
+    corrected = drag_stop(shown, 1, torch.as_tensor(0.8 * (want[:2] - have[:2])))
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is not None
+    assert format_sequence(inf.sequence) == "NAVIGATE(mug_2) PICK(mug_2)"
+    assert [e.kind for e in inf.edits] == ["substitute"]
+    assert inf.same_target == [False, False]
+
+
+def test_wrong_relation_is_a_relation_change(kitchen, robot):
+    seq = acts("NAVIGATE(mug_1)", "PICK(mug_1)", "NAVIGATE(sink_1)", "PLACE(mug_1,in,sink_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    near = interaction_point(kitchen.scene, parse_action("PLACE(mug_1,near,sink_1)"))
+    have = gripper_at(shown, robot, 3)
+    corrected = drag_stop(shown, 3, torch.as_tensor(near[:2] - have[:2]))
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is not None and str(inf.sequence[-1]) == "PLACE(mug_1,near,sink_1)"
+    assert "relation" in [e.kind for e in inf.edits]
+
+
+def test_missing_step_is_inserted_from_an_added_stop(kitchen, robot):
+    # The robot skipped turning on the kettle; the user adds that stop.
+    seq = acts("NAVIGATE(mug_1)", "PICK(mug_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    kettle = parse_action("TURN_ON(kettle_1)")
+    goal = tuple(interaction_point(kitchen.scene, kettle))
+    nav = handmade_trajectory(kitchen, robot, acts("NAVIGATE(kettle_1)"))
+    pre = nav.q[-1].clone()
+    pre[8] = 0.0  # still holding the mug on the way over
+    cfg = stop_configs(robot, kettle, goal, pre, kitchen.scene.object("kettle_1").xy, holding=True)
+    corrected = insert_stop(shown, 1, torch.cat([pre[None], cfg]))
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is not None
+    assert format_sequence(inf.sequence).endswith("TURN_ON(kettle_1)")
+    assert "insert" in [e.kind for e in inf.edits]
+
+
+def test_extra_step_is_dropped(kitchen, robot):
+    seq = acts("NAVIGATE(mug_1)", "PICK(mug_1)", "NAVIGATE(sink_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    corrected = delete_stop(shown, 2)
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is not None and format_sequence(inf.sequence) == "NAVIGATE(mug_1) PICK(mug_1)"
+
+
+def test_pure_path_shape_correction_changes_no_symbol(kitchen, robot):
+    seq = acts("NAVIGATE(sink_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    corrected = drag_waypoint(shown, 4, torch.tensor([0.0, 0.4], dtype=shown.q.dtype))
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is None and not inf.changes_language
+    assert inf.same_target == [True]
+
+
+def test_moved_stop_near_the_same_object_is_a_planning_matter(kitchen, robot):
+    seq = acts("NAVIGATE(kitchen_island_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    corrected = drag_stop(shown, 0, torch.tensor([0.5, 0.0], dtype=shown.q.dtype))
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is None
+    assert [e.kind for e in inf.edits] == ["move"]
