@@ -30,8 +30,15 @@ from coactive_torch.learning.evaluate import METRIC_KEYS
 CONF_DIR = str(Path(__file__).resolve().parents[1] / "conf")
 
 
-def run_training(cfg: DictConfig, run_dir: str | Path) -> dict:
-    """Train as configured; returns the result record (also written to ``run_dir/result.json``)."""
+def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None) -> dict:
+    """Train as configured; returns the result record (also written to ``run_dir/result.json``).
+
+    Args:
+        cfg: The composed config (``conf/config.yaml`` plus overrides).
+        run_dir: Where TensorBoard logs and ``result.json`` go.
+        dataset: An already loaded dataset to reuse (its planning caches are θ-independent);
+            default: load the one the config names. A reused dataset is not closed.
+    """
     from coactive_torch.learning.factory import build, load_data
     from coactive_torch.learning.logger import TensorBoardLogger
     from coactive_torch.learning.loop import LoopConfig, Trainer
@@ -40,7 +47,8 @@ def run_training(cfg: DictConfig, run_dir: str | Path) -> dict:
     resolved = OmegaConf.to_container(cfg, resolve=True)
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
-    dataset = load_data(resolved)
+    owns_dataset = dataset is None
+    dataset = dataset if dataset is not None else load_data(resolved)
     run = build(resolved, dataset)
     t = resolved["train"]
     loop_cfg = LoopConfig(passes=int(t["passes"]), eval_every=int(t["eval_every"]),
@@ -53,7 +61,7 @@ def run_training(cfg: DictConfig, run_dir: str | Path) -> dict:
         if not (ckpt_dir / "latest.json").exists():
             raise CheckpointError(f"resume=true but {ckpt_dir} holds no checkpoint (no latest.json)")
         resume_from = resolve_checkpoint(ckpt_dir)
-    meta = {"config": {k: v for k, v in resolved.items() if k != "run_dir"}, "name": resolved["name"]}
+    meta = {"config": resolved, "name": resolved["name"]}
     # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed step.
     logger = TensorBoardLogger(run_dir / "tb")
     try:
@@ -65,7 +73,8 @@ def run_training(cfg: DictConfig, run_dir: str | Path) -> dict:
         final = trainer.run()
     finally:
         logger.close()
-        dataset.close()
+        if owns_dataset:
+            dataset.close()
     result = {k: final[k] for k in METRIC_KEYS}
     result.update({
         "checkpoint": str(trainer.last_checkpoint),

@@ -29,7 +29,6 @@ train:
 
 resume: false             # continue from ${checkpoint_dir}/latest.json
 checkpoint_dir: checkpoints/${name}/seed${seed}
-run_dir: ${hydra:runtime.output_dir}
 
 hydra:
   run:

@@ -4,7 +4,7 @@ room_type: kitchen
 description: L-shaped counters on the north and east walls with fridge, sink, stove and a running oven; an island in the middle; a partition wall screens the breakfast nook in the west.
 bounds: {x: [0.0, 7.0], y: [0.0, 6.0]}
 walls:
-  - {from: [3.0, 6.0], to: [3.0, 3.6]}
+  - {from: [3.0, 6.0], to: [3.0, 4.5]}
 objects:
   - {id: fridge_1, category: fridge, attributes: {colour: silver, material: steel, size: large},
      pose: [3.45, 5.65, -90], extents: [0.7, 0.8, 1.8], state: {open: false}}

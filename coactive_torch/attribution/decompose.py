@@ -5,11 +5,14 @@ Steps, for one correction ȳ_N of a shown trajectory y_N planned from y_lang:
 1. **Inverse mapping** φ (:mod:`.inverse`): read the corrected stops through the scene
    graph and the domain → ȳ_lang (or no symbolic change), and which stops kept their
    target.
-2. **Planning targets**: every segment whose action kept its target but whose waypoints
-   or stop the user moved gives a pair (y_plan segment, ȳ_plan segment).
+2. **Planning targets** (φ_plan): every segment whose action kept its target but whose
+   waypoints or stop the user moved is mapped to the planner's own candidate closest to
+   the corrected segment; if that is not the chosen candidate, (chosen, closest) is a
+   planning pair (y_plan segment, ȳ_plan segment) — comparable features, no edit artefacts.
 3. **Consistency check** (the paper's §4: apply ȳ_i alone, re-run what follows):
    * language: plan ȳ_lang with the current planner; keep ȳ_lang only if the result is
-     closer to ȳ_N than y_N was, by ``lang_margin`` (relative, :func:`behaviour_distance`);
+     closer to what the user changed in ȳ_N than y_N was, by ``lang_margin`` (relative;
+     :func:`~.distance.edit_distance_to` over the stops the user moved, added or removed);
    * planning: take the tentative update θ' = θ + η·Δθ; keep the planning targets only if
      re-ranking the same candidates under θ' does not move the chosen segments farther
      from the corrected ones (mean base-path distance plus stop distance).
@@ -26,13 +29,26 @@ from dataclasses import dataclass, field
 
 import torch
 
-from coactive_torch.attribution.distance import behaviour_distance
+from coactive_torch.attribution.distance import behaviour_distance, edit_distance_to, edited_stops
+from coactive_torch.world.stops import read_stops
 from coactive_torch.attribution.inverse import Inference, infer_sequence
 from coactive_torch.attribution.network import AttributionNetwork, DeviationFeatures
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
 
 MODES = ("heuristic", "learned", "combined")
+
+
+def candidate_pool(seg) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """(q (K, T, 9), features (K, F), reached (K,)) of every candidate a segment plan generated.
+
+    Uses the plan's full pool when it has one (the planner keeps every generated
+    candidate), else its ranked top-k.
+    """
+    pool = getattr(seg, "pool", None)
+    if pool is not None and pool.features is not None:
+        return pool.q, pool.features, pool.reached
+    return seg.candidates, seg.features, seg.reached
 
 
 def _resample(seg: torch.Tensor, n: int = 16) -> torch.Tensor:
@@ -58,19 +74,21 @@ class Decomposition:
     Attributes:
         inference: φ's reading (edits, stop matches, same-target flags).
         lang_target: ȳ_lang if inferred (before gating), else ``None``.
-        plan_pairs: (segment of y, segment of ȳ) pairs for the planner.
+        plan_pairs: (segment i of y, segment j of ȳ, pool index c): ȳ_plan for segment i is
+            the planner's own candidate c (:func:`candidate_pool`), the one closest to ȳ's segment j.
         features: The attribution network's input.
         heuristic: Module → heuristic responsibility.
         learned: Module → network responsibility (before its training step).
         consistent: Module → consistency outcome (only modules with a target).
         weights: Module → final update weight w_i (0 = no update).
-        distances: ``before`` D(y_N, ȳ_N), ``lang`` D(replanned ȳ_lang, ȳ_N), ``plan_before``/``plan_after``.
+        distances: ``behaviour`` D(y_N, ȳ_N); ``before``/``lang`` the edit distance of y_N / of
+            the re-planned ȳ_lang to the user's edits; ``plan_before``/``plan_after``.
         network_loss: The network's loss on this correction.
     """
 
     inference: Inference
     lang_target: tuple[Action, ...] | None
-    plan_pairs: list[tuple[int, int]]
+    plan_pairs: list[tuple[int, int, int]]
     features: DeviationFeatures
     heuristic: dict[str, float]
     learned: dict[str, float]
@@ -141,11 +159,7 @@ class Attributor:
         shown: Trajectory = interaction.trajectory
         ctx = interaction.ctx
         inf = infer_sequence(shown_sequence=interaction.sequence, shown=shown, corrected=corrected, ctx=ctx, robot=robot)
-        pairs: list[tuple[int, int]] = []
-        for i, j in inf.stop_pairs:
-            if i < len(inf.same_target) and inf.same_target[i] and j < corrected.num_segments:
-                if segment_distance(shown.segment(i), corrected.segment(j)) > 0.02:
-                    pairs.append((i, j))
+        pairs = self.plan_targets(inf, interaction, corrected)
         feats = self.deviation_features(inf, shown, corrected, interaction.parse_margin, interaction.plan.margin)
         h_lang = 1.0 if inf.sequence is not None else 0.0
         h_plan = (1.0 if pairs else 0.0) * (0.5 if h_lang else 1.0)
@@ -153,14 +167,17 @@ class Attributor:
             inference=inf, lang_target=inf.sequence, plan_pairs=pairs, features=feats,
             heuristic={"lang": h_lang, "plan": h_plan}, learned=self.network.predict(feats),
         )
-        before = behaviour_distance(shown, corrected, robot)
-        dec.distances["before"] = before
+        dec.distances["behaviour"] = behaviour_distance(shown, corrected, robot)
         if inf.sequence is not None:
             if self.check:
+                corrected_stops = read_stops(corrected.q, corrected.keyframes, robot)
+                edited, removed = edited_stops(read_stops(shown.q, shown.keyframes, robot), corrected_stops)
+                before = edit_distance_to(shown, corrected_stops, edited, removed, robot)
                 replanned = planner.plan(inf.sequence, ctx).trajectory
-                after = behaviour_distance(replanned, corrected, robot)
+                after = edit_distance_to(replanned, corrected_stops, edited, removed, robot)
+                dec.distances["before"] = before
                 dec.distances["lang"] = after
-                dec.consistent["lang"] = bool(after < (1.0 - self.lang_margin) * before)
+                dec.consistent["lang"] = bool(after < (1.0 - self.lang_margin) * before - 1e-9)
             else:
                 dec.consistent["lang"] = True
         if pairs:
@@ -176,26 +193,53 @@ class Attributor:
             dec.weights[m] = float(w)
         return dec
 
+    @staticmethod
+    def plan_targets(inf: Inference, interaction, corrected: Trajectory) -> list[tuple[int, int, int]]:
+        """φ_plan: (segment i of y, segment j of ȳ, candidate c) for same-target segments the user changed.
+
+        The corrected segment itself is a person's rough edit (drags leave kinks a planner
+        would never produce); its image in the planner's output space is the candidate of
+        that segment closest to it (:func:`segment_distance`). Only a candidate other than
+        the chosen one says anything about θ_plan, so only those pairs are kept.
+        """
+        shown: Trajectory = interaction.trajectory
+        segments = interaction.plan.segments
+        out: list[tuple[int, int, int]] = []
+        for i, j in inf.stop_pairs:
+            if i >= len(segments) or i >= len(inf.same_target) or not inf.same_target[i] or j >= corrected.num_segments:
+                continue
+            target = corrected.segment(j)
+            if segment_distance(shown.segment(i), target) <= 0.02:
+                continue
+            seg = segments[i]
+            pool_q, _pool_f, pool_reached = candidate_pool(seg)
+            dists = [segment_distance(pool_q[c], target) if bool(pool_reached[c]) else float("inf")
+                     for c in range(pool_q.shape[0])]
+            best = min(range(len(dists)), key=dists.__getitem__)
+            if dists[best] < segment_distance(seg.candidates[seg.chosen], target) - 1e-6:
+                out.append((i, j, best))
+        return out
+
     def _plan_consistent(self, dec: Decomposition, interaction, corrected: Trajectory, planner, step: float) -> bool:
         """Does the tentative θ' keep (or bring) the chosen segments at least as close to ȳ's?"""
-        shown: Trajectory = interaction.trajectory
-        ctx = interaction.ctx
+        segments = interaction.plan.segments
         with torch.no_grad():
-            psi_y = planner.segment_features(shown, ctx)
-            psi_c = planner.segment_features(corrected, ctx)
             delta = torch.zeros_like(planner.cost.theta)
-            for i, j in dec.plan_pairs:
-                delta += (psi_y[i] - psi_c[j]).to(delta.dtype)
+            for i, _j, c in dec.plan_pairs:
+                seg = segments[i]
+                _q, pool_f, _r = candidate_pool(seg)
+                delta += (seg.features[seg.chosen] - pool_f[c]).to(delta.dtype)
             theta_new = planner.cost.theta.detach() + step * delta
             d_before = d_after = 0.0
-            for i, j in dec.plan_pairs:
-                seg = interaction.plan.segments[i]
+            for i, j, _c in dec.plan_pairs:
+                seg = segments[i]
+                pool_q, pool_f, pool_reached = candidate_pool(seg)
                 target = corrected.segment(j)
-                costs = (seg.features * theta_new.to(seg.features.dtype)).sum(-1)
-                costs = costs + 1e6 * (~seg.reached).to(costs.dtype)
+                costs = (pool_f * theta_new.to(pool_f.dtype)).sum(-1)
+                costs = costs + 1e6 * (~pool_reached).to(costs.dtype)
                 new_choice = int(torch.argmin(costs))
                 d_before += segment_distance(seg.candidates[seg.chosen], target)
-                d_after += segment_distance(seg.candidates[new_choice], target)
+                d_after += segment_distance(pool_q[new_choice], target)
         dec.distances["plan_before"] = d_before
         dec.distances["plan_after"] = d_after
         return bool(d_after <= d_before + 1e-9)

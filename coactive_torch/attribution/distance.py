@@ -79,3 +79,46 @@ def behaviour_distance(a: Trajectory, b: Trajectory, robot: RobotModel) -> float
     _, _, _, stop_cost = align_stops(sa, sb)
     path = float((resampled_base_path(a) - resampled_base_path(b)).norm(dim=-1).mean())
     return stop_cost + PATH_WEIGHT * path
+
+
+EDIT_MOVED = 0.12
+"""A matched stop displaced more than this (m), or of another kind, counts as edited."""
+DELETED_RADIUS = 0.5
+"""A stop within this distance (m) of one the user removed still counts as that stop."""
+
+
+def edited_stops(shown: list[Stop], corrected: list[Stop]) -> tuple[list[int], list[Stop]]:
+    """(indices of ȳ's stops the user moved, changed or added; stops of y the user removed)."""
+    pairs, only_shown, only_corr, _ = align_stops(shown, corrected)
+    edited = list(only_corr)
+    for i, j in pairs:
+        if shown[i].kind != corrected[j].kind or stop_distance(shown[i], corrected[j]) > EDIT_MOVED:
+            edited.append(j)
+    return sorted(edited), [shown[i] for i in only_shown]
+
+
+def edit_distance_to(candidate: Trajectory, corrected: list[Stop], edited: list[int], removed: list[Stop],
+                     robot: RobotModel) -> float:
+    """How far ``candidate`` is from doing what the user's edits show.
+
+    ``candidate``'s stops are aligned in order with the corrected stops; each edited
+    corrected stop costs its matched pair's distance (or ``GAP`` if unmatched), and each
+    removed stop costs 1 if ``candidate`` still stops within :data:`DELETED_RADIUS` of it
+    doing the same thing. This is the distance the consistency check uses: a correction
+    changes one or two things and the rest of the corrected trajectory is just the old
+    behaviour, so only the changes are evidence.
+    """
+    stops = read_stops(candidate.q, candidate.keyframes, robot)
+    pairs, _, _, _ = align_stops(stops, corrected)
+    matched = {j: i for i, j in pairs}
+    total = 0.0
+    for j in edited:
+        total += stop_distance(stops[matched[j]], corrected[j]) if j in matched else GAP
+    for d in removed:
+        if any(t.kind == d.kind and float(np.linalg.norm(_pt(t) - _pt(d))) < DELETED_RADIUS for t in stops):
+            total += 1.0
+    return total
+
+
+def _pt(s: Stop) -> np.ndarray:
+    return s.base[:2] if s.kind == "stop" else s.gripper

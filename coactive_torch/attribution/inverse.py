@@ -55,7 +55,8 @@ class InferredEdit:
     """One thing φ read from the correction.
 
     Attributes:
-        kind: ``substitute``, ``relation``, ``insert``, ``delete`` or ``move`` (same target, moved stop).
+        kind: ``substitute``, ``relation``, ``insert``, ``delete``, ``replace`` (a stop now does
+            something else), ``move`` (same target, moved stop) or ``reject``.
         step: Index into y_lang the edit is about (for ``insert``: the index it is inserted at).
         detail: Human-readable description.
     """
@@ -87,7 +88,7 @@ class Inference:
     @property
     def changes_language(self) -> bool:
         """Whether any symbolic edit (not just a moved stop) was inferred."""
-        return any(e.kind != "move" for e in self.edits)
+        return any(e.kind not in ("move", "reject") for e in self.edits)
 
 
 def _point(stop: Stop) -> np.ndarray:
@@ -198,7 +199,16 @@ def _action_for_new_stop(ctx: SceneContext, stop: Stop, state: SymbolicState) ->
         objs = [o for o in scene.objects if o.category.collides or o.category.kind == "item"]
         if not objs:
             return None
-        o = min(objs, key=lambda o: _navigate_residual(scene, o, p))
+        # A stop someone adds faces what it is for: weigh how squarely it faces each object.
+        heading = np.array([np.cos(stop.base[2]), np.sin(stop.base[2])])
+
+        def score(o: SceneObject) -> float:
+            d = o.xy - p
+            n = float(np.linalg.norm(d))
+            facing = 1.0 - float(np.dot(d / n, heading)) if n > 1e-6 else 0.0
+            return _navigate_residual(scene, o, p) + 0.5 * facing + 0.1 * n
+
+        o = min(objs, key=score)
         return Action("NAVIGATE", (o.id,))
     if stop.kind == "grasp":
         objs = [o for o in scene.objects if o.is_("pickable")]
@@ -263,10 +273,14 @@ def infer_sequence(
     same_target = [True] * len(seq)
     new_seq: list[Action | None] = list(seq)
     substitution: dict[str, str] = {}
+    converted: dict[int, int] = {}  # stop of y → stop of ȳ that now does something else
     for i, j in pairs:
         before, after = _point(sy[i]), _point(sc[j])
-        moved = float(np.linalg.norm(after - before))
+        moved = float(np.linalg.norm(after - before)) if sy[i].kind == sc[j].kind else float(np.linalg.norm(sy[i].gripper - sc[j].gripper))
         inf.moved.append(moved)
+        if sy[i].kind != sc[j].kind:
+            converted[i] = j  # the user made this stop do something else: replace its action
+            continue
         if moved < MOVED:
             continue
         a = seq[i]
@@ -290,8 +304,9 @@ def infer_sequence(
             inf.edits.append(InferredEdit("move", i, f"{a}: stop moved {moved:.2f} m"))
     for i in only_shown:
         inf.edits.append(InferredEdit("delete", i, f"drop {seq[i]}"))
-        new_seq[i] = None
-        same_target[i] = False
+        for k in _dependents(seq, i):
+            new_seq[k] = None
+            same_target[k] = False
     # Substitute everywhere the old referent appears (one noun phrase, one object).
     for i, a in enumerate(new_seq):
         if a is not None and any(o in substitution for o in a.objects):
@@ -299,12 +314,12 @@ def infer_sequence(
             if sub != a:
                 new_seq[i] = sub
                 same_target[i] = False
-    # Insert added stops after the action of the preceding matched stop.
-    result: list[Action] = []
+    # Re-read converted stops and added stops in order, with the symbolic state at that point.
     insert_after: dict[int, list[int]] = {}
     for j in only_corr:
         prev = max((i for i, jj in pairs if jj < j), default=-1)
         insert_after.setdefault(prev, []).append(j)
+    result: list[Action] = []
     state = SymbolicState.initial(scene)
 
     def emit(a: Action) -> None:
@@ -313,19 +328,27 @@ def infer_sequence(
         if all(scene.has(o) for o in a.objects):
             state = domain.apply(state, a)
 
+    def add_new(j: int, at: int) -> None:
+        added = _action_for_new_stop(ctx, sc[j], state)
+        if added is not None:
+            inf.edits.append(InferredEdit("insert", at, f"add {added}"))
+            emit(added)
+
     for j in insert_after.get(-1, []):
-        a = _action_for_new_stop(ctx, sc[j], state)
-        if a is not None:
-            inf.edits.append(InferredEdit("insert", 0, f"add {a}"))
-            emit(a)
+        add_new(j, 0)
     for i, a in enumerate(new_seq):
-        if a is not None:
+        if i in converted:
+            same_target[i] = False
+            replacement = _action_for_new_stop(ctx, sc[converted[i]], state)
+            if replacement is not None and replacement != a:
+                inf.edits.append(InferredEdit("replace", i, f"{a} -> {replacement}"))
+                emit(replacement)
+            elif a is not None:
+                emit(a)
+        elif a is not None:
             emit(a)
         for j in insert_after.get(i, []):
-            added = _action_for_new_stop(ctx, sc[j], state)
-            if added is not None:
-                inf.edits.append(InferredEdit("insert", i + 1, f"add {added}"))
-                emit(added)
+            add_new(j, i + 1)
     inf.same_target = same_target
     if not inf.changes_language:
         return inf
@@ -335,3 +358,30 @@ def infer_sequence(
         return inf
     inf.sequence = tuple(completed)
     return inf
+
+
+def _dependents(seq: Sequence[Action], i: int) -> list[int]:
+    """Indices to drop with action ``i``: it, the NAVIGATE that only served it, and what needs it.
+
+    Removing a stop removes the step; a NAVIGATE right before a manipulation of the same
+    target existed for it, a manipulation right after a dropped NAVIGATE to its target is
+    what that NAVIGATE was for, and dropping a PICK drops the later PLACE/POUR of what it picked.
+    """
+    drop = {i}
+    a = seq[i]
+    if a.name == "NAVIGATE" and i + 1 < len(seq) and seq[i + 1].name != "NAVIGATE":
+        if seq[i + 1].target == a.args[0] or (seq[i + 1].name == "PICK" and seq[i + 1].args[0] == a.args[0]):
+            drop |= set(_dependents(seq, i + 1))
+    if a.name != "NAVIGATE" and i > 0 and seq[i - 1].name == "NAVIGATE" and seq[i - 1].args[0] in a.objects:
+        drop.add(i - 1)
+    if a.name == "PICK":
+        held = a.args[0]
+        for k in range(i + 1, len(seq)):
+            b = seq[k]
+            if b.name in ("PLACE", "POUR") and b.args[0] == held:
+                drop.add(k)
+                if k > 0 and seq[k - 1].name == "NAVIGATE" and seq[k - 1].args[0] == b.target:
+                    drop.add(k - 1)
+                if b.name == "PLACE":
+                    break
+    return sorted(drop)

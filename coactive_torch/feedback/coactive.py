@@ -6,7 +6,8 @@ hidden utility — not the optimum:
 
 * drag a stop part of the way (``informativeness``) toward where the step should have
   happened (wrong object, wrong spot, wrong side);
-* add a stop the robot skipped, or remove one it should not have made;
+* add a stop the robot skipped, remove one it should not have made, or make a stop that
+  did the wrong kind of thing do the right one (the hand put on the handle);
 * drag one waypoint part of the way away from what they dislike about the path
   (down the gradient of their hidden path cost θ*·ψ).
 
@@ -24,7 +25,7 @@ import numpy as np
 import torch
 
 from coactive_torch.feedback.base import Query, SimulatedUser
-from coactive_torch.feedback.edits import delete_stop, drag_stop, drag_waypoint, insert_stop
+from coactive_torch.feedback.edits import delete_stop, drag_stop, drag_waypoint, insert_stop, replace_stop
 from coactive_torch.feedback.types import Correction, Feedback
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
@@ -50,14 +51,27 @@ class Edit:
     gain: float
 
 
+def _free_base(goal_xy: torch.Tensor, start_xy: torch.Tensor, free) -> torch.Tensor:
+    """A base position 0.5-0.8 m from ``goal_xy`` that ``free(x, y)`` accepts, nearest the robot's side."""
+    d = goal_xy - start_xy
+    ang0 = math.atan2(float(-d[1]), float(-d[0])) if float(d.norm()) > 1e-6 else 0.0
+    for r in (0.6, 0.7, 0.5, 0.8):
+        for k in range(13):
+            ang = ang0 + (k + 1) // 2 * (0.4 if k % 2 else -0.4)
+            xy = goal_xy + r * torch.tensor([math.cos(ang), math.sin(ang)], dtype=goal_xy.dtype)
+            if free(float(xy[0]), float(xy[1])):
+                return xy
+    return goal_xy - 0.6 * d / max(float(d.norm()), 1e-6)
+
+
 def stop_configs(robot: RobotModel, step_action: Action, goal: tuple[float, ...], prev: torch.Tensor,
-                 scene_object_xy: np.ndarray, holding: bool) -> torch.Tensor:
+                 scene_object_xy: np.ndarray, holding: bool, free=None) -> torch.Tensor:
     """Waypoints (n, 9) that perform a gold step a user adds by hand.
 
     A base stop stands at the goal facing the object with the arm tucked. A reach keeps
-    the previous base if the goal is within reach of it, else steps toward the goal, and
-    finds the arm pose by IK; the gripper then closes (grasp), opens (release) or the
-    wrist rolls (pour).
+    the previous base if the goal is within reach of it (and ``free(x, y)`` accepts it),
+    else stands on free floor 0.5-0.8 m from the goal, and finds the arm pose by IK; the
+    gripper then closes (grasp), opens (release) or the wrist rolls (pour).
     """
     dtype = prev.dtype
     kind = ACTION_KIND[step_action.name]
@@ -71,10 +85,13 @@ def stop_configs(robot: RobotModel, step_action: Action, goal: tuple[float, ...]
     base = prev[0:3].clone()
     d = g[:2] - base[:2]
     dist = float(d.norm())
-    if dist > 0.75 or dist < 0.3:
-        # Stand 0.6 m from the goal, on the side the robot came from.
-        direction = d / max(dist, 1e-6) if dist > 1e-6 else torch.tensor([1.0, 0.0], dtype=dtype)
-        base[:2] = g[:2] - 0.6 * direction
+    if dist > 0.75 or dist < 0.3 or (free is not None and not free(float(base[0]), float(base[1]))):
+        # Stand 0.5-0.8 m from the goal where the floor is free, on the side the robot came from.
+        if free is not None:
+            base[:2] = _free_base(g[:2], base[:2], free)
+        else:
+            direction = d / max(dist, 1e-6) if dist > 1e-6 else torch.tensor([1.0, 0.0], dtype=dtype)
+            base[:2] = g[:2] - 0.6 * direction
     base[2] = math.atan2(float(g[1] - base[1]), float(g[0] - base[0]))
     ik = robot.solve_arm_ik(base[None].to(robot.dtype), g[None].to(robot.dtype))
     arm = ik.arm[0].to(dtype)
@@ -121,15 +138,49 @@ class CoactiveUser(SimulatedUser):
         def consider(kind: str, traj: Trajectory) -> None:
             out.append(Edit(kind, traj, u(traj) - base_u))
 
-        # 1. Drag a stop toward where its step should happen.
+        from coactive_torch.world.robot import FOOTPRINT_RADIUS
+
+        def free(x: float, y: float) -> bool:
+            return query.ctx.grid.is_free(x, y, FOOTPRINT_RADIUS)
+
+        # 1. Drag a stop toward where its step should happen (or, if it does the wrong kind
+        #    of thing, put the hand where the step should happen). Dragging a hand moves the
+        #    hand: the robot's base follows onto free floor from where the hand is reachable.
         for s_idx, g_idx in al.pairs:
             step, stop = gold[g_idx], stops[s_idx]
+            if stop.kind != ACTION_KIND[step.action.name]:
+                prev_q = shown.q[shown.keyframes[s_idx - 1]] if s_idx > 0 else shown.q[0]
+                holding = bool(stops[s_idx - 1].holding) if s_idx > 0 else False
+                try:
+                    obj_xy = query.ctx.scene.object(step.action.target).xy
+                    cfgs = stop_configs(query.robot, step.action, step.goal, shown.q[shown.keyframes[s_idx]] if ACTION_KIND[step.action.name] != "stop" else prev_q, obj_xy, holding, free)
+                    consider("replace_stop", replace_stop(shown, s_idx, cfgs))
+                except (ValueError, KeyError):
+                    pass
+                continue
             goal = np.asarray(step.goal)
             point = stop.base[:2] if ACTION_KIND[step.action.name] == "stop" else stop.gripper
             tol = STOP_TOLERANCE["stop" if ACTION_KIND[step.action.name] == "stop" else "reach"]
             delta = goal[:2] - point[:2]
-            if float(np.linalg.norm(goal - point[: len(goal)])) > tol and float(np.linalg.norm(delta)) > 1e-3:
-                consider("drag_stop", drag_stop(shown, s_idx, torch.as_tensor(self.informativeness * delta)))
+            if float(np.linalg.norm(goal - point[: len(goal)])) <= tol or float(np.linalg.norm(delta)) <= 1e-3:
+                continue
+            if ACTION_KIND[step.action.name] == "stop":
+                moved = drag_stop(shown, s_idx, torch.as_tensor(self.informativeness * delta))
+                end = moved.q[moved.keyframes[s_idx], 0:2]
+                if free(float(end[0]), float(end[1])):
+                    consider("drag_stop", moved)
+                continue
+            target = point + self.informativeness * (goal - point)
+            here = shown.q[shown.keyframes[s_idx]]
+            try:
+                obj_xy = query.ctx.scene.object(step.action.target).xy
+                cfgs = stop_configs(query.robot, step.action, tuple(target), here, obj_xy, stop.holding or stop.kind == "grasp", free)
+            except (ValueError, KeyError):
+                continue
+            # Keep the kind of stop it was: the hand is moved, what it does stays.
+            cfgs = cfgs.clone()
+            cfgs[:, 8] = shown.q[shown.keyframes[s_idx] - len(cfgs) + 1 : shown.keyframes[s_idx] + 1, 8][-len(cfgs):]
+            consider("drag_stop", replace_stop(shown, s_idx, cfgs))
         # 2. Add a stop the robot skipped.
         matched_gold = dict((g, s) for s, g in al.pairs)
         for g_idx in al.missing:
@@ -141,12 +192,12 @@ class CoactiveUser(SimulatedUser):
                 holding = False
             try:
                 obj_xy = query.ctx.scene.object(step.action.target).xy
-                cfgs = stop_configs(query.robot, step.action, step.goal, prev_q, obj_xy, holding)
+                cfgs = stop_configs(query.robot, step.action, step.goal, prev_q, obj_xy, holding, free)
                 consider("insert_stop", insert_stop(shown, prev_stop, cfgs))
             except (ValueError, KeyError):
                 continue
-        # 3. Remove a stop nobody asked for.
-        for s_idx in al.extra:
+        # 3. Remove a stop nobody asked for (the last one first: people undo from the end).
+        for s_idx in reversed(al.extra):
             consider("delete_stop", delete_stop(shown, s_idx))
         # 4. Drag the waypoint the path preference objects to most.
         edit = self._waypoint_edit(query)
@@ -188,5 +239,6 @@ class CoactiveUser(SimulatedUser):
         edits = [e for e in self.candidate_edits(query) if e.gain > self.min_gain]
         if not edits:
             return None
+        # Ties go to the edit considered first (max keeps the first maximum).
         best = max(edits, key=lambda e: e.gain)
         return Correction(trajectory=best.trajectory.detach())

@@ -2,7 +2,7 @@
 
 These are the only ways a correction is formed — by the simulated users and by the
 interactive page alike: drag a stop (keyframe) across the floor, drag one waypoint,
-add a stop, or remove one. Drags move the base in (x, y); the waypoints around the
+add a stop, remove one, or make a stop do something else (put the hand on a handle). Drags move the base in (x, y); the waypoints around the
 dragged one follow smoothly so the path stays a path. Every edit returns a new
 :class:`Trajectory` and leaves its input untouched.
 """
@@ -80,6 +80,8 @@ def insert_stop(trajectory: Trajectory, after: int, configs: torch.Tensor, *, st
     """
     configs = torch.as_tensor(configs, dtype=trajectory.q.dtype).reshape(-1, trajectory.q.shape[1])
     segs = trajectory.segments()
+    if trajectory.num_waypoints == 1:
+        segs = []  # the robot stood still: the new stop is all there is
     start = trajectory.q[trajectory.keyframes[after]] if after >= 0 else trajectory.q[0]
     t = torch.linspace(0, 1, steps + 1, dtype=start.dtype)[1:, None]
     approach = torch.cat([start[None], start[None] + t * (configs[0] - start)[None], configs[1:]], dim=0)
@@ -101,6 +103,31 @@ def insert_stop(trajectory: Trajectory, after: int, configs: torch.Tensor, *, st
         new.append(first)
         new.extend(rest[1:])
     return Trajectory.from_segments(new)
+
+
+def replace_stop(trajectory: Trajectory, stop: int, configs: torch.Tensor) -> Trajectory:
+    """Make stop ``stop`` do something else: its last waypoints become ``configs`` (n, 9).
+
+    Like grabbing the robot's hand at a stop and putting it on a handle. The following
+    segment starts from the new stop and blends back onto its own waypoints.
+    """
+    configs = torch.as_tensor(configs, dtype=trajectory.q.dtype).reshape(-1, trajectory.q.shape[1])
+    segs = [s.clone() for s in trajectory.segments()]
+    seg = segs[stop]
+    n = configs.shape[0]
+    if seg.shape[0] <= n:
+        seg = torch.cat([seg[:1], configs], dim=0)
+    else:
+        seg = torch.cat([seg[:-n], configs], dim=0)
+    segs[stop] = seg
+    if stop + 1 < len(segs):
+        nxt = segs[stop + 1]
+        m = nxt.shape[0] - 1
+        w = 1 - _smoothstep(torch.arange(0, m + 1, dtype=nxt.dtype) / max(m, 1))
+        nxt = nxt + w[:, None] * (configs[-1] - nxt[0])[None]
+        nxt[0] = configs[-1]
+        segs[stop + 1] = nxt
+    return Trajectory.from_segments(segs)
 
 
 def delete_stop(trajectory: Trajectory, stop: int) -> Trajectory:

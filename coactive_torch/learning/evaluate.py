@@ -21,8 +21,8 @@ METRIC_KEYS = ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
 def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstruction], oracle: Oracle) -> dict[str, float]:
     """Mean metrics of ``learner`` over ``instructions`` (definitions in ``metrics.DEFINITIONS``).
 
-    nDCG is measured on the planner's candidates for the *gold* sequence, so it scores
-    the planner's ranking alone, independent of grounding errors.
+    nDCG is measured on the planner's candidates (every one it generated) for the *gold*
+    sequence, so it scores the planner's ranking alone, independent of grounding errors.
     """
     ieds, raws, ends, succ = [], [], [], []
     nd1, nd3 = [], []
@@ -36,7 +36,7 @@ def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstructio
         ends.append(d)
         succ.append(1.0 if end_success(d, ins.final_goal) else 0.0)
         gold_plan = learner.planner.plan(ins.gold_sequence, ctx)
-        q = oracle.ranking_quality(gold_plan, ins, ks=(1, 3))
+        q = oracle.ranking_quality(gold_plan, ins, learner.planner.cost, ks=(1, 3))
         nd1.extend(q[1])
         nd3.extend(q[3])
     mean = lambda xs: float(np.mean(xs)) if xs else float("nan")  # noqa: E731

@@ -272,5 +272,5 @@ class Trainer:
         report = self.learner.learn(inter, feedback)
         self._log_update(report)
         every = self.config.image_every
-        if isinstance(feedback, Correction) and every and self.state.corrections % every == 1:
+        if isinstance(feedback, Correction) and every and (self.state.corrections - 1) % every == 0:
             self.logger.image("correction/before_after", correction_image(ctx, inter.trajectory, feedback.trajectory), self.state.step)

@@ -53,54 +53,72 @@ class Oracle:
         planner: The planner whose candidate generator is used (its θ is ignored).
         theta_star: (F,) the user's hidden path weights.
         robot: Kinematics.
+        beam: Partial trajectories kept while choosing segments.
     """
 
     planner: object
     theta_star: torch.Tensor
     robot: RobotModel
+    beam: int = 8
 
     def __post_init__(self) -> None:
         self._cache: dict[str, Trajectory] = {}
 
     def optimal(self, instruction: LabeledInstruction, ctx: SceneContext) -> Trajectory:
-        """y*: the gold sequence with each segment's best candidate under U* (cached per instruction)."""
+        """y*: the gold sequence with the candidates that maximise U*, segment by segment (cached).
+
+        A small beam (``beam`` partial trajectories) looks past a segment whose best
+        candidate ends where the next action cannot be planned from.
+        """
         if instruction.id in self._cache:
             return self._cache[instruction.id]
         ws = workspace_for(ctx)
         seq = instruction.gold_sequence
-        q = default_robot().stow(ctx.scene.robot_start, GRIPPER_OPEN).double().numpy()
+        q0 = default_robot().stow(ctx.scene.robot_start, GRIPPER_OPEN).double().numpy()
+        # Partial trajectories: (total U*, segments, end configuration, exemptions).
+        beam: list[tuple[float, list[torch.Tensor], np.ndarray, frozenset[str]]] = [(0.0, [], q0, frozenset())]
         state = SymbolicState.initial(ctx.scene)
-        prev_exempt: frozenset[str] = frozenset()
-        segments = []
         for i, (action, step) in enumerate(zip(seq, instruction.gold, strict=True)):
             nxt = seq[i + 1] if i + 1 < len(seq) else None
-            cs = self.planner.candidates(ws, action, state, q, nxt, prev_exempt)
-            u = segment_hidden_utilities(cs.features, cs.q, step, self.theta_star, self.robot)
-            best = int(torch.argmax(u))
-            seg = cs.q[best].clone()
-            seg[0] = torch.as_tensor(q, dtype=seg.dtype)
-            segments.append(seg)
-            q = seg[-1].double().numpy()
+            grown = []
+            for total, segs, q, exempt in beam:
+                cs = self.planner.candidates(ws, action, state, q, nxt, exempt)
+                u = segment_hidden_utilities(cs.features, cs.q, step, self.theta_star, self.robot)
+                for c in torch.argsort(u, descending=True)[:3].tolist():  # branch on each partial's 3 best
+                    seg = cs.q[c].clone()
+                    seg[0] = torch.as_tensor(q, dtype=seg.dtype)
+                    grown.append((total + float(u[c]), [*segs, seg], seg[-1].double().numpy(), cs.goal.exempt))
+            beam = sorted(grown, key=lambda b: -b[0])[: self.beam]
             state = ctx.domain.apply(state, action)
-            prev_exempt = cs.goal.exempt
-        traj = Trajectory.from_segments(segments)
+        traj = Trajectory.from_segments(beam[0][1])
         self._cache[instruction.id] = traj
         return traj
 
-    def ranking_quality(self, plan_result, instruction: LabeledInstruction, ks: Sequence[int] = (1, 3)) -> dict[int, list[float]]:
-        """nDCG@k per segment of a plan of the *gold* sequence (segments with ≥ 2 candidates)."""
+    def ranking_quality(self, plan_result, instruction: LabeledInstruction, cost=None,
+                        ks: Sequence[int] = (1, 3)) -> dict[int, list[float]]:
+        """nDCG@k per segment of a plan of the *gold* sequence (segments with ≥ 2 candidates).
+
+        The ranked list is every candidate the planner generated for the segment, ordered
+        by ``cost`` (the learner's θ_plan; default: the plan's own top-k order).
+        """
+        from coactive_torch.attribution.decompose import candidate_pool
         from coactive_torch.metrics.ranking import ndcg_at_k
 
         out: dict[int, list[float]] = {k: [] for k in ks}
         for seg, step in zip(plan_result.segments, instruction.gold, strict=True):
-            if len(seg.costs) < 2:
+            if cost is not None:
+                q, feats, reached = candidate_pool(seg)
+                with torch.no_grad():
+                    costs = cost(feats).double()
+            else:
+                q, feats, reached, costs = seg.candidates, seg.features, seg.reached, seg.costs.double()
+            if q.shape[0] < 2:
                 continue
-            u = segment_hidden_utilities(seg.features, seg.candidates, step, self.theta_star, self.robot)
-            scores = -(seg.costs.double() + 1e6 * (~seg.reached).double())
+            u = segment_hidden_utilities(feats, q, step, self.theta_star, self.robot)
+            scores = -(costs + 1e6 * (~reached).double())
             for k in ks:
                 out[k].append(ndcg_at_k(scores, u, k))
         return out
-
 
 def mean(xs: Sequence[float]) -> float:
     """Mean, NaN for no values."""

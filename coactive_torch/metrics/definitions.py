@@ -15,9 +15,10 @@ DEFINITIONS: dict[str, str] = {
         "Fraction of instructions whose END is within tolerance: 0.35 m for a base goal, 0.15 m for a gripper goal."
     ),
     "ndcg@1": (
-        "nDCG@1 of the planner's ranked candidates per action segment against the ranking by the user's hidden "
-        "utility; relevance = hidden utility min-max scaled to [0, 1] within the segment's candidates, gain 2^rel - 1; "
-        "averaged over segments with >= 2 candidates."
+        "nDCG@1 of the planner's ranking of every candidate it generated for each action segment of the gold "
+        "sequence, against the user's hidden utility (W_TASK * goal error + theta* . psi); relevance = hidden utility "
+        "min-max scaled to [0, 1] within the segment's candidates, gain 2^rel - 1; averaged over segments with >= 2 "
+        "candidates."
     ),
     "ndcg@3": "As ndcg@1 with the top 3 positions.",
     "regret": (

@@ -39,7 +39,7 @@ class Trajectory:
         kf = tuple(int(k) for k in self.keyframes)
         if not kf:
             raise ValueError("Trajectory needs at least one keyframe")
-        if any(b <= a for a, b in zip(kf, kf[1:])) or kf[0] < 0 or kf[-1] != self.q.shape[0] - 1:
+        if any(b <= a for a, b in zip(kf, kf[1:], strict=False)) or kf[0] < 0 or kf[-1] != self.q.shape[0] - 1:
             raise ValueError(f"keyframes {kf} must increase strictly and end at T-1={self.q.shape[0] - 1}")
         object.__setattr__(self, "keyframes", kf)
 

@@ -32,11 +32,41 @@ def _front_point(obj: SceneObject, inset: float) -> np.ndarray:
     return obj.xy + obj.front * along
 
 
+def free_spot_on(scene: Scene, surface: SceneObject, *, exclude: tuple[str, ...] = (), inset: float = 0.35,
+                 margin: float = 0.06, step: float = 0.05) -> np.ndarray:
+    """(2,) a spot on ``surface``'s top where nothing already stands, as far front as possible.
+
+    Candidate spots lie on a ``step`` grid over the top (kept ``margin`` inside its edges);
+    spots within ``margin`` of the footprint of something standing on it (other than
+    ``exclude``) are taken. Among free spots the one nearest the point ``inset`` behind the
+    front face's centre wins, so the arm reaches it from the front. If the top is full,
+    that point itself is returned.
+    """
+    hx, hy = surface.extents[0] / 2, surface.extents[1] / 2
+    target_local = np.array([max(hx - inset, 0.0), 0.0])
+    xs = np.arange(-hx + margin, hx - margin + 1e-9, step) if hx > margin else np.array([0.0])
+    ys = np.arange(-hy + margin, hy - margin + 1e-9, step) if hy > margin else np.array([0.0])
+    gx, gy = np.meshgrid(xs, ys)
+    local = np.column_stack([gx.ravel(), gy.ravel()])
+    c, s = math.cos(surface.yaw), math.sin(surface.yaw)
+    world = local @ np.array([[c, s], [-s, c]]) + surface.xy
+    free = np.ones(len(world), dtype=bool)
+    for o in scene.supported_by(surface.id):
+        if o.id in exclude:
+            continue
+        free &= ~o.contains_xy(world, margin=margin)
+    if not free.any():
+        return surface.xy + surface.front * target_local[0]
+    d = np.linalg.norm(local[free] - target_local, axis=1)
+    return world[free][int(np.argmin(d))]
+
+
 def interaction_point(scene: Scene, action: Action) -> np.ndarray:
     """The gripper target (3,) of a manipulation action, in the world frame.
 
     * PICK(o): the centre of ``o``.
-    * PLACE(o, on, t): on ``t``'s top, at most 0.35 m inside its front face, 0.08 m above it.
+    * PLACE(o, on, t): 0.08 m above a free spot of ``t``'s top, as near as possible to 0.35 m
+      behind its front face (:func:`free_spot_on`).
     * PLACE(o, in, t): inside ``t``, at most 0.25 m behind its front face, mid-height.
     * PLACE(o, near, t): 0.20 m beyond ``t``'s local +y face, at ``t``'s top height.
     * OPEN/CLOSE(o): the handle, 0.03 m in front of the front face at 60 % height.
@@ -55,7 +85,7 @@ def interaction_point(scene: Scene, action: Action) -> np.ndarray:
     elif name == "PLACE":
         rel, t = action.args[1], scene.object(action.args[2])
         if rel == "on":
-            p = np.array([*_front_point(t, 0.35), t.top_z + 0.08])
+            p = np.array([*free_spot_on(scene, t, exclude=(action.args[0],)), t.top_z + 0.08])
         elif rel == "in":
             p = np.array([*_front_point(t, 0.25), t.center[2]])
         else:

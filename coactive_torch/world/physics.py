@@ -186,7 +186,7 @@ class PhysicsWorld:
         return best
 
     # ------------------------------------------------------------------- rays
-    def ray_down(self, xy: np.ndarray, *, z_top: float = 2.3, z_bottom: float = 0.005) -> tuple[np.ndarray, np.ndarray]:
+    def ray_down(self, xy: np.ndarray, *, z_top: float = 2.6, z_bottom: float = 0.005) -> tuple[np.ndarray, np.ndarray]:
         """Cast vertical rays at (N, 2) points from ``z_top`` down to ``z_bottom``.
 
         The robot is moved out of the way first so it never shadows the scene.

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
 
+import numpy as np
 import pytorch_kinematics as pk
 import torch
 
@@ -119,7 +120,8 @@ class RobotModel:
         base = torch.as_tensor(base, dtype=self.dtype)
         arm = torch.as_tensor(arm, dtype=self.dtype)
         g = torch.as_tensor(gripper, dtype=self.dtype)
-        lead = torch.broadcast_shapes(base.shape[:-1], arm.shape[:-1], g.shape)
+        # numpy's shape broadcasting: torch.broadcast_shapes imports sympy on first use (~0.5 s).
+        lead = tuple(np.broadcast_shapes(tuple(base.shape[:-1]), tuple(arm.shape[:-1]), tuple(g.shape)))
         return torch.cat(
             [base.expand(*lead, 3), arm.expand(*lead, 5), g.expand(lead).unsqueeze(-1)], dim=-1
         )

@@ -1,6 +1,7 @@
 # PlanIt-style planner: OMPL candidates ranked by θ_plan·ψ (coactive_torch.planning).
 _target_: coactive_torch.learning.factory.make_planner
-k: 5                      # candidates kept (ranked) per action segment
+k: 5                      # candidates kept (ranked) per action segment (nDCG's list; F maps
+                          # corrections onto the full generated pool)
 candidates: 8             # candidates generated per base-moving segment
 arm_candidates: 5         # candidates generated per arm-only segment
 base_planners: [RRTConnect, BITstar]

@@ -1,0 +1,501 @@
+"""CCG categories, combinators and a CKY chart parser with a beam.
+
+Categories are atoms (``S``, ``NP``, ``N``, ``PP``, ``PRT``, ``CONJ``) or functors
+``X/Y`` (wants a ``Y`` on its right) and ``X\\Y`` (on its left). The combinators are
+those of Steedman's CCG as used for semantic parsing by Zettlemoyer & Collins
+(UAI 2005):
+
+* forward / backward application ``X/Y Y → X``, ``Y X\\Y → X``;
+* forward / backward composition ``X/Y Y/Z → X/Z``, ``Y\\Z X\\Y → X\\Z``;
+* coordination ``CONJ X → X[conj]``, ``X X[conj] → X`` for ``S`` (sequencing:
+  *and*, *then*, commas, *after that*) and ``NP``;
+* unary type changes: a bare noun ``N → NP``; ellipsis ``(S/PP)/NP → S/PP`` with an
+  implicit pronoun (``pick up the mug and put _ in the sink``); a lone noun phrase as a
+  clause ``NP → S`` (``wardrobe pls``: go there; or a topic a later pronoun refers to:
+  ``the phone keeps buzzing, move it``); and a verbless goal clause ``NP → S/PP``
+  (``blanket onto the bed``) with an implicit put — the type-changing rules of
+  Zettlemoyer & Collins (EMNLP 2007) for elided words;
+* word skipping ``X ∅ → X`` for semantically empty words, each skip weighted (the
+  relaxed parsing of Zettlemoyer & Collins, EMNLP 2007).
+
+Every rule application adds its rule feature, every lexical entry its entry features;
+the chart keeps, per span, the best-scoring items under θ_lang (Viterbi over items with
+the same category and meaning) and prunes to a beam.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from coactive_torch.language import semantics as sm
+
+ATOMS = frozenset({"S", "NP", "N", "PP", "PRT", "CONJ"})
+COORDINABLE = frozenset({"S", "NP"})
+# Composition is licensed only through S (S/S ∘ S/NP = "then pick up", "first open"):
+# composing noun modifiers would only add spurious derivations of the same meanings.
+COMPOSABLE = frozenset({"S"})
+RULES: tuple[str, ...] = ("fapp", "bapp", "fcomp", "bcomp", "conj", "coord", "bare_np", "ellipsis", "topic", "verbless",
+                          "skip", "discourse")
+
+
+class Cat:
+    """A CCG category: an atom, or ``res slash arg``; ``conj`` marks X[conj].
+
+    Categories are interned (build them with :meth:`make` or :func:`parse_cat`), so
+    equality is identity and hashing is cheap.
+
+    Attributes:
+        atom: Atom name, or ``None`` for a functor.
+        res: Result category of a functor.
+        slash: ``/`` (argument on the right) or ``\\`` (on the left).
+        arg: Argument category of a functor.
+        conj: Whether this is a right conjunct awaiting its left partner.
+    """
+
+    __slots__ = ("atom", "res", "slash", "arg", "conj", "_text")
+    _interned: dict[tuple, Cat] = {}
+
+    def __init__(self, atom: str | None, res: Cat | None, slash: str | None, arg: Cat | None, conj: bool) -> None:
+        self.atom, self.res, self.slash, self.arg, self.conj = atom, res, slash, arg, conj
+        if atom is not None:
+            text = atom
+        else:
+            text = f"{_wrap(res)}{slash}{_wrap(arg)}"
+        self._text = text + ("[conj]" if conj else "")
+
+    @classmethod
+    def make(cls, atom: str | None = None, res: Cat | None = None, slash: str | None = None,
+             arg: Cat | None = None, conj: bool = False) -> Cat:
+        """The interned category with these parts."""
+        key = (atom, id(res), slash, id(arg), conj)
+        c = cls._interned.get(key)
+        if c is None:
+            c = cls._interned[key] = cls(atom, res, slash, arg, conj)
+        return c
+
+    def __str__(self) -> str:
+        return self._text
+
+    def __repr__(self) -> str:
+        return f"Cat({self._text})"
+
+    def __reduce__(self):
+        return (Cat.make, (self.atom, self.res, self.slash, self.arg, self.conj))
+
+    @property
+    def is_functor(self) -> bool:
+        """Whether the category takes an argument."""
+        return self.atom is None
+
+    def plain(self) -> Cat:
+        """The category without the [conj] mark."""
+        return Cat.make(self.atom, self.res, self.slash, self.arg) if self.conj else self
+
+
+def _wrap(c: Cat | None) -> str:
+    assert c is not None
+    return f"({c})" if c.is_functor else str(c)
+
+
+@lru_cache(maxsize=512)
+def parse_cat(text: str) -> Cat:
+    """Parse ``"(S/PP)/NP"`` into a :class:`Cat`.
+
+    Raises:
+        ValueError: for malformed text or an unknown atom.
+    """
+    pos = 0
+
+    def expr() -> Cat:
+        nonlocal pos
+        left = term()
+        while pos < len(text) and text[pos] in "/\\":
+            slash = text[pos]
+            pos += 1
+            right = term()
+            left = Cat.make(None, left, slash, right)
+        return left
+
+    def term() -> Cat:
+        nonlocal pos
+        if pos < len(text) and text[pos] == "(":
+            pos += 1
+            c = expr()
+            if pos >= len(text) or text[pos] != ")":
+                raise ValueError(f"unbalanced parentheses in category {text!r}")
+            pos += 1
+            return c
+        start = pos
+        while pos < len(text) and text[pos].isalpha():
+            pos += 1
+        name = text[start:pos]
+        if name not in ATOMS:
+            raise ValueError(f"unknown atomic category {name!r} in {text!r}")
+        return Cat.make(name)
+
+    c = expr()
+    if pos != len(text):
+        raise ValueError(f"trailing characters in category {text!r}")
+    return c
+
+
+S, NP, N = parse_cat("S"), parse_cat("NP"), parse_cat("N")
+S_PP = parse_cat("S/PP")
+ELLIPSIS_FROM, ELLIPSIS_TO = parse_cat("(S/PP)/NP"), parse_cat("S/PP")
+
+
+@lru_cache(maxsize=4096)
+def combinations(left: Cat, right: Cat) -> tuple[tuple[str, Cat], ...]:
+    """Binary rules that apply to ``left right``: (rule name, result category) pairs."""
+    out: list[tuple[str, Cat]] = []
+    if right.conj:
+        if not left.conj and left == right.plain():
+            out.append(("coord", left))
+        return tuple(out)
+    if left.conj:
+        return ()
+    if left.atom == "CONJ":
+        if right.atom in COORDINABLE:
+            out.append(("conj", Cat.make(right.atom, conj=True)))
+        return tuple(out)
+    if left.slash == "/" and left.arg == right:
+        out.append(("fapp", left.res))  # type: ignore[arg-type]
+    if right.slash == "\\" and right.arg == left:
+        out.append(("bapp", right.res))  # type: ignore[arg-type]
+    if (
+        left.slash == "/"
+        and right.slash == "/"
+        and left.arg == right.res
+        and left.arg is not None
+        and left.arg.atom in COMPOSABLE
+    ):
+        out.append(("fcomp", Cat.make(None, left.res, "/", right.arg)))
+    if (
+        left.slash == "\\"
+        and right.slash == "\\"
+        and right.arg == left.res
+        and right.arg is not None
+        and right.arg.atom in COMPOSABLE
+    ):
+        out.append(("bcomp", Cat.make(None, right.res, "\\", left.arg)))
+    return tuple(out)
+
+
+def combine_semantics(rule: str, left: object, right: object) -> object | None:
+    """The meaning of a binary rule's result, or ``None`` if the meanings do not fit."""
+    if rule == "fapp":
+        return left.apply(right) if isinstance(left, sm.Fn) else None
+    if rule == "bapp":
+        return right.apply(left) if isinstance(right, sm.Fn) else None
+    if rule == "fcomp":
+        return sm.Compose(left, right) if isinstance(left, sm.Fn) and isinstance(right, sm.Fn) else None
+    if rule == "bcomp":
+        return sm.Compose(right, left) if isinstance(left, sm.Fn) and isinstance(right, sm.Fn) else None
+    if rule == "conj":
+        return sm.Conjoined(left.word, right) if isinstance(left, sm.Conj) else None
+    if rule == "coord":
+        return sm.coordinate(left, right) if isinstance(right, sm.Conjoined) else None
+    raise ValueError(f"unknown rule {rule!r}")
+
+
+@dataclass(frozen=True)
+class LexItem:
+    """A lexical entry placed on a span of the sentence.
+
+    Attributes:
+        start: First token.
+        end: One past the last token.
+        cat: Category text (``(S/PP)/NP``).
+        word: The entry occurrence (key, class, seed senses).
+        feats: Indices into θ of the entry's (syntactic) features, each counted once.
+        bonus: Optimistic score of the entry's best sense (pruning heuristic only).
+    """
+
+    start: int
+    end: int
+    cat: str
+    word: sm.Word
+    feats: tuple[int, ...]
+    bonus: float = 0.0
+
+
+class Item:
+    """A chart item: a category and meaning over a span, with its derivation.
+
+    Attributes:
+        cat: The category.
+        sem: The meaning.
+        start, end: The span.
+        own: θ indices of the features this step adds (entry, rule or skip features).
+        lin: θ · (all features of the derivation) under the θ the chart was built with.
+        bonus: Optimistic grounding score of the meaning (pruning heuristic).
+        rule: The rule that built it (``lex`` for a lexical item).
+        kids: Child items.
+        lex: The lexical entry for a ``lex`` item.
+    """
+
+    __slots__ = ("cat", "sem", "start", "end", "own", "lin", "bonus", "rule", "kids", "lex")
+
+    def __init__(self, cat: Cat, sem: object, start: int, end: int, own: tuple[int, ...], lin: float,
+                 bonus: float, rule: str, kids: tuple[Item, ...] = (), lex: LexItem | None = None) -> None:
+        self.cat, self.sem, self.start, self.end = cat, sem, start, end
+        self.own, self.lin, self.bonus, self.rule, self.kids, self.lex = own, lin, bonus, rule, kids, lex
+
+    @property
+    def score(self) -> float:
+        """The pruning score: linear syntactic score plus the grounding bonus."""
+        return self.lin + self.bonus
+
+    @property
+    def feats(self) -> list[int]:
+        """θ indices of every syntactic feature of the derivation (with multiplicity)."""
+        out: list[int] = []
+        stack = [self]
+        while stack:
+            it = stack.pop()
+            out.extend(it.own)
+            stack.extend(it.kids)
+        return out
+
+    def lexical(self) -> list[LexItem]:
+        """The lexical entries at the leaves, left to right."""
+        if self.lex is not None:
+            return [self.lex]
+        return [x for k in self.kids for x in k.lexical()]
+
+    def rules(self) -> list[str]:
+        """Every rule used in the derivation (pre-order)."""
+        if self.rule == "lex":
+            return []
+        return [self.rule] + [r for k in self.kids for r in k.rules()]
+
+    def tree(self, tokens: Sequence[str]) -> str:
+        """A bracketed rendering of the derivation."""
+        if self.lex is not None:
+            return f"[{' '.join(tokens[self.start:self.end])} ⊢ {self.cat}]"
+        inner = " ".join(k.tree(tokens) for k in self.kids)
+        return f"({self.rule}→{self.cat} {inner})"
+
+
+@dataclass
+class ParseConfig:
+    """Beam sizes of the chart.
+
+    Attributes:
+        cell_beam: Items kept per span.
+        cat_beam: Items kept per span and category.
+        s_beam: Items kept per span of category S (sentence readings differ the most).
+        roots: Root derivations returned.
+        margin: Items scoring this far below a span's best are dropped.
+    """
+
+    cell_beam: int = 10
+    cat_beam: int = 3
+    s_beam: int = 6
+    roots: int = 6
+    margin: float = 10.0
+
+
+class ChartParser:
+    """CKY over CCG categories with per-cell beams and Viterbi merging.
+
+    Args:
+        rule_feature: Rule name → index into θ of its weight.
+        config: Beam sizes.
+    """
+
+    def __init__(self, rule_feature: dict[str, int], config: ParseConfig | None = None) -> None:
+        self.rule_feature = rule_feature
+        self.config = config or ParseConfig()
+
+    def parse(
+        self,
+        n: int,
+        lexical: Sequence[LexItem],
+        skip_feats: Sequence[tuple[int, ...]],
+        theta: np.ndarray,
+        ref_bonus: Callable[[sm.Ref], float],
+        *,
+        clause_starts: frozenset[int] = frozenset({0}),
+        sentence_ends: frozenset[int] = frozenset(),
+        config: ParseConfig | None = None,
+    ) -> list[Item]:
+        """Parse ``n`` tokens into root items of category ``S``, best first.
+
+        Args:
+            n: Number of tokens.
+            lexical: Every lexical entry on every span.
+            skip_feats: Per token, the θ indices of skipping it.
+            theta: (P,) current weights (numpy view; read only).
+            ref_bonus: Best grounding score of a noun phrase meaning (pruning only).
+            clause_starts: Token positions where a clause may begin (the topic and
+                verbless rules apply only to noun phrases starting there).
+            sentence_ends: Positions of sentence-final punctuation (``.``, ``?``, ``!``,
+                ``;``): each sentence is parsed on its own and the readings are sequenced
+                (a sentence with no reading is skipped).
+            config: Beam sizes for this call (default: the parser's).
+
+        Returns:
+            Up to ``config.roots`` distinct root meanings with their best derivation.
+        """
+        cfg = config or self.config
+        rf = self.rule_feature
+        rule_w = {r: float(theta[i]) for r, i in rf.items()}
+        skip_w = [float(sum(theta[i] for i in fs)) for fs in skip_feats]
+        chart: dict[tuple[int, int], list[Item]] = {}
+        by_span: dict[tuple[int, int], list[LexItem]] = {}
+        for lx in lexical:
+            by_span.setdefault((lx.start, lx.end), []).append(lx)
+
+        def add(cell: dict, item: Item) -> None:
+            key = (item.cat, item.sem)
+            old = cell.get(key)
+            if old is None or item.score > old.score:
+                cell[key] = item
+
+        def make(rule: str, cat: Cat, sem: object, i: int, j: int, kids: tuple[Item, ...]) -> Item:
+            if len(kids) == 2:
+                a, b = kids
+                lin = a.lin + b.lin + rule_w[rule]
+                bonus = ref_bonus(sem) if type(sem) is sm.Ref else a.bonus + b.bonus
+            else:
+                a = kids[0]
+                lin = a.lin + rule_w[rule]
+                bonus = ref_bonus(sem) if type(sem) is sm.Ref else a.bonus
+            return Item(cat, sem, i, j, (rf[rule],), lin, bonus, rule, kids)
+
+        groups: dict[tuple[int, int], dict[Cat, list[Item]]] = {}
+        segments = _segments(n, sentence_ends)
+        for length in range(1, n + 1):
+            for i, j in ((a, a + length) for s0, s1 in segments for a in range(s0, s1 - length + 1)):
+                cell: dict[tuple[Cat, object], Item] = {}
+                for lx in by_span.get((i, j), ()):
+                    cat = parse_cat(lx.cat)
+                    sem = sm.lexical_semantics(lx.cat, lx.word)
+                    lin = float(sum(theta[f] for f in lx.feats))
+                    bonus = ref_bonus(sem) if isinstance(sem, sm.Ref) else lx.bonus
+                    add(cell, Item(cat, sem, i, j, lx.feats, lin, bonus, "lex", (), lx))
+                for k in range(i + 1, j):
+                    lg, rg = groups.get((i, k)), groups.get((k, j))
+                    if not lg or not rg:
+                        continue
+                    for lc, litems in lg.items():
+                        for rc, ritems in rg.items():
+                            for rule, rcat in combinations(lc, rc):
+                                for L in litems:
+                                    for R in ritems:
+                                        sem = combine_semantics(rule, L.sem, R.sem)
+                                        if sem is not None:
+                                            add(cell, make(rule, rcat, sem, i, j, (L, R)))
+                # X ∅ → X: skip token j-1 after a constituent over (i, j-1).
+                if length > 1:
+                    for L in chart.get((i, j - 1), ()):
+                        it = Item(L.cat, L.sem, i, j, skip_feats[j - 1] + (rf["skip"],),
+                                  L.lin + skip_w[j - 1] + rule_w["skip"], L.bonus, "skip", (L,))
+                        add(cell, it)
+                # Unary rules.
+                for it in list(cell.values()):
+                    if it.cat == N and isinstance(it.sem, sm.Ref):
+                        add(cell, make("bare_np", NP, it.sem, i, j, (it,)))
+                    elif it.cat == ELLIPSIS_FROM and isinstance(it.sem, sm.Verb) and not it.sem.args:
+                        sem = it.sem.apply(sm.implicit_pronoun(j))
+                        if sem is not None:
+                            add(cell, make("ellipsis", ELLIPSIS_TO, sem, i, j, (it,)))
+                # Clause-level type changes, only where a clause can begin.
+                for it in list(cell.values()) if i in clause_starts else ():
+                    if it.cat == NP and isinstance(it.sem, sm.Ref) and not it.sem.pronoun:
+                        add(cell, make("topic", S, sm.topic(it.sem), i, j, (it,)))
+                        add(cell, make("verbless", S_PP, sm.verbless(it.sem), i, j, (it,)))
+                kept = self._prune(cell, cfg)
+                chart[(i, j)] = kept
+                grouped: dict[Cat, list[Item]] = {}
+                for it in kept:
+                    grouped.setdefault(it.cat, []).append(it)
+                groups[(i, j)] = grouped
+        per_segment = [self._roots(chart, s0, s1, skip_feats, skip_w, rule_w, cfg) for s0, s1 in segments]
+        return self._discourse(per_segment, segments, n, skip_feats, skip_w, rule_w, cfg)
+
+    @staticmethod
+    def _prune(cell: dict[tuple[Cat, object], Item], cfg: ParseConfig) -> list[Item]:
+        items = sorted(cell.values(), key=lambda it: -it.score)
+        per_cat: dict[Cat, int] = {}
+        out: list[Item] = []
+        floor = items[0].score - cfg.margin if items else 0.0
+        for it in items:
+            if it.score < floor:
+                break
+            c = per_cat.get(it.cat, 0)
+            if c >= (cfg.s_beam if it.cat == S else cfg.cat_beam):
+                continue
+            per_cat[it.cat] = c + 1
+            out.append(it)
+            if len(out) >= cfg.cell_beam:
+                break
+        return out
+
+    def _roots(self, chart: dict, s0: int, s1: int, skip_feats: Sequence[tuple[int, ...]], skip_w: list[float],
+               rule_w: dict[str, float], cfg: ParseConfig) -> list[Item]:
+        """Distinct S readings of the sentence ``[s0, s1)``, leading words skipped as needed."""
+        rf = self.rule_feature
+        best: dict[object, Item] = {}
+        lead_feats: tuple[int, ...] = ()
+        lead_w = 0.0
+        for i in range(s0, s1):
+            for it in chart.get((i, s1), ()):
+                if it.cat != S or not isinstance(it.sem, sm.Plan):
+                    continue
+                root = it
+                if lead_feats:
+                    root = Item(root.cat, root.sem, s0, s1, lead_feats, lead_w + root.lin, root.bonus, "skip", (root,))
+                old = best.get(root.sem)
+                if old is None or root.score > old.score:
+                    best[root.sem] = root
+            # leading skip of token i before the next start position
+            lead_feats = lead_feats + skip_feats[i] + (rf["skip"],)
+            lead_w += skip_w[i] + rule_w["skip"]
+        return sorted(best.values(), key=lambda it: -it.score)[: cfg.roots]
+
+    def _discourse(self, per_segment: list[list[Item]], segments: list[tuple[int, int]], n: int,
+                   skip_feats: Sequence[tuple[int, ...]], skip_w: list[float], rule_w: dict[str, float],
+                   cfg: ParseConfig) -> list[Item]:
+        """Sequence the sentences' readings (a sentence may be skipped whole, at the cost of
+        ``skip_sentence``): root items."""
+        if len(segments) == 1:
+            return per_segment[0]
+        rf = self.rule_feature
+        # beam of (lin, bonus, kids, own features of skipped sentences)
+        beam: list[tuple[float, float, tuple[Item, ...], tuple[int, ...]]] = [(0.0, 0.0, (), ())]
+        skip_own = (rf["skip_sentence"],)
+        skip_cost = rule_w["skip_sentence"]
+        for roots in per_segment:
+            nxt = []
+            for lin, bonus, kids, own in beam:
+                nxt.append((lin + skip_cost, bonus, kids, own + skip_own))
+                for r in roots:
+                    nxt.append((lin + r.lin, bonus + r.bonus, kids + (r,), own))
+            nxt.sort(key=lambda t: -(t[0] + t[1]))
+            beam = nxt[: cfg.roots]
+        out: dict[object, Item] = {}
+        for lin, bonus, kids, own in beam:
+            if not kids:
+                continue
+            sem = sm.Plan(tuple(c for k in kids for c in k.sem.clauses))
+            root = Item(S, sem, 0, n, own, lin, bonus, "discourse", kids)
+            if sem not in out or root.score > out[sem].score:
+                out[sem] = root
+        return sorted(out.values(), key=lambda it: -it.score)
+
+
+def _segments(n: int, ends: frozenset[int]) -> list[tuple[int, int]]:
+    """Maximal runs of tokens between sentence-final punctuation (the punctuation excluded)."""
+    out, start = [], 0
+    for t in range(n + 1):
+        if t == n or t in ends:
+            if t > start:
+                out.append((start, t))
+            start = t + 1
+    return out

@@ -1,0 +1,541 @@
+"""``LanguageGrounder``: the TellMeDave-style grounding module with θ_lang as a torch parameter.
+
+Pipeline for one instruction (Misra et al., RSS 2014 / IJRR 2016, with the CCG parser of
+Zettlemoyer & Collins, UAI 2005):
+
+1. :func:`~coactive_torch.language.tokens.tokenize` (simplemma lemmas);
+2. lexical lookup — seed entries (:mod:`.lexicon`) and induced candidates for unknown
+   words (:mod:`.induction`);
+3. CKY chart parsing over CCG categories with a beam (:mod:`.ccg`), items scored by
+   θ_lang (entry, rule, skip weights) plus the best grounding of their noun phrases;
+4. decoding (:mod:`.decode`): verb frames, referents (:mod:`.grounding`, spatial
+   relations from :mod:`.spatial`), pronouns, implicit PICK, domain completion/check;
+5. ranking by the total score ``S_θ(x, d, g)`` — a log-linear score of derivation ``d``
+   and grounding ``g``.
+
+``U_lang(x, y) = max_{d, g : out(d, g) = y} S_θ(x, d, g)`` (forced decoding). If no
+derivation in the (widened) beam yields ``y`` exactly, the fallback is the *best partial
+match*: the candidate ``c`` with the smallest token edit distance to ``y`` (ties: higher
+score), and ``U = S_θ(c) − FALLBACK_PENALTY · Lev(out(c), y)``. The penalty is a constant,
+so the gradient is that of ``S_θ(c)``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+from rapidfuzz.distance import Levenshtein
+from torch import nn
+
+from coactive_torch.data.instructions import Task
+from coactive_torch.errors import CheckpointError
+from coactive_torch.language import features as F
+from coactive_torch.language.ccg import ChartParser, Item, LexItem, ParseConfig
+from coactive_torch.language.decode import Candidate, DecodeConfig, Decoder, Recipe, sense_scores
+from coactive_torch.language.grounding import (
+    NUMPY_OPS,
+    TORCH_OPS,
+    ReferenceModel,
+    SceneFeatures,
+    SenseTable,
+)
+from coactive_torch.language.induction import ANYTHING, CLASS_STARTS, candidate_categories
+from coactive_torch.language.lexicon import EMPTY_WORDS, FRAME_NAMES, LATERAL_SENSES, Lexicon
+from coactive_torch.language.semantics import FRAMES, RELATIONS, Ref, Word
+from coactive_torch.language.tokens import Token, tokenize
+from coactive_torch.world.categories import Vocabulary, load_vocabulary
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.domain import Action
+from coactive_torch.world.scene import Scene
+
+SENTENCE_END = frozenset({".", "?", "!", ";"})
+MAX_SENTENCE = 24
+"""Longer sentences are cut at coordinators (``,``/``and``/``then``) so CKY stays cheap."""
+SPLITTERS = frozenset({",", "and", "then"})
+CLAUSE_BOUNDARY = frozenset({",", ";", ".", "!", "?", "and", "then", "first", "next", "finally", "also", "afterwards", "that"})
+"""Tokens after which a new clause may begin (for the topic / verbless rules)."""
+FALLBACK_PENALTY = 10.0
+"""Score offset per edit of the fallback (best partial match) utility."""
+STATE_VERSION = 1
+
+FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
+FORCED_DECODE = DecodeConfig(objects=3, options=64, beam=64, complete=128)
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """One ranked interpretation.
+
+    Attributes:
+        sequence: Domain-completed actions (executable unless ``violations``).
+        score: ``S_θ`` of its best derivation and grounding.
+        probability: Softmax of the k-best scores (a confidence for attribution).
+        violations: Preconditions it still breaks (plain words).
+        derivation: Bracketed CCG derivation (``""`` for the empty plan).
+    """
+
+    sequence: tuple[Action, ...]
+    score: float
+    probability: float = 1.0
+    violations: tuple[str, ...] = ()
+    derivation: str = ""
+    candidate: Candidate | None = field(default=None, repr=False, compare=False)
+
+    def __str__(self) -> str:
+        return " ".join(str(a) for a in self.sequence) or "<empty>"
+
+
+@dataclass(frozen=True)
+class GroundingResult:
+    """The k-best list of one instruction.
+
+    Attributes:
+        candidates: Groundings, best first (never empty).
+        reason: ``None``, or why the result is degenerate (empty text, no known words,
+            no parse, a missing object, a violated precondition).
+        tokens: The lemmas the parser saw.
+    """
+
+    candidates: tuple[Grounding, ...]
+    reason: str | None = None
+    tokens: tuple[str, ...] = ()
+
+    @property
+    def best(self) -> Grounding:
+        """The top-ranked grounding."""
+        return self.candidates[0]
+
+    @property
+    def margin(self) -> float:
+        """Score gap top-1 − top-2 (``inf`` with a single candidate)."""
+        if len(self.candidates) < 2:
+            return math.inf
+        return self.candidates[0].score - self.candidates[1].score
+
+
+def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
+    """Positions that end a sentence: final punctuation, plus coordinators (or, failing
+    those, a hard cut) inside sentences longer than :data:`MAX_SENTENCE` tokens."""
+    ends = [t.index for t in tokens if t.surface in SENTENCE_END]
+    out: list[int] = []
+    start = 0
+    for end in [*ends, len(tokens)]:
+        while end - start > MAX_SENTENCE:
+            window = [t.index for t in tokens[start + 1:start + MAX_SENTENCE + 1] if t.lemma in SPLITTERS]
+            cut = window[-1] if window else start + MAX_SENTENCE
+            out.append(cut)
+            start = cut + 1
+        if end < len(tokens):
+            out.append(end)
+        start = end + 1
+    return out
+
+
+def token_edit_distance(a: Sequence[Action], b: Sequence[Action]) -> int:
+    """Levenshtein distance between two action sequences over action tokens."""
+    return int(Levenshtein.distance([str(x) for x in a], [str(x) for x in b]))
+
+
+@dataclass
+class _Parsed:
+    tokens: list[Token]
+    lexical: list[LexItem]
+    skips: list[tuple[int, ...]]
+    known: bool
+    clause_starts: frozenset[int]
+    sentence_ends: frozenset[int]
+
+
+class LanguageGrounder(nn.Module):
+    """Grammar-based language grounding with learnable θ_lang.
+
+    Args:
+        vocab: The category vocabulary (default: ``scenes/categories.yaml``).
+        parse: Chart beam sizes for ``ground``.
+        decode: Decoder beam sizes for ``ground``.
+
+    Attributes:
+        theta: (G + H,) float64 parameter θ_lang, all zeros at the start: the deviation of
+            the named global weights (first G) and the hashed lexical table (see
+            :mod:`coactive_torch.language.features`) from their priors.
+        prior: (G,) buffer — the seed grammar's starting values of the global weights.
+        scale: (G,) buffer — global weights are ``prior + scale ⊙ θ[:G]`` (scale < 1, so one
+            update cannot wreck the seed grammar); lexical entries are ``θ[G:]`` directly.
+    """
+
+    def __init__(self, vocab: Vocabulary | None = None, *, parse: ParseConfig | None = None,
+                 decode: DecodeConfig | None = None) -> None:
+        super().__init__()
+        self.vocab = vocab or load_vocabulary()
+        self.lexicon = Lexicon(self.vocab)
+        # θ_lang: deviations from the seed grammar's priors, all starting at 0.
+        self.theta = nn.Parameter(torch.zeros(F.G + F.HASH_SIZE, dtype=torch.float64))
+        self.register_buffer("prior", torch.from_numpy(F.initial_theta()[: F.G].copy()))
+        self.register_buffer("scale", torch.from_numpy(F.theta_scale()[: F.G].copy()))
+        self._wbuf: np.ndarray | None = None
+        self.parser = ChartParser(F.RULE_FEATURE, parse or ParseConfig())
+        self.refs = ReferenceModel(self.sense_table)
+        self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
+        self._tables: dict[tuple, SenseTable] = {}
+        self._scenes: dict[str, SceneFeatures] = {}
+        self._lexical: dict[str, _Parsed] = {}
+        self._categories = list(self.vocab.categories)
+
+    # ------------------------------------------------------------ persistence
+    def get_extra_state(self) -> dict:
+        """Layout of θ (plain JSON-able data) so a mismatched checkpoint fails clearly."""
+        return {"version": STATE_VERSION, "globals": list(F.GLOBAL_NAMES), "hash_size": F.HASH_SIZE}
+
+    def set_extra_state(self, state: dict) -> None:
+        """Check that a loaded θ has this module's layout.
+
+        Raises:
+            CheckpointError: if the feature layout differs.
+        """
+        if not isinstance(state, dict) or state.get("hash_size") != F.HASH_SIZE or list(state.get("globals", [])) != list(F.GLOBAL_NAMES):
+            raise CheckpointError("language grounder checkpoint has a different θ layout "
+                                  f"(expected {len(F.GLOBAL_NAMES)} globals and {F.HASH_SIZE} hashed slots)")
+
+    def weights(self) -> torch.Tensor:
+        """Effective weights ``w``: (P,), differentiable in θ_lang — the G globals are
+        ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself."""
+        g = F.G
+        return torch.cat((torch.addcmul(self.prior, self.scale, self.theta[:g]), self.theta[g:]))
+
+    def _weights_np(self) -> np.ndarray:
+        """The effective weights as numpy (no graph), written into a reused buffer."""
+        th = self.theta.detach().numpy()
+        if self._wbuf is None or self._wbuf.shape != th.shape:
+            self._wbuf = np.empty_like(th)
+        w = self._wbuf
+        np.copyto(w, th)
+        g = F.G
+        w[:g] = self.prior.numpy() + self.scale.numpy() * th[:g]
+        return w
+
+    def named_globals(self) -> dict[str, float]:
+        """Current effective values of the named global weights."""
+        t = self._weights_np()
+        return {n: float(t[i]) for i, n in enumerate(F.GLOBAL_NAMES)}
+
+    # ------------------------------------------------------------ tables
+    def sense_table(self, word: Word, cat: str) -> SenseTable:
+        """Sense features ``idx, val: (K, 4)`` of ``word`` used as ``cat`` (cached)."""
+        kind = "N" if cat == "N" else "ADJ" if cat in ("N/N", "N\\N") else "REL" if cat in ("PP/NP", "(N\\N)/NP") else cat
+        key = (word.key, word.cls, kind, word.seed)
+        t = self._tables.get(key)
+        if t is not None:
+            return t
+        lx = self.lexicon
+        if kind == "N":
+            if word.cls == "any":
+                c = len(self._categories)
+                t = (np.zeros((c, 4), dtype=np.int64), np.zeros((c, 4)))
+            else:
+                t = F.sense_table(word.key, "noun", self._categories, word.seed, lx.category_names, lx.category_heads,
+                                  template="noun")
+        elif kind == "ADJ":
+            senses = list(lx.attribute_values) + list(LATERAL_SENSES)
+            t = F.sense_table(word.key, "adj", senses, word.seed, {v: v for v in lx.attribute_values}, template="adj")
+        elif kind == "REL":
+            t = F.sense_table(word.key, "rel", RELATIONS, word.seed, template="rel")
+        elif kind in FRAMES:
+            t = F.sense_table(word.key, "verb", FRAMES[kind], word.seed, FRAME_NAMES, template=kind)
+        else:
+            raise ValueError(f"no senses for category {cat!r}")
+        self._tables[key] = t
+        return t
+
+    def scene_features(self, scene: Scene) -> SceneFeatures:
+        """Per-scene features (built once per scene object)."""
+        sf = self._scenes.get(scene.id)
+        if sf is None or sf.scene is not scene:
+            sf = SceneFeatures(scene, self.lexicon)
+            self._scenes[scene.id] = sf
+        return sf
+
+    # ------------------------------------------------------------ lexical
+    def _lex(self, text: str) -> _Parsed:
+        """Tokens, lexical items (seed and induced), skip features, clause starts and
+        sentence ends of ``text`` (θ-independent, cached per text)."""
+        cached = self._lexical.get(text)
+        if cached is not None:
+            return cached
+        tokens = tokenize(text)
+        matches = self.lexicon.lookup(tokens)
+        covered: set[int] = set()
+        content: set[int] = set()
+        items: list[LexItem] = []
+        for i, j, e in matches:
+            covered.update(range(i, j))
+            if e.cls in ("noun", "verb", "adj"):
+                content.update(range(i, j))
+            w = Word(e.key, e.cls, (i, j), e.seed)
+            items.append(LexItem(i, j, e.cat, w, F.lexical_features(e.key, e.cat, e.cls, True)))
+        known = bool(covered) or any(t.lemma in EMPTY_WORDS for t in tokens)
+        starts: list[frozenset[str]] = []
+        for t in tokens:
+            classes = {e.cls for i, j, e in matches if i == t.index}
+            if t.is_punct:
+                starts.append(frozenset())
+            elif t.index not in covered and t.lemma not in EMPTY_WORDS:
+                starts.append(ANYTHING)
+            else:
+                starts.append(frozenset(k for c in classes for k in CLASS_STARTS.get(c, ())))
+        prt_at = [any(e.cls == "prt" for i, j, e in matches if i == t.index) for t in tokens]
+        for t in tokens:
+            if t.index in covered or t.lemma in EMPTY_WORDS:
+                continue
+            nxt = t.index + 1
+            while nxt < len(tokens) and tokens[nxt].lemma in EMPTY_WORDS and not starts[nxt]:
+                nxt += 1
+            next_starts = starts[nxt] if nxt < len(tokens) else frozenset()
+            for cat, cls in candidate_categories(t, next_starts, any(prt_at[t.index + 1:])):
+                w = Word(t.lemma, cls, (t.index, t.index + 1))
+                items.append(LexItem(t.index, t.index + 1, cat, w, F.lexical_features(t.lemma, cat, cls, False)))
+        # Induced two-word nouns over unknown words ("bedside table", "breakfast bar").
+        for a, b in zip(tokens, tokens[1:], strict=False):
+            if a.is_punct or b.is_punct or a.lemma in EMPTY_WORDS or b.lemma in EMPTY_WORDS:
+                continue
+            unknown = [t.index not in covered for t in (a, b)]
+            open_class = [t.index not in covered or t.index in content for t in (a, b)]
+            if any(unknown) and all(open_class) and a.lemma.isalpha() and b.lemma.isalpha():
+                key = f"{a.lemma}_{b.lemma}"
+                w = Word(key, "noun", (a.index, b.index + 1))
+                items.append(LexItem(a.index, b.index + 1, "N", w, F.lexical_features(key, "N", "noun", False)))
+        # Skipping a word the seed lexicon gives a meaning (a determiner, preposition, noun,
+        # verb ...) is expensive; only semantically empty words and unknown words skip cheaply.
+        function = [t.lemma in EMPTY_WORDS or t.is_punct for t in tokens]
+        skips = [F.skip_features(t.lemma, function[t.index], t.index in covered and not function[t.index])
+                 for t in tokens]
+        # A clause may begin at the start, after a clause boundary, or after a run of
+        # function words from such a place ("could you ..., then please ...").
+        clause_starts: set[int] = set()
+        at_boundary = True
+        for t in tokens:
+            if at_boundary:
+                clause_starts.add(t.index)
+            at_boundary = t.lemma in CLAUSE_BOUNDARY or (at_boundary and t.lemma in EMPTY_WORDS)
+        ends = frozenset(_sentence_ends(tokens))
+        parsed = _Parsed(tokens, items, skips, known, frozenset(clause_starts), ends)
+        if len(self._lexical) > 4096:
+            self._lexical.clear()
+        self._lexical[text] = parsed
+        return parsed
+
+    def _with_bonus(self, items: list[LexItem], theta: np.ndarray) -> list[LexItem]:
+        """Lexical items with the optimistic best-sense score of verbs and relations."""
+        out = []
+        for lx in items:
+            if lx.cat in FRAMES or lx.cat == "PP/NP":
+                idx, val = self.sense_table(lx.word, lx.cat)
+                bonus = float(sense_scores((theta[idx] * val).sum(-1)).max())
+                lx = LexItem(lx.start, lx.end, lx.cat, lx.word, lx.feats, bonus)
+            out.append(lx)
+        return out
+
+    # ------------------------------------------------------------ core
+    def _parse(self, parsed: _Parsed, sf: SceneFeatures, theta: np.ndarray, cache: dict,
+               config: ParseConfig | None = None) -> list[Item]:
+        if not parsed.tokens:
+            return []
+
+        def bonus(ref: Ref) -> float:
+            if ref.pronoun or sf.n == 0:
+                return 0.0
+            return float(self.refs.scores(ref, sf, theta, NUMPY_OPS, cache).max())
+
+        return self.parser.parse(len(parsed.tokens), self._with_bonus(parsed.lexical, theta), parsed.skips, theta,
+                                 bonus, clause_starts=parsed.clause_starts, sentence_ends=parsed.sentence_ends,
+                                 config=config)
+
+    def _empty(self, theta: np.ndarray) -> Candidate:
+        rec = Recipe([F.g("empty_plan")], [1.0])
+        return Candidate((), (), float(theta[F.g("empty_plan")]), None, (), [], 0, rec)
+
+    def _candidates(self, task: Task, ctx: SceneContext) -> tuple[_Parsed, SceneFeatures, list[Candidate]]:
+        theta = self._weights_np()
+        parsed = self._lex(task.text)
+        sf = self.scene_features(ctx.scene)
+        cache: dict = {}
+        roots = self._parse(parsed, sf, theta, cache)
+        cands = self.decoder.decode(roots, sf, ctx.domain, theta, cache=cache) if roots and sf.n else []
+        cands.append(self._empty(theta))
+        cands.sort(key=lambda c: -c.score)
+        return parsed, sf, cands
+
+    # ------------------------------------------------------------ API
+    def ground(self, task: Task, ctx: SceneContext, *, k: int = 5) -> GroundingResult:
+        """The k-best domain-completed action sequences for ``task`` in ``ctx``'s scene.
+
+        Never raises on bad text: an empty instruction, one without known words or one
+        naming an object the scene lacks gives a ranked result with a ``reason``.
+        """
+        with torch.no_grad():
+            parsed, sf, cands = self._candidates(task, ctx)
+        lemmas = tuple(t.lemma for t in parsed.tokens)
+        top = cands[: max(1, k)]
+        scores = np.array([c.score for c in top])
+        probs = np.exp(scores - scores.max())
+        probs /= probs.sum()
+        out = tuple(
+            Grounding(c.sequence, float(c.score), float(p), tuple(v.reason for v in c.violations),
+                      c.root.tree([t.surface for t in parsed.tokens]) if c.root is not None else "", c)
+            for c, p in zip(top, probs, strict=True)
+        )
+        return GroundingResult(out, self._reason(parsed, sf, top[0]), lemmas)
+
+    def _reason(self, parsed: _Parsed, sf: SceneFeatures, best: Candidate) -> str | None:
+        if not parsed.tokens:
+            return "empty instruction"
+        if not parsed.known:
+            words = " ".join(t.surface for t in parsed.tokens)
+            return "no known words: " + (words if len(words) <= 80 else words[:77] + "...")
+        if best.root is None:
+            return "no interpretation beats the empty sequence (no parse, or every reading is impossible here)"
+        theta = self._weights_np()
+        uniform = 1.0 / max(len(self._categories), 1)
+        for ref, o in best.recipe.refs:
+            for w in ref.nouns:
+                if w.cls == "any":
+                    continue
+                p = float(np.exp(self.refs.noun(w, sf, theta, NUMPY_OPS)[o])) * uniform
+                if p < 2.0 * uniform:  # nothing (seed or learned) ties the word to this object
+                    name = w.key.replace("_", " ")
+                    return f"no object in scene {sf.scene.id!r} is known to match {name!r} (guessed {sf.ids[o]})"
+        if best.violations:
+            return "best sequence violates preconditions: " + "; ".join(v.reason for v in best.violations)
+        return None
+
+    def _forced_many(self, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
+                     ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
+        """Per target: the best candidate yielding it and 0, or the best partial match and
+        its (constant) penalty. One widened parse is shared by all targets."""
+        with torch.no_grad():
+            theta = self._weights_np()
+            parsed = self._lex(task.text)
+            sf = self.scene_features(ctx.scene)
+            cache: dict = {}
+            roots = self._parse(parsed, sf, theta, cache, FORCED_PARSE)
+            free: list[Candidate] | None = None
+            out: list[tuple[Candidate, float]] = []
+            for target in targets:
+                if not target:
+                    out.append((self._empty(theta), 0.0))
+                    continue
+                exact = []
+                if roots and sf.n:
+                    exact = [c for c in self.decoder.decode(roots, sf, ctx.domain, theta, target=target, cache=cache,
+                                                            config=FORCED_DECODE) if c.sequence == target]
+                if exact:
+                    out.append((exact[0], 0.0))
+                    continue
+                if free is None:
+                    free = (self.decoder.decode(roots, sf, ctx.domain, theta, cache=cache, config=FORCED_DECODE)
+                            if roots and sf.n else [])
+                    free.append(self._empty(theta))
+                best = min(free, key=lambda c: (token_edit_distance(c.sequence, target), -c.score))
+                out.append((best, -FALLBACK_PENALTY * token_edit_distance(best.sequence, target)))
+        return out, sf
+
+    def _forced(self, task: Task, ctx: SceneContext, target: tuple[Action, ...]) -> tuple[Candidate, float, SceneFeatures]:
+        """The best candidate yielding ``target`` (or the best partial match) and its offset."""
+        (res,), sf = self._forced_many(task, ctx, [target])
+        return res[0], res[1], sf
+
+    def derivable(self, task: Task, ctx: SceneContext, sequence: Sequence[Action]) -> bool:
+        """Whether some derivation in the widened beam yields ``sequence`` exactly (no fallback)."""
+        _, offset, _ = self._forced(task, ctx, tuple(sequence))
+        return offset == 0.0
+
+    def utility(self, task: Task, ctx: SceneContext, sequence: Sequence[Action]) -> torch.Tensor:
+        """U_lang(x, y, scene): a 0-dim tensor, differentiable in θ_lang, for any ``sequence``.
+
+        ``U = max`` over derivations and groundings yielding exactly ``sequence`` of the
+        score ``S_θ`` (forced decoding with widened beams). If none does, the best partial
+        match: the candidate nearest in token edit distance (ties: higher score), minus
+        :data:`FALLBACK_PENALTY` per edit (a constant: the gradient is that candidate's).
+        """
+        return self.utilities(task, ctx, [sequence])[0]
+
+    def utilities(self, task: Task, ctx: SceneContext, sequences: Sequence[Sequence[Action]], *,
+                  details: bool = False):
+        """U_lang of several sequences of one instruction: ``(B,)`` tensor (one parse shared).
+
+        Args:
+            details: Also return, per sequence, whether a derivation yields it exactly.
+        """
+        results, sf = self._forced_many(task, ctx, [tuple(s) for s in sequences])
+        w = self.weights()
+        cache_t: dict = {}
+        out = [cand.recipe.evaluate(w, sf, self.refs, TORCH_OPS, cache_t) + offset for cand, offset in results]
+        u = torch.stack(out) if out else torch.zeros(0, dtype=torch.float64)
+        if details:
+            return u, [offset == 0.0 for _, offset in results]
+        return u
+
+    def explain(self, task: Task, ctx: SceneContext, sequence: Sequence[Action] | None = None) -> dict:
+        """What produced the best grounding (or ``sequence``): entries, rules, referents.
+
+        Returns:
+            A JSON-able dict: tokens, unknown words, derivation, lexical entries with their
+            chosen senses and weights, rules, clauses, noun-phrase groundings with
+            probabilities, inserted steps, violations, score and reason.
+        """
+        result = self.ground(task, ctx, k=2)
+        if sequence is None:
+            cand = result.best.candidate
+            offset = 0.0
+            sf = self.scene_features(ctx.scene)
+        else:
+            cand, offset, sf = self._forced(task, ctx, tuple(sequence))
+        assert cand is not None
+        theta = self._weights_np()
+        parsed = self._lex(task.text)
+        surfaces = [t.surface for t in parsed.tokens]
+        cache: dict = {}
+        entries = []
+        if cand.root is not None:
+            for lx in cand.root.lexical():
+                entries.append({
+                    "words": " ".join(surfaces[lx.start:lx.end]), "category": lx.cat, "class": lx.word.cls,
+                    "seed": not lx.word.induced, "weight": float(sum(theta[f] for f in lx.feats)),
+                })
+        clauses = []
+        for ch in cand.choices:
+            clauses.append({"verb": ch.clause.verb.key, "syntax": ch.clause.syntax, "frame": ch.frame,
+                            "objects": [sf.ids[o] for o in ch.objects], "relation": ch.rel,
+                            "actions": [str(a) for a in ch.actions], "score": ch.score})
+        groundings = []
+        for ref, o in cand.recipe.refs:
+            s = self.refs.scores(ref, sf, theta, NUMPY_OPS, cache)
+            p = np.exp(s - s.max())
+            p /= p.sum()
+            order = np.argsort(-p, kind="stable")[:3]
+            groundings.append({
+                "phrase": " ".join(surfaces[ref.span[0]:ref.span[1]]), "object": sf.ids[o], "p": float(p[o]),
+                "alternatives": [{"object": sf.ids[int(a)], "p": float(p[a])} for a in order],
+                "senses": self.refs.explain(ref, sf, theta, o, cache),
+            })
+        return {
+            "text": task.text,
+            "scene": ctx.scene.id,
+            "tokens": [{"surface": t.surface, "lemma": t.lemma} for t in parsed.tokens],
+            "unknown_words": sorted({lx.word.key for lx in parsed.lexical if lx.word.induced}),
+            "derivation": cand.root.tree(surfaces) if cand.root is not None else "",
+            "rules": cand.root.rules() if cand.root is not None else [],
+            "lexical_entries": entries,
+            "clauses": clauses,
+            "groundings": groundings,
+            "raw": [str(a) for a in cand.raw],
+            "sequence": [str(a) for a in cand.sequence],
+            "inserted": cand.inserted,
+            "violations": [v.reason for v in cand.violations],
+            "score": float(cand.score) + offset,
+            "fallback": offset != 0.0,
+            "reason": result.reason if sequence is None else None,
+        }

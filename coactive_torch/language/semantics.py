@@ -1,0 +1,471 @@
+"""Semantic values built by the CCG derivation and how combinators combine them.
+
+The logical forms follow the CCG semantic-parsing tradition (Zettlemoyer & Collins,
+UAI 2005): every lexical entry pairs a syntactic category with a meaning, and the
+combinators apply or compose meanings alongside the categories. Meanings here are
+small typed structures rather than raw lambda terms, because the grounding model
+(:mod:`coactive_torch.language.grounding`) must read them:
+
+* :class:`Ref` — a noun phrase: nouns, adjectives, post-nominal spatial modifiers
+  (``the cup next to the sink``), determiner, pronoun flag. Type ``N`` / ``NP``.
+* :class:`PP` — a relation word applied to a noun phrase (``in the sink``). Type ``PP``.
+* :class:`Plan` — an ordered tuple of :class:`Clause` s, one per verb application
+  (``go to the fridge then open it``). Type ``S``.
+* Function values (:class:`Det`, :class:`Adj`, :class:`ModFn`, :class:`PostMod`,
+  :class:`Prep`, :class:`Verb`, :class:`Seq`, :class:`Order`, :class:`Compose`) —
+  the meanings of functor categories; ``apply`` returns the result's meaning.
+
+Lexical *senses* (which category a noun denotes, which frame a verb evokes, which
+relation a preposition means) are not fixed in the chart: a :class:`Word` names the
+lexical entry, and the grounding/decoding step chooses its sense jointly with the
+objects, weighting each choice by θ_lang. This packs the many one-sense entries of an
+induced word (``couch`` ⊢ N : sofa | armchair | …) into one chart item per syntactic
+category (the lexeme/template factorisation of Kwiatkowski et al., EMNLP 2011).
+"""
+
+from __future__ import annotations
+
+import operator
+from dataclasses import dataclass, field, fields
+
+# Spatial relation senses a relation word can take (see spatial.py for the geometry).
+RELATIONS: tuple[str, ...] = ("on", "in", "near", "left", "right", "front", "behind", "with")
+# The PLACE relation a spatial sense turns into when it is a verb's goal.
+PLACE_RELATION = {"on": "on", "in": "in", "near": "near", "left": "near", "right": "near", "front": "near",
+                  "behind": "near", "with": "near"}
+# Verb frames per syntactic category of the verb. The frame is the verb's sense.
+FRAMES: dict[str, tuple[str, ...]] = {
+    "S/NP": ("nav", "pick", "open", "close", "turn_on", "turn_off"),
+    "S/PP": ("nav",),
+    "(S/PP)/NP": ("place", "pour"),
+    "(S/PRT)/NP": ("turn_on", "turn_off", "pick"),
+    "(S/NP)/PRT": ("turn_on", "turn_off", "pick"),
+    "(S\\NP)/PP": ("place", "pour"),
+    # a lone noun phrase (``wardrobe pls``; ``the phone keeps buzzing, move it ...``):
+    # go there, or just introduce the object for a later pronoun
+    "TOPIC": ("nav", "mention"),
+}
+# Particle verbs: which particle each frame needs (``turn the tv on``, ``pick it up``).
+PARTICLE_FRAMES = {"on": ("turn_on",), "off": ("turn_off",), "up": ("pick",), "out": ("pick",)}
+# The action a frame produces.
+FRAME_ACTION = {
+    "nav": "NAVIGATE",
+    "pick": "PICK",
+    "open": "OPEN",
+    "close": "CLOSE",
+    "turn_on": "TURN_ON",
+    "turn_off": "TURN_OFF",
+    "place": "PLACE",
+    "pour": "POUR",
+    "mention": None,
+}
+
+
+def _cached_hash(self) -> int:
+    try:
+        return self.__dict__["_hash"]
+    except KeyError:
+        v = hash(type(self)._compared(self))
+        object.__setattr__(self, "_hash", v)
+        return v
+
+
+def meaning(cls):
+    """``@dataclass(frozen=True)`` with a cached structural hash (meanings are dictionary
+    keys in every chart cell, and hashing nested dataclasses field by field is slow)."""
+    cls = dataclass(frozen=True)(cls)
+    names = [f.name for f in fields(cls) if f.compare]
+    getter = operator.attrgetter(*names) if names else (lambda self: ())
+    cls._compared = staticmethod(getter if len(names) != 1 else (lambda self, _g=getter: (_g(self),)))
+    cls.__hash__ = _cached_hash
+    return cls
+
+
+@meaning
+class Word:
+    """A lexical entry occurrence: the word(s), where they are, what the seed says.
+
+    Attributes:
+        key: The lemma(s) joined by ``_`` (``coffee_table``, ``couch``).
+        cls: Entry class (``noun``, ``adj``, ``rel``, ``verb``, ``det``, ...).
+        span: (start, end) token span.
+        seed: Seed senses (category key, attribute value, relations, frames); empty
+            for an induced entry, whose senses are all candidates of its class.
+    """
+
+    key: str
+    cls: str
+    span: tuple[int, int]
+    seed: tuple[str, ...] = ()
+
+    @property
+    def induced(self) -> bool:
+        """Whether this is an induced (non-seed) entry."""
+        return not self.seed
+
+
+@meaning
+class Mod:
+    """A post-nominal spatial modifier: ``next to`` + landmark ``the sink``."""
+
+    rel: Word
+    landmark: Ref
+
+
+@meaning
+class Ref:
+    """A noun phrase's meaning: a description of one scene object.
+
+    Attributes:
+        nouns: Noun entries (usually one; ``one`` gives none and ``any_noun``).
+        adjs: Adjective entries (attributes or left/right).
+        mods: Spatial modifiers with their landmark descriptions.
+        det: Determiner lemma, ``None`` for a bare noun.
+        pronoun: An anaphor (``it``) or an ellipsis gap; resolved to an earlier object.
+        plural: A plural anaphor (``them``): may refer to a whole coordinated group.
+        count: How many objects the phrase denotes (``the two mugs``).
+        origin: The place the theme came from (``put the milk back``).
+        span: Token span of the phrase.
+    """
+
+    nouns: tuple[Word, ...] = ()
+    adjs: tuple[Word, ...] = ()
+    mods: tuple[Mod, ...] = ()
+    det: str | None = field(default=None, compare=False)  # grounding ignores it: "the cup" ≡ "cup"
+    pronoun: bool = False
+    plural: bool = False
+    count: int = 1
+    origin: bool = False
+    span: tuple[int, int] = (0, 0)
+
+    def words(self) -> list[Word]:
+        """Every entry inside the phrase, landmarks included."""
+        out = [*self.nouns, *self.adjs]
+        for m in self.mods:
+            out.append(m.rel)
+            out.extend(m.landmark.words())
+        return out
+
+
+@meaning
+class Group:
+    """Coordinated noun phrases (``the mug and the cup``); verbs distribute over them."""
+
+    members: tuple[Ref, ...]
+
+
+@meaning
+class PP:
+    """A relation word applied to a noun phrase: the goal of ``put`` / ``go``."""
+
+    rel: Word
+    ref: Ref
+
+
+@meaning
+class Prt:
+    """A verb particle (``on`` / ``off`` / ``up``)."""
+
+    value: str
+    word: Word
+
+
+Arg = Ref | PP | Prt
+
+
+@meaning
+class Clause:
+    """One verb with its arguments; decoding picks the frame and the objects.
+
+    Attributes:
+        verb: The verb's entry (its senses are frames of ``syntax``).
+        syntax: The verb's category (a key of :data:`FRAMES`); ``TOPIC`` for a lone noun
+            phrase read as a clause.
+        args: ``(NP,)``, ``(PP,)``, ``(NP, PP)`` or ``(NP, PRT)`` in that order.
+        group: The coordinated noun phrase this clause was distributed from (``take the
+            mug and the cup``), so a plural pronoun (``them``) can refer to all of it.
+    """
+
+    verb: Word
+    syntax: str
+    args: tuple[Arg, ...]
+    group: Group | None = None
+
+
+@meaning
+class Plan:
+    """A sentence meaning: clauses in execution order."""
+
+    clauses: tuple[Clause, ...]
+
+
+class Fn:
+    """A functor meaning; :meth:`apply` gives the meaning of the result (or ``None``)."""
+
+    def apply(self, arg: object) -> object | None:  # pragma: no cover - interface
+        raise NotImplementedError
+
+
+@meaning
+class Det(Fn):
+    """``the`` ⊢ NP/N."""
+
+    word: Word
+
+    def apply(self, arg: object) -> object | None:
+        if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
+            return Ref(arg.nouns, arg.adjs, arg.mods, self.word.key, False, arg.plural, arg.count, False,
+                       (self.word.span[0], arg.span[1]))
+        return None
+
+
+@meaning
+class Adj(Fn):
+    """``blue`` ⊢ N/N."""
+
+    word: Word
+
+    def apply(self, arg: object) -> object | None:
+        if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
+            if self.word.cls == "num":  # "two": a count, not an attribute
+                return Ref(arg.nouns, arg.adjs, arg.mods, None, False, True, int(self.word.seed[0]), False,
+                           (self.word.span[0], arg.span[1]))
+            return Ref(arg.nouns, (self.word, *arg.adjs), arg.mods, None, False, arg.plural, arg.count, False,
+                       (self.word.span[0], arg.span[1]))
+        return None
+
+
+@meaning
+class PostAdj(Fn):
+    """``on the left`` ⊢ N\\N: an adjective after its noun."""
+
+    word: Word
+
+    def apply(self, arg: object) -> object | None:
+        if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
+            return Ref(arg.nouns, (*arg.adjs, self.word), arg.mods, None, False, arg.plural, arg.count, False,
+                       (arg.span[0], self.word.span[1]))
+        return None
+
+
+@meaning
+class PostMod(Fn):
+    """``next to the sink`` ⊢ N\\N."""
+
+    mod: Mod
+
+    def apply(self, arg: object) -> object | None:
+        if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
+            return Ref(arg.nouns, arg.adjs, (*arg.mods, self.mod), None, False, arg.plural, arg.count, False,
+                       (arg.span[0], self.mod.landmark.span[1]))
+        return None
+
+
+@meaning
+class ModFn(Fn):
+    """``next to`` ⊢ (N\\N)/NP."""
+
+    word: Word
+
+    def apply(self, arg: object) -> object | None:
+        if isinstance(arg, Ref) and not arg.pronoun:
+            return PostMod(Mod(self.word, arg))
+        return None
+
+
+@meaning
+class Prep(Fn):
+    """``in`` ⊢ PP/NP."""
+
+    word: Word
+
+    def apply(self, arg: object) -> object | None:
+        if isinstance(arg, Ref):
+            return PP(self.word, arg)
+        return None
+
+
+@meaning
+class Verb(Fn):
+    """A verb, partially applied: ``put`` ⊢ (S/PP)/NP, ``put the mug`` ⊢ S/PP.
+
+    Attributes:
+        word: The verb's entry.
+        syntax: Its full category (a key of :data:`FRAMES`).
+        args: Arguments taken so far, in the order they were taken.
+    """
+
+    word: Word
+    syntax: str
+    args: tuple[object, ...] = ()
+
+    @property
+    def arity(self) -> int:
+        """How many arguments the full category takes."""
+        return 1 if self.syntax == "TOPIC" else self.syntax.count("/") + self.syntax.count("\\")
+
+    def apply(self, arg: object) -> object | None:
+        want = _ARG_TYPES[self.syntax][len(self.args)]
+        if not isinstance(arg, want):
+            return None
+        args = (*self.args, arg)
+        if len(args) < self.arity:
+            return Verb(self.word, self.syntax, args)
+        return saturate(self.word, self.syntax, args)
+
+
+_ARG_TYPES: dict[str, tuple[tuple[type, ...], ...]] = {
+    "S/NP": ((Ref, Group),),
+    "S/PP": ((PP,),),
+    "(S/PP)/NP": ((Ref, Group), (PP,)),
+    "(S/PRT)/NP": ((Ref, Group), (Prt,)),
+    "(S/NP)/PRT": ((Prt,), (Ref, Group)),
+    "(S\\NP)/PP": ((PP,), (Ref, Group)),
+    "TOPIC": ((Ref, Group),),
+}
+
+
+def saturate(word: Word, syntax: str, args: tuple[object, ...]) -> Plan:
+    """The clause(s) of a fully applied verb; a coordinated NP gives one clause each."""
+    if syntax in ("(S/NP)/PRT", "(S\\NP)/PP"):
+        args = (args[1], args[0])  # normalise to (NP, PRT) / (NP, PP)
+    first = args[0]
+    if isinstance(first, Group):
+        return Plan(tuple(Clause(word, syntax, (m, *args[1:]), first) for m in first.members))
+    return Plan((Clause(word, syntax, args),))  # type: ignore[arg-type]
+
+
+@meaning
+class Seq(Fn):
+    """A sequencing adverb with no content of its own: ``first`` / ``then`` ⊢ S/S."""
+
+    word: Word
+
+    def apply(self, arg: object) -> object | None:
+        return arg if isinstance(arg, Plan) else None
+
+
+@meaning
+class Order(Fn):
+    """``after`` / ``before`` ⊢ (S/S)/S or (S\\S)/S: orders two clauses explicitly.
+
+    Attributes:
+        word: The entry (``after`` or ``before``).
+        forward: True for (S/S)/S (``after X, Y``), False for (S\\S)/S (``Y after X``).
+        first: The clause taken first (the one inside the ``after`` phrase).
+    """
+
+    word: Word
+    forward: bool
+    first: Plan | None = None
+
+    def apply(self, arg: object) -> object | None:
+        if not isinstance(arg, Plan):
+            return None
+        if self.first is None:
+            return Order(self.word, self.forward, arg)
+        inner, outer = self.first, arg
+        kind = self.word.seed[0] if self.word.seed else "after"
+        if kind == "after":  # after / once X, Y: X first
+            return Plan(inner.clauses + outer.clauses)
+        return Plan(outer.clauses + inner.clauses)  # before X, Y: Y first
+
+
+@meaning
+class Compose(Fn):
+    """Functional composition B: ``(f ∘ g)(x) = f(g(x))``."""
+
+    f: Fn
+    g: Fn
+
+    def apply(self, arg: object) -> object | None:
+        inner = self.g.apply(arg)
+        return None if inner is None else self.f.apply(inner)
+
+
+@meaning
+class Conj:
+    """A coordinator (``and`` / ``then`` / ``,`` / ``after that``) ⊢ CONJ."""
+
+    word: Word
+
+
+@meaning
+class Conjoined:
+    """The right conjunct with its coordinator (category X[conj])."""
+
+    conj: Word
+    sem: object
+
+
+def coordinate(left: object, right: Conjoined) -> object | None:
+    """X CONJ X → X: clause sequences concatenate, noun phrases form a :class:`Group`."""
+    r = right.sem
+    if isinstance(left, Plan) and isinstance(r, Plan):
+        return Plan(left.clauses + r.clauses)
+    if isinstance(left, (Ref, Group)) and isinstance(r, (Ref, Group)):
+        lm = left.members if isinstance(left, Group) else (left,)
+        rm = r.members if isinstance(r, Group) else (r,)
+        if any(m.pronoun for m in lm + rm):
+            return None
+        return Group(lm + rm)
+    return None
+
+
+TOPIC_VERB = "<np>"
+VERBLESS_VERB = "<put>"
+
+
+def topic(ref: Ref) -> Plan:
+    """A noun phrase read as a clause (rule NP → S): go to it, or just mention it."""
+    return Plan((Clause(Word(TOPIC_VERB, "verb", (ref.span[0], ref.span[0]), ("nav", "mention")), "TOPIC", (ref,)),))
+
+
+def verbless(ref: Ref) -> Verb:
+    """A noun phrase awaiting a goal (rule NP → S/PP): ``blanket onto the bed``."""
+    return Verb(Word(VERBLESS_VERB, "verb", (ref.span[0], ref.span[0]), ("place", "pour")), "(S/PP)/NP", (ref,))
+
+
+def implicit_pronoun(at: int) -> Ref:
+    """The gap an ellipsis rule fills (``pick up the mug and put _ in the sink``)."""
+    return Ref(pronoun=True, det="<gap>", span=(at, at))
+
+
+def lexical_semantics(cat: str, word: Word) -> object:
+    """The meaning a lexical entry of category ``cat`` contributes to the chart.
+
+    Raises:
+        ValueError: for a category the grammar does not know.
+    """
+    cls = word.cls
+    if cat == "N":
+        if cls == "any":
+            return Ref(span=word.span)
+        return Ref(nouns=(word,), span=word.span)
+    if cat == "NP":
+        return Ref(pronoun=True, det=word.key, plural=word.seed == ("them",), span=word.span)
+    if cat == "PP":  # "back": to where the theme came from
+        return PP(word, Ref(pronoun=True, origin=True, span=word.span))
+    if cat == "NP/N":
+        return Det(word)
+    if cat == "N/N":
+        return Adj(word)
+    if cat == "N\\N":
+        return PostAdj(word)
+    if cat == "(N\\N)/NP":
+        return ModFn(word)
+    if cat == "PP/NP":
+        return Prep(word)
+    if cat == "PRT":
+        return Prt(word.seed[0] if word.seed else word.key, word)
+    if cat in FRAMES:
+        return Verb(word, cat)
+    if cat == "S/S":
+        return Seq(word)
+    if cat == "(S/S)/S":
+        return Order(word, True)
+    if cat == "(S\\S)/S":
+        return Order(word, False)
+    if cat == "CONJ":
+        return Conj(word)
+    raise ValueError(f"no semantics for category {cat!r}")

@@ -1,0 +1,445 @@
+"""Diverse collision-free candidate segments for one action, from OMPL (θ-independent, cached).
+
+PlanIt-style learning (Jain et al., ISRR 2015; IJRR 2015) samples a set of candidate
+trajectories with RRT-family planners and re-ranks them with the learned score; the set
+must be diverse so that what users prefer is among it. Diversity here comes from
+
+* goal options (NAVIGATE: every approach pose, i.e. *where* to stop; a manipulation:
+  the base poses and the distinct IK arm poses that reach the goal),
+* several generators per base motion: RRTConnect and BIT* (asymptotically optimal),
+  a detour through a seeded via point, a "wide berth" with extra clearance; for arm
+  motions RRTConnect, BIT* and unsimplified RRTConnect samples,
+* seeds derived from (planner seed, scene, action, option, generator, repetition).
+
+Each candidate is a whole-robot segment in the fixed phase layout of
+:class:`~.config.PlannerConfig`: tuck the arm, drive, reach, act.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from coactive_torch.planning.collision import ARM_MARGIN, make_arm_validity, make_base_validity
+from coactive_torch.planning.config import PlannerConfig
+from coactive_torch.planning.goals import POUR_ANGLE, GoalOption, SegmentGoal
+from coactive_torch.planning.ompl_arm import plan_arm_path
+from coactive_torch.planning.ompl_base import PathResult, plan_base_path
+from coactive_torch.planning.ompl_common import ASYMPTOTICALLY_OPTIMAL, stable_seed
+from coactive_torch.planning.resample import interpolate_yaw, resample_path
+from coactive_torch.planning.workspace import PlanningWorkspace
+from coactive_torch.world.robot import ARM, BASE
+
+ARM_PATH_CACHE_SIZE = 20000
+"""Arm motions kept per scene before the cache is emptied."""
+BASE_YAW_WEIGHT = 0.3
+"""Weight of heading (per rad) against distance (per m) when sharing waypoints along a base path."""
+
+
+@dataclass(frozen=True)
+class CandidateInfo:
+    """Where a candidate came from.
+
+    Attributes:
+        option: Index of its goal option in ``SegmentGoal.options``.
+        face: That option's side of the target.
+        base_planner: Planner of the base phase (``None`` if the base did not move).
+        arm_planner: Planner of the reach phase (``None`` if the arm did not reach).
+        seed: Seed of the base (or reach) solve.
+        reached: Whether the candidate attains the segment's goal.
+        note: Anything irregular (escaped a blocked start, arm start in contact...).
+    """
+
+    option: int
+    face: str
+    base_planner: str | None
+    arm_planner: str | None
+    seed: int
+    reached: bool
+    note: str = ""
+
+
+@dataclass
+class CandidateSet:
+    """The candidates of one segment.
+
+    Attributes:
+        goal: The resolved goal.
+        q: (K, T_seg, 9) candidate waypoints (float32).
+        info: Per-candidate provenance.
+        reached: (K,) whether each attains the goal.
+        generation_ms: Time spent generating (cold).
+        features: (K, F) ψ, filled by the planner (θ-independent, so cached with the set).
+    """
+
+    goal: SegmentGoal
+    q: torch.Tensor
+    info: tuple[CandidateInfo, ...]
+    reached: torch.Tensor
+    generation_ms: float
+    features: torch.Tensor | None = None
+
+    def __len__(self) -> int:
+        return int(self.q.shape[0])
+
+
+# --------------------------------------------------------------------- phases
+def _arm_motion(
+    ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarray, arm_to: np.ndarray, *, grip: float,
+    exempt: frozenset[str], carrying: bool, planner: str, cfg: PlannerConfig, steps: int, salt: int = 0,
+    simplify: bool = True,
+) -> tuple[np.ndarray, bool, str, bool]:
+    """An arm motion at a fixed base, resampled to ``steps + 1`` waypoints (cached); exact; note; straight.
+
+    OMPL checks the motion every ``cfg.arm_resolution`` rad keeping ``ARM_MARGIN`` of
+    clearance; the resampled waypoints are then checked again exactly (no margin), so
+    every returned waypoint is collision-free in pybullet (if one is not, the motion is
+    planned once more with a larger margin). An inexact motion holds the start pose.
+    The seed depends on the motion itself (and ``salt``), so the same motion needed by
+    two actions is planned once.
+    """
+    if float(np.abs(arm_to - arm_from).max()) < 1e-4:
+        return np.repeat(arm_from[None], steps + 1, axis=0), True, "", True
+    key = (
+        tuple(np.round(base, 3)), tuple(np.round(arm_from, 3)), tuple(np.round(arm_to, 3)), grip > 0.04, exempt,
+        carrying, planner, cfg.seed, cfg.arm_iterations, cfg.arm_resolution, salt, simplify, steps,
+    )
+    hit = ws.arm_paths.get(key)
+    if hit is not None:
+        return hit
+    out = None
+    # A resampled waypoint may fall between checked states; a larger margin then keeps it clear.
+    for margin in (ARM_MARGIN, 3 * ARM_MARGIN):
+        valid = make_arm_validity(ws, base, gripper=grip, exempt=exempt, carrying=carrying, margin=margin,
+                                  anchors=(arm_from, arm_to))
+        if not valid(arm_from):
+            out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm start in collision", False)
+            break
+        if not valid(arm_to):
+            out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm goal in collision", False)
+            break
+        seed = stable_seed(cfg.seed, ws.scene.id, "arm", *key[:3], planner, salt)
+        res = plan_arm_path(valid, ws.robot.arm_limits.double().numpy(), arm_from, arm_to, planner=planner,
+                            seed=seed, iterations=cfg.arm_iterations, time_cap=cfg.time_cap,
+                            resolution=cfg.arm_resolution, simplify=simplify)
+        if not res.exact:
+            out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm path not found in the budget", False)
+            break
+        path = resample_path(res.states, steps)
+        out = (path, True, "", len(res.states) <= 2)
+        if all(valid.exact(a) for a in path[1:-1]):
+            break
+        out = (path, False, "a resampled arm waypoint touches an obstacle", False)
+    if len(ws.arm_paths) > ARM_PATH_CACHE_SIZE:  # bounded: a long session plans many motions
+        ws.arm_paths.clear()
+    ws.arm_paths[key] = out
+    return out
+
+
+def _detour_via(ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndarray, seed: int,
+                stretch: float) -> np.ndarray | None:
+    """A free via point (2,) in the ellipse of detours at most ``stretch`` times the straight line.
+
+    Sampled with a seeded generator (θ-independent); points in another free-space
+    component than the start are rejected.
+    """
+    rng = np.random.default_rng(seed)
+    a, b = start[:2], target[:2]
+    d = float(np.linalg.norm(b - a))
+    major = max(stretch * d, d + 0.8) / 2
+    minor = np.sqrt(max(major**2 - (d / 2) ** 2, 1e-6))
+    c = (a + b) / 2
+    ang = np.arctan2(b[1] - a[1], b[0] - a[0]) if d > 1e-9 else 0.0
+    rot = np.array([[np.cos(ang), -np.sin(ang)], [np.sin(ang), np.cos(ang)]])
+    label = ws.component_at(float(a[0]), float(a[1]))
+    for _ in range(40):
+        r, t = np.sqrt(rng.random()), rng.random() * 2 * np.pi
+        p = c + rot @ np.array([major * r * np.cos(t), minor * r * np.sin(t)])
+        # Off the straight line, so the detour is a genuinely different path.
+        if np.linalg.norm(p - c) < 0.3 * minor:
+            continue
+        if valid(float(p[0]), float(p[1]), 0.0) and ws.component_at(float(p[0]), float(p[1])) == label:
+            return p
+    return None
+
+
+def _base_motion(
+    ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, target: np.ndarray, *, variant: str,
+    seed: int, cfg: PlannerConfig,
+) -> tuple[np.ndarray, bool, str, bool]:
+    """Resampled base waypoints (n_base + 1, 3), exact flag, a note, and whether the path is straight.
+
+    ``variant`` is a planner name, optionally with ``+clearance`` (demand
+    ``cfg.clearance`` extra clearance away from start and goal) or ``+detour`` (pass
+    through a sampled via point: two solves).
+    """
+    planner, _, mode = variant.partition("+")
+    carry_exempt = frozenset({goal.held}) if goal.held else frozenset()
+    valid = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt)
+    note = ""
+    prefix: list[np.ndarray] = []
+    s = np.asarray(start, dtype=float)
+    if not valid(*map(float, s)):
+        esc = ws.nearest_in_component_any(s[:2])
+        if esc is None:
+            return np.repeat(s[None], cfg.n_base + 1, axis=0), False, "start blocked, no free space", False
+        prefix = [s]
+        s = np.array([esc[0], esc[1], s[2]])
+        note = "escaped a blocked start"
+    b = ws.scene.bounds
+    its = cfg.ao_iterations if planner in ASYMPTOTICALLY_OPTIMAL else cfg.base_iterations
+
+    def solve(check, frm, to, sd) -> PathResult:
+        return plan_base_path(check, b, frm, to, planner=planner, seed=sd, iterations=its,
+                              time_cap=cfg.time_cap, resolution=cfg.resolution)
+
+    res = None
+    if mode == "clearance":
+        wide = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
+                                  anchors=(s[:2], target[:2]))
+        res = solve(wide, s, target, seed)
+    elif mode == "detour":
+        via = _detour_via(ws, valid, s, target, seed, cfg.detour)
+        if via is not None:
+            yaw = float(np.arctan2(target[1] - s[1], target[0] - s[0]))
+            v = np.array([via[0], via[1], yaw])
+            first = solve(valid, s, v, seed)
+            second = solve(valid, v, target, seed + 1) if first.exact else first
+            if first.exact and second.exact:
+                res = PathResult(np.concatenate([first.states, second.states[1:]]), True, planner, seed)
+    if res is None or not res.exact:  # the variant does not fit here: the plain planner
+        res = solve(valid, s, target, seed)
+    states = np.concatenate([np.asarray(prefix).reshape(-1, 3), res.states]) if prefix else res.states
+    path = resample_path(states, cfg.n_base, angles=(2,), weights=np.array([1.0, 1.0, BASE_YAW_WEIGHT]))
+    # Turn steadily from the start heading to the goal heading (the disc does not care);
+    # while carrying the heading matters, so keep OMPL's unless the steady turn is valid too
+    # (checked at the waypoints and half-way between them).
+    yaw = interpolate_yaw(path[:, :2], float(path[0, 2]), float(path[-1, 2]))
+    steady = np.column_stack([path[:, :2], yaw])
+    if goal.holding:
+        dense = resample_path(steady, 2 * cfg.n_base, angles=(2,))
+        if not all(valid(*map(float, p)) for p in dense[1:]):
+            steady = path
+    path = steady
+    if not res.exact:
+        note = (note + "; " if note else "") + "base goal not reached"
+    return path, res.exact, note, bool(res.exact and len(states) == 2)
+
+
+def _final_arm(ws: PlanningWorkspace, base: np.ndarray, arm: np.ndarray, goal: SegmentGoal) -> tuple[np.ndarray, str]:
+    """The arm at the stop, and a note if it cannot act there.
+
+    For POUR the wrist rolls over (the side that stays collision-free); if neither side
+    does, the arm keeps the reach pose and the note says so (the candidate then does
+    not attain its goal).
+    """
+    if not goal.pour:
+        return arm, ""
+    valid = make_arm_validity(ws, base, gripper=goal.grip_final, exempt=goal.exempt, carrying=False)
+    first = 1.0 if arm[4] >= 0 else -1.0
+    for sign in (first, -first):
+        rolled = arm.copy()
+        rolled[4] = sign * POUR_ANGLE
+        if valid(rolled):
+            return rolled, ""
+    return arm, "no collision-free wrist roll to pour"
+
+
+# ----------------------------------------------------------------- assembly
+def _fit(path: np.ndarray, steps: int) -> np.ndarray:
+    """``path`` with ``steps + 1`` rows (resampled unless it already has them)."""
+    return path if len(path) == steps + 1 else resample_path(path, steps)
+
+
+def _assemble(cfg: PlannerConfig, start: np.ndarray, goal: SegmentGoal, retract: np.ndarray | None,
+              base_path: np.ndarray | None, reach: np.ndarray | None, final_arm: np.ndarray) -> np.ndarray:
+    """One candidate (T_seg, 9) in the phase layout."""
+    t = cfg.waypoints
+    wp = np.empty((t, 9))
+    wp[0] = start
+    base0, arm0 = start[BASE], start[ARM]
+    sl = cfg.phase_slices
+    arm_r = _fit(retract, cfg.n_retract) if retract is not None else np.repeat(arm0[None], cfg.n_retract + 1, 0)
+    wp[sl["retract"], BASE] = base0
+    wp[sl["retract"], ARM] = arm_r[1:]
+    arm_travel = arm_r[-1]
+    bp = base_path if base_path is not None else np.repeat(base0[None], cfg.n_base + 1, 0)
+    wp[sl["base"], BASE] = bp[1:]
+    wp[sl["base"], ARM] = arm_travel
+    base_end = bp[-1]
+    arm_x = _fit(reach, cfg.n_reach) if reach is not None else np.repeat(arm_travel[None], cfg.n_reach + 1, 0)
+    wp[sl["reach"], BASE] = base_end
+    wp[sl["reach"], ARM] = arm_x[1:]
+    wp[1 : t - 1, 8] = goal.grip_travel
+    wp[t - 1, BASE] = base_end
+    wp[t - 1, ARM] = final_arm if reach is not None or goal.stay else arm_x[-1]
+    wp[t - 1, 8] = goal.grip_final
+    return wp
+
+
+BASE_GENERATORS = ("plain", "detour", "clearance", "optimal", "detour", "detour", "detour")
+"""Per goal option, the order in which base-path generators are tried (see :func:`_base_variant`)."""
+
+
+def _base_variant(cfg: PlannerConfig, option: int, rep: int) -> str:
+    """The generator of the ``rep``-th candidate of goal option ``option``.
+
+    ``plain`` is the feasibility planner (RRTConnect + shortcutting), except for option 1
+    where it is the asymptotically optimal one (so both kinds appear in any segment with
+    two options or more); ``optimal`` is then the other one. ``detour`` goes through a
+    sampled via point; ``clearance`` is the wide berth.
+    """
+    plain, ao = cfg.base_planners
+    first, other = (ao, plain) if option == 1 else (plain, ao)
+    kind = BASE_GENERATORS[rep]
+    return {"plain": first, "optimal": other, "detour": f"{plain}+detour", "clearance": f"{plain}+clearance"}[kind]
+
+
+def _stay_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cfg: PlannerConfig):
+    """Arm-only candidates: each collision-free IK pose, by each arm planner, then raw RRT paths.
+
+    A generator whose answer would repeat an earlier one is skipped: once a motion is a
+    straight joint-space line, another planner finds that line too. Raw (unsimplified)
+    RRTConnect paths with other seeds fill the list: distinct, valid, usually worse.
+    """
+    base0, arm0 = start[BASE], start[ARM]
+    opt = goal.options[0]
+    exempt = goal.exempt | prev_exempt
+    sampler = "RRTConnect" if "RRTConnect" in cfg.arm_planners else cfg.arm_planners[-1]
+    gens = [(cfg.arm_planners[0], True, 0), *((p, True, 0) for p in cfg.arm_planners[1:]),
+            *((sampler, False, salt) for salt in range(1, cfg.arm_candidates))]
+    rows, infos = [], []
+    direct: set[int] = set()
+    for planner, simplify, salt in gens:
+        for ai, arm_goal in enumerate(opt.arms):
+            if len(rows) >= cfg.arm_candidates:
+                return rows, infos
+            if ai in direct and simplify:
+                continue
+            path, exact, note, straight = _arm_motion(ws, base0, arm0, arm_goal, grip=goal.grip_travel, exempt=exempt,
+                                                      carrying=goal.holding, planner=planner, cfg=cfg,
+                                                      steps=cfg.n_reach, salt=salt, simplify=simplify)
+            if exact and straight:
+                direct.add(ai)
+            final, act_note = _final_arm(ws, base0, arm_goal, goal)
+            rows.append(_assemble(cfg, start, goal, None, None, path if exact else None, final if exact else arm0))
+            label = planner + ("" if simplify else "-raw")
+            note = "; ".join(x for x in (note, act_note) if x)
+            infos.append(CandidateInfo(0, opt.face, None, label, salt, bool(exact and opt.reached and not act_note), note))
+    return rows, infos
+
+
+def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cfg: PlannerConfig):
+    """Candidates that drive: tuck the arm, drive to a goal option, reach (manipulation).
+
+    Round robin over goal options (every option gets a candidate before any gets a
+    second: where to stop is the diversity that matters most), generators per option
+    in :data:`BASE_GENERATORS` order. Skipped as repeats: the optimal planner and the
+    wide berth after a straight plain path that already has the room. An option whose
+    first solve fails is not tried again (one budget per unreachable option).
+    """
+    base0, arm0 = start[BASE], start[ARM]
+    travel = goal.travel_arm
+    action = str(goal.action)
+    retract, r_exact, r_note = None, True, ""
+    needs_tuck = float(np.abs(arm0 - travel).max()) > 1e-3
+    if needs_tuck:
+        retract, r_exact, r_note, _ = _arm_motion(ws, base0, arm0, travel, grip=goal.grip_travel,
+                                               exempt=goal.exempt | prev_exempt, carrying=goal.holding,
+                                               planner=cfg.arm_planners[0], cfg=cfg, steps=cfg.n_retract)
+        if not r_exact:  # the arm cannot tuck: driving with it out would be unsafe, so stay put
+            wp = _assemble(cfg, start, goal, None, None, None, arm0)
+            return [wp], [CandidateInfo(-1, "none", None, cfg.arm_planners[0], 0, False, r_note)]
+    n = max(cfg.candidates, min(len(goal.options), 2 * cfg.candidates))
+    carry_exempt = frozenset({goal.held}) if goal.held else frozenset()
+    rows, infos = [], []
+    failed: set[int] = set()
+    straight: dict[int, np.ndarray] = {}
+    for rep in range(len(BASE_GENERATORS)):
+        for oi, opt in enumerate(goal.options):
+            if len(rows) >= n:
+                return rows, infos
+            if oi in failed:
+                continue
+            variant = _base_variant(cfg, oi, rep)
+            kind = BASE_GENERATORS[rep]
+            if oi in straight and kind in ("optimal", "clearance"):
+                if kind == "optimal":
+                    continue
+                wide = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
+                                          anchors=(base0[:2], opt.base[:2]))
+                if all(wide(*map(float, p)) for p in straight[oi]):
+                    continue
+            seed = stable_seed(cfg.seed, ws.scene.id, action, "base", oi, kind, rep)
+            base_path, b_exact, note, is_straight = _base_motion(ws, goal, base0, opt.base, variant=variant,
+                                                                 seed=seed, cfg=cfg)
+            if not b_exact:
+                failed.add(oi)
+            if is_straight and kind == "plain":
+                straight[oi] = base_path
+            reach, final, arm_planner, a_exact = None, travel, None, True
+            ai = rep % max(1, len(opt.arms))
+            if opt.arms and b_exact:
+                # One reach per (option, arm pose): the base paths carry this segment's diversity.
+                arm_planner = cfg.arm_planners[0]
+                reach, a_exact, a_note, _ = _arm_motion(ws, opt.base, travel, opt.arms[ai], grip=goal.grip_travel,
+                                                     exempt=goal.exempt, carrying=goal.holding, planner=arm_planner,
+                                                     cfg=cfg, steps=cfg.n_reach)
+                final, act_note = _final_arm(ws, opt.base, opt.arms[ai], goal)
+                if not a_exact:
+                    reach, final, act_note = None, travel, ""
+                a_exact = a_exact and not act_note
+                note = "; ".join(x for x in (note, a_note, act_note) if x)
+            note = "; ".join(x for x in (r_note, note) if x)
+            rows.append(_assemble(cfg, start, goal, retract, base_path, reach, final))
+            ok = bool(opt.reached and b_exact and a_exact and r_exact and (bool(opt.arms) or goal.action.name == "NAVIGATE"))
+            infos.append(CandidateInfo(oi, opt.face, variant, arm_planner, seed, ok, note))
+    return rows, infos
+
+
+def generate_candidates(
+    ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, *, prev_exempt: frozenset[str] = frozenset(),
+    cfg: PlannerConfig,
+) -> CandidateSet:
+    """Candidate segments for ``goal`` starting at configuration ``start`` (9,).
+
+    Args:
+        ws: The scene's planning workspace.
+        goal: The resolved goal (see :func:`.goals.resolve_goal`).
+        start: (9,) start configuration.
+        prev_exempt: Exemptions of the action the robot just performed (the arm starts there).
+        cfg: Generation settings.
+    """
+    t0 = time.perf_counter()
+    start = np.asarray(start, dtype=float)
+    if not goal.options:
+        # Nothing to go to at all: stay put (flagged).
+        rows = [_assemble(cfg, start, goal, None, None, None, start[ARM])]
+        infos = [CandidateInfo(-1, "none", None, None, 0, False, goal.reason or "no goal")]
+    elif goal.stay:
+        rows, infos = _stay_candidates(ws, goal, start, prev_exempt, cfg)
+    else:
+        rows, infos = _moving_candidates(ws, goal, start, prev_exempt, cfg)
+    if not rows:  # defensive: never return an empty set
+        rows = [_assemble(cfg, start, goal, None, None, None, start[ARM])]
+        infos = [CandidateInfo(-1, "none", None, None, 0, False, "no candidate could be generated")]
+    rows, infos = _dedupe(rows, infos)
+    q = torch.tensor(np.stack(rows), dtype=torch.float32)
+    reached = torch.tensor([i.reached for i in infos], dtype=torch.bool)
+    return CandidateSet(goal, q, tuple(infos), reached, (time.perf_counter() - t0) * 1e3)
+
+
+def _dedupe(rows: list[np.ndarray], infos: list[CandidateInfo]) -> tuple[list[np.ndarray], list[CandidateInfo]]:
+    """Drop candidates identical (within 1e-4) to an earlier one."""
+    keep_r, keep_i = [], []
+    for r, i in zip(rows, infos, strict=True):
+        if all(float(np.abs(r - k).max()) > 1e-4 for k in keep_r):
+            keep_r.append(r)
+            keep_i.append(i)
+    return keep_r, keep_i
+
+
+__all__ = ["CandidateInfo", "CandidateSet", "GoalOption", "generate_candidates"]

@@ -1,0 +1,344 @@
+"""State validity for the planners: the base against the grid, the arm against pybullet.
+
+* **Base motion** (arm tucked): the footprint disc of radius ``FOOTPRINT_RADIUS`` must be
+  free in the :class:`~coactive_torch.world.occupancy.OccupancyGrid` (cast from pybullet;
+  ``tests/test_planning_collision.py`` re-checks returned waypoints in pybullet). While
+  carrying, the gripper link sticks out of the disc: sample points on it must pass
+  above everything under them (``height`` of the grid, the held object's own cells
+  excluded).
+* **Arm motion** (base still): ``PhysicsWorld.in_collision`` directly. Bodies whose
+  bounding box lies beyond the arm's reach of the base cannot be touched and are
+  skipped (the same verdict, ~4x fewer pybullet queries). While carrying, the gripper
+  point must also stay above the surfaces under it (a proxy for the held object, which
+  pybullet still shows where it was picked up).
+
+Exemptions (bodies a configuration may touch), from :func:`exemptions`:
+
+* the held object, always (pybullet keeps its body where it was picked up);
+* the acted-on object of PICK / OPEN / CLOSE / TURN_ON / TURN_OFF (the gripper closes
+  around it or presses its handle or switch) and the target of POUR;
+* for PLACE(o, in, t): the container ``t`` and the items already inside it; for PICK(o)
+  of an item inside a container: that container and the items inside it;
+* leaving a stop, the exemptions of the action performed there (the arm starts where
+  it acted).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pybullet as pb
+
+from coactive_torch.world.domain import Action, SymbolicState
+from coactive_torch.world.robot import FOOTPRINT_RADIUS, STOW_ARM
+from coactive_torch.world.scene import Scene
+
+if TYPE_CHECKING:
+    from coactive_torch.planning.workspace import PlanningWorkspace
+
+ARM_REACH_RADIUS = 1.25
+"""Horizontal distance (m) from the base centre beyond which no robot link can be."""
+CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple(
+    (x, y, 0.88) for x in (0.32, 0.36, 0.39) for y in (-0.045, 0.0, 0.045)
+)
+"""Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
+CARRY_MARGIN = 0.02
+"""Vertical clearance (m) the protruding gripper link keeps above what it passes over."""
+ARM_MARGIN = 0.01
+"""Clearance (m) arm motions keep from obstacles between their end poses (see ``make_arm_validity``)."""
+ANCHOR_RADIUS = 0.25
+"""Joint distance (rad, max over joints) from a motion's end poses within which contact-free is enough."""
+GRIPPER_HEIGHT_TOLERANCE = 0.02
+"""While carrying, the gripper point may dip this far (m) below a cell's surface height (grid error)."""
+
+
+def exemptions(scene: Scene, state: SymbolicState, action: Action | None) -> frozenset[str]:
+    """Bodies the robot may touch while performing ``action`` from ``state`` (see module doc)."""
+    out: set[str] = set()
+    if state.holding is not None:
+        out.add(state.holding)
+    if action is None:
+        return frozenset(out)
+
+    def container_and_contents(c: str) -> set[str]:
+        return {c} | {o for o, (rel, sup) in state.location.items() if rel == "in" and sup == c}
+
+    n, a = action.name, action.args
+    if n in ("PICK", "OPEN", "CLOSE", "TURN_ON", "TURN_OFF"):
+        out.add(a[0])
+    if n == "PICK":
+        loc = state.location.get(a[0])
+        if loc is not None and loc[0] == "in":
+            out |= container_and_contents(loc[1])
+    elif n == "PLACE":
+        out.add(a[0])
+        if a[1] == "in":
+            out |= container_and_contents(a[2])
+    elif n == "POUR":
+        out |= {a[0], a[1]}
+    return frozenset(o for o in out if scene.has(o))
+
+
+def _grid_index(grid, x: float, y: float) -> tuple[int, int] | None:
+    fx = (x - grid.origin[0]) / grid.resolution + 0.5
+    fy = (y - grid.origin[1]) / grid.resolution + 0.5
+    if fx < 0.0 or fy < 0.0:
+        return None
+    i, j = int(fy), int(fx)
+    h, w = grid.sdf.shape
+    if i >= h or j >= w:
+        return None
+    return i, j
+
+
+class BaseValidity:
+    """Validity of base poses (x, y, yaw) with the arm tucked (or carrying), from the grid.
+
+    Callable on one pose (OMPL's state checker) and vectorised over many (:meth:`many`,
+    OMPL's motion checker): both apply the same test.
+
+    Args:
+        ws: The scene's planning workspace.
+        carrying: Check the protruding gripper link of the carry posture too.
+        exempt: Bodies whose cells the gripper link may pass over (the held object).
+        radius: Footprint radius (m).
+        inflate: Extra clearance (m) demanded away from ``anchors`` (the "wide berth"
+            candidate generator: it keeps a larger distance from furniture and people
+            where the room allows, fading to none within 0.6 m of start and goal).
+        anchors: (2,) points (start, goal) near which ``inflate`` fades out.
+    """
+
+    def __init__(self, ws: PlanningWorkspace, *, carrying: bool, exempt: frozenset[str] = frozenset(),
+                 radius: float = FOOTPRINT_RADIUS, inflate: float = 0.0, anchors: Sequence[np.ndarray] = ()) -> None:
+        grid = ws.grid
+        self.sdf = grid.sdf
+        self.sdf_rows = ws.sdf_rows  # nested lists: faster scalar lookups than numpy indexing
+        self.ox, self.oy = grid.origin
+        self.inv = 1.0 / grid.resolution
+        self.h, self.w = grid.sdf.shape
+        self.radius = radius
+        self.inflate = inflate
+        self.heights = ws.masked_height(exempt) if carrying else None
+        self.height_rows = ws.height_rows(exempt) if carrying else None
+        self.points = np.asarray(CARRY_POINTS)
+        # Beyond this clearance at the base centre nothing is within the gripper link's reach.
+        self.far_enough = float(np.hypot(self.points[:, 0], self.points[:, 1]).max()) + grid.resolution
+        self.anchors = np.asarray([np.asarray(a, dtype=float)[:2] for a in anchors]).reshape(-1, 2)
+        self.anchor_pts = [(float(a[0]), float(a[1])) for a in self.anchors]
+
+    def _need(self, d: np.ndarray | float):
+        return self.radius + self.inflate * np.clip((d - 0.6) / 0.6, 0.0, 1.0)
+
+    def __call__(self, x: float, y: float, yaw: float) -> bool:
+        fx = (x - self.ox) * self.inv + 0.5
+        fy = (y - self.oy) * self.inv + 0.5
+        if fx < 0.0 or fy < 0.0:
+            return False
+        j, i = int(fx), int(fy)
+        if i >= self.h or j >= self.w:
+            return False
+        need = self.radius
+        if self.inflate > 0.0 and len(self.anchors):
+            d = min(math.hypot(x - ax, y - ay) for ax, ay in self.anchors)
+            need = float(self._need(d))
+        c0 = self.sdf_rows[i][j]
+        if c0 <= need:
+            return False
+        rows = self.height_rows
+        if rows is not None and c0 <= self.far_enough:
+            c, s = math.cos(yaw), math.sin(yaw)
+            ox, oy, inv, h, w = self.ox, self.oy, self.inv, self.h, self.w
+            for px, py, pz in CARRY_POINTS:
+                gj = int((x + c * px - s * py - ox) * inv + 0.5)
+                gi = int((y + s * px + c * py - oy) * inv + 0.5)
+                if gi < 0 or gj < 0 or gi >= h or gj >= w or rows[gi][gj] > pz - CARRY_MARGIN:
+                    return False
+        return True
+
+    def motion(self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float) -> bool:
+        """Whether the straight SE(2) motion (heading the short way round) is valid every ``step`` m.
+
+        The states are those of OMPL's discrete motion validator (the end state
+        included, the start assumed valid); the number of states also covers the sweep
+        of the protruding gripper link when the heading turns. Pure Python for short
+        motions (numpy's call overhead dominates there), :meth:`many` for long ones.
+        """
+        dx, dy = x2 - x1, y2 - y1
+        da = math.atan2(math.sin(a2 - a1), math.cos(a2 - a1))
+        n = max(1, int(math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step)))
+        if n > 64:
+            f = np.arange(1, n + 1) / n
+            return self.many(x1 + f * dx, y1 + f * dy, a1 + f * da)
+        rows, ox, oy, inv, h, w = self.sdf_rows, self.ox, self.oy, self.inv, self.h, self.w
+        radius, inflate = self.radius, self.inflate
+        anchor_pts = self.anchor_pts
+        inflating = inflate > 0.0 and bool(anchor_pts)
+        carry = self.height_rows is not None
+        far = self.far_enough
+        close: list[float] = []
+        for k in range(n, 0, -1):
+            f = k / n
+            x = x1 + f * dx
+            y = y1 + f * dy
+            fx = (x - ox) * inv + 0.5
+            fy = (y - oy) * inv + 0.5
+            if fx < 0.0 or fy < 0.0:
+                return False
+            j, i = int(fx), int(fy)
+            if i >= h or j >= w:
+                return False
+            c0 = rows[i][j]
+            need = radius
+            if inflating:
+                d2 = min((x - ax) * (x - ax) + (y - ay) * (y - ay) for ax, ay in anchor_pts)
+                if d2 > 0.36:
+                    need = radius + inflate * min((math.sqrt(d2) - 0.6) / 0.6, 1.0)
+            if c0 <= need:
+                return False
+            if carry and c0 <= far:
+                close.append(f)
+        return all(self(x1 + f * dx, y1 + f * dy, a1 + f * da) for f in close)
+
+    def many(self, x: np.ndarray, y: np.ndarray, yaw: np.ndarray) -> bool:
+        """Whether every pose (x[i], y[i], yaw[i]) is valid (the same test, vectorised)."""
+        fx = (x - self.ox) * self.inv + 0.5
+        fy = (y - self.oy) * self.inv + 0.5
+        if fx.min() < 0.0 or fy.min() < 0.0:
+            return False
+        j, i = fx.astype(np.int64), fy.astype(np.int64)
+        if i.max() >= self.h or j.max() >= self.w:
+            return False
+        c0 = self.sdf[i, j]
+        need = self.radius
+        if self.inflate > 0.0 and len(self.anchors):
+            d = np.min(np.hypot(x[:, None] - self.anchors[:, 0], y[:, None] - self.anchors[:, 1]), axis=1)
+            need = self._need(d)
+        if not bool(np.all(c0 > need)):
+            return False
+        if self.heights is not None:
+            close = c0 <= self.far_enough
+            if close.any():
+                xs, ys, yw = x[close], y[close], yaw[close]
+                c, s = np.cos(yw)[:, None], np.sin(yw)[:, None]
+                px, py, pz = self.points[:, 0], self.points[:, 1], self.points[:, 2]
+                gj = np.floor((xs[:, None] + c * px - s * py - self.ox) * self.inv + 0.5).astype(np.int64)
+                gi = np.floor((ys[:, None] + s * px + c * py - self.oy) * self.inv + 0.5).astype(np.int64)
+                if gi.min() < 0 or gj.min() < 0 or gi.max() >= self.h or gj.max() >= self.w:
+                    return False
+                if bool(np.any(self.heights[gi, gj] > pz - CARRY_MARGIN)):
+                    return False
+        return True
+
+
+def make_base_validity(ws: PlanningWorkspace, **kwargs) -> BaseValidity:
+    """A :class:`BaseValidity` (keyword arguments as its constructor's)."""
+    return BaseValidity(ws, **kwargs)
+
+
+def make_arm_validity(
+    ws: PlanningWorkspace,
+    base: Sequence[float],
+    *,
+    gripper: float,
+    exempt: frozenset[str],
+    carrying: bool,
+    margin: float = 0.0,
+    anchors: Sequence[np.ndarray] = (),
+) -> Callable[[Sequence[float]], bool]:
+    """``valid(arm)`` for arm angles (5,) with the base held at ``base`` (3,), checked in pybullet.
+
+    With ``margin = 0`` the verdict is that of ``PhysicsWorld.in_collision(q,
+    ignore=exempt)`` (tests compare the two on random configurations), computed ~8x
+    faster: only the arm joints move between queries, the still base and mast are
+    checked once, and pybullet's own broadphase (``getOverlappingObjects`` on the moving
+    links' bounding boxes) picks the bodies that get an exact ``getClosestPoints`` query.
+
+    Args:
+        margin: Clearance (m) demanded from the arm links, except within
+            :data:`ANCHOR_RADIUS` (rad) of an ``anchors`` configuration: motions then
+            keep a little room between their checked states, while a goal pose may
+            touch what it must (a grasp next to the table top).
+        anchors: (5,) arm configurations near which only contact counts.
+
+    ``valid.exact(arm)`` applies the test without the margin.
+    """
+    ph = ws.ctx.physics
+    robot, client = ph.robot, ph.client
+    names = ph.body_names
+    ignore = set(exempt)
+    q = [float(base[0]), float(base[1]), float(base[2]), *STOW_ARM, float(gripper)]
+    ph.set_configuration(q)
+    token = object()
+    ws.pb_owner = token
+    near = [b for b, n in names.items() if n not in ignore and n not in ws.far_bodies(base)]
+    fixed_hit = any(
+        pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
+        for b in near for link in ws.fixed_links
+    )
+    heights = ws.masked_height(exempt) if carrying else None
+    grid = ws.grid
+    reset, closest, aabb, overlap = pb.resetJointStatesMultiDof, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
+    arm_joints = list(ws.joint_indices[3:8])
+    moving = ws.moving_links
+    gripper_link = ws.joint_indices[-1]
+    skip = ignore | {None}
+    body_boxes = {bid: ws.aabbs[n] for bid, n in names.items()}
+    anchor_list = [tuple(float(v) for v in a) for a in anchors]
+
+    def valid(arm: Sequence[float], exact: bool = False) -> bool:
+        if fixed_hit:
+            return False
+        m = 0.0 if exact else margin
+        if m > 0.0:
+            r = ANCHOR_RADIUS
+            for a in anchor_list:
+                if (-r < a[0] - arm[0] < r and -r < a[1] - arm[1] < r and -r < a[2] - arm[2] < r
+                        and -r < a[3] - arm[3] < r and -r < a[4] - arm[4] < r):
+                    m = 0.0
+                    break
+        if ws.pb_owner is not token:  # someone else moved the robot: put the base back
+            ph.set_configuration(q)
+            ws.pb_owner = token
+        reset(robot, arm_joints, [[arm[0]], [arm[1]], [arm[2]], [arm[3]], [arm[4]]], physicsClientId=client)
+        boxes = [aabb(robot, link, physicsClientId=client) for link in moving]
+        e = 0.01 + m
+        lows, highs = zip(*boxes, strict=True)
+        xs, ys, zs = zip(*lows, strict=True)
+        lo = [min(xs) - e, min(ys) - e, min(zs) - e]
+        xs, ys, zs = zip(*highs, strict=True)
+        hi = [max(xs) + e, max(ys) + e, max(zs) + e]
+        hits = overlap(lo, hi, physicsClientId=client) or ()
+        seen = set()
+        for body, _ in hits:
+            if body == robot or body in seen or names.get(body) in skip:
+                continue
+            seen.add(body)
+            # Exact query per moving link whose box reaches the body's box (usually one).
+            blo, bhi = body_boxes[body]
+            for link, (a, b) in zip(moving, boxes, strict=True):
+                if (a[0] - e <= bhi[0] and b[0] + e >= blo[0] and a[1] - e <= bhi[1] and b[1] + e >= blo[1]
+                        and a[2] - e <= bhi[2] and b[2] + e >= blo[2]
+                        and closest(robot, body, m, linkIndexA=link, physicsClientId=client)):
+                    return False
+        if heights is not None:
+            g = pb.getLinkState(robot, gripper_link, computeForwardKinematics=True, physicsClientId=client)[4]
+            idx = _grid_index(grid, float(g[0]), float(g[1]))
+            if idx is None or heights[idx] > g[2] + GRIPPER_HEIGHT_TOLERANCE:
+                return False
+        return True
+
+    valid.exact = lambda arm: valid(arm, True)  # type: ignore[attr-defined]
+    return valid
+
+
+def body_aabbs(ws: PlanningWorkspace) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Axis-aligned bounding boxes of every scene body in pybullet, by name."""
+    ph = ws.ctx.physics
+    out = {}
+    for bid, name in ph.body_names.items():
+        lo, hi = pb.getAABB(bid, physicsClientId=ph.client)
+        out[name] = (np.asarray(lo), np.asarray(hi))
+    return out

@@ -1,0 +1,234 @@
+"""From a symbolic action to where a segment may end: base goal poses and arm goal poses.
+
+* NAVIGATE(o): the collision-free ``approach_poses`` around o's footprint, facing o's
+  centre - or, if the next action acts on o's furniture from there, facing that
+  action's interaction point (the dataset's goal convention, ``data/annotation.py``)
+  and restricted to the poses from which that action can reach.
+* A manipulation: if an arm pose from the current base puts the gripper at the
+  ``interaction_point`` (IK) without collision, the base stays; otherwise the segment
+  first drives to an approach pose of the target from which it can.
+
+Goals the robot cannot get to (another free-space component, or nothing reachable)
+become the *nearest reachable* alternative with ``fallback`` set.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from coactive_torch.planning.collision import exemptions, make_arm_validity, make_base_validity
+from coactive_torch.planning.ik import IK_TOLERANCE
+from coactive_torch.planning.reach import ReachOption
+from coactive_torch.planning.workspace import PlanningWorkspace
+from coactive_torch.world.domain import MANIPULATION, Action, SymbolicState
+from coactive_torch.world.interaction import approach_poses, interaction_point
+from coactive_torch.world.robot import ARM, BASE, CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM
+from coactive_torch.world.stops import POUR_ROLL
+
+POUR_ANGLE = POUR_ROLL + 0.6
+"""Wrist roll (rad) at a POUR stop (``world.stops`` reads |roll| > POUR_ROLL as pouring)."""
+
+
+@dataclass(frozen=True)
+class GoalOption:
+    """One way to end the segment.
+
+    Attributes:
+        base: (3,) base pose at the stop.
+        face: Side of the target it stands at (``here`` = stays where it was).
+        arms: Collision-free arm poses (5,) reaching the goal from ``base`` (manipulation), best first.
+        reached: Whether this option attains the goal (else it is the nearest reachable substitute).
+    """
+
+    base: np.ndarray
+    face: str
+    arms: tuple[np.ndarray, ...]
+    reached: bool
+
+
+@dataclass(frozen=True)
+class SegmentGoal:
+    """Everything candidate generation needs to know about one action.
+
+    Attributes:
+        action: The action.
+        stay: Manipulation from the current base (no base motion).
+        options: Goal options, in a θ-independent order.
+        focus: (3,) point the final pose serves (NAVIGATE followed by a reach from there), or None.
+        target_point: (3,) interaction point (manipulation) or the object's centre (NAVIGATE).
+        exempt: Bodies the robot may touch during this action (see ``collision.exemptions``).
+        holding: Whether the gripper holds something during the segment's motion.
+        held: Id of the held object (or None).
+        grip_travel: Gripper opening while moving.
+        grip_final: Gripper opening at the stop.
+        pour: Roll the wrist at the stop.
+        fallback: No option attains the goal.
+        reason: Why, if ``fallback``.
+    """
+
+    action: Action
+    stay: bool
+    options: tuple[GoalOption, ...]
+    focus: np.ndarray | None
+    target_point: np.ndarray
+    exempt: frozenset[str]
+    holding: bool
+    held: str | None
+    grip_travel: float
+    grip_final: float
+    pour: bool
+    fallback: bool
+    reason: str | None = None
+
+    @property
+    def travel_arm(self) -> np.ndarray:
+        """(5,) arm posture while the base moves: carry if holding, else stowed."""
+        return np.asarray(CARRY_ARM if self.holding else STOW_ARM, dtype=float)
+
+
+def _facing(xy: np.ndarray, point: np.ndarray) -> float:
+    return math.atan2(float(point[1] - xy[1]), float(point[0] - xy[0]))
+
+
+def next_focus(ws: PlanningWorkspace, state: SymbolicState, action: Action, nxt: Action | None) -> np.ndarray | None:
+    """The interaction point of ``nxt`` if it will be performed from where ``action`` stops."""
+    if action.name != "NAVIGATE" or nxt is None or nxt.name not in MANIPULATION:
+        return None
+    after = ws.ctx.domain.apply(state, action)
+    if not all(ws.scene.has(o) for o in nxt.objects) or not ws.ctx.domain.near(after, nxt.target):
+        return None
+    return interaction_point(ws.scene, nxt)
+
+
+def resolve_goal(
+    ws: PlanningWorkspace,
+    action: Action,
+    state: SymbolicState,
+    start: np.ndarray,
+    *,
+    next_action: Action | None = None,
+) -> SegmentGoal:
+    """The goal options of ``action`` performed from configuration ``start`` (9,) in ``state``.
+
+    Raises:
+        ValueError: if the action names an object the scene lacks.
+    """
+    scene = ws.scene
+    for o in action.objects:
+        if not scene.has(o):
+            raise ValueError(f"scene {scene.id!r} has no object {o!r} (action {action})")
+    holding = state.holding is not None
+    exempt = exemptions(scene, state, action)
+    grip = GRIPPER_CLOSED if holding else GRIPPER_OPEN
+    final = {"PICK": GRIPPER_CLOSED, "PLACE": GRIPPER_OPEN}.get(action.name, grip)
+    common = dict(action=action, exempt=exempt, holding=holding, held=state.holding, grip_travel=grip, grip_final=final, pour=action.name == "POUR")
+    if action.name == "NAVIGATE":
+        return _navigate_goal(ws, action, state, start, next_action, holding, common)
+    return _reach_goal(ws, action, state, start, holding, common)
+
+
+def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOption], held: str | None) -> tuple[list[GoalOption], int]:
+    """Options in the start's free-space component whose pose is valid; and that component.
+
+    While carrying, the carry posture at the pose is also checked in pybullet directly:
+    the grid test of the protruding gripper link is exact only to a cell.
+    """
+    carry_exempt = frozenset({held}) if held else frozenset()
+    valid = make_base_validity(ws, carrying=held is not None, exempt=carry_exempt)
+    label = ws.component_at(float(start[0]), float(start[1]))
+    if label == 0:  # the start itself is not free: use the component it escapes into
+        esc = ws.nearest_in_component_any(start[:2])
+        label = ws.component_at(float(esc[0]), float(esc[1])) if esc is not None else 0
+    ok = []
+    for o in options:
+        if not valid(*map(float, o.base)) or ws.component_at(float(o.base[0]), float(o.base[1])) != label:
+            continue
+        if held is not None:
+            q = np.concatenate([o.base, CARRY_ARM, [GRIPPER_CLOSED]])
+            if ws.ctx.physics.in_collision(q, ignore=carry_exempt):
+                continue
+            ws.pb_owner = None
+        ok.append(o)
+    return ok, label
+
+
+def _fallback_option(ws: PlanningWorkspace, label: int, near: np.ndarray, face_point: np.ndarray, arms=()) -> GoalOption | None:
+    xy = ws.nearest_in_component(label, near) if label else None
+    if xy is None:
+        return None
+    return GoalOption(np.array([xy[0], xy[1], _facing(xy, face_point)]), "nearest", tuple(arms), False)
+
+
+def _navigate_goal(ws, action, state, start, next_action, holding, common) -> SegmentGoal:
+    scene = ws.scene
+    obj = scene.object(action.args[0])
+    focus = next_focus(ws, state, action, next_action)
+    poses = approach_poses(scene, obj, ws.grid, focus=focus)
+    options = [GoalOption(np.asarray(p.pose, dtype=float), p.face, (), True) for p in poses]
+    if focus is not None:
+        # Keep the poses from which the next action can reach (the reach table has them).
+        after = ws.ctx.domain.apply(state, action)
+        nx_exempt = exemptions(scene, after, next_action)
+        prefer = np.asarray(CARRY_ARM if holding else STOW_ARM)
+        good = {tuple(np.round(o.base, 3)) for o in ws.reach.options(next_action)
+                if _arm_options(ws, o, nx_exempt, prefer, after.holding)}
+        reach_ok = [o for o in options if tuple(np.round(o.base, 3)) in good]
+        options = reach_ok or options
+    target_point = np.array([*obj.xy, obj.center[2]])
+    ok, label = _reachable(ws, start, options, state.holding)
+    if ok:
+        return SegmentGoal(stay=False, options=tuple(ok), focus=focus, target_point=target_point, fallback=False, **common)
+    face_point = focus if focus is not None else target_point
+    near = options[0].base[:2] if options else obj.xy
+    fb = _fallback_option(ws, label, near, face_point)
+    why = "no collision-free place to stand near it" if not options else "every place to stand near it is unreachable from the start"
+    return SegmentGoal(stay=False, options=(fb,) if fb else (), focus=focus, target_point=target_point, fallback=True,
+                       reason=f"{action}: {why}", **common)
+
+
+def _arm_options(ws, opt: ReachOption, exempt, prefer, held: str | None, reached_only: bool = True) -> tuple[np.ndarray, ...]:
+    """Collision-free arm poses of ``opt`` (the table's contacts; while holding, also the held-object check)."""
+    tol = IK_TOLERANCE if reached_only else float("inf")
+    arms = [s.arm for s in opt.arms(exempt, prefer=prefer, tolerance=tol)]
+    if held is not None and arms:
+        valid = make_arm_validity(ws, opt.base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
+        arms = [a for a in arms if valid(a)]
+    return tuple(arms)
+
+
+def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
+    scene = ws.scene
+    ip = interaction_point(scene, action)
+    exempt = common["exempt"]
+    base0 = np.asarray(start[BASE], dtype=float)
+    arm0 = np.asarray(start[ARM], dtype=float)
+    here = ws.reach.from_base(base0, action)
+    held = state.holding
+    arms = _arm_options(ws, here, exempt, arm0, held)
+    if arms:
+        opt = GoalOption(base0, here.face, arms, True)
+        return SegmentGoal(stay=True, options=(opt,), focus=None, target_point=ip, fallback=False, **common)
+    prefer = np.asarray(CARRY_ARM if holding else STOW_ARM)
+    table = ws.reach.options(action)
+    options = [GoalOption(o.base, o.face, _arm_options(ws, o, exempt, prefer, held), True) for o in table]
+    reach_ok = [o for o in options if o.arms]
+    ok, label = _reachable(ws, start, reach_ok, state.holding)
+    if ok:
+        return SegmentGoal(stay=False, options=tuple(ok), focus=None, target_point=ip, fallback=False, **common)
+    # Nothing attains the goal: take the most accurate collision-free reach we can get to.
+    cands = [(o, _arm_options(ws, o, exempt, prefer, held, reached_only=False)) for o in table]
+    cands = [GoalOption(o.base, o.face, a, False) for o, a in sorted(cands, key=lambda c: c[0].error) if a]
+    approx, _ = _reachable(ws, start, cands, state.holding)
+    here_any = _arm_options(ws, here, exempt, arm0, held, reached_only=False)
+    why = "the gripper cannot reach the interaction point from any reachable place to stand"
+    if approx:
+        return SegmentGoal(stay=False, options=(approx[0],), focus=None, target_point=ip, fallback=True, reason=f"{action}: {why}", **common)
+    if here_any:
+        opt = GoalOption(base0, "here", here_any[:1], False)
+        return SegmentGoal(stay=True, options=(opt,), focus=None, target_point=ip, fallback=True, reason=f"{action}: {why}", **common)
+    fb = _fallback_option(ws, label, ip[:2], ip)
+    return SegmentGoal(stay=False, options=(fb,) if fb else (), focus=None, target_point=ip, fallback=True,
+                       reason=f"{action}: {why}", **common)

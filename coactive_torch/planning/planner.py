@@ -1,0 +1,265 @@
+"""The PlanIt-style trajectory planner: OMPL candidates ranked by a learned cost θ_plan·ψ.
+
+For each action of a sequence (in order, each starting where the previous chosen
+segment ended) the planner resolves goal options (:mod:`.goals`), gets diverse
+candidate segments from OMPL (:mod:`.candidates`; cached, θ-independent), computes
+their features ψ (:mod:`.features`; cached with them) and ranks them by
+C = θ·ψ (:class:`~.cost.PlanCost`). Re-ranking under new weights is a matrix product
+over cached features (PlanIt, Jain et al. ISRR 2015; IJRR 2015).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+import torch
+from torch import nn
+
+from coactive_torch.planning.candidates import CandidateInfo, CandidateSet, generate_candidates
+from coactive_torch.planning.config import PlannerConfig
+from coactive_torch.planning.cost import PlanCost
+from coactive_torch.planning.features import (
+    FEATURE_NAMES,
+    segment_features,
+    trajectory_segment_features,
+)
+from coactive_torch.planning.goals import SegmentGoal, resolve_goal
+from coactive_torch.planning.refine import refine_segment
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.domain import Action, SymbolicState
+from coactive_torch.world.robot import GRIPPER_OPEN, N_DOF, STOW_ARM
+
+UNREACHED_PENALTY = 1e6
+"""Ranking offset that puts candidates missing their goal after every one that attains it."""
+
+
+@dataclass(frozen=True)
+class SegmentPlan:
+    """The planned candidates of one action, best first.
+
+    Attributes:
+        action: The action.
+        candidates: (K, T_seg, 9) top-k candidates, ranked.
+        features: (K, F) their features.
+        costs: (K,) their costs θ·ψ.
+        chosen: Index of the candidate the trajectory uses (0: the best that attains the goal).
+        reached: (K,) whether each candidate attains the goal.
+        fallback: No candidate attains the goal; the chosen one goes to the nearest reachable substitute.
+        info: Per-candidate provenance (planner, goal option, seed).
+        goal: The resolved goal (options, focus, exemptions).
+        generated: Number of candidates generated before the top-k cut.
+        pool: Every generated candidate with its features, unranked (θ-independent and
+            shared with the cache: do not modify). For mapping a correction onto the
+            planner's own outputs beyond the top-k.
+    """
+
+    action: Action
+    candidates: torch.Tensor
+    features: torch.Tensor
+    costs: torch.Tensor
+    chosen: int
+    reached: torch.Tensor
+    fallback: bool
+    info: tuple[CandidateInfo, ...]
+    goal: SegmentGoal
+    generated: int
+    pool: CandidateSet | None = None
+
+    @property
+    def best(self) -> torch.Tensor:
+        """(T_seg, 9) the chosen candidate."""
+        return self.candidates[self.chosen]
+
+    @property
+    def margin(self) -> float:
+        """Cost gap between the two best candidates (inf with one candidate)."""
+        return float(self.costs[1] - self.costs[0]) if len(self.costs) > 1 else math.inf
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """A planned instruction.
+
+    Attributes:
+        sequence: The actions.
+        segments: One :class:`SegmentPlan` per action.
+        trajectory: The chosen segments joined (segment i ends at keyframe i).
+        start: (9,) start configuration.
+        time_ms: Wall time of :meth:`TrajectoryPlanner.plan`.
+    """
+
+    sequence: tuple[Action, ...]
+    segments: tuple[SegmentPlan, ...]
+    trajectory: Trajectory
+    start: torch.Tensor
+    time_ms: float
+
+    @property
+    def reached(self) -> bool:
+        """Every chosen segment attains its goal."""
+        return all(bool(s.reached[s.chosen]) for s in self.segments)
+
+    @property
+    def fallback(self) -> bool:
+        """Some segment fell back to a nearest reachable substitute."""
+        return any(s.fallback for s in self.segments)
+
+    @property
+    def cost(self) -> float:
+        """Total cost of the chosen segments."""
+        return float(sum(float(s.costs[s.chosen]) for s in self.segments))
+
+    @property
+    def margin(self) -> float:
+        """Smallest per-segment cost margin (inf if none)."""
+        return min((s.margin for s in self.segments), default=math.inf)
+
+
+def _state_key(state: SymbolicState) -> tuple:
+    return (state.at, state.holding, state.open, state.on, frozenset(state.location.items()))
+
+
+class TrajectoryPlanner(nn.Module):
+    """OMPL candidates + learned linear cost (θ_plan in :attr:`cost`).
+
+    Args:
+        cost: The cost module (default: the engineering default of :class:`PlanCost`).
+        config: Candidate generation settings.
+    """
+
+    def __init__(self, cost: PlanCost | None = None, *, config: PlannerConfig | None = None) -> None:
+        super().__init__()
+        self.cost = cost if cost is not None else PlanCost()
+        self.config = config or PlannerConfig()
+
+    feature_names = FEATURE_NAMES
+
+    # ------------------------------------------------------------ candidates
+    def candidates(
+        self, ws: PlanningWorkspace, action: Action, state: SymbolicState, start: np.ndarray,
+        next_action: Action | None, prev_exempt: frozenset[str],
+    ) -> CandidateSet:
+        """Candidate set (with features) of one action; cached per (action, start, symbolic state)."""
+        cfg = self.config
+        key = (
+            cfg.generation_key(), str(action), str(next_action) if action.name == "NAVIGATE" else None,
+            tuple(np.round(start, 3)), _state_key(state), prev_exempt,
+        )
+        hit = ws.cache_get(key)
+        if hit is not None:
+            return hit
+        goal = resolve_goal(ws, action, state, start, next_action=next_action)
+        cs = generate_candidates(ws, goal, start, prev_exempt=prev_exempt, cfg=cfg)
+        with torch.no_grad():
+            focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=cs.q.dtype)
+            cs.features = segment_features(cs.q, ws.tensors(cs.q.dtype), focus=focus)
+        ws.cache_put(key, cs)
+        return cs
+
+    def rank(self, cs: CandidateSet, k: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """(top-k indices into ``cs`` in rank order, all costs) under the current θ."""
+        with torch.no_grad():
+            costs = self.cost(cs.features)
+            key = costs.double() + UNREACHED_PENALTY * (~cs.reached).double()
+            order = torch.argsort(key, stable=True)
+        return order[:k], costs
+
+    # ------------------------------------------------------------------ plan
+    def plan(self, sequence: Sequence[Action], ctx: SceneContext, *, start: torch.Tensor | None = None,
+             k: int | None = None) -> PlanResult:
+        """Plan a trajectory for ``sequence`` in ``ctx``'s scene.
+
+        Args:
+            sequence: The actions (domain-completed; an empty sequence is legal).
+            ctx: The scene context.
+            start: (9,) start configuration (default: stowed at the scene's robot start).
+            k: Candidates returned per segment (default ``config.k``).
+
+        Raises:
+            ValueError: if an action names an object the scene lacks, or ``start`` is malformed.
+        """
+        t0 = time.perf_counter()
+        ws = workspace_for(ctx)
+        k = int(k or self.config.k)
+        if start is None:
+            q0 = torch.tensor([*ctx.scene.robot_start, *STOW_ARM, GRIPPER_OPEN], dtype=torch.float64)
+        else:
+            q0 = torch.as_tensor(start, dtype=torch.float64).reshape(-1)
+            if q0.shape != (N_DOF,) or not torch.isfinite(q0).all():
+                raise ValueError(f"start must be a finite ({N_DOF},) configuration, got {tuple(q0.shape)}")
+        sequence = tuple(sequence)
+        if not sequence:
+            traj = Trajectory(q0[None].float(), (0,))
+            return PlanResult((), (), traj, q0.float(), (time.perf_counter() - t0) * 1e3)
+        state = SymbolicState.initial(ctx.scene)
+        prev_exempt: frozenset[str] = frozenset()
+        q = q0.numpy()
+        plans: list[SegmentPlan] = []
+        for i, action in enumerate(sequence):
+            nxt = sequence[i + 1] if i + 1 < len(sequence) else None
+            cs = self.candidates(ws, action, state, q, nxt, prev_exempt)
+            top, costs = self.rank(cs, k)
+            cand = cs.q[top].clone()
+            cand[:, 0] = torch.as_tensor(q, dtype=cand.dtype)  # exact start (the cache key is rounded)
+            reached = cs.reached[top]
+            plans.append(SegmentPlan(
+                action=action, candidates=cand, features=cs.features[top], costs=costs[top], chosen=0,
+                reached=reached, fallback=not bool(cs.reached.any()), info=tuple(cs.info[int(j)] for j in top),
+                goal=cs.goal, generated=len(cs), pool=cs,
+            ))
+            q = cand[0, -1].double().numpy()
+            state = ctx.domain.apply(state, action)
+            prev_exempt = cs.goal.exempt
+        traj = Trajectory.from_segments([p.best for p in plans])
+        return PlanResult(sequence, tuple(plans), traj, q0.float(), (time.perf_counter() - t0) * 1e3)
+
+    def refine(self, result: PlanResult, ctx: SceneContext, *, iterations: int = 10, step: float = 0.05) -> PlanResult:
+        """``result`` with each chosen segment polished by gradient steps on the cost (see :mod:`.refine`).
+
+        Only base-phase waypoints move; every step keeps them collision-free on the grid.
+        The stops, the arm and the candidate lists are unchanged; the refined chosen
+        candidate replaces the chosen one and its features/cost are recomputed.
+        """
+        ws = workspace_for(ctx)
+        state = SymbolicState.initial(ctx.scene)
+        segments = []
+        for sp in result.segments:
+            focus = None if sp.goal.focus is None else torch.as_tensor(sp.goal.focus)
+            out = refine_segment(ws, sp.best, self.cost, self.config, held=state.holding, focus=focus,
+                                 iterations=iterations, step=step)
+            cand = sp.candidates.clone()
+            cand[sp.chosen] = out.q.to(cand.dtype)
+            feats = sp.features.clone()
+            with torch.no_grad():
+                f = None if focus is None else focus.to(cand.dtype)
+                feats[sp.chosen] = segment_features(cand[sp.chosen], ws.tensors(cand.dtype), focus=f)
+                costs = self.cost(feats)
+            segments.append(replace(sp, candidates=cand, features=feats, costs=costs))
+            state = ctx.domain.apply(state, sp.action)
+        traj = Trajectory.from_segments([p.best for p in segments]) if segments else result.trajectory
+        return replace(result, segments=tuple(segments), trajectory=traj)
+
+    # ---------------------------------------------------------------- utility
+    def segment_features(self, trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
+        """(S, F) features of each segment of any trajectory (differentiable in its ``q``)."""
+        return trajectory_features(trajectory, ctx)
+
+    def features(self, trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
+        """(F,) features of a trajectory: the sum over its segments."""
+        return self.segment_features(trajectory, ctx).sum(0)
+
+    def utility(self, trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
+        """U_plan = −C(τ; θ_plan), a 0-dim tensor differentiable in θ and in ``trajectory.q``."""
+        return -self.cost(self.features(trajectory, ctx))
+
+
+def trajectory_features(trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
+    """(S, F) per-segment features of ``trajectory`` in ``ctx``'s scene (shared with simulated users)."""
+    ws = workspace_for(ctx)
+    return trajectory_segment_features(trajectory, ws.tensors(trajectory.q.dtype))

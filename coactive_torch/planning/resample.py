@@ -1,0 +1,87 @@
+"""Resampling planner paths to a fixed number of waypoints, keeping their vertices.
+
+OMPL returns paths with as many vertices as the problem needed; candidates must batch
+as ``(K, T_seg, 9)``, so each phase of a segment is resampled to a fixed number of
+steps. Vertices are kept (steps are shared out among the edges in proportion to their
+length), so every waypoint lies on the path OMPL validated, and no corner is cut.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+
+def _wrap(a: np.ndarray) -> np.ndarray:
+    return np.arctan2(np.sin(a), np.cos(a))
+
+
+def _diff(states: np.ndarray, angles: Sequence[int]) -> np.ndarray:
+    d = np.diff(states, axis=0)
+    for j in angles:
+        d[:, j] = _wrap(d[:, j])
+    return d
+
+
+def resample_path(
+    states: np.ndarray, steps: int, *, angles: Sequence[int] = (), weights: np.ndarray | None = None
+) -> np.ndarray:
+    """Resample a polyline to ``steps + 1`` points from its first to its last vertex.
+
+    Args:
+        states: (N, D) vertices.
+        steps: Number of steps (the result has ``steps + 1`` rows).
+        angles: Columns that are angles (interpolated the short way round).
+        weights: (D,) per-column weights of the length used to share out the steps.
+
+    Returns:
+        (steps + 1, D). With N - 1 <= steps every vertex is kept; otherwise points are
+        placed uniformly by length along the polyline.
+    """
+    states = np.asarray(states, dtype=float)
+    if len(states) == 1:
+        return np.repeat(states, steps + 1, axis=0)
+    d = _diff(states, angles)
+    w = np.ones(states.shape[1]) if weights is None else np.asarray(weights, dtype=float)
+    seg = np.sqrt(((d * w) ** 2).sum(axis=1))
+    n_edges = len(seg)
+    total = float(seg.sum())
+    if total <= 1e-12:
+        return np.repeat(states[:1], steps + 1, axis=0)
+    if n_edges <= steps:
+        # Largest-remainder allocation, at least one step per non-empty edge.
+        share = seg / total * steps
+        alloc = np.maximum(np.floor(share).astype(int), (seg > 1e-12).astype(int))
+        while alloc.sum() > steps:
+            i = int(np.argmax(np.where(alloc > 1, alloc - share, -np.inf)))
+            alloc[i] -= 1
+        while alloc.sum() < steps:
+            i = int(np.argmax(share - alloc))
+            alloc[i] += 1
+        pts = [states[:1]]
+        for e in range(n_edges):
+            if alloc[e] == 0:
+                continue
+            f = (np.arange(1, alloc[e] + 1) / alloc[e])[:, None]
+            pts.append(states[e] + f * d[e])
+        out = np.concatenate(pts, axis=0)
+    else:
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        s = np.linspace(0.0, total, steps + 1)
+        e = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, n_edges - 1)
+        f = ((s - cum[e]) / np.maximum(seg[e], 1e-12))[:, None]
+        out = states[e] + f * d[e]
+        out[-1] = states[-1]
+    for j in angles:
+        out[:, j] = _wrap(out[:, j])
+    return out
+
+
+def interpolate_yaw(xy: np.ndarray, yaw0: float, yaw1: float) -> np.ndarray:
+    """Heading along a path (T, 2) turning from ``yaw0`` to ``yaw1`` in proportion to distance."""
+    seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    f = cum / cum[-1] if cum[-1] > 1e-9 else np.linspace(0.0, 1.0, len(xy))
+    dyaw = float(_wrap(np.asarray(yaw1 - yaw0)))
+    return _wrap(yaw0 + f * dyaw)

@@ -1,0 +1,266 @@
+"""Everything the planner derives from one scene once and reuses for every query.
+
+A :class:`PlanningWorkspace` sits beside a :class:`~coactive_torch.world.context.SceneContext`
+(one per context, see :func:`workspace_for`) and holds: free-space components of the
+grid (to tell unreachable goals apart before any OMPL solve), height maps for the
+carry check, bounding boxes for pybullet query filtering, the batched IK
+:class:`~.reach.ReachTable`, the torch :class:`~.scene_tensors.SceneTensors`, and the
+caches of arm paths and candidate sets (which never depend on θ_plan).
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from collections import OrderedDict
+from functools import cached_property
+
+import numpy as np
+import pybullet as pb
+import torch
+from scipy import ndimage
+
+from coactive_torch.planning.collision import ARM_REACH_RADIUS, body_aabbs
+from coactive_torch.planning.reach import ReachTable
+from coactive_torch.planning.scene_tensors import SceneTensors
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.domain import Action
+from coactive_torch.world.occupancy import OccupancyGrid
+from coactive_torch.world.robot import (
+    CHAIN_DOF,
+    FOOTPRINT_RADIUS,
+    Q_NAMES,
+    RobotModel,
+    default_robot,
+)
+
+CANDIDATE_CACHE_SIZE = 2048
+"""Candidate sets kept per scene (least recently used dropped first)."""
+
+
+class PlanningWorkspace:
+    """Per-scene precomputation and caches for planning.
+
+    Args:
+        ctx: The scene context (its pybullet world is used; the planner casts its own grid from it).
+        robot: Kinematics (float32 default robot unless given).
+    """
+
+    def __init__(self, ctx: SceneContext, robot: RobotModel | None = None) -> None:
+        self.ctx = ctx
+        self.scene = ctx.scene
+        self.robot = robot or default_robot()
+        self.reach = ReachTable(self)
+        self.arm_paths: dict[tuple, object] = {}
+        self.candidates: OrderedDict[tuple, object] = OrderedDict()
+        self._heights: dict = {}
+        self._far: dict[tuple, frozenset[str]] = {}
+        self._tensors: dict[torch.dtype, SceneTensors] = {}
+        self.pb_owner: object | None = None
+        """The arm checker that last positioned the pybullet robot (see ``collision.make_arm_validity``)."""
+
+    # ------------------------------------------------------------------ grid
+    @cached_property
+    def grid(self) -> OccupancyGrid:
+        """The occupancy grid the planner uses, cast from the scene's pybullet world.
+
+        Built like ``SceneContext.grid`` (``OccupancyGrid.from_world``) but with the rays
+        starting above the tallest body: ``PhysicsWorld.ray_down`` starts them at 2.3 m,
+        inside the 2.4 m walls, and a ray that starts inside a box does not hit it, so
+        interior walls are missing from ``ctx.grid``.
+        """
+        ph = self.ctx.physics
+        top = max((float(pb.getAABB(b, physicsClientId=ph.client)[1][2]) for b in ph.body_names), default=2.0)
+        z_top = max(top + 0.1, 2.3)
+
+        class _Rays:
+            scene = self.scene
+
+            @staticmethod
+            def ray_down(xy):
+                return ph.ray_down(xy, z_top=z_top)
+
+        return OccupancyGrid.from_world(_Rays(), resolution=self.ctx.grid_resolution)
+
+    @cached_property
+    def components(self) -> np.ndarray:
+        """(H, W) 4-connected component label of every cell the footprint fits in (0 = none)."""
+        labels, _ = ndimage.label(self.grid.sdf > FOOTPRINT_RADIUS)
+        return labels
+
+    def component_at(self, x: float, y: float) -> int:
+        """Component label of the cell at (x, y) (0 if the footprint does not fit there)."""
+        g = self.grid
+        i = int(round((y - g.origin[1]) / g.resolution))
+        j = int(round((x - g.origin[0]) / g.resolution))
+        if 0 <= i < g.shape[0] and 0 <= j < g.shape[1]:
+            return int(self.components[i, j])
+        return 0
+
+    def nearest_in_component(self, label: int, xy: np.ndarray) -> np.ndarray | None:
+        """The free cell centre (2,) of component ``label`` nearest to ``xy``, well inside free space.
+
+        Cells with a little more clearance than the footprint are preferred so the
+        returned point is robustly valid; falls back to any cell of the component.
+        """
+        g = self.grid
+        mask = self.components == label
+        for extra in (0.05, 0.0):
+            cells = np.argwhere(mask & (g.sdf > FOOTPRINT_RADIUS + extra))
+            if len(cells):
+                pts = np.column_stack([g.origin[0] + cells[:, 1] * g.resolution, g.origin[1] + cells[:, 0] * g.resolution])
+                return pts[int(np.argmin(np.linalg.norm(pts - np.asarray(xy)[:2], axis=1)))]
+        return None
+
+    def nearest_in_component_any(self, xy: np.ndarray) -> np.ndarray | None:
+        """The free cell centre (2,) nearest to ``xy`` in any component (an escape for a blocked start)."""
+        g = self.grid
+        for extra in (0.05, 0.0):
+            cells = np.argwhere((self.components > 0) & (g.sdf > FOOTPRINT_RADIUS + extra))
+            if len(cells):
+                pts = np.column_stack([g.origin[0] + cells[:, 1] * g.resolution, g.origin[1] + cells[:, 0] * g.resolution])
+                return pts[int(np.argmin(np.linalg.norm(pts - np.asarray(xy)[:2], axis=1)))]
+        return None
+
+    @cached_property
+    def sdf_rows(self) -> list[list[float]]:
+        """The grid SDF as nested lists (row = y index) for fast scalar lookups."""
+        return self.grid.sdf.tolist()
+
+    def height_rows(self, exempt: frozenset[str]) -> list[list[float]]:
+        """:meth:`masked_height` as nested lists."""
+        key = ("rows", exempt)
+        if key not in self._heights:
+            self._heights[key] = self.masked_height(exempt).tolist()
+        return self._heights[key]
+
+    def masked_height(self, exempt: frozenset[str]) -> np.ndarray:
+        """(H, W) surface heights with the cells whose top body is exempt set to 0."""
+        if exempt not in self._heights:
+            g = self.grid
+            h = g.height.copy()
+            ids = [bid for bid, name in self.ctx.physics.body_names.items() if name in exempt]
+            if ids:
+                h[np.isin(g.body, ids)] = 0.0
+            # Outside the room nothing may be passed over.
+            h[g.body < 0] = np.where(g.occupied[g.body < 0], np.inf, 0.0)
+            self._heights[exempt] = h
+        return self._heights[exempt]
+
+    # --------------------------------------------------------------- pybullet
+    @cached_property
+    def aabbs(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """pybullet bounding boxes of the scene bodies."""
+        return body_aabbs(self)
+
+    @cached_property
+    def joint_indices(self) -> tuple[int, ...]:
+        """pybullet joint indices of ``Q_NAMES[:8]`` followed by the ``gripper_frame`` link index."""
+        ph = self.ctx.physics
+        by_name, links = {}, {}
+        for j in range(pb.getNumJoints(ph.robot, physicsClientId=ph.client)):
+            info = pb.getJointInfo(ph.robot, j, physicsClientId=ph.client)
+            by_name[info[1].decode()] = j
+            links[info[12].decode()] = j
+        return (*(by_name[n] for n in Q_NAMES[:CHAIN_DOF]), links["gripper_frame"])
+
+    @cached_property
+    def moving_links(self) -> tuple[int, ...]:
+        """pybullet link indices of the arm links that have collision geometry (they move with the arm)."""
+        ph = self.ctx.physics
+        arm_first = self.joint_indices[3]
+        return tuple(
+            j for j in range(arm_first, pb.getNumJoints(ph.robot, physicsClientId=ph.client))
+            if pb.getCollisionShapeData(ph.robot, j, physicsClientId=ph.client)
+        )
+
+    @cached_property
+    def fixed_links(self) -> tuple[int, ...]:
+        """pybullet link indices with collision geometry that stay put while the arm moves (base, mast)."""
+        ph = self.ctx.physics
+        arm_first = self.joint_indices[3]
+        return tuple(j for j in range(arm_first) if pb.getCollisionShapeData(ph.robot, j, physicsClientId=ph.client))
+
+    def far_bodies(self, base) -> frozenset[str]:
+        """Bodies no robot link can touch with the base at ``base`` (their box is out of reach)."""
+        key = (round(float(base[0]), 2), round(float(base[1]), 2))
+        if key not in self._far:
+            x, y = key
+            out = set()
+            for name, (lo, hi) in self.aabbs.items():
+                dx = max(lo[0] - x, 0.0, x - hi[0])
+                dy = max(lo[1] - y, 0.0, y - hi[1])
+                if math.hypot(dx, dy) > ARM_REACH_RADIUS + 0.02:
+                    out.add(name)
+            self._far[key] = frozenset(out)
+        return self._far[key]
+
+    # ------------------------------------------------------------------ torch
+    def tensors(self, dtype: torch.dtype = torch.float32) -> SceneTensors:
+        """Scene geometry as torch tensors for the features."""
+        if dtype not in self._tensors:
+            self._tensors[dtype] = SceneTensors.from_scene(self.scene, self.grid, dtype)
+        return self._tensors[dtype]
+
+    # ------------------------------------------------------------ lifecycle
+    def precompute(self) -> None:
+        """Build what does not change per query: grid, components, IK table, scene tensors."""
+        _ = self.grid, self.components, self.aabbs
+        self.reach.precompute(scene_manipulations(self.scene))
+        self.tensors(torch.float32)
+
+    def clear_caches(self) -> None:
+        """Drop cached candidates and arm paths (the precomputed tables stay)."""
+        self.arm_paths.clear()
+        self.candidates.clear()
+
+    def cache_get(self, key: tuple):
+        """A cached candidate set (or ``None``), marked recently used."""
+        hit = self.candidates.get(key)
+        if hit is not None:
+            self.candidates.move_to_end(key)
+        return hit
+
+    def cache_put(self, key: tuple, value) -> None:
+        """Store a candidate set, evicting the least recently used beyond the cache size."""
+        self.candidates[key] = value
+        self.candidates.move_to_end(key)
+        while len(self.candidates) > CANDIDATE_CACHE_SIZE:
+            self.candidates.popitem(last=False)
+
+
+def scene_manipulations(scene) -> list[Action]:
+    """One action per distinct manipulation goal in the scene (for the IK table).
+
+    PLACE and POUR goals depend only on the relation and target, so a placeholder
+    stands for the held object. PLACE-near goals are left to be solved on demand.
+    """
+    out: list[Action] = []
+    for o in scene.objects:
+        if not o.category.collides and not o.is_("openable"):
+            continue
+        if o.is_("pickable"):
+            out.append(Action("PICK", (o.id,)))
+        if o.is_("openable"):
+            out.append(Action("OPEN", (o.id,)))
+        if o.is_("switchable"):
+            out.append(Action("TURN_ON", (o.id,)))
+        if o.is_("surface"):
+            out.append(Action("PLACE", ("_", "on", o.id)))
+        if o.is_("container"):
+            out.append(Action("PLACE", ("_", "in", o.id)))
+        if o.is_("receptacle"):
+            out.append(Action("POUR", ("_", o.id)))
+    return out
+
+
+_WORKSPACES: weakref.WeakKeyDictionary[SceneContext, PlanningWorkspace] = weakref.WeakKeyDictionary()
+
+
+def workspace_for(ctx: SceneContext) -> PlanningWorkspace:
+    """The shared :class:`PlanningWorkspace` of a scene context (created on first use)."""
+    ws = _WORKSPACES.get(ctx)
+    if ws is None:
+        ws = PlanningWorkspace(ctx)
+        _WORKSPACES[ctx] = ws
+    return ws

@@ -1,0 +1,112 @@
+"""Simulated users: what each hands back, and that it is honest about its hidden utility."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from coactive_torch.feedback.base import Query
+from coactive_torch.feedback.boolean import BooleanUser
+from coactive_torch.feedback.coactive import CoactiveUser
+from coactive_torch.feedback.expert import ExpertUser
+from coactive_torch.feedback.hidden_utility import HiddenUtility, align
+from coactive_torch.feedback.noisy import NoisyUser
+from coactive_torch.feedback.random_user import RandomUser
+from coactive_torch.feedback.types import Correction, Demonstration, Judgement
+from coactive_torch.learning.factory import make_planner, persona_theta
+from coactive_torch.learning.oracle import Oracle
+from coactive_torch.planning.planner import trajectory_features
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.robot import default_robot
+from coactive_torch.yaml_io import read_yaml
+from coactive_torch.world.paths import REPO_ROOT
+
+
+@pytest.fixture(scope="module")
+def setup(dataset):
+    robot = default_robot()
+    planner = make_planner(seed=0)
+    theta = persona_theta(read_yaml(REPO_ROOT / "conf" / "persona" / "considerate.yaml"))
+    oracle = Oracle(planner=planner, theta_star=theta, robot=robot)
+    ins = next(i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island"))
+    ctx = dataset.context(ins.task.scene_id)
+    return robot, planner, theta, oracle, ins, ctx
+
+
+def make_query(setup, sequence):
+    robot, planner, theta, oracle, ins, ctx = setup
+    shown = planner.plan(sequence, ctx).trajectory
+    u = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
+    return Query(instruction=ins, ctx=ctx, shown=shown, utility=u, optimal=lambda: oracle.optimal(ins, ctx), robot=robot)
+
+
+def wrong_object(ins, scene):
+    """The gold sequence with the picked mug swapped for the scene's farthest other mug."""
+    picked = next(a.args[0] for a in ins.gold_sequence if a.name == "PICK")
+    here = scene.object(picked).xy
+    others = [o for o in scene.objects if o.category.key == "mug" and o.id != picked]
+    other = max(others, key=lambda o: float(((o.xy - here) ** 2).sum())).id
+    return tuple(a.substitute({picked: other}) for a in ins.gold_sequence)
+
+
+def test_hidden_utility_prefers_the_gold_behaviour(setup):
+    robot, planner, theta, oracle, ins, ctx = setup
+    u = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
+    best = oracle.optimal(ins, ctx)
+    right = planner.plan(ins.gold_sequence, ctx).trajectory
+    wrong = planner.plan(wrong_object(ins, ctx.scene), ctx).trajectory
+    assert u(best) >= u(right) > u(wrong)
+    al = align(u.stops(best), ins)
+    assert len(al.pairs) == len(ins.gold) and not al.missing and not al.extra
+
+
+def test_coactive_user_returns_a_better_trajectory_and_nothing_else(setup):
+    q = make_query(setup, wrong_object(setup[4], setup[5].scene))
+    fb = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))
+    assert isinstance(fb, Correction)
+    assert [f.name for f in dataclasses.fields(fb)] == ["trajectory"]
+    assert isinstance(fb.trajectory, Trajectory)
+    assert q.utility(fb.trajectory) > q.utility(q.shown)
+    # Slight, not optimal: the optimum is still better.
+    assert q.utility(q.optimal()) > q.utility(fb.trajectory)
+
+
+def test_coactive_user_is_satisfied_by_the_optimum(setup):
+    robot, planner, theta, oracle, ins, ctx = setup
+    q = make_query(setup, ins.gold_sequence)
+    q = dataclasses.replace(q, shown=oracle.optimal(ins, ctx))
+    fb = CoactiveUser().respond(q, np.random.default_rng(0))
+    assert fb is None or q.utility(fb.trajectory) - q.utility(q.shown) < 1.0
+
+
+def test_informativeness_scales_the_drag(setup):
+    q = make_query(setup, wrong_object(setup[4], setup[5].scene))
+
+    def best_drag(alpha):
+        drags = [e for e in CoactiveUser(informativeness=alpha).candidate_edits(q) if e.kind == "drag_stop"]
+        return max(e.gain for e in drags)
+
+    assert best_drag(1.0) > best_drag(0.3) > 0
+
+
+def test_boolean_expert_random_and_noisy_users(setup):
+    robot, planner, theta, oracle, ins, ctx = setup
+    bad = make_query(setup, wrong_object(ins, ctx.scene))
+    good = dataclasses.replace(bad, shown=oracle.optimal(ins, ctx))
+    rng = np.random.default_rng(0)
+    assert BooleanUser().respond(good, rng) == Judgement(True)
+    assert BooleanUser().respond(bad, rng) == Judgement(False)
+    demo = ExpertUser().respond(bad, rng)
+    assert isinstance(demo, Demonstration) and demo.sequence == ins.gold_sequence
+    rnd = RandomUser().respond(bad, rng)
+    assert isinstance(rnd, Correction) and not torch.equal(rnd.trajectory.q, bad.shown.q)
+    adversary = NoisyUser(CoactiveUser(), fraction=1.0, adversarial=1.0)
+    worse = adversary.respond(good, rng)
+    assert isinstance(worse, Correction) and good.utility(worse.trajectory) < good.utility(good.shown)
+    flipped = NoisyUser(BooleanUser(), fraction=1.0).respond(good, rng)
+    assert flipped == Judgement(False)
+    honest = NoisyUser(CoactiveUser(), fraction=0.0).respond(bad, np.random.default_rng(1))
+    assert bad.utility(honest.trajectory) > bad.utility(bad.shown)

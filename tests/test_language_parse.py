@@ -1,0 +1,117 @@
+"""Tokens, the seed lexicon, CCG categories/combinators and the chart parser."""
+
+from __future__ import annotations
+
+import pytest
+from test_language_fixtures import kitchen, seq, task  # noqa: F401  (fixture)
+
+from coactive_torch.language import LanguageGrounder
+from coactive_torch.language import semantics as sm
+from coactive_torch.language.ccg import combinations, combine_semantics, parse_cat
+from coactive_torch.language.lexicon import Lexicon
+from coactive_torch.language.tokens import tokenize
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return LanguageGrounder()
+
+
+def test_tokens_are_lemmatised_by_simplemma_and_contractions_split():
+    toks = tokenize("Grabbing the mugs, then it's done!")
+    assert [t.lemma for t in toks] == ["grab", "the", "mug", ",", "then", "it", "do"]
+    assert [t.surface for t in tokenize("Don't drop it.")] == ["do", "drop", "it"]
+    assert tokenize("   ?! ") == []
+
+
+def test_seed_lexicon_has_canonical_names_not_synonyms(vocab):
+    lx = Lexicon(vocab)
+    assert lx.is_known("sofa") and lx.is_known("fridge") and lx.is_known("blue")
+    for word in ("couch", "refrigerator", "grab", "fetch", "telly", "beside"):
+        assert not lx.is_known(word), word
+    nouns = {e.seed[0] for es in lx.entries.values() for e in es if e.cls == "noun"}
+    assert nouns == set(vocab.categories)
+    # multi-word canonical names are single entries
+    assert any(e.seed == ("coffee_table",) for e in lx.entries[("coffee", "table")])
+
+
+def test_categories_parse_and_print():
+    c = parse_cat("(S/PP)/NP")
+    assert str(c) == "(S/PP)/NP" and c.arg is parse_cat("NP") and c.res is parse_cat("S/PP")
+    assert parse_cat("(S/PP)/NP") is c  # interned
+    with pytest.raises(ValueError):
+        parse_cat("(S/PP")
+    with pytest.raises(ValueError):
+        parse_cat("Q/NP")
+
+
+def test_combinators():
+    S, NP, N = parse_cat("S"), parse_cat("NP"), parse_cat("N")
+    assert ("fapp", S) in combinations(parse_cat("S/NP"), NP)
+    assert ("bapp", N) in combinations(N, parse_cat("N\\N"))
+    assert ("fcomp", parse_cat("S/NP")) in combinations(parse_cat("S/S"), parse_cat("S/NP"))
+    conj = combinations(parse_cat("CONJ"), S)
+    assert conj and conj[0][0] == "conj" and conj[0][1].conj
+    assert ("coord", S) in combinations(S, conj[0][1])
+    assert combinations(NP, NP) == ()
+    # semantics follow: forward application of a verb saturates into a clause
+    verb = sm.Verb(sm.Word("open", "verb", (0, 1), ("open",)), "S/NP")
+    ref = sm.Ref(nouns=(sm.Word("fridge", "noun", (1, 2), ("fridge",)),), span=(1, 2))
+    plan = combine_semantics("fapp", verb, ref)
+    assert isinstance(plan, sm.Plan) and plan.clauses[0].args == (ref,)
+    # composition: (then ∘ open)(the fridge) = open(the fridge)
+    then = sm.Seq(sm.Word("then", "seq", (0, 1), ("then",)))
+    assert combine_semantics("fcomp", then, verb).apply(ref) == plan
+
+
+def _root(grounder, ctx, text):
+    parsed = grounder._lex(text)
+    theta = grounder._weights_np()
+    roots = grounder._parse(parsed, grounder.scene_features(ctx.scene), theta, {})
+    return roots[0], [t.surface for t in parsed.tokens]
+
+
+@pytest.mark.parametrize("text, n_clauses", [
+    ("go to the fridge then open it", 2),
+    ("go to the fridge, open it and take the apple", 3),
+    ("first open the fridge, after that take the apple", 2),
+    ("open the fridge. take the apple.", 2),
+])
+def test_chart_parses_multi_clause_instructions(grounder, kitchen, text, n_clauses):  # noqa: F811
+    root, toks = _root(grounder, kitchen, text)
+    assert isinstance(root.sem, sm.Plan) and len(root.sem.clauses) == n_clauses
+    tree = root.tree(toks)
+    assert "⊢" in tree and ("coord" in root.rules() or "discourse" in root.rules())
+
+
+def test_ordering_words_reorder_clauses(grounder, kitchen):  # noqa: F811
+    before = grounder.ground(task("before you take the apple, open the fridge"), kitchen).best.sequence
+    after = grounder.ground(task("after you open the fridge, take the apple"), kitchen).best.sequence
+    want = seq("NAVIGATE(fridge_1) OPEN(fridge_1) PICK(apple_1)")
+    assert before == want and after == want
+
+
+def test_word_order_matters_not_keywords(grounder, kitchen):  # noqa: F811
+    a = grounder.ground(task("put the red mug on the table"), kitchen).best.sequence
+    b = grounder.ground(task("put the red mug in the sink"), kitchen).best.sequence
+    assert a[-1] == seq("PLACE(mug_2,on,dining_table_1)")[0]
+    assert b[-1] == seq("PLACE(mug_2,in,sink_1)")[0]
+    # the same words in another construction: a post-nominal modifier picks the referent
+    c = grounder.ground(task("pick up the cup on the table"), kitchen).best.sequence
+    d = grounder.ground(task("pick up the cup next to the sink"), kitchen).best.sequence
+    assert c[-1] == seq("PICK(cup_2)")[0] and d[-1] == seq("PICK(cup_1)")[0]
+
+
+def test_particle_verbs_and_coordinated_objects(grounder, kitchen):  # noqa: F811
+    assert grounder.ground(task("turn the lamp on"), kitchen).best.sequence == seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)")
+    got = grounder.ground(task("take the blue mug and the red mug and put them in the sink"), kitchen).best.sequence
+    assert got == seq("NAVIGATE(mug_1) PICK(mug_1) NAVIGATE(sink_1) PLACE(mug_1,in,sink_1) "
+                      "NAVIGATE(mug_2) PICK(mug_2) NAVIGATE(sink_1) PLACE(mug_2,in,sink_1)")
+
+
+def test_counted_phrases_and_put_back(grounder, kitchen):  # noqa: F811
+    two = grounder.ground(task("put the two mugs in the sink"), kitchen).best.sequence
+    assert [a for a in two if a.name == "PLACE"] == list(seq("PLACE(mug_2,in,sink_1) PLACE(mug_1,in,sink_1)")) or \
+        [a for a in two if a.name == "PLACE"] == list(seq("PLACE(mug_1,in,sink_1) PLACE(mug_2,in,sink_1)"))
+    back = grounder.ground(task("pick up the red mug, put it in the sink, then put it back"), kitchen).best.sequence
+    assert back[-1] == seq("PLACE(mug_2,on,dining_table_1)")[0]

@@ -1,0 +1,80 @@
+"""Gold labels never reach the learner on the co-active path.
+
+Two guarantees: the types (a co-active user can only hand back a trajectory; the learner
+is only ever given a Task), and behaviour (a tripwire on every gold field records which
+code reads it during a co-active training run; nothing in the learner's modules may).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import inspect
+import typing
+
+import torch
+from hydra import compose, initialize_config_dir
+
+from coactive_torch.data.instructions import LabeledInstruction, Task
+from coactive_torch.feedback.types import Correction
+from coactive_torch.learning.learner import CoactiveLearner
+from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.train import run_training
+from coactive_torch.world.paths import REPO_ROOT
+
+LEARNER_MODULES = (
+    "coactive_torch.language",
+    "coactive_torch.planning",
+    "coactive_torch.attribution",
+    "coactive_torch.learning.learner",
+    "coactive_torch.learning.update",
+)
+GOLD_FIELDS = {"gold", "gold_sequence", "final_goal"}
+
+
+def test_a_correction_is_a_trajectory_and_nothing_else():
+    assert [f.name for f in dataclasses.fields(Correction)] == ["trajectory"]
+    hints = typing.get_type_hints(Correction)
+    assert hints["trajectory"] is Trajectory
+    traj_fields = {f.name: typing.get_type_hints(Trajectory)[f.name] for f in dataclasses.fields(Trajectory)}
+    assert traj_fields == {"q": torch.Tensor, "keyframes": tuple[int, ...]}
+    # Task, the learner's only view of an instruction, has no gold.
+    assert [f.name for f in dataclasses.fields(Task)] == ["id", "scene_id", "text"]
+
+
+def test_learner_api_takes_tasks_not_labelled_instructions():
+    act = inspect.signature(CoactiveLearner.act)
+    assert typing.get_type_hints(CoactiveLearner.act)["task"] is Task
+    assert "instruction" not in act.parameters
+
+
+def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypatch, dataset):
+    readers: set[str] = set()
+    original = LabeledInstruction.__getattribute__
+
+    def tripwire(self, name):
+        if name in GOLD_FIELDS:
+            for frame in inspect.stack(context=0)[1:]:
+                mod = frame.frame.f_globals.get("__name__", "")
+                if mod.startswith("coactive_torch"):
+                    readers.add(mod)
+        return original(self, name)
+
+    seen_tasks: list[object] = []
+    act = CoactiveLearner.act
+
+    def spy(self, task, ctx):
+        seen_tasks.append(task)
+        return act(self, task, ctx)
+
+    monkeypatch.setattr(LabeledInstruction, "__getattribute__", tripwire)
+    monkeypatch.setattr(CoactiveLearner, "act", spy)
+    with initialize_config_dir(config_dir=str(REPO_ROOT / "conf"), version_base="1.3"):
+        cfg = compose(config_name="config", overrides=["+exp=smoke", f"checkpoint_dir={tmp_path / 'ckpt'}"])
+    result = run_training(cfg, tmp_path / "run", dataset=dataset)
+    assert result["corrections"] >= 1
+    assert seen_tasks and all(type(t) is Task for t in seen_tasks)
+    leaked = sorted(m for m in readers if m.startswith(LEARNER_MODULES))
+    assert not leaked, f"gold labels read by learner code: {leaked}"
+    # The harness does read gold (users, oracle, metrics) - the tripwire works.
+    assert any(m.startswith("coactive_torch.feedback") for m in readers)
+    assert "coactive_torch.learning.evaluate" in readers

@@ -1,0 +1,149 @@
+"""The training loop end to end: configs, determinism, resume, save/load, eval = train, checkpoints."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+
+from coactive_torch.errors import CheckpointError
+from coactive_torch.eval import evaluate_checkpoint
+from coactive_torch.learning.checkpoint import load_checkpoint
+from coactive_torch.learning.evaluate import METRIC_KEYS
+from coactive_torch.train import run_training
+from coactive_torch.world.paths import REPO_ROOT
+
+CONF = str(REPO_ROOT / "conf")
+EXPERIMENTS = sorted(p.stem for p in (REPO_ROOT / "conf" / "exp").glob("*.yaml"))
+TINY = ["train.passes=1", "train.train_limit=2", "train.test_limit=2", "train.eval_every=0",
+        "train.checkpoint_every=0", "train.image_every=1", "train.progress=false"]
+
+
+def make_cfg(tmp: Path, *overrides: str):
+    with initialize_config_dir(config_dir=CONF, version_base="1.3"):
+        return compose(config_name="config", overrides=[*overrides, f"checkpoint_dir={tmp / 'ckpt'}"])
+
+
+def theta_of(path) -> dict[str, torch.Tensor]:
+    state = load_checkpoint(path).state["learner"]
+    return {"lang": state["grounder"]["theta"], "plan": state["planner"]["cost.theta"]}
+
+
+@pytest.mark.parametrize("exp", EXPERIMENTS)
+def test_every_experiment_composes_and_trains(exp, tmp_path, dataset):
+    cfg = make_cfg(tmp_path, f"+exp={exp}", *TINY)
+    result = run_training(cfg, tmp_path / "run", dataset=dataset)
+    assert result["name"] == cfg.name
+    for k in METRIC_KEYS:
+        assert k in result
+    assert 0.0 <= result["ied"] <= 100.0 and 0.0 <= result["end_success"] <= 1.0
+    assert Path(result["checkpoint"]).exists()
+    assert any((tmp_path / "run" / "tb").glob("events.out.tfevents.*"))
+    saved = json.loads((tmp_path / "run" / "result.json").read_text())
+    assert saved["checkpoint"] == result["checkpoint"]
+
+
+def test_smoke_run_learns_something_and_logs_it(tmp_path, dataset):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    cfg = make_cfg(tmp_path, "+exp=smoke")
+    result = run_training(cfg, tmp_path / "run", dataset=dataset)
+    assert result["corrections"] >= 1
+    theta = theta_of(result["checkpoint"])
+    from coactive_torch.planning.cost import PlanCost
+
+    moved_plan = not torch.allclose(theta["plan"], PlanCost().theta.detach())
+    moved_lang = bool(theta["lang"].abs().sum() > 0)
+    assert moved_plan or moved_lang, "a smoke run with corrections must change some θ"
+    ev = EventAccumulator(str(tmp_path / "run" / "tb"), size_guidance={"images": 0})
+    ev.Reload()
+    tags = set(ev.Tags()["scalars"])
+    for t in ("test/ied", "test/end_m", "test/end_success", "test/ndcg@1", "train/regret", "theta/lang_norm", "theta/plan_norm"):
+        assert t in tags, t
+    assert any(t.startswith("attribution/") for t in tags)
+    assert "correction/before_after" in ev.Tags()["images"]
+
+
+def test_same_seed_gives_identical_theta_and_eval_equals_train(tmp_path, dataset):
+    a = run_training(make_cfg(tmp_path / "a", "+exp=smoke"), tmp_path / "a" / "run", dataset=dataset)
+    # The second run loads its own dataset: nothing cached from the first can leak into it.
+    b = run_training(make_cfg(tmp_path / "b", "+exp=smoke"), tmp_path / "b" / "run")
+    ta, tb = theta_of(a["checkpoint"]), theta_of(b["checkpoint"])
+    for m in ta:
+        torch.testing.assert_close(ta[m], tb[m], rtol=0, atol=0)
+    assert {k: a[k] for k in METRIC_KEYS} == {k: b[k] for k in METRIC_KEYS}
+    ev = evaluate_checkpoint(a["checkpoint"])
+    for k in METRIC_KEYS:
+        assert ev[k] == pytest.approx(a[k], abs=1e-9), k
+
+
+def test_resume_ends_where_an_uninterrupted_run_ends(tmp_path, dataset):
+    full = run_training(make_cfg(tmp_path / "full", "+exp=smoke"), tmp_path / "full" / "run", dataset=dataset)
+    part = make_cfg(tmp_path / "part", "+exp=smoke", "train.stop_after=2")
+    first = run_training(part, tmp_path / "part" / "run1", dataset=dataset)
+    assert first["steps"] == 2
+    resumed = run_training(make_cfg(tmp_path / "part", "+exp=smoke", "resume=true"), tmp_path / "part" / "run2", dataset=dataset)
+    assert resumed["steps"] == full["steps"]
+    tf, tr = theta_of(full["checkpoint"]), theta_of(resumed["checkpoint"])
+    for m in tf:
+        torch.testing.assert_close(tf[m], tr[m], rtol=0, atol=0)
+    assert {k: full[k] for k in METRIC_KEYS} == {k: resumed[k] for k in METRIC_KEYS}
+
+
+def test_save_load_identity(tmp_path, dataset):
+    from coactive_torch.learning.factory import build
+
+    result = run_training(make_cfg(tmp_path, "+exp=smoke"), tmp_path / "run", dataset=dataset)
+    ck = load_checkpoint(result["checkpoint"])
+    run = build(ck.meta["config"], dataset)
+    run.learner.load_state_dict(ck.state["learner"])
+    again = run.learner.state_dict()
+    for key in ("grounder", "planner"):
+        for name, value in ck.state["learner"][key].items():
+            if isinstance(value, torch.Tensor):
+                torch.testing.assert_close(again[key][name], value, rtol=0, atol=0)
+    ins = dataset.test[0]
+    ctx = dataset.context(ins.task.scene_id)
+    fresh = build(ck.meta["config"], dataset)
+    fresh.learner.load_state_dict(ck.state["learner"])
+    x, y = run.learner.act(ins.task, ctx), fresh.learner.act(ins.task, ctx)
+    assert x.sequence == y.sequence
+    torch.testing.assert_close(x.trajectory.q, y.trajectory.q, rtol=0, atol=0)
+
+
+def test_missing_and_corrupt_checkpoints_are_clear_errors(tmp_path, dataset):
+    with pytest.raises(CheckpointError, match="not found"):
+        evaluate_checkpoint(tmp_path / "nothing.pt")
+    result = run_training(make_cfg(tmp_path, "+exp=smoke"), tmp_path / "run", dataset=dataset)
+    pt = Path(result["checkpoint"])
+    data = bytearray(pt.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    pt.write_bytes(bytes(data))
+    with pytest.raises(CheckpointError, match="corrupt checkpoint"):
+        evaluate_checkpoint(pt)
+    pt.write_bytes(bytes(data[:100]))
+    with pytest.raises(CheckpointError):
+        evaluate_checkpoint(pt)
+    res = subprocess.run([sys.executable, "-m", "coactive_torch.eval", f"checkpoint={pt}"], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 2 and "error:" in res.stderr and "Traceback" not in res.stderr
+    res = subprocess.run([sys.executable, "-m", "coactive_torch.train", "resume=true", f"checkpoint_dir={tmp_path / 'empty'}",
+                          f"hydra.run.dir={tmp_path / 'r'}"], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 2 and "no checkpoint" in res.stderr
+
+
+def test_train_command_prints_json_last_line(tmp_path):
+    res = subprocess.run(
+        [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "train.train_limit=1", "train.test_limit=1",
+         f"checkpoint_dir={tmp_path / 'ckpt'}", f"hydra.run.dir={tmp_path / 'run'}"],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert res.returncode == 0, res.stderr[-2000:]
+    last = json.loads(res.stdout.strip().splitlines()[-1])
+    for k in (*METRIC_KEYS, "checkpoint", "run_dir"):
+        assert k in last
+    assert Path(last["checkpoint"]).exists() and last["run_dir"] == str(tmp_path / "run")
