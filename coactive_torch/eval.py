@@ -52,7 +52,8 @@ def evaluate_checkpoint(path: str | Path, split: str = "test", limit: int | None
             limit = cfg["train"].get("train_limit")
         if limit:
             items = items[: int(limit)]
-        metrics = evaluate(run.learner, dataset, items, run.oracle)
+        with run.learner.evaluation():
+            metrics = evaluate(run.learner, dataset, items, run.oracle)
     finally:
         dataset.close()
     out = {k: metrics[k] for k in METRIC_KEYS}

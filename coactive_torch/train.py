@@ -30,7 +30,7 @@ from coactive_torch.learning.evaluate import METRIC_KEYS
 CONF_DIR = str(Path(__file__).resolve().parents[1] / "conf")
 
 
-def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None) -> dict:
+def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_data: bool = False) -> dict:
     """Train as configured; returns the result record (also written to ``run_dir/result.json``).
 
     Args:
@@ -38,6 +38,8 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None) -> dict:
         run_dir: Where TensorBoard logs and ``result.json`` go.
         dataset: An already loaded dataset to reuse (its planning caches are θ-independent);
             default: load the one the config names. A reused dataset is not closed.
+        share_data: Load through the process-wide dataset cache (sweeps: later runs in the
+            same worker process reuse the planning caches of earlier ones).
     """
     from coactive_torch.learning.factory import build, load_data
     from coactive_torch.learning.logger import TensorBoardLogger
@@ -47,8 +49,9 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None) -> dict:
     resolved = OmegaConf.to_container(cfg, resolve=True)
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
-    owns_dataset = dataset is None
-    dataset = dataset if dataset is not None else load_data(resolved)
+    owns_dataset = dataset is None and not share_data
+    if dataset is None:
+        dataset = load_data(resolved, shared=share_data)
     run = build(resolved, dataset)
     t = resolved["train"]
     loop_cfg = LoopConfig(passes=int(t["passes"]), eval_every=int(t["eval_every"]),
@@ -94,9 +97,11 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None) -> dict:
 def _hydra_main(cfg: DictConfig) -> None:
     from hydra.core.hydra_config import HydraConfig
 
-    run_dir = HydraConfig.get().runtime.output_dir
+    hc = HydraConfig.get()
+    run_dir = hc.runtime.output_dir
     try:
-        result = run_training(cfg, run_dir)
+        # In a multirun, jobs sharing a worker process share the dataset and its planning caches.
+        result = run_training(cfg, run_dir, share_data=hc.mode.name == "MULTIRUN")
     except (DataError, CheckpointError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         sys.exit(2)

@@ -154,6 +154,6 @@ def test_grid_clearance_is_differentiable(scenes):
                 d = torch.zeros_like(xy)
                 d[i, j] = eps
                 num = (ctx.grid.clearance(xy + d)[i] - ctx.grid.clearance(xy - d)[i]) / (2 * eps)
-                assert abs(float(num) - float(g[i, j])) < 1e-3
+                assert abs(float(num.detach()) - float(g[i, j])) < 1e-3
     finally:
         ctx.close()

@@ -48,18 +48,12 @@ def test_every_experiment_composes_and_trains(exp, tmp_path, dataset):
     assert saved["checkpoint"] == result["checkpoint"]
 
 
-def test_smoke_run_learns_something_and_logs_it(tmp_path, dataset):
+def test_smoke_run_logs_metrics_attribution_and_pictures(tmp_path, dataset):
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
     cfg = make_cfg(tmp_path, "+exp=smoke")
     result = run_training(cfg, tmp_path / "run", dataset=dataset)
-    assert result["corrections"] >= 1
-    theta = theta_of(result["checkpoint"])
-    from coactive_torch.planning.cost import PlanCost
-
-    moved_plan = not torch.allclose(theta["plan"], PlanCost().theta.detach())
-    moved_lang = bool(theta["lang"].abs().sum() > 0)
-    assert moved_plan or moved_lang, "a smoke run with corrections must change some θ"
+    assert result["corrections"] >= 1  # (that updates move θ is tested in test_learner.py)
     ev = EventAccumulator(str(tmp_path / "run" / "tb"), size_guidance={"images": 0})
     ev.Reload()
     tags = set(ev.Tags()["scalars"])
@@ -129,7 +123,8 @@ def test_missing_and_corrupt_checkpoints_are_clear_errors(tmp_path, dataset):
     pt.write_bytes(bytes(data[:100]))
     with pytest.raises(CheckpointError):
         evaluate_checkpoint(pt)
-    res = subprocess.run([sys.executable, "-m", "coactive_torch.eval", f"checkpoint={pt}"], capture_output=True, text=True, timeout=300)
+    res = subprocess.run([sys.executable, "-m", "coactive_torch.eval", f"checkpoint={pt}", f"hydra.run.dir={tmp_path / 'ev'}"],
+                         capture_output=True, text=True, timeout=300)
     assert res.returncode == 2 and "error:" in res.stderr and "Traceback" not in res.stderr
     res = subprocess.run([sys.executable, "-m", "coactive_torch.train", "resume=true", f"checkpoint_dir={tmp_path / 'empty'}",
                           f"hydra.run.dir={tmp_path / 'r'}"], capture_output=True, text=True, timeout=300)

@@ -91,12 +91,32 @@ class Run:
     robot: RobotModel
 
 
-def load_data(cfg: DictConfig | Mapping[str, Any]) -> Dataset:
-    """The dataset named by ``cfg.data`` (repository data when unset)."""
+_SHARED: dict[tuple, Dataset] = {}
+
+
+def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> Dataset:
+    """The dataset named by ``cfg.data`` (repository data when unset).
+
+    Args:
+        cfg: A config with a ``data`` node.
+        shared: Reuse a dataset this process already loaded from the same files (same
+            names and bytes). Its scene contexts keep the planner's θ-independent caches, so
+            consecutive runs of a sweep in one worker process plan warm. Shared datasets are
+            never closed by a run.
+    """
     data = cfg["data"]
-    scenes = data.get("scenes_dir") or SCENES_DIR
+    scenes = Path(data.get("scenes_dir") or SCENES_DIR)
     files = data.get("instruction_files")
-    return load_dataset(Path(scenes), [Path(f) for f in files] if files else None)
+    files = [Path(f) for f in files] if files else None
+    if not shared:
+        return load_dataset(scenes, files)
+    ds = load_dataset(scenes, files)
+    key = (str(scenes.resolve()), tuple(str(f.resolve()) for f in files or ()), ds.fingerprint())
+    if key in _SHARED:
+        ds.close()
+        return _SHARED[key]
+    _SHARED[key] = ds
+    return ds
 
 
 def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -> Run:
@@ -118,6 +138,7 @@ def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -
         lr_lang=lcfg["lr_lang"], lr_plan=lcfg["lr_plan"], update_lang=lcfg["update_lang"],
         update_plan=lcfg["update_plan"], mode=lcfg["mode"], batch_size=lcfg["batch_size"],
         boolean_weight=lcfg["boolean_weight"], k=int(cfg["grounding"].get("k", 5)),
+        average=bool(lcfg.get("average", False)),
     )
     theta_star = persona_theta(cfg["persona"])
     # The oracle ranks with the same candidate generator the learner's planner uses.

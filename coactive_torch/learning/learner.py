@@ -10,6 +10,7 @@ only ever receives a :class:`~coactive_torch.data.instructions.Task` and a
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass, field
 
 import torch
@@ -91,11 +92,14 @@ class CoactiveLearner:
         batch_size: Feedback events per batch update.
         boolean_weight: Weight of the pseudo-correction a boolean judgement yields.
         k: Groundings and candidates kept per query.
+        average: Keep the running average of θ over feedback events (the averaged
+            perceptron, Collins 2002; Freund & Schapire 1999) and evaluate with it
+            (:meth:`evaluation`); interactions during training always use the current θ.
     """
 
     def __init__(self, *, grounder, planner, attributor: Attributor, robot: RobotModel, lr_lang: float = 1.0,
                  lr_plan: float = 0.1, update_lang: bool = True, update_plan: bool = True, mode: str = "online",
-                 batch_size: int = 10, boolean_weight: float = 0.3, k: int = 5) -> None:
+                 batch_size: int = 10, boolean_weight: float = 0.3, k: int = 5, average: bool = False) -> None:
         if mode not in ("online", "batch"):
             raise ValueError(f"learning mode must be 'online' or 'batch', got {mode!r}")
         self.grounder = grounder
@@ -110,11 +114,48 @@ class CoactiveLearner:
         self.k = int(k)
         self._pending: dict[str, Delta] = {"lang": {}, "plan": {}}
         self._pending_count = 0
+        self.average = bool(average)
+        self._avg: dict[str, torch.Tensor] = {}
+        self._avg_count = 0
 
     @property
     def modules(self) -> dict[str, torch.nn.Module]:
         """Module name → torch module."""
         return {"lang": self.grounder, "plan": self.planner}
+
+    # ------------------------------------------------------------- averaging
+    def _params(self) -> dict[str, torch.nn.Parameter]:
+        return {f"{m}.{n}": p for m, mod in self.modules.items() for n, p in mod.named_parameters() if p.requires_grad}
+
+    def _update_average(self) -> None:
+        if not self.average:
+            return
+        self._avg_count += 1
+        with torch.no_grad():
+            for name, p in self._params().items():
+                if name not in self._avg:
+                    self._avg[name] = p.detach().clone()
+                else:
+                    self._avg[name] += (p.detach() - self._avg[name]) / self._avg_count
+
+    @contextlib.contextmanager
+    def evaluation(self):
+        """Act with the averaged θ inside the block (no-op unless ``average`` and feedback was seen)."""
+        if not self.average or not self._avg:
+            yield self
+            return
+        params = self._params()
+        saved = {n: p.detach().clone() for n, p in params.items()}
+        with torch.no_grad():
+            for n, p in params.items():
+                if n in self._avg:
+                    p.copy_(self._avg[n])
+        try:
+            yield self
+        finally:
+            with torch.no_grad():
+                for n, p in params.items():
+                    p.copy_(saved[n])
 
     # ----------------------------------------------------------------- act
     def act(self, task: Task, ctx: SceneContext) -> Interaction:
@@ -126,6 +167,16 @@ class CoactiveLearner:
     # ---------------------------------------------------------- utilities
     def _lang_delta(self, interaction: Interaction, better: tuple[Action, ...], worse: tuple[Action, ...]) -> Delta:
         g, task, ctx = self.grounder, interaction.task, interaction.ctx
+        if hasattr(g, "utilities"):
+            # One shared parse for both sequences (cheaper than two utility calls).
+            both: dict[str, torch.Tensor] = {}
+
+            def pair() -> torch.Tensor:
+                if "u" not in both:
+                    both["u"] = g.utilities(task, ctx, [better, worse])
+                return both["u"]
+
+            return coactive_delta(g, lambda: pair()[0], lambda: pair()[1])
         return coactive_delta(g, lambda: g.utility(task, ctx, better), lambda: g.utility(task, ctx, worse))
 
     def _plan_delta(self, psi_better: torch.Tensor, psi_worse: torch.Tensor) -> Delta:
@@ -177,6 +228,7 @@ class CoactiveLearner:
         else:
             raise TypeError(f"unknown feedback type {type(feedback).__name__}")
         self._end_feedback(report)
+        self._update_average()
         return report
 
     def _learn_correction(self, interaction: Interaction, corrected: Trajectory) -> UpdateReport:
@@ -240,6 +292,8 @@ class CoactiveLearner:
             "attributor": self.attributor.state_dict(),
             "pending": {m: dict(d) for m, d in self._pending.items()},
             "pending_count": self._pending_count,
+            "average": dict(self._avg),
+            "average_count": self._avg_count,
         }
 
     def load_state_dict(self, state: dict) -> None:
@@ -249,3 +303,5 @@ class CoactiveLearner:
         self.attributor.load_state_dict(state["attributor"])
         self._pending = {m: dict(d) for m, d in state["pending"].items()}
         self._pending_count = int(state["pending_count"])
+        self._avg = {n: t.clone() for n, t in state.get("average", {}).items()}
+        self._avg_count = int(state.get("average_count", 0))

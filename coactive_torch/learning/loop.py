@@ -159,7 +159,8 @@ class Trainer:
         return HiddenUtility(ins, ctx, self.theta_star, trajectory_features, self.learner.robot)
 
     def evaluate(self) -> dict:
-        metrics = evaluate(self.learner, self.dataset, self.test, self.oracle)
+        with self.learner.evaluation():
+            metrics = evaluate(self.learner, self.dataset, self.test, self.oracle)
         rec = {"step": self.state.step, "corrections": self.state.corrections, **metrics}
         self.state.history.append(rec)
         for k, v in metrics.items():

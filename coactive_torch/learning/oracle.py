@@ -8,6 +8,7 @@ of the experiment harness; the learner never calls it.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -22,6 +23,9 @@ from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import SymbolicState
 from coactive_torch.world.robot import GRIPPER_OPEN, RobotModel, default_robot
 from coactive_torch.world.stops import Stop, classify_stop
+
+
+_OPTIMA: "weakref.WeakKeyDictionary[SceneContext, dict]" = weakref.WeakKeyDictionary()
 
 
 def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:
@@ -62,7 +66,14 @@ class Oracle:
     beam: int = 8
 
     def __post_init__(self) -> None:
-        self._cache: dict[str, Trajectory] = {}
+        key = (self.theta_star.double().numpy().tobytes(), getattr(getattr(self.planner, "config", None), "generation_key", lambda: None)(), self.beam)
+        self._key = key
+
+    def _store(self, ctx: SceneContext) -> dict:
+        # y* depends on the scene, the user and the planner's candidates, not on θ: cache it
+        # with the scene context so every run that shares the context shares it.
+        per_ctx = _OPTIMA.setdefault(ctx, {})
+        return per_ctx.setdefault(self._key, {})
 
     def optimal(self, instruction: LabeledInstruction, ctx: SceneContext) -> Trajectory:
         """y*: the gold sequence with the candidates that maximise U*, segment by segment (cached).
@@ -70,8 +81,9 @@ class Oracle:
         A small beam (``beam`` partial trajectories) looks past a segment whose best
         candidate ends where the next action cannot be planned from.
         """
-        if instruction.id in self._cache:
-            return self._cache[instruction.id]
+        cache = self._store(ctx)
+        if instruction.id in cache:
+            return cache[instruction.id]
         ws = workspace_for(ctx)
         seq = instruction.gold_sequence
         q0 = default_robot().stow(ctx.scene.robot_start, GRIPPER_OPEN).double().numpy()
@@ -91,7 +103,7 @@ class Oracle:
             beam = sorted(grown, key=lambda b: -b[0])[: self.beam]
             state = ctx.domain.apply(state, action)
         traj = Trajectory.from_segments(beam[0][1])
-        self._cache[instruction.id] = traj
+        cache[instruction.id] = traj
         return traj
 
     def ranking_quality(self, plan_result, instruction: LabeledInstruction, cost=None,

@@ -30,6 +30,7 @@ from coactive_torch.planning.ompl_arm import plan_arm_path
 from coactive_torch.planning.ompl_base import PathResult, plan_base_path
 from coactive_torch.planning.ompl_common import ASYMPTOTICALLY_OPTIMAL, stable_seed
 from coactive_torch.planning.resample import interpolate_yaw, resample_path
+from coactive_torch.planning.route import grid_route
 from coactive_torch.planning.workspace import PlanningWorkspace
 from coactive_torch.world.robot import ARM, BASE
 
@@ -87,6 +88,17 @@ class CandidateSet:
 
 
 # --------------------------------------------------------------------- phases
+ARM_ATTEMPTS: tuple[tuple[float, float, int], ...] = ((ARM_MARGIN, 1.0, 1), (3 * ARM_MARGIN, 1.0, 1), (ARM_MARGIN, 0.25, 4))
+"""Retry ladder of an arm motion: (clearance margin, check-step factor, iteration factor).
+
+The first attempt is the fast one (it succeeds for almost every motion); the second
+keeps more clearance between the checked states; the last checks the motion 4x more
+densely with a 4x budget. A motion whose end poses are 0.25 rad apart or less is
+margin-free everywhere (``collision.ANCHOR_RADIUS``), so only the dense check notices
+a straight line that brushes an edge between two checked states (the tuck after a
+grasp next to a table edge)."""
+
+
 def _arm_motion(
     ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarray, arm_to: np.ndarray, *, grip: float,
     exempt: frozenset[str], carrying: bool, planner: str, cfg: PlannerConfig, steps: int, salt: int = 0,
@@ -96,10 +108,10 @@ def _arm_motion(
 
     OMPL checks the motion every ``cfg.arm_resolution`` rad keeping ``ARM_MARGIN`` of
     clearance; the resampled waypoints are then checked again exactly (no margin), so
-    every returned waypoint is collision-free in pybullet (if one is not, the motion is
-    planned once more with a larger margin). An inexact motion holds the start pose.
-    The seed depends on the motion itself (and ``salt``), so the same motion needed by
-    two actions is planned once.
+    every returned waypoint is collision-free in pybullet. If one is not, or no path is
+    found in the budget, the motion is planned again down :data:`ARM_ATTEMPTS`. An
+    inexact motion holds the start pose. The seed depends on the motion itself (and
+    ``salt``), so the same motion needed by two actions is planned once.
     """
     if float(np.abs(arm_to - arm_from).max()) < 1e-4:
         return np.repeat(arm_from[None], steps + 1, axis=0), True, "", True
@@ -111,8 +123,9 @@ def _arm_motion(
     if hit is not None:
         return hit
     out = None
-    # A resampled waypoint may fall between checked states; a larger margin then keeps it clear.
-    for margin in (ARM_MARGIN, 3 * ARM_MARGIN):
+    seed = stable_seed(cfg.seed, ws.scene.id, "arm", *key[:3], planner, salt)
+    limits = ws.robot.arm_limits.double().numpy()
+    for margin, step_factor, budget_factor in ARM_ATTEMPTS:
         valid = make_arm_validity(ws, base, gripper=grip, exempt=exempt, carrying=carrying, margin=margin,
                                   anchors=(arm_from, arm_to))
         if not valid(arm_from):
@@ -121,13 +134,12 @@ def _arm_motion(
         if not valid(arm_to):
             out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm goal in collision", False)
             break
-        seed = stable_seed(cfg.seed, ws.scene.id, "arm", *key[:3], planner, salt)
-        res = plan_arm_path(valid, ws.robot.arm_limits.double().numpy(), arm_from, arm_to, planner=planner,
-                            seed=seed, iterations=cfg.arm_iterations, time_cap=cfg.time_cap,
-                            resolution=cfg.arm_resolution, simplify=simplify)
+        res = plan_arm_path(valid, limits, arm_from, arm_to, planner=planner, seed=seed,
+                            iterations=cfg.arm_iterations * budget_factor, time_cap=cfg.time_cap,
+                            resolution=cfg.arm_resolution * step_factor, simplify=simplify)
         if not res.exact:
             out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm path not found in the budget", False)
-            break
+            continue
         path = resample_path(res.states, steps)
         out = (path, True, "", len(res.states) <= 2)
         if all(valid.exact(a) for a in path[1:-1]):
@@ -212,6 +224,10 @@ def _base_motion(
                 res = PathResult(np.concatenate([first.states, second.states[1:]]), True, planner, seed)
     if res is None or not res.exact:  # the variant does not fit here: the plain planner
         res = solve(valid, s, target, seed)
+    if not res.exact:  # a narrow passage the budget did not find: the grid's route (cached per motion)
+        res = _routed(ws, goal, valid, s, target, seed, cfg)
+        if res.exact:
+            note = (note + "; " if note else "") + res.planner
     states = np.concatenate([np.asarray(prefix).reshape(-1, 3), res.states]) if prefix else res.states
     path = resample_path(states, cfg.n_base, angles=(2,), weights=np.array([1.0, 1.0, BASE_YAW_WEIGHT]))
     # Turn steadily from the start heading to the goal heading (the disc does not care);
@@ -227,6 +243,38 @@ def _base_motion(
     if not res.exact:
         note = (note + "; " if note else "") + "base goal not reached"
     return path, res.exact, note, bool(res.exact and len(states) == 2)
+
+
+ROUTE_NOTE = "grid route (no OMPL path in the budget)"
+"""Candidate note of a base path that came from the grid route (:mod:`.route`)."""
+ROUTE_BUDGET_FACTOR = 20
+"""Iteration budget (x ``base_iterations``) of the last-resort RRTConnect solve when the grid route fails."""
+
+
+def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, target: np.ndarray, seed: int,
+            cfg: PlannerConfig) -> PathResult:
+    """A path where the budgeted solve found none: the grid route, else a long RRTConnect solve.
+
+    Both are deterministic and cached per (start, target, carrying), so every generator
+    of a segment that falls back here gets the same path (and duplicates are dropped).
+    """
+    key = (tuple(np.round(start, 3)), tuple(np.round(target, 3)), goal.holding, goal.held, cfg.resolution,
+           cfg.seed, cfg.base_iterations, cfg.time_cap)
+    hit = ws.routes.get(key)
+    if hit is not None:
+        return hit
+    states = grid_route(ws, valid, start, target, cfg.resolution)
+    if states is not None:
+        res = PathResult(states, True, ROUTE_NOTE, seed)
+    else:
+        long = plan_base_path(valid, ws.scene.bounds, start, target, planner=cfg.base_planners[0],
+                              seed=stable_seed(seed, "long"), iterations=ROUTE_BUDGET_FACTOR * cfg.base_iterations,
+                              time_cap=cfg.time_cap, resolution=cfg.resolution)
+        res = PathResult(long.states, long.exact, "long RRTConnect solve (no path in the budget)", long.seed)
+    if len(ws.routes) > ARM_PATH_CACHE_SIZE:
+        ws.routes.clear()
+    ws.routes[key] = res
+    return res
 
 
 def _final_arm(ws: PlanningWorkspace, base: np.ndarray, arm: np.ndarray, goal: SegmentGoal) -> tuple[np.ndarray, str]:
@@ -376,7 +424,9 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
             seed = stable_seed(cfg.seed, ws.scene.id, action, "base", oi, kind, rep)
             base_path, b_exact, note, is_straight = _base_motion(ws, goal, base0, opt.base, variant=variant,
                                                                  seed=seed, cfg=cfg)
-            if not b_exact:
+            if not b_exact or ROUTE_NOTE in note:
+                # Unreachable, or through a passage only the grid route found (every other generator would
+                # fail the same way and fall back to the same route): no more candidates for this option.
                 failed.add(oi)
             if is_straight and kind == "plain":
                 straight[oi] = base_path

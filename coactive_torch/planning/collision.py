@@ -52,7 +52,9 @@ ARM_MARGIN = 0.01
 ANCHOR_RADIUS = 0.25
 """Joint distance (rad, max over joints) from a motion's end poses within which contact-free is enough."""
 GRIPPER_HEIGHT_TOLERANCE = 0.02
-"""While carrying, the gripper point may dip this far (m) below a cell's surface height (grid error)."""
+"""While carrying, the gripper point may dip this far (m) below the height of a surface it is over."""
+SURFACE_EDGE = 0.01
+"""A point within this distance (m) of a body's footprint edge is not over the body (see :func:`surface_above`)."""
 
 
 def exemptions(scene: Scene, state: SymbolicState, action: Action | None) -> frozenset[str]:
@@ -279,6 +281,7 @@ def make_arm_validity(
         for b in near for link in ws.fixed_links
     )
     heights = ws.masked_height(exempt) if carrying else None
+    heights_max = ws.height_max_rows(exempt) if carrying else None
     grid = ws.grid
     reset, closest, aabb, overlap = pb.resetJointStatesMultiDof, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
     arm_joints = list(ws.joint_indices[3:8])
@@ -325,13 +328,69 @@ def make_arm_validity(
                     return False
         if heights is not None:
             g = pb.getLinkState(robot, gripper_link, computeForwardKinematics=True, physicsClientId=client)[4]
-            idx = _grid_index(grid, float(g[0]), float(g[1]))
-            if idx is None or heights[idx] > g[2] + GRIPPER_HEIGHT_TOLERANCE:
+            z = g[2] + GRIPPER_HEIGHT_TOLERANCE
+            idx = _grid_index(grid, g[0], g[1])
+            if idx is None or (heights_max[idx[0]][idx[1]] > z and surface_above(ws, heights, g[0], g[1], z)):
                 return False
         return True
 
     valid.exact = lambda arm: valid(arm, True)  # type: ignore[attr-defined]
     return valid
+
+
+def surface_above(ws: PlanningWorkspace, heights: np.ndarray, x: float, y: float, z: float) -> bool:
+    """Whether something stands higher than ``z`` under the point (x, y) (``heights``: a masked height map).
+
+    The grid answers where it is unambiguous: nothing higher than ``z`` among the 3x3
+    cells around the point. Near a high cell the bodies of those cells decide with their
+    exact footprints (pybullet's boxes and cylinders): the point must lie more than
+    :data:`SURFACE_EDGE` inside one. A nearest-cell lookup alone is off by up to half a
+    cell, which at an approach pose - where the carry posture holds the gripper right
+    at the furniture's face - would put the gripper over a counter it is in front of.
+    """
+    grid = ws.grid
+    idx = _grid_index(grid, x, y)
+    if idx is None:
+        return True
+    i, j = idx
+    i0, j0 = max(i - 1, 0), max(j - 1, 0)
+    block = heights[i0 : i + 2, j0 : j + 2]
+    high = block > z
+    if not high.any():
+        return False
+    feet = ws.footprints
+    for bid in set(grid.body[i0 : i + 2, j0 : j + 2][high].tolist()):
+        f = feet.get(bid)
+        if f is None:  # outside the room
+            x0, x1, y0, y1 = ws.scene.bounds
+            if not (x0 + SURFACE_EDGE < x < x1 - SURFACE_EDGE and y0 + SURFACE_EDGE < y < y1 - SURFACE_EDGE):
+                return True
+        elif f[0] == "box":
+            _, cx, cy, c, s, hx, hy = f
+            dx, dy = x - cx, y - cy
+            if abs(c * dx + s * dy) < hx - SURFACE_EDGE and abs(-s * dx + c * dy) < hy - SURFACE_EDGE:
+                return True
+        elif math.hypot(x - f[1], y - f[2]) < f[3] - SURFACE_EDGE:
+            return True
+    return False
+
+
+def body_footprints(ws: PlanningWorkspace) -> dict[int, tuple]:
+    """Footprint of every scene body in pybullet, by body id.
+
+    ``("box", cx, cy, cos yaw, sin yaw, half x, half y)`` or ``("disc", cx, cy, radius)``.
+    """
+    ph = ws.ctx.physics
+    out: dict[int, tuple] = {}
+    for bid in ph.body_names:
+        pos, orn = pb.getBasePositionAndOrientation(bid, physicsClientId=ph.client)
+        yaw = pb.getEulerFromQuaternion(orn)[2]
+        shape = pb.getCollisionShapeData(bid, -1, physicsClientId=ph.client)[0]
+        if shape[2] == pb.GEOM_BOX:
+            out[bid] = ("box", pos[0], pos[1], math.cos(yaw), math.sin(yaw), shape[3][0] / 2, shape[3][1] / 2)
+        else:  # people: cylinders (height, radius)
+            out[bid] = ("disc", pos[0], pos[1], shape[3][1])
+    return out
 
 
 def body_aabbs(ws: PlanningWorkspace) -> dict[str, tuple[np.ndarray, np.ndarray]]:

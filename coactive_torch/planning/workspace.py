@@ -20,8 +20,9 @@ import pybullet as pb
 import torch
 from scipy import ndimage
 
-from coactive_torch.planning.collision import ARM_REACH_RADIUS, body_aabbs
+from coactive_torch.planning.collision import ARM_REACH_RADIUS, body_aabbs, body_footprints
 from coactive_torch.planning.reach import ReachTable
+from coactive_torch.planning.route import RouteGraph
 from coactive_torch.planning.scene_tensors import SceneTensors
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
@@ -52,6 +53,7 @@ class PlanningWorkspace:
         self.robot = robot or default_robot()
         self.reach = ReachTable(self)
         self.arm_paths: dict[tuple, object] = {}
+        self.routes: dict[tuple, object] = {}
         self.candidates: OrderedDict[tuple, object] = OrderedDict()
         self._heights: dict = {}
         self._far: dict[tuple, frozenset[str]] = {}
@@ -123,6 +125,11 @@ class PlanningWorkspace:
         return None
 
     @cached_property
+    def route_graph(self) -> RouteGraph:
+        """The grid graph of free cells for routes through narrow passages (see :mod:`.route`)."""
+        return RouteGraph(self)
+
+    @cached_property
     def sdf_rows(self) -> list[list[float]]:
         """The grid SDF as nested lists (row = y index) for fast scalar lookups."""
         return self.grid.sdf.tolist()
@@ -132,6 +139,14 @@ class PlanningWorkspace:
         key = ("rows", exempt)
         if key not in self._heights:
             self._heights[key] = self.masked_height(exempt).tolist()
+        return self._heights[key]
+
+    def height_max_rows(self, exempt: frozenset[str]) -> list[list[float]]:
+        """:meth:`masked_height`'s maximum over each cell's 3x3 neighbourhood, as nested lists."""
+        key = ("max", exempt)
+        if key not in self._heights:
+            h = self.masked_height(exempt)
+            self._heights[key] = ndimage.maximum_filter(h, size=3, mode="nearest").tolist()
         return self._heights[key]
 
     def masked_height(self, exempt: frozenset[str]) -> np.ndarray:
@@ -152,6 +167,11 @@ class PlanningWorkspace:
     def aabbs(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """pybullet bounding boxes of the scene bodies."""
         return body_aabbs(self)
+
+    @cached_property
+    def footprints(self) -> dict[int, tuple]:
+        """Exact footprints of the scene bodies by pybullet id (see ``collision.body_footprints``)."""
+        return body_footprints(self)
 
     @cached_property
     def joint_indices(self) -> tuple[int, ...]:
@@ -205,13 +225,14 @@ class PlanningWorkspace:
     # ------------------------------------------------------------ lifecycle
     def precompute(self) -> None:
         """Build what does not change per query: grid, components, IK table, scene tensors."""
-        _ = self.grid, self.components, self.aabbs
+        _ = self.grid, self.components, self.aabbs, self.footprints
         self.reach.precompute(scene_manipulations(self.scene))
         self.tensors(torch.float32)
 
     def clear_caches(self) -> None:
-        """Drop cached candidates and arm paths (the precomputed tables stay)."""
+        """Drop cached candidates, arm paths and routes (the precomputed tables stay)."""
         self.arm_paths.clear()
+        self.routes.clear()
         self.candidates.clear()
 
     def cache_get(self, key: tuple):

@@ -6,3 +6,4 @@ lr_plan: 0.1
 update_lang: true
 update_plan: true
 boolean_weight: 0.3
+average: true

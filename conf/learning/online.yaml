@@ -6,3 +6,4 @@ lr_plan: 0.1              # η for θ_plan
 update_lang: true
 update_plan: true
 boolean_weight: 0.3       # weight of a boolean judgement's pseudo-correction
+average: true             # evaluate with the running average of θ (averaged perceptron)

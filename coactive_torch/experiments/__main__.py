@@ -1,0 +1,110 @@
+"""``python -m coactive_torch.experiments study``: the whole evaluation in one command.
+
+Runs every variant (Table 1's feedback types plus random corrections, the ablations, the
+noise study and the attribution study) for every seed as one Hydra multirun — the joblib
+launcher in parallel by default, ``--launcher slurm`` for a cluster — then writes, under
+``--out``: ``runs.csv`` (one row per run), ``ied_curve.png`` and ``end_curve.png``
+(learning curves with 95 % bands), and ``RESULTS.md``.
+
+``python -m coactive_torch.experiments report --out DIR`` re-aggregates an existing study.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import platform
+import shlex
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from coactive_torch.experiments import variants as V
+from coactive_torch.experiments.aggregate import load_runs, write_csv
+from coactive_torch.experiments.plots import learning_curve
+from coactive_torch.experiments.report import write_results
+from coactive_torch.experiments.sweep import LAUNCHERS, run_sweep, sweep_command
+from coactive_torch.world.paths import REPO_ROOT
+
+TINY = ["train.passes=1", "train.train_limit=2", "train.test_limit=2", "train.eval_every=1",
+        "train.checkpoint_every=0", "train.image_every=0"]
+
+
+def _commit() -> str:
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(["git", "status", "--porcelain"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
+        return out.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "") if out.returncode == 0 else "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def report(out: Path, *, command: str, wall_s: float, results_md: Path) -> dict:
+    """Aggregate ``out/runs`` into the CSV, figures and RESULTS.md; returns a small summary."""
+    runs = load_runs(out / "runs")
+    if not runs:
+        raise SystemExit(f"error: no finished runs (result.json) under {out / 'runs'}")
+    write_csv(runs, out / "runs.csv")
+    rel = lambda p: str(Path(p).resolve().relative_to(results_md.parent.resolve())) if Path(p).resolve().is_relative_to(results_md.parent.resolve()) else str(Path(p).resolve())  # noqa: E731
+    figs = {
+        "ied": rel(learning_curve(runs, V.CURVES, "ied", out / "ied_curve.png")),
+        "end_m": rel(learning_curve(runs, V.CURVES, "end_m", out / "end_curve.png")),
+    }
+    machine = f"{platform.machine()}, {platform.system()}, Python {platform.python_version()}"
+    write_results(results_md, runs, command=command, commit=_commit(), date=dt.date.today().isoformat(),
+                  wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine)
+    info = {"runs": len(runs), "variants": sorted({r.variant for r in runs}), "csv": str(out / "runs.csv"),
+            "results": str(results_md), "wall_s": round(wall_s, 1)}
+    (out / "study.json").write_text(json.dumps(info, indent=2))
+    return info
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point; returns the exit code."""
+    parser = argparse.ArgumentParser(prog="python -m coactive_torch.experiments", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    st = sub.add_parser("study", help="run the sweep and write the results")
+    st.add_argument("--seeds", type=int, default=5, help="seeds per variant (default 5)")
+    st.add_argument("--jobs", type=int, default=2, help="parallel runs (joblib launcher; default 2)")
+    st.add_argument("--variants", nargs="+", default=list(V.ALL), choices=list(V.ALL), metavar="NAME")
+    st.add_argument("--launcher", default="joblib", choices=LAUNCHERS)
+    st.add_argument("--out", default="results", help="study folder (default results/)")
+    st.add_argument("--results-md", default=None, help="where RESULTS.md goes (default: the repo's RESULTS.md for --out results)")
+    st.add_argument("--tiny", action="store_true", help="a seconds-long check: 2 instructions, 1 pass")
+    st.add_argument("overrides", nargs="*", help="extra Hydra overrides for every run (e.g. train.passes=3)")
+    rp = sub.add_parser("report", help="re-aggregate an existing study folder")
+    rp.add_argument("--out", default="results")
+    rp.add_argument("--results-md", default=None)
+    args = parser.parse_args(argv)
+
+    out = Path(args.out)
+    results_md = Path(args.results_md) if args.results_md else (REPO_ROOT / "RESULTS.md" if out.resolve() == (REPO_ROOT / "results").resolve() else out / "RESULTS.md")
+    if args.command == "report":
+        prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
+        info = report(out, command=prev.get("command", "python -m coactive_torch.experiments study"),
+                      wall_s=float(prev.get("wall_s", float("nan"))), results_md=results_md)
+        print(json.dumps(info))
+        return 0
+    extra = (TINY if args.tiny else []) + list(args.overrides)
+    cmd = sweep_command(variants=args.variants, seeds=list(range(args.seeds)), out=out, jobs=args.jobs,
+                        launcher=args.launcher, extra=extra)
+    shown = "python -m coactive_torch.experiments " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
+    print(f"sweep: {' '.join(shlex.quote(c) for c in cmd)}", file=sys.stderr)
+    t0 = time.perf_counter()
+    code = run_sweep(cmd, out / "sweep.log")
+    wall = time.perf_counter() - t0
+    if code != 0:
+        print(f"error: the sweep failed (exit {code}); see {out / 'sweep.log'}", file=sys.stderr)
+        return code
+    info = report(out, command=shown, wall_s=wall, results_md=results_md)
+    info["command"] = shown
+    (out / "study.json").write_text(json.dumps(info, indent=2))
+    print(json.dumps(info))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,132 @@
+"""RESULTS.md: the study's tables, quality bars and figures, with how they were made."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+from coactive_torch.experiments.aggregate import RunResult, by_variant, summary
+from coactive_torch.experiments.variants import (
+    ABLATIONS,
+    ATTRIBUTION,
+    ATTRIBUTION_LABELS,
+    LABELS,
+    NOISE,
+    PAPER_TABLE1,
+    TABLE1,
+)
+from coactive_torch.metrics.definitions import DEFINITIONS
+
+COLUMNS = (("ied", "IED ↑", 1), ("ied_raw", "edit dist. ↓", 2), ("end_m", "END m ↓", 2),
+           ("end_success", "END success ↑", 2), ("ndcg@1", "nDCG@1 ↑", 2), ("ndcg@3", "nDCG@3 ↑", 2),
+           ("corrections", "feedback", 0))
+
+
+def fmt(mean: float, half: float, digits: int) -> str:
+    """``mean ± half`` (— when missing)."""
+    if not math.isfinite(mean):
+        return "—"
+    return f"{mean:.{digits}f} ± {half:.{digits}f}"
+
+
+def table(groups: dict[str, list[RunResult]], variants: Sequence[str], labels: dict[str, str],
+          extra: dict[str, list[str]] | None = None, extra_head: Sequence[str] = ()) -> list[str]:
+    """Markdown table rows of mean ± 95 % CI per variant."""
+    head = ["variant", "seeds", *(c[1] for c in COLUMNS), *extra_head]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for v in variants:
+        if v not in groups:
+            continue
+        s = summary(groups[v])
+        cells = [labels.get(v, v), str(len(groups[v])), *(fmt(*s[k], d) for k, _, d in COLUMNS)]
+        cells += (extra or {}).get(v, [""] * len(extra_head))
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def _m(groups, v, k) -> float:
+    return summary(groups[v])[k][0] if v in groups else float("nan")
+
+
+def quality_bars(groups: dict[str, list[RunResult]]) -> list[tuple[str, bool | None, str]]:
+    """(bar, met?, the numbers) for each of the study's quality bars (None = not measurable)."""
+    out: list[tuple[str, bool | None, str]] = []
+    m = lambda v, k: _m(groups, v, k)  # noqa: E731
+    for k, name in (("ied", "IED"), ("end_success", "END success"), ("ndcg@1", "nDCG@1")):
+        c, e = m("coactive", k), m("expert", k)
+        ok = None if not (math.isfinite(c) and math.isfinite(e)) else c >= 0.95 * e
+        out.append((f"co-active ≥ 95 % of expert on {name}", ok, f"{c:.3f} vs 0.95 × {e:.3f} = {0.95 * e:.3f}"))
+    for k, name, sign in (("ied", "IED", 1), ("end_m", "END (m, lower)", -1), ("end_success", "END success", 1),
+                          ("ndcg@1", "nDCG@1", 1)):
+        c, b, z = m("coactive", k), m("boolean", k), m("baseline", k)
+        vals = [c, b, z]
+        ok = None if not all(math.isfinite(x) for x in vals) else (sign * c > sign * b > sign * z)
+        out.append((f"co-active > boolean > baseline on {name}", ok, f"{c:.3f} / {b:.3f} / {z:.3f}"))
+    for k, name in (("ied", "IED"), ("end_success", "END success"), ("ndcg@1", "nDCG@1")):
+        c, n = m("coactive", k), m("noise15", k)
+        rel = (c - n) / abs(c) if math.isfinite(c) and math.isfinite(n) and c != 0 else float("nan")
+        ok = None if not math.isfinite(rel) else rel <= 0.05
+        out.append((f"15 % adversarial costs co-active ≤ 5 % on {name}", ok, f"{c:.3f} → {n:.3f} ({100 * rel:+.1f} % loss)"))
+    for k, name in (("ied", "IED"), ("end_success", "END success")):
+        h, l_, c = m("heuristic_only", k), m("learned_only", k), m("coactive", k)
+        ok = None if not all(math.isfinite(x) for x in (h, l_, c)) else max(l_, c) >= h
+        out.append((f"learned or combined attribution ≥ heuristic on {name}", ok, f"learned {l_:.3f}, combined {c:.3f}, heuristic {h:.3f}"))
+    return out
+
+
+def write_results(path: Path, runs: Sequence[RunResult], *, command: str, commit: str, date: str, wall_s: float,
+                  figures: dict[str, str], csv_path: str, machine: str, notes: Sequence[str] = ()) -> Path:
+    """Write RESULTS.md (figure and CSV paths relative to it)."""
+    groups = by_variant(runs)
+    paper = {v: [f"{p['ied']:.2f}", f"{p['end']:.2f}", f"{p['ndcg']:.2f}"] for v, p in PAPER_TABLE1.items()}
+    seeds = sorted({r.seed for r in runs})
+    n_test = sorted({int(r.history[-1].get("n", 0)) for r in runs if r.history})
+    n_text = f"{n_test[0]}" if len(n_test) == 1 else "/".join(map(str, n_test))
+    lines = [
+        "# Results",
+        "",
+        f"Produced by `{command}` at commit `{commit}` on {date}; wall time of the whole study "
+        f"**{wall_s / 60:.1f} min** ({wall_s:.0f} s) on {machine}. {len(runs)} runs: "
+        f"{len(groups)} variants × seeds {seeds}. Every number is the mean over seeds ± the half-width of a 95 % "
+        f"Student-t confidence interval, on {n_text} test instructions (the test split holds 3 scenes training never "
+        "shows) after training. Per-run numbers: [" + csv_path + "](" + csv_path + ").",
+        "",
+        "## Table 1 analogue: feedback types",
+        "",
+        *table(groups, TABLE1, LABELS, paper, ("paper IED %", "paper END %", "paper nDCG")),
+        "",
+        "The paper's columns are reprinted for reference only: its IED and END are reported as percentages "
+        "(improvements) over an OpenRAVE dataset, while here IED is the Tell Me Dave score "
+        "100·(1 − Lev/max len) of the final sequence (higher is better), END is the distance in metres to the "
+        "final gold goal (lower is better) with a success rate within 0.35 m (base) / 0.15 m (gripper), and nDCG "
+        "ranks every candidate the planner generated for each gold action against the simulated user's hidden "
+        "utility. The orderings are comparable; the magnitudes are not.",
+        "",
+        f"![IED learning curve]({figures['ied']})",
+        f"![END learning curve]({figures['end_m']})",
+        "",
+        "## Ablations",
+        "",
+        *table(groups, ABLATIONS, LABELS),
+        "",
+        "## Noise robustness (adversarial corrections replacing a fraction of co-active ones)",
+        "",
+        *table(groups, NOISE, LABELS),
+        "",
+        "## Attribution: how responsibility weights are formed",
+        "",
+        *table(groups, ATTRIBUTION, ATTRIBUTION_LABELS),
+        "",
+        "## Quality bars",
+        "",
+        "| bar | met | numbers |",
+        "|---|---|---|",
+    ]
+    for bar, ok, nums in quality_bars(groups):
+        lines.append(f"| {bar} | {'yes' if ok else 'no' if ok is False else 'n/a'} | {nums} |")
+    lines += ["", *notes, "", "## Metric definitions", ""]
+    for k, v in DEFINITIONS.items():
+        lines.append(f"* **{k}** — {v}")
+    path.write_text("\n".join(lines) + "\n")
+    return path

@@ -1,0 +1,52 @@
+"""Running the study's runs as one Hydra multirun (joblib locally, submitit on a cluster)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+LAUNCHERS = ("joblib", "submitit_local", "slurm", "basic")
+
+
+def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, jobs: int, launcher: str = "joblib",
+                  extra: Sequence[str] = ()) -> list[str]:
+    """The ``python -m coactive_torch.train --multirun ...`` command line of a study.
+
+    Args:
+        variants: Experiment names (``conf/exp/NAME.yaml``).
+        seeds: Seeds per variant.
+        out: Study folder: runs go to ``out/runs/NAME_seedN``, checkpoints to ``out/checkpoints``.
+        jobs: Parallel jobs (joblib) .
+        launcher: ``joblib`` (local, parallel), ``submitit_local`` (local processes through
+            submitit), ``slurm`` (``conf/hydra/launcher/slurm.yaml``) or ``basic`` (sequential).
+        extra: More overrides (e.g. smaller sizes for a quick check).
+    """
+    if launcher not in LAUNCHERS:
+        raise ValueError(f"launcher must be one of {LAUNCHERS}, got {launcher!r}")
+    out = Path(out).resolve()
+    cmd = [
+        sys.executable, "-m", "coactive_torch.train", "--multirun",
+        f"+exp={','.join(variants)}",
+        f"seed={','.join(str(s) for s in seeds)}",
+        f"hydra.sweep.dir={out / 'runs'}",
+        "hydra.sweep.subdir=${name}_seed${seed}",
+        f"checkpoint_dir={out / 'checkpoints'}/${{name}}/seed${{seed}}",
+        "train.progress=false",
+    ]
+    if launcher == "joblib":
+        cmd += ["hydra/launcher=joblib", f"hydra.launcher.n_jobs={jobs}"]
+    elif launcher == "submitit_local":
+        cmd += ["hydra/launcher=submitit_local", f"hydra.launcher.tasks_per_node=1", "hydra.launcher.timeout_min=120"]
+    elif launcher == "slurm":
+        cmd += ["hydra/launcher=slurm"]
+    return cmd + list(extra)
+
+
+def run_sweep(cmd: Sequence[str], log: Path) -> int:
+    """Run the sweep, teeing its output to ``log``; returns the exit code."""
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with open(log, "w") as f:
+        proc = subprocess.run(list(cmd), stdout=f, stderr=subprocess.STDOUT, text=True)
+    return proc.returncode

@@ -1,0 +1,85 @@
+"""The study in a tiny configuration: sweep → CSV, tables, plots; and the metrics' aggregation."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from coactive_torch.experiments import variants as V
+from coactive_torch.experiments.aggregate import CSV_FIELDS, RANGES, mean_ci
+from coactive_torch.experiments.sweep import sweep_command
+
+
+def test_mean_ci_matches_a_hand_computed_t_interval():
+    m, h = mean_ci([1.0, 2.0, 3.0, 4.0, 5.0])
+    assert m == pytest.approx(3.0)
+    # sd = 1.5811, sem = 0.7071, t(0.975, 4) = 2.7764
+    assert h == pytest.approx(2.7764451 * 1.5811388 / math.sqrt(5), rel=1e-6)
+    assert mean_ci([2.0]) == (2.0, 0.0)
+    assert all(math.isnan(x) for x in mean_ci([]))
+
+
+def test_sweep_command_is_a_hydra_multirun_on_joblib(tmp_path):
+    cmd = sweep_command(variants=["coactive", "boolean"], seeds=[0, 1], out=tmp_path, jobs=2)
+    assert cmd[1:4] == ["-m", "coactive_torch.train", "--multirun"]
+    assert "+exp=coactive,boolean" in cmd and "seed=0,1" in cmd
+    assert "hydra/launcher=joblib" in cmd and "hydra.launcher.n_jobs=2" in cmd
+    assert "hydra/launcher=slurm" in sweep_command(variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, launcher="slurm")
+
+
+@pytest.fixture(scope="module")
+def tiny_study(tmp_path_factory):
+    out = tmp_path_factory.mktemp("study")
+    res = subprocess.run(
+        [sys.executable, "-m", "coactive_torch.experiments", "study", "--tiny", "--seeds", "2", "--out", str(out)],
+        capture_output=True, text=True, timeout=1800,
+    )
+    assert res.returncode == 0, res.stderr[-3000:] + (out / "sweep.log").read_text()[-3000:]
+    return out, json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
+    out, info = tiny_study
+    assert info["runs"] == 2 * len(V.ALL)
+    with open(out / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert tuple(rows[0].keys()) == CSV_FIELDS
+    assert {r["variant"] for r in rows} == set(V.ALL) and {r["seed"] for r in rows} == {"0", "1"}
+    for r in rows:
+        for k, (lo, hi) in RANGES.items():
+            v = float(r[k])
+            assert lo <= v <= hi, (r["variant"], k, v)
+        assert int(r["corrections"]) >= 0
+    md = (out / "RESULTS.md").read_text()
+    for heading in ("Table 1 analogue", "Ablations", "Noise robustness", "Attribution", "Quality bars"):
+        assert heading in md
+    assert "±" in md and "paper IED %" in md and "wall time" in md and "commit" in md
+    for png in ("ied_curve.png", "end_curve.png"):
+        data = (out / png).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
+        assert f"]({png})" in md
+
+
+def test_report_regenerates_from_an_existing_study(tiny_study, tmp_path):
+    out, _ = tiny_study
+    res = subprocess.run([sys.executable, "-m", "coactive_torch.experiments", "report", "--out", str(out),
+                          "--results-md", str(tmp_path / "R.md")], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert "Table 1 analogue" in (tmp_path / "R.md").read_text()
+
+
+def test_submitit_local_launcher_runs_a_job(tmp_path):
+    cmd = sweep_command(variants=["smoke"], seeds=[0], out=tmp_path, jobs=1, launcher="submitit_local",
+                        extra=["train.train_limit=1", "train.test_limit=1"])
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
+    results = list((tmp_path / "runs").glob("*/result.json"))
+    assert len(results) == 1
+    r = json.loads(results[0].read_text())
+    assert r["name"] == "smoke" and np.isfinite(r["ied"])

@@ -1,0 +1,114 @@
+"""The co-active update itself: a consistent correction moves each blamed module toward ȳ_i."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+from omegaconf import OmegaConf
+
+from coactive_torch.feedback.base import Query
+from coactive_torch.feedback.hidden_utility import HiddenUtility
+from coactive_torch.feedback.types import Correction, Demonstration, Judgement
+from coactive_torch.learning.factory import build
+from coactive_torch.planning.planner import trajectory_features
+from coactive_torch.world.paths import REPO_ROOT
+
+
+@pytest.fixture()
+def run(dataset):
+    with initialize_config_dir(config_dir=str(REPO_ROOT / "conf"), version_base="1.3"):
+        cfg = compose(config_name="config", overrides=["attribution=heuristic"])
+    return build(OmegaConf.to_container(cfg, resolve=True), dataset)
+
+
+def corrections(run, dataset, limit=30):
+    """(instruction, interaction, correction) for the first training instructions the user corrects."""
+    learner = run.learner
+    for ins in dataset.train[:limit]:
+        ctx = dataset.context(ins.task.scene_id)
+        inter = learner.act(ins.task, ctx)
+        u = HiddenUtility(ins, ctx, run.theta_star, trajectory_features, learner.robot)
+        q = Query(instruction=ins, ctx=ctx, shown=inter.trajectory, utility=u,
+                  optimal=lambda i=ins, c=ctx: run.oracle.optimal(i, c), robot=learner.robot)
+        fb = run.user.respond(q, np.random.default_rng(0))
+        if isinstance(fb, Correction):
+            yield ins, inter, fb
+
+
+def test_language_update_raises_the_corrected_sequence(run, dataset):
+    learner = run.learner
+    for ins, inter, fb in corrections(run, dataset):
+        dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
+                                           robot=learner.robot, plan_step=0.1, train_network=False)
+        if dec.weights.get("lang", 0) > 0:
+            break
+    else:
+        pytest.fail("no correction in the first 30 training interactions implicated language")
+    g = learner.grounder
+    target = dec.lang_target
+    margin = lambda: float((g.utility(inter.task, inter.ctx, target) - g.utility(inter.task, inter.ctx, inter.sequence)).detach())  # noqa: E731
+    before = margin()
+    report = learner.learn(inter, fb)
+    assert report.applied and report.weights["lang"] > 0
+    assert margin() > before
+    # With the plain heuristic the planner is updated only if a same-target segment changed.
+    assert ("plan" in report.step_norms) == (report.weights.get("plan", 0) > 0)
+
+
+def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
+    from coactive_torch.attribution.decompose import candidate_pool
+
+    learner = run.learner
+    for ins, inter, fb in corrections(run, dataset):
+        dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
+                                           robot=learner.robot, plan_step=0.1, train_network=False)
+        if dec.weights.get("plan", 0) > 0:
+            break
+    else:
+        pytest.fail("no correction in the first 30 training interactions implicated planning")
+    segs = inter.plan.segments
+    better = sum(candidate_pool(segs[i])[1][c] for i, _j, c in dec.plan_pairs)
+    worse = sum(segs[i].features[segs[i].chosen] for i, _j, _c in dec.plan_pairs)
+    cost = learner.planner.cost
+    gap = lambda: float(cost(better) - cost(worse))  # noqa: E731
+    before = gap()
+    learner.learn(inter, fb)
+    assert gap() < before
+
+
+def test_ablation_switch_freezes_a_module(run, dataset):
+    learner = run.learner
+    learner.enabled["lang"] = False
+    theta0 = learner.grounder.theta.detach().clone()
+    for _ins, inter, fb in corrections(run, dataset, limit=12):
+        learner.learn(inter, fb)
+    assert torch.equal(learner.grounder.theta.detach(), theta0)
+
+
+def test_boolean_and_expert_feedback_update(run, dataset):
+    learner = run.learner
+    ins = next(i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island"))
+    ctx = dataset.context(ins.task.scene_id)
+    inter = learner.act(ins.task, ctx)
+    theta0 = learner.planner.cost.theta.detach().clone()
+    rep = learner.learn(inter, Judgement(good=False))
+    assert rep.kind == "judgement"
+    rep = learner.learn(inter, Demonstration(sequence=ins.gold_sequence, trajectory=run.oracle.optimal(ins, ctx)))
+    assert rep.kind == "demonstration" and rep.applied
+    assert not torch.equal(learner.planner.cost.theta.detach(), theta0)
+
+
+def test_batch_mode_applies_after_a_batch(run, dataset):
+    learner = run.learner
+    learner.mode, learner.batch_size = "batch", 3
+    theta0 = learner.planner.cost.theta.detach().clone()
+    changed_at = None
+    for n, (_ins, inter, fb) in enumerate(corrections(run, dataset), start=1):
+        rep = learner.learn(inter, fb)
+        if rep.applied:
+            changed_at = n
+            break
+        assert torch.equal(learner.planner.cost.theta.detach(), theta0) or n % 3 == 0
+    assert changed_at is not None and changed_at % 3 == 0
