@@ -11,7 +11,7 @@ objects:
   - {id: sofa_1, category: sofa, attributes: {colour: beige, size: large, material: fabric},
      pose: [3.0, 1.55, 90], extents: [0.95, 2.4, 0.85]}
   - {id: coffee_table_1, category: coffee_table, attributes: {colour: white, material: glass},
-     pose: [3.0, 3.0, 0], extents: [1.2, 0.6, 0.42]}
+     pose: [3.0, 3.2, 0], extents: [1.2, 0.6, 0.42]}
   - {id: armchair_1, category: armchair, attributes: {colour: grey, material: fabric},
      pose: [0.9, 3.0, 0], extents: [0.85, 0.85, 0.9]}
   - {id: armchair_2, category: armchair, attributes: {colour: green, material: fabric},
@@ -31,13 +31,13 @@ objects:
   - {id: door_1, category: door, attributes: {colour: brown, material: wood}, pose: [0.02, 1.2, 0],
      extents: [0.1, 0.9, 2.05]}
   - {id: mug_1, category: mug, attributes: {colour: red, material: ceramic, size: small},
-     on: coffee_table_1, pose: [2.7, 3.15], extents: [0.09, 0.09, 0.11]}
+     on: coffee_table_1, pose: [2.7, 3.35], extents: [0.09, 0.09, 0.11]}
   - {id: mug_2, category: mug, attributes: {colour: blue, material: ceramic, size: small},
-     on: coffee_table_1, pose: [3.3, 3.15], extents: [0.09, 0.09, 0.11]}
+     on: coffee_table_1, pose: [3.3, 3.35], extents: [0.09, 0.09, 0.11]}
   - {id: remote_1, category: remote, attributes: {colour: black, material: plastic},
-     on: coffee_table_1, pose: [3.45, 2.9], extents: [0.18, 0.05, 0.03]}
+     on: coffee_table_1, pose: [3.45, 3.1], extents: [0.18, 0.05, 0.03]}
   - {id: magazine_1, category: magazine, attributes: {colour: yellow, material: paper},
-     on: coffee_table_1, pose: [2.6, 2.88], extents: [0.28, 0.21, 0.01]}
+     on: coffee_table_1, pose: [2.6, 3.08], extents: [0.28, 0.21, 0.01]}
   - {id: book_1, category: book, attributes: {colour: red, material: paper},
      on: side_table_1, pose: [5.5, 0.33], extents: [0.22, 0.16, 0.04]}
   - {id: glass_1, category: glass, attributes: {material: glass, size: small},

@@ -9,10 +9,12 @@ not crowding or coming up behind anyone, and close to what the robot must reach 
 from __future__ import annotations
 
 import numpy as np
+from scipy import ndimage
 
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action, SymbolicState
 from coactive_torch.world.interaction import ApproachPose, approach_poses, footprint_owner, interaction_point
+from coactive_torch.world.robot import FOOTPRINT_RADIUS
 from coactive_torch.world.scene import Person, Scene
 
 
@@ -53,6 +55,12 @@ def stop_score(scene: Scene, owner_has_front: bool, pose: ApproachPose) -> float
     return score - 0.5 * pose.reach
 
 
+def _label_at(grid, labels: np.ndarray, x: float, y: float) -> int:
+    i = int(round((y - grid.origin[1]) / grid.resolution))
+    j = int(round((x - grid.origin[0]) / grid.resolution))
+    return int(labels[i, j]) if 0 <= i < labels.shape[0] and 0 <= j < labels.shape[1] else 0
+
+
 def preferred_stop(ctx: SceneContext, target: str, focus: np.ndarray | None = None) -> ApproachPose:
     """The gold NAVIGATE goal for ``target``: the best-scoring collision-free approach pose.
 
@@ -61,9 +69,12 @@ def preferred_stop(ctx: SceneContext, target: str, focus: np.ndarray | None = No
     """
     scene = ctx.scene
     obj = scene.object(target)
-    poses = approach_poses(scene, obj, ctx.grid, focus=focus)
+    # Only stops the robot can drive to from where it starts count.
+    labels, _ = ndimage.label(ctx.grid.sdf > FOOTPRINT_RADIUS)
+    home = _label_at(ctx.grid, labels, *scene.robot_start[:2])
+    poses = [p for p in approach_poses(scene, obj, ctx.grid, focus=focus) if _label_at(ctx.grid, labels, *p.xy) == home]
     if not poses:
-        raise ValueError(f"{scene.id}: no collision-free place to stand near {target}")
+        raise ValueError(f"{scene.id}: no collision-free place to stand near {target} that the robot can drive to")
     owner = footprint_owner(scene, obj)
     return max(poses, key=lambda p: stop_score(scene, owner.category.has_front, p))
 

@@ -17,6 +17,7 @@ Each candidate is a whole-robot segment in the fixed phase layout of
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 
@@ -99,7 +100,7 @@ a straight line that brushes an edge between two checked states (the tuck after 
 grasp next to a table edge)."""
 
 
-def _arm_motion(
+def arm_motion(
     ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarray, arm_to: np.ndarray, *, grip: float,
     exempt: frozenset[str], carrying: bool, planner: str, cfg: PlannerConfig, steps: int, salt: int = 0,
     simplify: bool = True,
@@ -235,14 +236,56 @@ def _base_motion(
     # (checked at the waypoints and half-way between them).
     yaw = interpolate_yaw(path[:, :2], float(path[0, 2]), float(path[-1, 2]))
     steady = np.column_stack([path[:, :2], yaw])
+    exact = res.exact
+    checked = False  # every waypoint known valid
     if goal.holding:
         dense = resample_path(steady, 2 * cfg.n_base, angles=(2,))
-        if not all(valid(*map(float, p)) for p in dense[1:]):
+        checked = all(valid(*map(float, p)) for p in dense[1:])
+        if not checked:
             steady = path
     path = steady
+    if exact and not checked and not prefix:
+        # OMPL checked its motions every ``cfg.resolution``; a resampled waypoint between two checked
+        # states can still fail the test (rare: the protruding gripper at an edge): move it to the
+        # nearest checked state, or give the path up.
+        bad = [i for i in range(1, len(path)) if not valid(*map(float, path[i]))]
+        if bad:
+            snapped = _snap_to_checked(states, path, bad, valid, cfg.resolution, keep_yaw=not goal.holding)
+            if snapped is None:
+                exact = False
+                note = (note + "; " if note else "") + "a resampled base waypoint is not valid"
+            else:
+                path = snapped
     if not res.exact:
         note = (note + "; " if note else "") + "base goal not reached"
-    return path, res.exact, note, bool(res.exact and len(states) == 2)
+    return path, exact, note, bool(exact and len(states) == 2)
+
+
+def _snap_to_checked(states: np.ndarray, path: np.ndarray, bad: list[int], valid, step: float, *,
+                     keep_yaw: bool) -> np.ndarray | None:
+    """``path`` (T, 3) with its waypoints ``bad`` moved to the nearest state OMPL's motion check tested.
+
+    Those are the states ``BaseValidity.motion`` tests along each edge of ``states`` (every
+    ``step`` m, the heading turning the short way round); None if one of them is not valid.
+    With ``keep_yaw`` only (x, y) move (the validity of the stowed base ignores the heading).
+    """
+    lattice = [np.asarray(states[0], dtype=float)]
+    for a, b in zip(states[:-1], states[1:], strict=True):
+        dx, dy = float(b[0] - a[0]), float(b[1] - a[1])
+        da = math.atan2(math.sin(b[2] - a[2]), math.cos(b[2] - a[2]))
+        n = max(1, int(math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step)))
+        f = np.arange(1, n + 1) / n
+        lattice.extend(np.column_stack([a[0] + f * dx, a[1] + f * dy, a[2] + f * da]))
+    pts = np.asarray(lattice)
+    out = path.copy()
+    for i in bad:
+        dyaw = np.abs(np.arctan2(np.sin(pts[:, 2] - out[i, 2]), np.cos(pts[:, 2] - out[i, 2])))
+        j = int(np.argmin(np.hypot(pts[:, 0] - out[i, 0], pts[:, 1] - out[i, 1]) + BASE_YAW_WEIGHT * dyaw))
+        yaw = float(out[i, 2]) if keep_yaw else math.atan2(math.sin(pts[j, 2]), math.cos(pts[j, 2]))
+        if not valid(float(pts[j, 0]), float(pts[j, 1]), yaw):
+            return None
+        out[i] = (pts[j, 0], pts[j, 1], yaw)
+    return out
 
 
 ROUTE_NOTE = "grid route (no OMPL path in the budget)"
@@ -367,9 +410,9 @@ def _stay_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cfg:
                 return rows, infos
             if ai in direct and simplify:
                 continue
-            path, exact, note, straight = _arm_motion(ws, base0, arm0, arm_goal, grip=goal.grip_travel, exempt=exempt,
-                                                      carrying=goal.holding, planner=planner, cfg=cfg,
-                                                      steps=cfg.n_reach, salt=salt, simplify=simplify)
+            path, exact, note, straight = arm_motion(ws, base0, arm0, arm_goal, grip=goal.grip_travel, exempt=exempt,
+                                                     carrying=goal.holding, planner=planner, cfg=cfg,
+                                                     steps=cfg.n_reach, salt=salt, simplify=simplify)
             if exact and straight:
                 direct.add(ai)
             final, act_note = _final_arm(ws, base0, arm_goal, goal)
@@ -395,9 +438,9 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
     retract, r_exact, r_note = None, True, ""
     needs_tuck = float(np.abs(arm0 - travel).max()) > 1e-3
     if needs_tuck:
-        retract, r_exact, r_note, _ = _arm_motion(ws, base0, arm0, travel, grip=goal.grip_travel,
-                                               exempt=goal.exempt | prev_exempt, carrying=goal.holding,
-                                               planner=cfg.arm_planners[0], cfg=cfg, steps=cfg.n_retract)
+        retract, r_exact, r_note, _ = arm_motion(ws, base0, arm0, travel, grip=goal.grip_travel,
+                                                 exempt=goal.exempt | prev_exempt, carrying=goal.holding,
+                                                 planner=cfg.arm_planners[0], cfg=cfg, steps=cfg.n_retract)
         if not r_exact:  # the arm cannot tuck: driving with it out would be unsafe, so stay put
             wp = _assemble(cfg, start, goal, None, None, None, arm0)
             return [wp], [CandidateInfo(-1, "none", None, cfg.arm_planners[0], 0, False, r_note)]
@@ -435,9 +478,9 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
             if opt.arms and b_exact:
                 # One reach per (option, arm pose): the base paths carry this segment's diversity.
                 arm_planner = cfg.arm_planners[0]
-                reach, a_exact, a_note, _ = _arm_motion(ws, opt.base, travel, opt.arms[ai], grip=goal.grip_travel,
-                                                     exempt=goal.exempt, carrying=goal.holding, planner=arm_planner,
-                                                     cfg=cfg, steps=cfg.n_reach)
+                reach, a_exact, a_note, _ = arm_motion(ws, opt.base, travel, opt.arms[ai], grip=goal.grip_travel,
+                                                       exempt=goal.exempt, carrying=goal.holding, planner=arm_planner,
+                                                       cfg=cfg, steps=cfg.n_reach)
                 final, act_note = _final_arm(ws, opt.base, opt.arms[ai], goal)
                 if not a_exact:
                     reach, final, act_note = None, travel, ""

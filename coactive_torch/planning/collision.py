@@ -10,7 +10,8 @@
   bounding box lies beyond the arm's reach of the base cannot be touched and are
   skipped (the same verdict, ~4x fewer pybullet queries). While carrying, the gripper
   point must also stay above the surfaces under it (a proxy for the held object, which
-  pybullet still shows where it was picked up).
+  pybullet still shows where it was picked up): the grid rules out most points, the
+  bodies' exact footprints decide near their edges (:func:`surface_above`).
 
 Exemptions (bodies a configuration may touch), from :func:`exemptions`:
 

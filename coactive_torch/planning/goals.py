@@ -6,10 +6,16 @@
   and restricted to the poses from which that action can reach.
 * A manipulation: if an arm pose from the current base puts the gripper at the
   ``interaction_point`` (IK) without collision, the base stays; otherwise the segment
-  first drives to an approach pose of the target from which it can.
+  first drives to an approach pose of the target from which it can. Only if the reach
+  table has no such pose at all, its harder-solved extension is asked
+  (``ReachTable.extended``: more IK restarts, stands a little closer).
+* After a PICK the arm tucks into the carry posture: stops where that posture does not
+  fit (``carry_fits``) are avoided wherever another stop reaches (a NAVIGATE followed by
+  a PICK prefers stops where it fits too).
 
 Goals the robot cannot get to (another free-space component, or nothing reachable)
-become the *nearest reachable* alternative with ``fallback`` set.
+become the *nearest reachable* alternative with ``fallback`` set (a pose valid for the
+base, carrying or not, facing the goal).
 """
 
 from __future__ import annotations
@@ -19,7 +25,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from coactive_torch.planning.collision import exemptions, make_arm_validity, make_base_validity
+from coactive_torch.planning.collision import (
+    GRIPPER_HEIGHT_TOLERANCE,
+    exemptions,
+    make_arm_validity,
+    make_base_validity,
+    surface_above,
+)
 from coactive_torch.planning.ik import IK_TOLERANCE
 from coactive_torch.planning.reach import ReachOption
 from coactive_torch.planning.workspace import PlanningWorkspace
@@ -155,8 +167,11 @@ def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOptio
     return ok, label
 
 
-def _fallback_option(ws: PlanningWorkspace, label: int, near: np.ndarray, face_point: np.ndarray, arms=()) -> GoalOption | None:
-    xy = ws.nearest_in_component(label, near) if label else None
+def _fallback_option(ws: PlanningWorkspace, label: int, near: np.ndarray, face_point: np.ndarray, arms=(),
+                     held: str | None = None) -> GoalOption | None:
+    """The free pose of component ``label`` nearest ``near``, facing ``face_point`` (valid while carrying ``held``)."""
+    valid = make_base_validity(ws, carrying=held is not None, exempt=frozenset({held}) if held else frozenset())
+    xy = ws.nearest_in_component(label, near, accept=lambda x, y: valid(x, y, _facing(np.array([x, y]), face_point))) if label else None
     if xy is None:
         return None
     return GoalOption(np.array([xy[0], xy[1], _facing(xy, face_point)]), "nearest", tuple(arms), False)
@@ -176,6 +191,14 @@ def _navigate_goal(ws, action, state, start, next_action, holding, common) -> Se
         good = {tuple(np.round(o.base, 3)) for o in ws.reach.options(next_action)
                 if _arm_options(ws, o, nx_exempt, prefer, after.holding)}
         reach_ok = [o for o in options if tuple(np.round(o.base, 3)) in good]
+        if not reach_ok:
+            # The table cannot serve the next action from any of these stops: solve harder, stand closer.
+            reach_ok = [GoalOption(np.asarray(o.base, dtype=float), o.face, (), True) for o in ws.reach.extended(next_action)
+                        if _arm_options(ws, o, nx_exempt, prefer, after.holding)]
+        picked = ws.ctx.domain.apply(after, next_action).holding
+        if picked is not None and after.holding is None:
+            # The next action picks something up: prefer stops where the arm can then tuck into the carry posture.
+            reach_ok = [o for o in reach_ok if carry_fits(ws, o.base, nx_exempt | {picked})] or reach_ok
         options = reach_ok or options
     target_point = np.array([*obj.xy, obj.center[2]])
     ok, label = _reachable(ws, start, options, state.holding)
@@ -183,7 +206,7 @@ def _navigate_goal(ws, action, state, start, next_action, holding, common) -> Se
         return SegmentGoal(stay=False, options=tuple(ok), focus=focus, target_point=target_point, fallback=False, **common)
     face_point = focus if focus is not None else target_point
     near = options[0].base[:2] if options else obj.xy
-    fb = _fallback_option(ws, label, near, face_point)
+    fb = _fallback_option(ws, label, near, face_point, held=state.holding)
     why = "no collision-free place to stand near it" if not options else "every place to stand near it is unreachable from the start"
     return SegmentGoal(stay=False, options=(fb,) if fb else (), focus=focus, target_point=target_point, fallback=True,
                        reason=f"{action}: {why}", **common)
@@ -199,25 +222,67 @@ def _arm_options(ws, opt: ReachOption, exempt, prefer, held: str | None, reached
     return tuple(arms)
 
 
+def carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) -> bool:
+    """Whether the carry posture at ``base`` (3,) is collision-free, the gripper not over anything higher.
+
+    The arm tucks into it after a PICK; a stop where it cannot is a dead end for the rest of
+    the instruction. The verdict of ``make_arm_validity(..., carrying=True)`` on the carry
+    posture (pybullet contacts, then the gripper-height test), cached per (base, exemptions).
+    """
+    key = (tuple(np.round(base, 3)), exempt)
+    hit = ws.carry_fit.get(key)
+    if hit is None:
+        q = np.concatenate([base, CARRY_ARM, [GRIPPER_CLOSED]])
+        hit = not ws.ctx.physics.in_collision(q, ignore=exempt)
+        ws.pb_owner = None  # in_collision moved the pybullet robot
+        if hit:
+            off = ws.robot.carry_offset.double().numpy()
+            c, s = math.cos(float(base[2])), math.sin(float(base[2]))
+            x, y = base[0] + c * off[0] - s * off[1], base[1] + s * off[0] + c * off[1]
+            hit = not surface_above(ws, ws.masked_height(exempt), float(x), float(y), float(off[2]) + GRIPPER_HEIGHT_TOLERANCE)
+        ws.carry_fit[key] = hit
+    return hit
+
+
 def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
     scene = ws.scene
     ip = interaction_point(scene, action)
     exempt = common["exempt"]
     base0 = np.asarray(start[BASE], dtype=float)
     arm0 = np.asarray(start[ARM], dtype=float)
-    here = ws.reach.from_base(base0, action)
     held = state.holding
-    arms = _arm_options(ws, here, exempt, arm0, held)
-    if arms:
-        opt = GoalOption(base0, here.face, arms, True)
-        return SegmentGoal(stay=True, options=(opt,), focus=None, target_point=ip, fallback=False, **common)
+    after = ws.ctx.domain.apply(state, action)
+    picks = after.holding is not None and held is None
+
+    def tucks(base) -> bool:
+        return not picks or carry_fits(ws, base, exempt | {after.holding})
+
     prefer = np.asarray(CARRY_ARM if holding else STOW_ARM)
-    table = ws.reach.options(action)
-    options = [GoalOption(o.base, o.face, _arm_options(ws, o, exempt, prefer, held), True) for o in table]
-    reach_ok = [o for o in options if o.arms]
-    ok, label = _reachable(ws, start, reach_ok, state.holding)
-    if ok:
-        return SegmentGoal(stay=False, options=tuple(ok), focus=None, target_point=ip, fallback=False, **common)
+    dead_end: SegmentGoal | None = None
+    # The table first; only if it cannot serve the goal at all, its harder-solved extension (``ReachTable.extended``).
+    for extended in (False, True):
+        here = ws.reach.extended_from_base(base0, action) if extended else ws.reach.from_base(base0, action)
+        arms = _arm_options(ws, here, exempt, arm0, held) if here is not None else ()
+        if arms:
+            opt = GoalOption(base0, here.face, arms, True)
+            stay = SegmentGoal(stay=True, options=(opt,), focus=None, target_point=ip, fallback=False, **common)
+            if tucks(base0):
+                return stay
+            dead_end = dead_end or stay
+        table = ws.reach.extended(action) if extended else ws.reach.options(action)
+        options = [GoalOption(o.base, o.face, _arm_options(ws, o, exempt, prefer, held), True) for o in table]
+        ok, label = _reachable(ws, start, [o for o in options if o.arms], state.holding)
+        if ok:
+            moving = SegmentGoal(stay=False, options=tuple(o for o in ok if tucks(o.base)) or tuple(ok), focus=None,
+                                 target_point=ip, fallback=False, **common)
+            if tucks(moving.options[0].base):
+                return moving
+            dead_end = dead_end or moving
+        if dead_end is not None:
+            # Reaches, but the arm cannot tuck into the carry posture afterwards anywhere it reaches from.
+            return dead_end
+    here = ws.reach.from_base(base0, action)
+    table = [*ws.reach.options(action), *ws.reach.extended(action)]
     # Nothing attains the goal: take the most accurate collision-free reach we can get to.
     cands = [(o, _arm_options(ws, o, exempt, prefer, held, reached_only=False)) for o in table]
     cands = [GoalOption(o.base, o.face, a, False) for o, a in sorted(cands, key=lambda c: c[0].error) if a]
@@ -229,6 +294,6 @@ def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
     if here_any:
         opt = GoalOption(base0, "here", here_any[:1], False)
         return SegmentGoal(stay=True, options=(opt,), focus=None, target_point=ip, fallback=True, reason=f"{action}: {why}", **common)
-    fb = _fallback_option(ws, label, ip[:2], ip)
+    fb = _fallback_option(ws, label, ip[:2], ip, held=held)
     return SegmentGoal(stay=False, options=(fb,) if fb else (), focus=None, target_point=ip, fallback=True,
                        reason=f"{action}: {why}", **common)

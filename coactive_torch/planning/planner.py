@@ -19,7 +19,13 @@ import numpy as np
 import torch
 from torch import nn
 
-from coactive_torch.planning.candidates import CandidateInfo, CandidateSet, generate_candidates
+from coactive_torch.planning.candidates import (
+    CandidateInfo,
+    CandidateSet,
+    arm_motion,
+    generate_candidates,
+)
+from coactive_torch.planning.collision import exemptions
 from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.cost import PlanCost
 from coactive_torch.planning.features import (
@@ -33,7 +39,15 @@ from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action, SymbolicState
-from coactive_torch.world.robot import GRIPPER_OPEN, N_DOF, STOW_ARM
+from coactive_torch.world.robot import (
+    ARM,
+    BASE,
+    CARRY_ARM,
+    GRIPPER_CLOSED,
+    GRIPPER_OPEN,
+    N_DOF,
+    STOW_ARM,
+)
 
 UNREACHED_PENALTY = 1e6
 """Ranking offset that puts candidates missing their goal after every one that attains it."""
@@ -48,7 +62,8 @@ class SegmentPlan:
         candidates: (K, T_seg, 9) top-k candidates, ranked.
         features: (K, F) their features.
         costs: (K,) their costs θ·ψ.
-        chosen: Index of the candidate the trajectory uses (0: the best that attains the goal).
+        chosen: Index of the candidate the trajectory uses: the best that attains the goal (0) - before a
+            NAVIGATE, the best from whose stop the arm can tuck (see ``TrajectoryPlanner._first_that_tucks``).
         reached: (K,) whether each candidate attains the goal.
         fallback: No candidate attains the goal; the chosen one goes to the nearest reachable substitute.
         info: Per-candidate provenance (planner, goal option, seed).
@@ -208,16 +223,44 @@ class TrajectoryPlanner(nn.Module):
             cand = cs.q[top].clone()
             cand[:, 0] = torch.as_tensor(q, dtype=cand.dtype)  # exact start (the cache key is rounded)
             reached = cs.reached[top]
+            after = ctx.domain.apply(state, action)
+            chosen = self._first_that_tucks(ws, cand, reached, cs.goal, after, nxt)
             plans.append(SegmentPlan(
-                action=action, candidates=cand, features=cs.features[top], costs=costs[top], chosen=0,
+                action=action, candidates=cand, features=cs.features[top], costs=costs[top], chosen=chosen,
                 reached=reached, fallback=not bool(cs.reached.any()), info=tuple(cs.info[int(j)] for j in top),
                 goal=cs.goal, generated=len(cs), pool=cs,
             ))
-            q = cand[0, -1].double().numpy()
-            state = ctx.domain.apply(state, action)
+            q = cand[chosen, -1].double().numpy()
+            state = after
             prev_exempt = cs.goal.exempt
         traj = Trajectory.from_segments([p.best for p in plans])
         return PlanResult(sequence, tuple(plans), traj, q0.float(), (time.perf_counter() - t0) * 1e3)
+
+    def _first_that_tucks(self, ws: PlanningWorkspace, cand: torch.Tensor, reached: torch.Tensor, goal: SegmentGoal,
+                          after: SymbolicState, nxt: Action | None) -> int:
+        """Index of the best reached candidate from whose stop the arm can tuck for the next NAVIGATE (else 0).
+
+        A manipulation ends with the arm out; the next NAVIGATE first tucks it into the
+        travel posture (carry or stowed). The motion is planned here exactly as that
+        segment will plan it (and cached, so the check is free when it passes): a stop
+        from which it fails would leave the rest of the instruction stuck at the stop.
+        """
+        if nxt is None or nxt.name != "NAVIGATE" or goal.action.name == "NAVIGATE" or not bool(reached[0]):
+            return 0
+        cfg = self.config
+        holding = after.holding is not None
+        travel = np.asarray(CARRY_ARM if holding else STOW_ARM, dtype=float)
+        exempt = exemptions(ws.scene, after, nxt) | goal.exempt
+        for c in range(len(cand)):
+            if not bool(reached[c]):
+                break
+            end = cand[c, -1].double().numpy()
+            _, exact, _, _ = arm_motion(ws, end[BASE], end[ARM], travel, grip=GRIPPER_CLOSED if holding else GRIPPER_OPEN,
+                                        exempt=exempt, carrying=holding, planner=cfg.arm_planners[0], cfg=cfg,
+                                        steps=cfg.n_retract)
+            if exact:
+                return c
+        return 0
 
     def refine(self, result: PlanResult, ctx: SceneContext, *, iterations: int = 10, step: float = 0.05) -> PlanResult:
         """``result`` with each chosen segment polished by gradient steps on the cost (see :mod:`.refine`).

@@ -15,16 +15,27 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from coactive_torch.planning.ik import distinct_solutions, solve_ik_batch
-from coactive_torch.world.domain import Action
+from coactive_torch.planning.collision import exemptions
+from coactive_torch.planning.ik import IK_TOLERANCE, distinct_solutions, solve_ik_batch
+from coactive_torch.world.domain import Action, SymbolicState
 from coactive_torch.world.interaction import approach_poses, footprint_owner, interaction_point
-from coactive_torch.world.robot import GRIPPER_OPEN
+from coactive_torch.world.robot import FOOTPRINT_RADIUS, GRIPPER_OPEN
 
 if TYPE_CHECKING:
     from coactive_torch.planning.workspace import PlanningWorkspace
 
 BASE_MATCH = (0.02, 0.03)
 """(m, rad) within which a base pose counts as a table pose."""
+DEEP_RETRIES = 32
+"""IK initial configurations per problem of the extended table (the table's own: 16)."""
+DEEP_KEEP = 24
+"""Distinct solutions kept per problem of the extended table (the table's own: 8)."""
+CLOSE_IN = (0.04, 0.08)
+"""How much closer (m) than an approach pose the extended table also stands, where that pose is out of reach."""
+CLOSE_IN_SLACK = 0.03
+"""A pose out of reach by more than ``CLOSE_IN[-1]`` plus this (m) gets no closer stands."""
+CLOSE_IN_CLEARANCE = 0.02
+"""Grid clearance (m) beyond the footprint a closer stand must keep (``approach_poses``' own margin)."""
 
 
 @dataclass(frozen=True)
@@ -88,6 +99,7 @@ class ReachTable:
         self.retries = retries
         self.keep = keep
         self._options: dict[tuple, list[ReachOption]] = {}
+        self._extended: dict[tuple, list[ReachOption]] = {}
         self._here: dict[tuple, ReachOption] = {}
         self.ik_calls = 0
 
@@ -99,25 +111,35 @@ class ReachTable:
         return goal_key(scene, action), poses, ip
 
     def _solve(self, bases: np.ndarray, targets: np.ndarray, *, retries: int | None = None,
-               iterations: int = 60) -> list[tuple[ReachSolution, ...]]:
+               iterations: int = 60, keep: int | None = None) -> list[tuple[ReachSolution, ...]]:
         self.ik_calls += 1
         batch = solve_ik_batch(self.ws.robot, bases, targets, retries=retries or self.retries, seed=0,
                                max_iterations=iterations)
+        keep = keep or self.keep
         ph = self.ws.ctx.physics
         self.ws.pb_owner = None  # contacts() moves the pybullet robot
         out = []
         for b in range(len(bases)):
             far = self.ws.far_bodies(bases[b])
             sols = []
-            for arm, err in distinct_solutions(batch.arm[b], batch.error[b], keep=self.keep):
+            for arm, err in distinct_solutions(batch.arm[b], batch.error[b], keep=keep):
                 q = np.concatenate([bases[b], arm, [GRIPPER_OPEN]])
                 touched = frozenset(c.body for c in ph.contacts(q, ignore=far))
                 sols.append(ReachSolution(arm, err, touched))
             out.append(tuple(sols))
         return out
 
-    def precompute(self, actions: list[Action]) -> None:
-        """Solve every not-yet-known goal of ``actions`` in one batched IK call."""
+    def precompute(self, actions: list[Action], *, extend: bool = False) -> None:
+        """Solve every not-yet-known goal of ``actions`` in one batched IK call.
+
+        With ``extend``, also :meth:`extend` (one more batched call) the goals the table does
+        not :meth:`serve <served>`; otherwise that happens on demand, per goal.
+        """
+        self._precompute(actions)
+        if extend:
+            self.extend([a for a in actions if not self.served(a)])
+
+    def _precompute(self, actions: list[Action]) -> None:
         todo: dict[tuple, tuple[list, np.ndarray]] = {}
         for a in actions:
             key, poses, ip = self._problems(a)
@@ -144,6 +166,74 @@ class ReachTable:
         if key not in self._options:
             self.precompute([action])
         return self._options[key]
+
+    def extended(self, action: Action) -> list[ReachOption]:
+        """The table's options solved harder, for goals the table cannot serve (see :meth:`extend`)."""
+        key = goal_key(self.ws.scene, action)
+        if key not in self._extended:
+            self.extend([action])
+        return self._extended[key]
+
+    def extend(self, actions: list[Action]) -> None:
+        """Solve the goals of ``actions`` harder, all in one batched IK call (once per goal).
+
+        A 5-joint arm reaching a point has a 2-D family of solutions; 16 restarts kept to 8
+        distinct ones can all touch something where a collision-free one exists (a spot
+        behind the books on a shelf). Here every approach pose that reaches is solved again
+        with :data:`DEEP_RETRIES` restarts keeping :data:`DEEP_KEEP` solutions; a pose out of
+        reach (by at most ``CLOSE_IN[-1] + CLOSE_IN_SLACK``) is replaced by stands
+        :data:`CLOSE_IN` closer to the point (facing it) where the footprint still keeps
+        :data:`CLOSE_IN_CLEARANCE` of grid clearance (face ``"<face> close"``).
+        """
+        grid = self.ws.grid
+        bases, targets, owners = [], [], []
+        todo: list[tuple] = []
+        for action in actions:
+            key = goal_key(self.ws.scene, action)
+            if key in self._extended or key in todo:
+                continue
+            todo.append(key)
+            ip = interaction_point(self.ws.scene, action)
+            for opt in self.options(action):
+                if opt.error <= IK_TOLERANCE:
+                    bases.append(np.asarray(opt.base, dtype=float))
+                    targets.append(ip)
+                    owners.append((key, opt.face))
+                    continue
+                if opt.error > CLOSE_IN[-1] + CLOSE_IN_SLACK:
+                    continue  # out of reach by more than standing closer can make up
+                for d in CLOSE_IN:
+                    xy = opt.base[:2] + d * np.array([np.cos(opt.base[2]), np.sin(opt.base[2])])
+                    if grid.clearance_at(float(xy[0]), float(xy[1])) > FOOTPRINT_RADIUS + CLOSE_IN_CLEARANCE:
+                        yaw = float(np.arctan2(ip[1] - xy[1], ip[0] - xy[0]))
+                        bases.append(np.array([xy[0], xy[1], yaw]))
+                        targets.append(ip)
+                        owners.append((key, f"{opt.face} close"))
+        for key in todo:
+            self._extended[key] = []
+        if not bases:
+            return
+        b = np.asarray(bases)
+        sols = self._solve(b, np.asarray(targets, dtype=float), retries=DEEP_RETRIES, iterations=60, keep=DEEP_KEEP)
+        for (key, face), base, sol in zip(owners, b, sols, strict=True):
+            self._extended[key].append(ReachOption(base, face, sol))
+
+    def served(self, action: Action) -> bool:
+        """Whether some table solution reaches ``action``'s goal touching only what the action itself may touch.
+
+        "May touch": its exemptions from the scene's initial state (``collision.exemptions``).
+        """
+        natural = exemptions(self.ws.scene, SymbolicState.initial(self.ws.scene), action)
+        return any(s.error <= IK_TOLERANCE and s.contacts <= natural for o in self.options(action) for s in o.solutions)
+
+    def extended_from_base(self, base: np.ndarray, action: Action) -> ReachOption | None:
+        """The :meth:`extended` option standing at ``base`` (3,), if there is one."""
+        for opt in self.extended(action):
+            d = np.abs(opt.base - base)
+            dyaw = abs(np.arctan2(np.sin(d[2]), np.cos(d[2])))
+            if d[0] <= BASE_MATCH[0] and d[1] <= BASE_MATCH[0] and dyaw <= BASE_MATCH[1]:
+                return opt
+        return None
 
     def from_base(self, base: np.ndarray, action: Action) -> ReachOption:
         """IK solutions reaching ``action``'s goal without moving the base from ``base`` (3,)."""

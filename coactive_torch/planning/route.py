@@ -11,7 +11,8 @@ clearance), shortened greedily wherever the straight motion is valid (checked wi
 same motion test OMPL uses). While carrying, the robot turns on the spot between legs
 and drives each leg heading along it - or, where that puts the protruding gripper over
 something, at another heading (the base is holonomic); each turn and leg is checked with
-the carry test too (the route fails if none is valid, and the caller falls back to OMPL).
+the carry test too (the route fails if none is valid; the caller then tries one long
+RRTConnect solve).
 """
 
 from __future__ import annotations

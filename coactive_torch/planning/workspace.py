@@ -3,9 +3,9 @@
 A :class:`PlanningWorkspace` sits beside a :class:`~coactive_torch.world.context.SceneContext`
 (one per context, see :func:`workspace_for`) and holds: free-space components of the
 grid (to tell unreachable goals apart before any OMPL solve), height maps for the
-carry check, bounding boxes for pybullet query filtering, the batched IK
+carry check, exact body footprints, bounding boxes for pybullet query filtering, the batched IK
 :class:`~.reach.ReachTable`, the torch :class:`~.scene_tensors.SceneTensors`, and the
-caches of arm paths and candidate sets (which never depend on θ_plan).
+caches of arm paths, grid routes and candidate sets (which never depend on θ_plan).
 """
 
 from __future__ import annotations
@@ -54,6 +54,7 @@ class PlanningWorkspace:
         self.reach = ReachTable(self)
         self.arm_paths: dict[tuple, object] = {}
         self.routes: dict[tuple, object] = {}
+        self.carry_fit: dict[tuple, bool] = {}
         self.candidates: OrderedDict[tuple, object] = OrderedDict()
         self._heights: dict = {}
         self._far: dict[tuple, frozenset[str]] = {}
@@ -67,9 +68,10 @@ class PlanningWorkspace:
         """The occupancy grid the planner uses, cast from the scene's pybullet world.
 
         Built like ``SceneContext.grid`` (``OccupancyGrid.from_world``) but with the rays
-        starting above the tallest body: ``PhysicsWorld.ray_down`` starts them at 2.3 m,
-        inside the 2.4 m walls, and a ray that starts inside a box does not hit it, so
-        interior walls are missing from ``ctx.grid``.
+        starting 0.1 m above the tallest body (at least 2.3 m): a ray that starts inside a
+        box does not hit it. ``PhysicsWorld.ray_down`` now starts at 2.6 m, above the 2.4 m
+        walls, so for the repository's scenes the two grids agree; this one stays right
+        should a body ever stand taller.
         """
         ph = self.ctx.physics
         top = max((float(pb.getAABB(b, physicsClientId=ph.client)[1][2]) for b in ph.body_names), default=2.0)
@@ -99,11 +101,13 @@ class PlanningWorkspace:
             return int(self.components[i, j])
         return 0
 
-    def nearest_in_component(self, label: int, xy: np.ndarray) -> np.ndarray | None:
+    def nearest_in_component(self, label: int, xy: np.ndarray, accept=None, tries: int = 400) -> np.ndarray | None:
         """The free cell centre (2,) of component ``label`` nearest to ``xy``, well inside free space.
 
         Cells with a little more clearance than the footprint are preferred so the
-        returned point is robustly valid; falls back to any cell of the component.
+        returned point is robustly valid; falls back to any cell of the component. With
+        ``accept(x, y) -> bool`` (e.g. the carry test at the heading the stop will have),
+        the nearest of the ``tries`` nearest cells it accepts wins (else the nearest).
         """
         g = self.grid
         mask = self.components == label
@@ -111,7 +115,12 @@ class PlanningWorkspace:
             cells = np.argwhere(mask & (g.sdf > FOOTPRINT_RADIUS + extra))
             if len(cells):
                 pts = np.column_stack([g.origin[0] + cells[:, 1] * g.resolution, g.origin[1] + cells[:, 0] * g.resolution])
-                return pts[int(np.argmin(np.linalg.norm(pts - np.asarray(xy)[:2], axis=1)))]
+                order = np.argsort(np.linalg.norm(pts - np.asarray(xy)[:2], axis=1), kind="stable")
+                if accept is not None:
+                    for i in order[:tries]:
+                        if accept(float(pts[i, 0]), float(pts[i, 1])):
+                            return pts[i]
+                return pts[order[0]]
         return None
 
     def nearest_in_component_any(self, xy: np.ndarray) -> np.ndarray | None:
@@ -224,9 +233,9 @@ class PlanningWorkspace:
 
     # ------------------------------------------------------------ lifecycle
     def precompute(self) -> None:
-        """Build what does not change per query: grid, components, IK table, scene tensors."""
+        """Build what does not change per query: grid, components, IK table (extended where needed), scene tensors."""
         _ = self.grid, self.components, self.aabbs, self.footprints
-        self.reach.precompute(scene_manipulations(self.scene))
+        self.reach.precompute(scene_manipulations(self.scene), extend=True)
         self.tensors(torch.float32)
 
     def clear_caches(self) -> None:

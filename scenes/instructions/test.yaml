@@ -54,8 +54,8 @@ instructions:
     gold:
       - {action: "NAVIGATE(book_2)", goal: [5.32, 4.73]}
       - {action: "PICK(book_2)", goal: [5.4, 5.3, 1.02]}
-      - {action: "NAVIGATE(coffee_table_1)", goal: [4.02, 3.1]}
-      - {action: "PLACE(book_2,on,coffee_table_1)", goal: [3.26, 3.01, 0.5]}
+      - {action: "NAVIGATE(coffee_table_1)", goal: [3.26, 2.48]}
+      - {action: "PLACE(book_2,on,coffee_table_1)", goal: [3.26, 3.21, 0.5]}
   - id: te_006
     scene: kitchen_06
     text: "fill the yellow cup with milk"
@@ -188,8 +188,8 @@ instructions:
     text: "I'd like the red mug over on the side table"
     tags: [attribute, paraphrase, synonym, multi_step]
     gold:
-      - {action: "NAVIGATE(mug_1)", goal: [1.98, 3.1]}
-      - {action: "PICK(mug_1)", goal: [2.7, 3.15, 0.475]}
+      - {action: "NAVIGATE(mug_1)", goal: [1.98, 3.3]}
+      - {action: "PICK(mug_1)", goal: [2.7, 3.35, 0.475]}
       - {action: "NAVIGATE(side_table_1)", goal: [5.4, 1.22]}
       - {action: "PLACE(mug_1,on,side_table_1)", goal: [5.51, 0.51, 0.63]}
   - id: te_021
@@ -264,7 +264,7 @@ instructions:
     text: "approach the black chair over by the window"
     tags: [navigation, attribute, spatial_relation, synonym]
     gold:
-      - {action: "NAVIGATE(chair_2)", goal: [0.375, 5.245]}
+      - {action: "NAVIGATE(chair_2)", goal: [0.375, 3.955]}
   - id: te_029
     scene: bedroom_02
     text: "i need the white towel out of the closet, leave it on the armchair"

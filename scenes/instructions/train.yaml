@@ -196,8 +196,8 @@ instructions:
     text: "fetch the blue mug and set it on the bookshelf"
     tags: [attribute, synonym, multi_step]
     gold:
-      - {action: "NAVIGATE(mug_2)", goal: [4.02, 3.1]}
-      - {action: "PICK(mug_2)", goal: [3.3, 3.15, 0.475]}
+      - {action: "NAVIGATE(mug_2)", goal: [4.02, 3.3]}
+      - {action: "PICK(mug_2)", goal: [3.3, 3.35, 0.475]}
       - {action: "NAVIGATE(bookshelf_1)", goal: [5.81, 4.73]}
       - {action: "PLACE(mug_2,on,bookshelf_1)", goal: [5.81, 5.44, 1.08]}
   - id: tr_023
@@ -281,8 +281,8 @@ instructions:
     gold:
       - {action: "NAVIGATE(cup_1)", goal: [5.4, 1.22]}
       - {action: "PICK(cup_1)", goal: [5.58, 0.65, 0.595]}
-      - {action: "NAVIGATE(coffee_table_1)", goal: [4.02, 3.1]}
-      - {action: "PLACE(cup_1,on,coffee_table_1)", goal: [3.26, 3.01, 0.5]}
+      - {action: "NAVIGATE(coffee_table_1)", goal: [3.26, 2.48]}
+      - {action: "PLACE(cup_1,on,coffee_table_1)", goal: [3.26, 3.21, 0.5]}
   - id: tr_033
     scene: bedroom_04
     text: "can you bring the remote over to the bed? it's on the dresser"
@@ -424,9 +424,9 @@ instructions:
     gold:
       - {action: "NAVIGATE(lamp_2)", goal: [0.995, 4.0]}
       - {action: "TURN_ON(lamp_2)", goal: [0.4, 4.0, 1.45]}
-      - {action: "NAVIGATE(magazine_1)", goal: [1.98, 2.88]}
-      - {action: "PICK(magazine_1)", goal: [2.6, 2.88, 0.425]}
-      - {action: "NAVIGATE(sofa_1)", goal: [2.143, 2.445]}
+      - {action: "NAVIGATE(magazine_1)", goal: [1.98, 3.08]}
+      - {action: "PICK(magazine_1)", goal: [2.6, 3.08, 0.425]}
+      - {action: "NAVIGATE(sofa_1)", goal: [3.171, 2.445]}
       - {action: "PLACE(magazine_1,on,sofa_1)", goal: [2.99, 1.685, 0.93]}
   - id: tr_049
     scene: bedroom_03
