@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
+from handmade import handmade_trajectory
 
 from coactive_torch.attribution.inverse import infer_sequence
 from coactive_torch.feedback.coactive import stop_configs
@@ -13,8 +14,6 @@ from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import format_sequence, parse_action
 from coactive_torch.world.interaction import interaction_point
 from coactive_torch.world.stops import read_stops
-
-from handmade import handmade_trajectory
 
 
 def acts(*texts):

@@ -39,7 +39,7 @@ def corrections(run, dataset, limit=30):
 
 def test_language_update_raises_the_corrected_sequence(run, dataset):
     learner = run.learner
-    for ins, inter, fb in corrections(run, dataset):
+    for _ins, inter, fb in corrections(run, dataset):
         dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
                                            robot=learner.robot, plan_step=0.1, train_network=False)
         if dec.weights.get("lang", 0) > 0:
@@ -58,10 +58,8 @@ def test_language_update_raises_the_corrected_sequence(run, dataset):
 
 
 def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
-    from coactive_torch.attribution.decompose import candidate_pool
-
     learner = run.learner
-    for ins, inter, fb in corrections(run, dataset):
+    for _ins, inter, fb in corrections(run, dataset):
         dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
                                            robot=learner.robot, plan_step=0.1, train_network=False)
         if dec.weights.get("plan", 0) > 0:
@@ -69,13 +67,49 @@ def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
     else:
         pytest.fail("no correction in the first 30 training interactions implicated planning")
     segs = inter.plan.segments
-    better = sum(candidate_pool(segs[i])[1][c] for i, _j, c in dec.plan_pairs)
-    worse = sum(segs[i].features[segs[i].chosen] for i, _j, _c in dec.plan_pairs)
+    worse = sum(segs[t.segment].features[segs[t.segment].chosen] for t in dec.plan_pairs)
+    better = worse + sum(t.feature_difference(segs[t.segment].features[segs[t.segment].chosen]) for t in dec.plan_pairs)
     cost = learner.planner.cost
-    gap = lambda: float(cost(better) - cost(worse))  # noqa: E731
+    gap = lambda: float((cost(better) - cost(worse)).detach())  # noqa: E731
     before = gap()
+    theta0 = cost.theta.detach().clone()
     learner.learn(inter, fb)
     assert gap() < before
+    # Only the features the edits speak to (stop or path) moved.
+    scope = torch.stack([t.mask for t in dec.plan_pairs]).any(0)
+    moved = cost.theta.detach() != theta0
+    assert moved.any() and not (moved & ~scope).any()
+
+
+def test_edit_scope_splits_stop_and_path_features():
+    from coactive_torch.attribution.decompose import PlanTarget, edit_scope
+    from coactive_torch.planning.features import FEATURE_NAMES
+
+    goal = torch.tensor([n.startswith("goal_") for n in FEATURE_NAMES])
+    assert torch.equal(edit_scope(stop_moved=True, path_moved=False), goal)
+    assert torch.equal(edit_scope(stop_moved=False, path_moved=True), ~goal)
+    assert edit_scope(stop_moved=True, path_moved=True).all()
+    assert edit_scope(stop_moved=False, path_moved=False).all()
+    f = len(FEATURE_NAMES)
+    t = PlanTarget(0, 0, torch.zeros(3, 9), torch.arange(f, dtype=torch.float32), "pool", goal)
+    diff = t.feature_difference(torch.ones(f))
+    assert torch.equal(diff[goal], torch.arange(f, dtype=torch.float32)[goal] - 1) and (diff[~goal] == 0).all()
+
+
+def test_planning_update_keeps_cost_weights_non_negative(run):
+    from coactive_torch.learning.update import apply_delta
+    from coactive_torch.planning.features import FEATURE_INDEX
+
+    planner = run.learner.planner
+    theta0 = planner.cost.theta.detach().clone()
+    delta = {"cost.theta": torch.zeros_like(theta0)}
+    delta["cost.theta"][FEATURE_INDEX["rotation"]] = -10.0   # would make spinning attractive
+    delta["cost.theta"][FEATURE_INDEX["view_crossing"]] = 2.0
+    apply_delta(planner, delta, 0.5)
+    theta = planner.cost.theta.detach()
+    assert theta[FEATURE_INDEX["rotation"]] == 0.0
+    assert theta[FEATURE_INDEX["view_crossing"]] == pytest.approx(float(theta0[FEATURE_INDEX["view_crossing"]]) + 1.0)
+    assert (theta >= 0).all()
 
 
 def test_ablation_switch_freezes_a_module(run, dataset):

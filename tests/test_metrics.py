@@ -8,7 +8,15 @@ import pytest
 import torch
 
 from coactive_torch.data.instructions import GoldStep
-from coactive_torch.metrics import DEFINITIONS, RegretTracker, edit_distance, end_distance, end_success, ied, ndcg_at_k
+from coactive_torch.metrics import (
+    DEFINITIONS,
+    RegretTracker,
+    edit_distance,
+    end_distance,
+    end_success,
+    ied,
+    ndcg_at_k,
+)
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import parse_action
 

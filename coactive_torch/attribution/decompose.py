@@ -6,9 +6,10 @@ Steps, for one correction ȳ_N of a shown trajectory y_N planned from y_lang:
    graph and the domain → ȳ_lang (or no symbolic change), and which stops kept their
    target.
 2. **Planning targets** (φ_plan): every segment whose action kept its target but whose
-   waypoints or stop the user moved is mapped to the planner's own candidate closest to
-   the corrected segment; if that is not the chosen candidate, (chosen, closest) is a
-   planning pair (y_plan segment, ȳ_plan segment) — comparable features, no edit artefacts.
+   waypoints or stop the user moved is mapped into the planner's output space — re-planned
+   with OMPL through the user's correction, or the closest candidate already generated,
+   whichever is closer to it; if that is closer than the chosen candidate, (chosen, target)
+   is a planning pair (y_plan segment, ȳ_plan segment) — comparable features, no edit artefacts.
 3. **Consistency check** (the paper's §4: apply ȳ_i alone, re-run what follows):
    * language: plan ȳ_lang with the current planner; keep ȳ_lang only if the result is
      closer to what the user changed in ȳ_N than y_N was, by ``lang_margin`` (relative;
@@ -30,13 +31,21 @@ from dataclasses import dataclass, field
 import torch
 
 from coactive_torch.attribution.distance import behaviour_distance, edit_distance_to, edited_stops
-from coactive_torch.world.stops import read_stops
 from coactive_torch.attribution.inverse import Inference, infer_sequence
 from coactive_torch.attribution.network import AttributionNetwork, DeviationFeatures
+from coactive_torch.planning.features import (
+    NUM_FEATURES,
+    PATH_FEATURES,
+    STOP_FEATURES,
+    feature_mask,
+)
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
+from coactive_torch.world.stops import read_stops
 
 MODES = ("heuristic", "learned", "combined")
+STOP_MOVED = 0.1
+"""Displacement (m) of a corrected segment's final base position that counts as a moved stop."""
 
 
 def candidate_pool(seg) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -67,6 +76,52 @@ def segment_distance(a: torch.Tensor, b: torch.Tensor) -> float:
     return float((ra - rb).norm(dim=-1).mean() + (ra[-1] - rb[-1]).norm())
 
 
+@dataclass(frozen=True)
+class PlanTarget:
+    """ȳ_plan for one segment: the planner's own version of the user's corrected segment.
+
+    Attributes:
+        segment: Index i of the segment in y_N.
+        corrected: Index j of the matching segment in ȳ_N.
+        q: (T_seg, 9) the target segment.
+        features: (F,) its features (computed as the planner's candidates' are).
+        source: ``replanned`` (OMPL re-planned through the correction) or ``pool`` (the
+            closest candidate the planner had already generated).
+        mask: (F,) bool, the features the correction speaks to (:func:`edit_scope`); the
+            update and the consistency check use ψ(target) − ψ(chosen) on these only.
+    """
+
+    segment: int
+    corrected: int
+    q: torch.Tensor
+    features: torch.Tensor
+    source: str
+    mask: torch.Tensor = field(default_factory=lambda: torch.ones(NUM_FEATURES, dtype=torch.bool))
+
+    def feature_difference(self, chosen_features: torch.Tensor) -> torch.Tensor:
+        """(F,) ψ(target) − ψ(chosen), zero outside :attr:`mask`."""
+        diff = self.features - chosen_features.to(self.features.dtype)
+        return torch.where(self.mask, diff, torch.zeros_like(diff))
+
+
+def edit_scope(*, stop_moved: bool, path_moved: bool) -> torch.Tensor:
+    """(F,) bool: which features a planning correction is evidence about.
+
+    A dragged stop says where the robot should end, not that the user likes the longer
+    drive it implies; a dragged waypoint says how to get there, not where to stop. So a
+    stop-only correction speaks to :data:`STOP_FEATURES`, a path-only one to
+    :data:`PATH_FEATURES`, and one that moved both (or neither, measurably) to all.
+    Without this scoping most re-planned targets are *worse* than the chosen segment
+    under the user's own path weights (measured: 73 % of 56 targets in a seed-0
+    co-active run), and the cost's length weight drifts toward zero.
+    """
+    if stop_moved and not path_moved:
+        return feature_mask(STOP_FEATURES)
+    if path_moved and not stop_moved:
+        return feature_mask(PATH_FEATURES)
+    return torch.ones(NUM_FEATURES, dtype=torch.bool)
+
+
 @dataclass
 class Decomposition:
     """What F made of one correction.
@@ -74,8 +129,7 @@ class Decomposition:
     Attributes:
         inference: φ's reading (edits, stop matches, same-target flags).
         lang_target: ȳ_lang if inferred (before gating), else ``None``.
-        plan_pairs: (segment i of y, segment j of ȳ, pool index c): ȳ_plan for segment i is
-            the planner's own candidate c (:func:`candidate_pool`), the one closest to ȳ's segment j.
+        plan_pairs: One :class:`PlanTarget` per segment the planner is corrected on.
         features: The attribution network's input.
         heuristic: Module → heuristic responsibility.
         learned: Module → network responsibility (before its training step).
@@ -88,7 +142,7 @@ class Decomposition:
 
     inference: Inference
     lang_target: tuple[Action, ...] | None
-    plan_pairs: list[tuple[int, int, int]]
+    plan_pairs: list[PlanTarget]
     features: DeviationFeatures
     heuristic: dict[str, float]
     learned: dict[str, float]
@@ -108,16 +162,23 @@ class Attributor:
         seed: Attribution network initialisation seed.
         lang_margin: Relative improvement D must show for ȳ_lang to pass the check.
         check: Whether to run the consistency check at all (off = keep every inferred target).
+        replan: Map planning corrections by re-planning through them with OMPL
+            (``TrajectoryPlanner.replan_through``); off = only onto already generated candidates.
+        scope_features: Learn from a planning correction only on the features its edit
+            speaks to (stop or path, :func:`edit_scope`); off = the whole ψ difference.
     """
 
     def __init__(self, *, mode: str = "combined", hidden: int = 16, lr: float = 0.02, seed: int = 0,
-                 lang_margin: float = 0.05, check: bool = True) -> None:
+                 lang_margin: float = 0.05, check: bool = True, replan: bool = True,
+                 scope_features: bool = True) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
         self.mode = mode
         self.network = AttributionNetwork(hidden=hidden, lr=lr, seed=seed)
         self.lang_margin = lang_margin
         self.check = check
+        self.replan = replan
+        self.scope_features = scope_features
 
     # ------------------------------------------------------------- features
     @staticmethod
@@ -159,7 +220,8 @@ class Attributor:
         shown: Trajectory = interaction.trajectory
         ctx = interaction.ctx
         inf = infer_sequence(shown_sequence=interaction.sequence, shown=shown, corrected=corrected, ctx=ctx, robot=robot)
-        pairs = self.plan_targets(inf, interaction, corrected)
+        pairs = self.plan_targets(inf, interaction, corrected, planner if self.replan else None,
+                                  scoped=self.scope_features)
         feats = self.deviation_features(inf, shown, corrected, interaction.parse_margin, interaction.plan.margin)
         h_lang = 1.0 if inf.sequence is not None else 0.0
         h_plan = (1.0 if pairs else 0.0) * (0.5 if h_lang else 1.0)
@@ -194,17 +256,21 @@ class Attributor:
         return dec
 
     @staticmethod
-    def plan_targets(inf: Inference, interaction, corrected: Trajectory) -> list[tuple[int, int, int]]:
-        """φ_plan: (segment i of y, segment j of ȳ, candidate c) for same-target segments the user changed.
+    def plan_targets(inf: Inference, interaction, corrected: Trajectory, planner=None, *,
+                     scoped: bool = True) -> list[PlanTarget]:
+        """φ_plan: the planner's own version of each same-target segment the user changed.
 
         The corrected segment itself is a person's rough edit (drags leave kinks a planner
-        would never produce); its image in the planner's output space is the candidate of
-        that segment closest to it (:func:`segment_distance`). Only a candidate other than
-        the chosen one says anything about θ_plan, so only those pairs are kept.
+        would never produce). Its image in the planner's output space is whichever is
+        closer to it (:func:`segment_distance`): the segment re-planned with OMPL through
+        the correction (``planner.replan_through``, PlanIt's waypoint re-planning; skipped
+        when ``planner`` is None) or the closest candidate already generated. A target is
+        kept only if it is closer to the correction than the chosen candidate. With
+        ``scoped``, each target carries the features its edit speaks to (:func:`edit_scope`).
         """
         shown: Trajectory = interaction.trajectory
         segments = interaction.plan.segments
-        out: list[tuple[int, int, int]] = []
+        out: list[PlanTarget] = []
         for i, j in inf.stop_pairs:
             if i >= len(segments) or i >= len(inf.same_target) or not inf.same_target[i] or j >= corrected.num_segments:
                 continue
@@ -212,34 +278,54 @@ class Attributor:
             if segment_distance(shown.segment(i), target) <= 0.02:
                 continue
             seg = segments[i]
-            pool_q, _pool_f, pool_reached = candidate_pool(seg)
-            dists = [segment_distance(pool_q[c], target) if bool(pool_reached[c]) else float("inf")
-                     for c in range(pool_q.shape[0])]
-            best = min(range(len(dists)), key=dists.__getitem__)
-            if dists[best] < segment_distance(seg.candidates[seg.chosen], target) - 1e-6:
-                out.append((i, j, best))
+            d_chosen = segment_distance(seg.candidates[seg.chosen], target)
+            stop_moved = float((target[-1, 0:2] - shown.segment(i)[-1, 0:2]).norm()) >= STOP_MOVED
+            full = torch.ones(NUM_FEATURES, dtype=torch.bool)
+            best: tuple[float, PlanTarget] | None = None
+            pool_q, pool_f, pool_reached = candidate_pool(seg)
+            # A pool candidate carries no record of the edit: a moved stop is read as a stop
+            # correction, anything else as a path one.
+            pool_mask = edit_scope(stop_moved=stop_moved, path_moved=not stop_moved) if scoped else full
+            for c in range(pool_q.shape[0]):
+                if bool(pool_reached[c]):
+                    d = segment_distance(pool_q[c], target)
+                    if best is None or d < best[0]:
+                        best = (d, PlanTarget(i, j, pool_q[c], pool_f[c], "pool", pool_mask))
+            if planner is not None and hasattr(planner, "replan_through"):
+                rc = planner.replan_through(interaction.plan, i, target, interaction.ctx)
+                if rc is not None and rc.reached:
+                    d = segment_distance(rc.q, target)
+                    if best is None or d < best[0]:
+                        mask = edit_scope(stop_moved=rc.end_moved, path_moved=rc.via is not None) if scoped else full
+                        best = (d, PlanTarget(i, j, rc.q, rc.features, "replanned", mask))
+            if best is not None and best[0] < d_chosen - 1e-6:
+                out.append(best[1])
         return out
 
     def _plan_consistent(self, dec: Decomposition, interaction, corrected: Trajectory, planner, step: float) -> bool:
-        """Does the tentative θ' keep (or bring) the chosen segments at least as close to ȳ's?"""
+        """Does the tentative θ' keep (or bring) the chosen segments at least as close to ȳ's?
+
+        Re-ranks each corrected segment's candidates (everything generated, plus the target)
+        under θ' = θ + step·Σ(ψ(chosen) − ψ(target)).
+        """
         segments = interaction.plan.segments
         with torch.no_grad():
             delta = torch.zeros_like(planner.cost.theta)
-            for i, _j, c in dec.plan_pairs:
-                seg = segments[i]
-                _q, pool_f, _r = candidate_pool(seg)
-                delta += (seg.features[seg.chosen] - pool_f[c]).to(delta.dtype)
-            theta_new = planner.cost.theta.detach() + step * delta
+            for t in dec.plan_pairs:
+                seg = segments[t.segment]
+                delta -= t.feature_difference(seg.features[seg.chosen]).to(delta.dtype)
+            theta_new = (planner.cost.theta.detach() + step * delta).clamp(min=0.0)  # as the update projects
             d_before = d_after = 0.0
-            for i, j, _c in dec.plan_pairs:
-                seg = segments[i]
+            for t in dec.plan_pairs:
+                seg = segments[t.segment]
                 pool_q, pool_f, pool_reached = candidate_pool(seg)
-                target = corrected.segment(j)
-                costs = (pool_f * theta_new.to(pool_f.dtype)).sum(-1)
-                costs = costs + 1e6 * (~pool_reached).to(costs.dtype)
-                new_choice = int(torch.argmin(costs))
+                qs = torch.cat([pool_q, t.q[None].to(pool_q.dtype)])
+                fs = torch.cat([pool_f, t.features[None].to(pool_f.dtype)])
+                ok = torch.cat([pool_reached, torch.ones(1, dtype=torch.bool)])
+                costs = (fs * theta_new.to(fs.dtype)).sum(-1) + 1e6 * (~ok).to(fs.dtype)
+                target = corrected.segment(t.corrected)
                 d_before += segment_distance(seg.candidates[seg.chosen], target)
-                d_after += segment_distance(pool_q[new_choice], target)
+                d_after += segment_distance(qs[int(torch.argmin(costs))], target)
         dec.distances["plan_before"] = d_before
         dec.distances["plan_after"] = d_after
         return bool(d_after <= d_before + 1e-9)

@@ -13,7 +13,12 @@ from scipy import ndimage
 
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action, SymbolicState
-from coactive_torch.world.interaction import ApproachPose, approach_poses, footprint_owner, interaction_point
+from coactive_torch.world.interaction import (
+    ApproachPose,
+    approach_poses,
+    footprint_owner,
+    interaction_point,
+)
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
 from coactive_torch.world.scene import Person, Scene
 

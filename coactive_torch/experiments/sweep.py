@@ -38,7 +38,7 @@ def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, j
     if launcher == "joblib":
         cmd += ["hydra/launcher=joblib", f"hydra.launcher.n_jobs={jobs}"]
     elif launcher == "submitit_local":
-        cmd += ["hydra/launcher=submitit_local", f"hydra.launcher.tasks_per_node=1", "hydra.launcher.timeout_min=120"]
+        cmd += ["hydra/launcher=submitit_local", "hydra.launcher.tasks_per_node=1", "hydra.launcher.timeout_min=120"]
     elif launcher == "slurm":
         cmd += ["hydra/launcher=slurm"]
     return cmd + list(extra)

@@ -25,7 +25,13 @@ import numpy as np
 import torch
 
 from coactive_torch.feedback.base import Query, SimulatedUser
-from coactive_torch.feedback.edits import delete_stop, drag_stop, drag_waypoint, insert_stop, replace_stop
+from coactive_torch.feedback.edits import (
+    delete_stop,
+    drag_stop,
+    drag_waypoint,
+    insert_stop,
+    replace_stop,
+)
 from coactive_torch.feedback.types import Correction, Feedback
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import torch
 
-from coactive_torch.attribution.decompose import Attributor, Decomposition, candidate_pool
+from coactive_torch.attribution.decompose import Attributor, Decomposition
 from coactive_torch.data.instructions import Task
 from coactive_torch.feedback.types import Correction, Demonstration, Feedback, Judgement
 from coactive_torch.learning.update import Delta, add_deltas, apply_delta, coactive_delta
@@ -244,8 +244,9 @@ class CoactiveLearner:
             report.weights["lang"] = 0.0
         if dec.plan_pairs and dec.weights.get("plan", 0.0) > 0:
             segs = interaction.plan.segments
-            better = sum(candidate_pool(segs[i])[1][c] for i, _j, c in dec.plan_pairs)
-            worse = sum(segs[i].features[segs[i].chosen] for i, _j, _c in dec.plan_pairs)
+            worse = sum(segs[t.segment].features[segs[t.segment].chosen] for t in dec.plan_pairs)
+            better = worse + sum(t.feature_difference(segs[t.segment].features[segs[t.segment].chosen])
+                                 for t in dec.plan_pairs)
             self._stage("plan", self._plan_delta(better, worse), dec.weights["plan"], report)
         else:
             report.weights["plan"] = 0.0

@@ -19,13 +19,13 @@ class Logger(ABC):
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
         """Record an (H, W, 3) uint8 image."""
 
-    def text(self, tag: str, text: str, step: int) -> None:
+    def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         """Record text (optional)."""
 
-    def flush(self) -> None:
+    def flush(self) -> None:  # noqa: B027 - optional hook
         """Make records durable."""
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - optional hook
         """Release resources."""
 
 
@@ -49,13 +49,13 @@ class TensorBoardLogger(Logger):
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
         self.writer.add_image(tag, image, step, dataformats="HWC")
 
-    def text(self, tag: str, text: str, step: int) -> None:
+    def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         self.writer.add_text(tag, text, step)
 
-    def flush(self) -> None:
+    def flush(self) -> None:  # noqa: B027 - optional hook
         self.writer.flush()
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - optional hook
         self.writer.close()
 
 
@@ -73,5 +73,5 @@ class MemoryLogger(Logger):
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
         self.images.setdefault(tag, []).append((step, tuple(image.shape)))
 
-    def text(self, tag: str, text: str, step: int) -> None:
+    def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         self.texts.setdefault(tag, []).append((step, text))

@@ -24,8 +24,7 @@ from coactive_torch.world.domain import SymbolicState
 from coactive_torch.world.robot import GRIPPER_OPEN, RobotModel, default_robot
 from coactive_torch.world.stops import Stop, classify_stop
 
-
-_OPTIMA: "weakref.WeakKeyDictionary[SceneContext, dict]" = weakref.WeakKeyDictionary()
+_OPTIMA: weakref.WeakKeyDictionary[SceneContext, dict] = weakref.WeakKeyDictionary()
 
 
 def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:

@@ -35,13 +35,20 @@ def coactive_delta(module: nn.Module, better: Callable[[], torch.Tensor], worse:
 
 
 def apply_delta(module: nn.Module, delta: Delta, step: float) -> float:
-    """θ ← θ + step · Δθ in place; returns ‖step · Δθ‖₂."""
+    """θ ← Π(θ + step · Δθ) in place; returns ‖step · Δθ‖₂ (before the projection).
+
+    Π is the module's ``project_parameters_()`` if it has one (the planner keeps its cost
+    weights non-negative), else the identity.
+    """
     total = 0.0
     params = dict(module.named_parameters())
     with torch.no_grad():
         for name, d in delta.items():
             params[name].add_(d, alpha=step)
             total += float((d * step).pow(2).sum())
+    project = getattr(module, "project_parameters_", None)
+    if callable(project):
+        project()
     return total**0.5
 
 

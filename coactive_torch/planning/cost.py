@@ -52,6 +52,18 @@ class PlanCost(nn.Module):
         """``{feature_name: weight}``."""
         return {n: float(v) for n, v in zip(FEATURE_NAMES, self.theta.detach(), strict=True)}
 
+    def project_(self) -> PlanCost:
+        """Clamp θ to θ ≥ 0 in place (after an update).
+
+        Every feature is a cost (≥ 0, higher is worse), so a negative weight would reward
+        it — e.g. spinning on the spot for a negative ``rotation`` — and the ranking would
+        drift to degenerate candidates; the projection keeps θ in the cone every
+        preference lives in (projected perceptron).
+        """
+        with torch.no_grad():
+            self.theta.clamp_(min=0.0)
+        return self
+
     def forward(self, psi: torch.Tensor) -> torch.Tensor:
         """Costs (...,) of features ``psi: (..., F)``."""
         return (psi * self.theta.to(psi.dtype)).sum(-1)

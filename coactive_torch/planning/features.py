@@ -82,6 +82,18 @@ FEATURE_NAMES: tuple[str, ...] = (
 """Stable feature names; configs and hidden user weights refer to features by these."""
 NUM_FEATURES = len(FEATURE_NAMES)
 FEATURE_INDEX = {n: i for i, n in enumerate(FEATURE_NAMES)}
+STOP_FEATURES: tuple[str, ...] = tuple(n for n in FEATURE_NAMES if n.startswith("goal_"))
+"""Features of where a segment ends (its stop); the rest describe the motion to it."""
+PATH_FEATURES: tuple[str, ...] = tuple(n for n in FEATURE_NAMES if n not in STOP_FEATURES)
+"""Features of the motion (base path, arm path, what is carried where)."""
+
+
+def feature_mask(names) -> torch.Tensor:
+    """(F,) bool mask selecting ``names`` among :data:`FEATURE_NAMES`."""
+    mask = torch.zeros(NUM_FEATURES, dtype=torch.bool)
+    for n in names:
+        mask[FEATURE_INDEX[n]] = True
+    return mask
 
 CLEARANCE_RANGE = 0.4
 """Footprint clearance (m) below which ``obstacle_proximity`` grows."""

@@ -288,6 +288,23 @@ class TrajectoryPlanner(nn.Module):
         traj = Trajectory.from_segments([p.best for p in segments]) if segments else result.trajectory
         return replace(result, segments=tuple(segments), trajectory=traj)
 
+    def replan_through(self, plan: PlanResult, index: int, corrected_segment: torch.Tensor, ctx: SceneContext):
+        """Segment ``index`` of ``plan`` re-planned with OMPL through the user's correction (see :mod:`.replan`).
+
+        ``corrected_segment`` (T, 9) is the user's version of the segment (a waypoint dragged, its stop
+        moved). Returns a :class:`~.replan.ReplannedCandidate` (``q`` (T_seg, 9), ``features`` (F,),
+        ``reached``, ``via``, ``end_moved``) in this segment's layout with features computed as the
+        pool's, or ``None`` if nothing moved ≥ 0.1 m usably, the segment only moves the arm, or no
+        valid path was found.
+        """
+        from coactive_torch.planning.replan import replan_through  # noqa: PLC0415 - imported on first use
+
+        return replan_through(self, plan, index, corrected_segment, ctx)
+
+    def project_parameters_(self) -> None:
+        """Keep θ_plan feasible after an update (non-negative cost weights, :meth:`PlanCost.project_`)."""
+        self.cost.project_()
+
     # ---------------------------------------------------------------- utility
     def segment_features(self, trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
         """(S, F) features of each segment of any trajectory (differentiable in its ``q``)."""

@@ -20,9 +20,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     from coactive_torch.world.categories import load_vocabulary
+    from coactive_torch.world.paths import resolve_scene_path
     from coactive_torch.world.render import render_scene
     from coactive_torch.world.scene_io import load_scene
-    from coactive_torch.world.paths import resolve_scene_path
 
     try:
         path = resolve_scene_path(args.scene, args.scenes)

@@ -13,10 +13,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
 from coactive_torch.errors import DataError
 from coactive_torch.world.categories import Vocabulary, load_vocabulary
-from coactive_torch.yaml_io import read_yaml
 from coactive_torch.world.scene import Person, Scene, SceneObject, Wall
+from coactive_torch.yaml_io import read_yaml
 
 ID_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
 SCENE_FIELDS = {"id", "room_type", "description", "bounds", "walls", "objects", "people", "robot"}

@@ -6,3 +6,5 @@ lr: 0.02                  # attribution network learning rate (online Adam)
 seed: ${seed}
 lang_margin: 0.05         # relative improvement ȳ_lang must show in the consistency check
 check: true               # run the consistency check
+replan: true              # map planning corrections by re-planning through them (OMPL)
+scope_features: true      # learn from a planning correction only on the features its edit speaks to
