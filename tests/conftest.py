@@ -48,3 +48,13 @@ def robot():
 @pytest.fixture(scope="session")
 def living_room(scenes):
     return scenes["living_room_01"]
+
+
+@pytest.fixture(scope="module")
+def ctx(living_room):
+    """living_room_01's SceneContext (pybullet world, grids), one per test module."""
+    from coactive_torch.world.context import SceneContext
+
+    c = SceneContext(living_room)
+    yield c
+    c.close()

@@ -83,3 +83,23 @@ def test_submitit_local_launcher_runs_a_job(tmp_path):
     assert len(results) == 1
     r = json.loads(results[0].read_text())
     assert r["name"] == "smoke" and np.isfinite(r["ied"])
+
+
+def test_readme_block_is_rewritten_between_its_markers(tiny_study, tmp_path):
+    from coactive_torch.experiments.aggregate import load_runs
+    from coactive_torch.experiments.report import README_BEGIN, README_END, update_readme
+
+    out, _ = tiny_study
+    runs = load_runs(out / "runs")
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# intro\n\n{README_BEGIN}\nstale table\n{README_END}\n\n## after\n")
+    update_readme(readme, runs, command="study --tiny", commit="abc1234", wall_s=90.0, curve="results/ied_curve.png")
+    text = readme.read_text()
+    assert text.startswith("# intro\n") and text.rstrip().endswith("## after")
+    assert "stale table" not in text and "abc1234" in text and "| Co-active feedback |" in text
+    assert "![test IED against cumulative corrections](results/ied_curve.png)" in text
+    assert text.count(README_BEGIN) == 1 and text.count(README_END) == 1
+    untouched = tmp_path / "OTHER.md"
+    untouched.write_text("no markers\n")
+    update_readme(untouched, runs, command="x", commit="y", wall_s=1.0, curve="c.png")
+    assert untouched.read_text() == "no markers\n"

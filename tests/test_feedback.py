@@ -63,6 +63,19 @@ def test_hidden_utility_prefers_the_gold_behaviour(setup):
     assert len(al.pairs) == len(ins.gold) and not al.missing and not al.extra
 
 
+def test_hidden_utility_segment_cache_changes_nothing(setup):
+    robot, planner, theta, oracle, ins, ctx = setup
+    u = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
+    shown = planner.plan(ins.gold_sequence, ctx).trajectory
+    q = shown.q.clone()
+    q[shown.keyframes[0] // 2, 0] += 0.2  # one waypoint of the first segment moved
+    edited = type(shown)(q, shown.keyframes)
+    for traj in (shown, edited, shown, edited):  # second round from the cache
+        uncached = -u.task_cost(traj) - float(u.path_cost(traj))
+        assert u(traj) == pytest.approx(uncached, rel=0, abs=1e-9)
+    assert 0 < len(u._segment_cache) <= len(shown.keyframes) + 1
+
+
 def test_coactive_user_returns_a_better_trajectory_and_nothing_else(setup):
     q = make_query(setup, wrong_object(setup[4], setup[5].scene))
     fb = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))

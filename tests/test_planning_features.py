@@ -21,7 +21,6 @@ from coactive_torch.planning.features import (
     segment_features,
     trajectory_segment_features,
 )
-from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import parse_action
 from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM
 
@@ -35,13 +34,6 @@ HUMAN_AWARE = (
     "goal_not_front", "goal_near_person", "goal_blocks_view", "goal_behind_person",
 )
 SEQ = ["NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(side_table_1)", "PLACE(mug_1,on,side_table_1)"]
-
-
-@pytest.fixture(scope="module")
-def ctx(living_room):
-    c = SceneContext(living_room)
-    yield c
-    c.close()
 
 
 @pytest.fixture(scope="module")

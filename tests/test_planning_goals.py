@@ -23,13 +23,6 @@ BASE_TOLERANCE = 1e-3
 
 
 @pytest.fixture(scope="module")
-def ctx(living_room):
-    c = SceneContext(living_room)
-    yield c
-    c.close()
-
-
-@pytest.fixture(scope="module")
 def robot64():
     return RobotModel(dtype=torch.float64)
 

@@ -20,18 +20,10 @@ from coactive_torch.planning import (
     workspace_for,
 )
 from coactive_torch.planning.__main__ import main as cli
-from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import parse_action
 from coactive_torch.world.robot import GRIPPER_OPEN, STOW_ARM
 
 SEQ = ["NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(side_table_1)", "PLACE(mug_1,on,side_table_1)"]
-
-
-@pytest.fixture(scope="module")
-def ctx(living_room):
-    c = SceneContext(living_room)
-    yield c
-    c.close()
 
 
 def _seq(names=SEQ):

@@ -32,13 +32,6 @@ PICK_FROM_START = (Action("PICK", ("mug_1",)),)
 
 
 @pytest.fixture(scope="module")
-def ctx(living_room):
-    c = SceneContext(living_room)
-    yield c
-    c.close()
-
-
-@pytest.fixture(scope="module")
 def planner():
     return TrajectoryPlanner()
 

@@ -24,7 +24,7 @@ from pathlib import Path
 from coactive_torch.experiments import variants as V
 from coactive_torch.experiments.aggregate import load_runs, write_csv
 from coactive_torch.experiments.plots import learning_curve
-from coactive_torch.experiments.report import write_results
+from coactive_torch.experiments.report import update_readme, write_results
 from coactive_torch.experiments.sweep import LAUNCHERS, run_sweep, sweep_command
 from coactive_torch.world.paths import REPO_ROOT
 
@@ -41,8 +41,14 @@ def _commit() -> str:
         return "unknown"
 
 
-def report(out: Path, *, command: str, wall_s: float, results_md: Path) -> dict:
-    """Aggregate ``out/runs`` into the CSV, figures and RESULTS.md; returns a small summary."""
+def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: str | None = None,
+           readme: Path | None = None) -> dict:
+    """Aggregate ``out/runs`` into the CSV, figures and RESULTS.md; returns a small summary.
+
+    ``commit`` is the code the runs used (default: the current one); with ``readme``, the
+    README's results block is rewritten too.
+    """
+    commit = commit or _commit()
     runs = load_runs(out / "runs")
     if not runs:
         raise SystemExit(f"error: no finished runs (result.json) under {out / 'runs'}")
@@ -53,10 +59,13 @@ def report(out: Path, *, command: str, wall_s: float, results_md: Path) -> dict:
         "end_m": rel(learning_curve(runs, V.CURVES, "end_m", out / "end_curve.png")),
     }
     machine = f"{platform.machine()}, {platform.system()}, Python {platform.python_version()}"
-    write_results(results_md, runs, command=command, commit=_commit(), date=dt.date.today().isoformat(),
+    write_results(results_md, runs, command=command, commit=commit, date=dt.date.today().isoformat(),
                   wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine)
+    if readme is not None:
+        update_readme(readme, runs, command=command, commit=commit, wall_s=wall_s,
+                      curve=str(Path(out / "ied_curve.png").resolve().relative_to(readme.parent.resolve())))
     info = {"runs": len(runs), "variants": sorted({r.variant for r in runs}), "csv": str(out / "runs.csv"),
-            "results": str(results_md), "wall_s": round(wall_s, 1)}
+            "results": str(results_md), "wall_s": round(wall_s, 1), "commit": commit, "command": command}
     (out / "study.json").write_text(json.dumps(info, indent=2))
     return info
 
@@ -82,10 +91,13 @@ def main(argv: list[str] | None = None) -> int:
 
     out = Path(args.out)
     results_md = Path(args.results_md) if args.results_md else (REPO_ROOT / "RESULTS.md" if out.resolve() == (REPO_ROOT / "results").resolve() else out / "RESULTS.md")
+    # The repo's README shows the main study's Table 1; other study folders leave it alone.
+    readme = REPO_ROOT / "README.md" if results_md.resolve() == (REPO_ROOT / "RESULTS.md").resolve() else None
     if args.command == "report":
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
         info = report(out, command=prev.get("command", "python -m coactive_torch.experiments study"),
-                      wall_s=float(prev.get("wall_s", float("nan"))), results_md=results_md)
+                      wall_s=float(prev.get("wall_s", float("nan"))), results_md=results_md,
+                      commit=prev.get("commit"), readme=readme)
         print(json.dumps(info))
         return 0
     extra = (TINY if args.tiny else []) + list(args.overrides)
@@ -93,14 +105,14 @@ def main(argv: list[str] | None = None) -> int:
                         launcher=args.launcher, extra=extra)
     shown = "python -m coactive_torch.experiments " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
     print(f"sweep: {' '.join(shlex.quote(c) for c in cmd)}", file=sys.stderr)
+    commit = _commit()  # the code the runs use, before anything is edited during the sweep
     t0 = time.perf_counter()
     code = run_sweep(cmd, out / "sweep.log")
     wall = time.perf_counter() - t0
     if code != 0:
         print(f"error: the sweep failed (exit {code}); see {out / 'sweep.log'}", file=sys.stderr)
         return code
-    info = report(out, command=shown, wall_s=wall, results_md=results_md)
-    info["command"] = shown
+    info = report(out, command=shown, wall_s=wall, results_md=results_md, commit=commit, readme=readme)
     (out / "study.json").write_text(json.dumps(info, indent=2))
     print(json.dumps(info))
     return 0

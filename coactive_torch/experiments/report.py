@@ -130,3 +130,37 @@ def write_results(path: Path, runs: Sequence[RunResult], *, command: str, commit
         lines.append(f"* **{k}** — {v}")
     path.write_text("\n".join(lines) + "\n")
     return path
+
+
+README_BEGIN = "<!-- results:begin (written by `python -m coactive_torch.experiments report`) -->"
+README_END = "<!-- results:end -->"
+
+
+def update_readme(path: Path, runs: Sequence[RunResult], *, command: str, commit: str, wall_s: float,
+                  curve: str) -> Path:
+    """Rewrite the README's block between :data:`README_BEGIN` and :data:`README_END`.
+
+    The block holds the Table-1 analogue and one learning curve. A README without the
+    markers is left unchanged.
+    """
+    text = path.read_text()
+    if README_BEGIN not in text or README_END not in text:
+        return path
+    groups = by_variant(runs)
+    block = [
+        README_BEGIN,
+        "",
+        f"Table 1 analogue (mean ± 95 % CI over {len({r.seed for r in runs})} seeds, final test metrics), made by "
+        f"`{command}` at commit `{commit}` in {wall_s / 60:.1f} min on this 2-core machine; the full tables, "
+        "the quality bars and what the metrics mean are in [RESULTS.md](RESULTS.md).",
+        "",
+        *table(groups, TABLE1, LABELS),
+        "",
+        f"![test IED against cumulative corrections]({curve})",
+        "",
+        README_END,
+    ]
+    head, rest = text.split(README_BEGIN, 1)
+    _, tail = rest.split(README_END, 1)
+    path.write_text(head + "\n".join(block) + tail)
+    return path

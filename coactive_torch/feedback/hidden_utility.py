@@ -38,7 +38,10 @@ GAP_MISSING = 2.5
 GAP_EXTRA = 1.5
 """Cost of a stop no gold step asks for."""
 
-FeatureFn = Callable[[Trajectory, SceneContext], torch.Tensor]
+FeatureFn = Callable[..., torch.Tensor]
+"""``features(trajectory, ctx, *, cache=None) -> (S, F)``: per-segment features (the planner's
+:func:`~coactive_torch.planning.planner.trajectory_features`). ``cache`` is a dict the caller
+keeps to memoise unchanged segments; it is passed only under ``torch.no_grad()``."""
 """Per-segment trajectory features: (trajectory, scene) -> (S, F), differentiable in ``trajectory.q``."""
 
 
@@ -131,6 +134,8 @@ class HiddenUtility:
         self.theta_star = theta_star.detach().double()
         self.features = features
         self.robot = robot
+        # Candidate edits change one segment: score the others once (no-grad scoring only).
+        self._segment_cache: dict = {}
 
     def stops(self, trajectory: Trajectory) -> list[Stop]:
         """The trajectory's stops."""
@@ -152,4 +157,5 @@ class HiddenUtility:
     def __call__(self, trajectory: Trajectory) -> float:
         """U*(x, τ) (higher is better)."""
         with torch.no_grad():
-            return -self.task_cost(trajectory) - float(self.path_cost(trajectory))
+            psi = self.features(trajectory, self.ctx, cache=self._segment_cache)
+            return -self.task_cost(trajectory) - float((psi.double() * self.theta_star).sum())

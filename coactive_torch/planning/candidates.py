@@ -230,13 +230,32 @@ def _base_motion(
         if res.exact:
             note = (note + "; " if note else "") + res.planner
     states = np.concatenate([np.asarray(prefix).reshape(-1, 3), res.states]) if prefix else res.states
+    path, problem = base_waypoints(states, goal, valid, cfg, snap=res.exact and not prefix)
+    exact = res.exact and problem is None
+    if problem is not None:
+        note = (note + "; " if note else "") + problem
+    if not res.exact:
+        note = (note + "; " if note else "") + "base goal not reached"
+    return path, exact, note, bool(exact and len(states) == 2)
+
+
+def base_waypoints(states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerConfig, *,
+                   snap: bool) -> tuple[np.ndarray, str | None]:
+    """A planned base path ``states`` (N, 3) as the segment's ``cfg.n_base`` waypoints (n_base, 3).
+
+    Resampled by arc length; the heading turns steadily from start to goal (the disc does
+    not care), except while carrying, where the heading matters and OMPL's is kept unless
+    the steady turn is valid too (checked at the waypoints and half-way between them).
+    With ``snap``, OMPL checked its motions every ``cfg.resolution``, but a resampled
+    waypoint between two checked states can still fail the test (rare: the protruding
+    gripper at an edge): such a waypoint moves to the nearest checked state.
+
+    Returns:
+        (waypoints, problem): ``problem`` is None, or why a waypoint could not be made valid.
+    """
     path = resample_path(states, cfg.n_base, angles=(2,), weights=np.array([1.0, 1.0, BASE_YAW_WEIGHT]))
-    # Turn steadily from the start heading to the goal heading (the disc does not care);
-    # while carrying the heading matters, so keep OMPL's unless the steady turn is valid too
-    # (checked at the waypoints and half-way between them).
     yaw = interpolate_yaw(path[:, :2], float(path[0, 2]), float(path[-1, 2]))
     steady = np.column_stack([path[:, :2], yaw])
-    exact = res.exact
     checked = False  # every waypoint known valid
     if goal.holding:
         dense = resample_path(steady, 2 * cfg.n_base, angles=(2,))
@@ -244,21 +263,14 @@ def _base_motion(
         if not checked:
             steady = path
     path = steady
-    if exact and not checked and not prefix:
-        # OMPL checked its motions every ``cfg.resolution``; a resampled waypoint between two checked
-        # states can still fail the test (rare: the protruding gripper at an edge): move it to the
-        # nearest checked state, or give the path up.
+    if snap and not checked:
         bad = [i for i in range(1, len(path)) if not valid(*map(float, path[i]))]
         if bad:
             snapped = _snap_to_checked(states, path, bad, valid, cfg.resolution, keep_yaw=not goal.holding)
             if snapped is None:
-                exact = False
-                note = (note + "; " if note else "") + "a resampled base waypoint is not valid"
-            else:
-                path = snapped
-    if not res.exact:
-        note = (note + "; " if note else "") + "base goal not reached"
-    return path, exact, note, bool(exact and len(states) == 2)
+                return path, "a resampled base waypoint is not valid"
+            path = snapped
+    return path, None
 
 
 def _snap_to_checked(states: np.ndarray, path: np.ndarray, bad: list[int], valid, step: float, *,

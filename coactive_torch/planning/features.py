@@ -394,8 +394,24 @@ def stop_focus(trajectory_q: torch.Tensor, keyframes: tuple[int, ...]) -> list[t
     return out
 
 
-def trajectory_segment_features(trajectory, st: SceneTensors) -> torch.Tensor:
-    """Per-segment features (S, F) of a :class:`~.trajectory.Trajectory` (differentiable in ``q``)."""
+def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | None = None) -> torch.Tensor:
+    """Per-segment features (S, F) of a :class:`~.trajectory.Trajectory` (differentiable in ``q``).
+
+    ``cache`` (a dict the caller keeps for one scene) memoises rows by segment content and
+    focus, for callers that score many trajectories differing in one segment (a simulated
+    user weighing its candidate edits); cached rows carry no gradient, so pass it only
+    under ``torch.no_grad()``.
+    """
     focus = stop_focus(trajectory.q, trajectory.keyframes)
-    rows = [segment_features(seg, st, focus=f) for seg, f in zip(trajectory.segments(), focus, strict=True)]
+    rows = []
+    for seg, f in zip(trajectory.segments(), focus, strict=True):
+        if cache is None:
+            rows.append(segment_features(seg, st, focus=f))
+            continue
+        key = (seg.dtype, tuple(seg.shape), seg.detach().cpu().numpy().tobytes(),
+               None if f is None else f.detach().cpu().numpy().tobytes())
+        row = cache.get(key)
+        if row is None:
+            row = cache[key] = segment_features(seg, st, focus=f).detach()
+        rows.append(row)
     return torch.stack(rows, dim=0)

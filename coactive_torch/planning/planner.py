@@ -319,7 +319,10 @@ class TrajectoryPlanner(nn.Module):
         return -self.cost(self.features(trajectory, ctx))
 
 
-def trajectory_features(trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
-    """(S, F) per-segment features of ``trajectory`` in ``ctx``'s scene (shared with simulated users)."""
+def trajectory_features(trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None) -> torch.Tensor:
+    """(S, F) per-segment features of ``trajectory`` in ``ctx``'s scene (shared with simulated users).
+
+    ``cache``: see :func:`~.features.trajectory_segment_features` (no-grad callers only).
+    """
     ws = workspace_for(ctx)
-    return trajectory_segment_features(trajectory, ws.tensors(trajectory.q.dtype))
+    return trajectory_segment_features(trajectory, ws.tensors(trajectory.q.dtype), cache=cache)

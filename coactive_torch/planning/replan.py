@@ -48,12 +48,11 @@ import numpy as np
 import torch
 
 from coactive_torch.planning.candidates import (
-    BASE_YAW_WEIGHT,
     _assemble,
     _final_arm,
     _routed,
-    _snap_to_checked,
     arm_motion,
+    base_waypoints,
 )
 from coactive_torch.planning.collision import make_base_validity
 from coactive_torch.planning.config import PlannerConfig
@@ -68,7 +67,6 @@ from coactive_torch.planning.goals import (
 from coactive_torch.planning.ompl_base import plan_base_path
 from coactive_torch.planning.ompl_common import stable_seed
 from coactive_torch.planning.reach import BASE_MATCH
-from coactive_torch.planning.resample import interpolate_yaw, resample_path
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import SymbolicState
@@ -204,23 +202,9 @@ def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: 
             note = "; ".join(x for x in (note, res.planner) if x)
         parts.append(res.states if k == 0 else res.states[1:])
     states = np.concatenate([np.asarray(prefix).reshape(-1, 3), *parts]) if prefix else np.concatenate(parts)
-    path = resample_path(states, cfg.n_base, angles=(2,), weights=np.array([1.0, 1.0, BASE_YAW_WEIGHT]))
-    yaw = interpolate_yaw(path[:, :2], float(path[0, 2]), float(path[-1, 2]))
-    steady = np.column_stack([path[:, :2], yaw])
-    checked = False
-    if goal.holding:
-        dense = resample_path(steady, 2 * cfg.n_base, angles=(2,))
-        checked = all(valid(*map(float, p)) for p in dense[1:])
-        if not checked:
-            steady = path
-    path = steady
-    if not checked and not prefix:
-        bad = [i for i in range(1, len(path)) if not valid(*map(float, path[i]))]
-        if bad:
-            snapped = _snap_to_checked(states, path, bad, valid, cfg.resolution, keep_yaw=not goal.holding)
-            if snapped is None:
-                return None, "a resampled base waypoint is not valid"
-            path = snapped
+    path, problem = base_waypoints(states, goal, valid, cfg, snap=not prefix)
+    if problem is not None:
+        return None, problem
     path[-1] = end  # exactly the goal pose (OMPL hands its heading back wrapped to [-π, π))
     return path, note
 
