@@ -59,8 +59,11 @@ def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: 
         "end_m": rel(learning_curve(runs, V.CURVES, "end_m", out / "end_curve.png")),
     }
     machine = f"{platform.machine()}, {platform.system()}, Python {platform.python_version()}"
+    # A hand-written reading of the numbers (out/notes.md), kept beside the study it describes.
+    notes_file = out / "notes.md"
+    notes = ["## Reading the numbers", "", *notes_file.read_text().strip().splitlines()] if notes_file.exists() else []
     write_results(results_md, runs, command=command, commit=commit, date=dt.date.today().isoformat(),
-                  wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine)
+                  wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine, notes=notes)
     if readme is not None:
         update_readme(readme, runs, command=command, commit=commit, wall_s=wall_s,
                       curve=str(Path(out / "ied_curve.png").resolve().relative_to(readme.parent.resolve())))

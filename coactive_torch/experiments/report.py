@@ -19,7 +19,7 @@ from coactive_torch.experiments.variants import (
 from coactive_torch.metrics.definitions import DEFINITIONS
 
 COLUMNS = (("ied", "IED ↑", 1), ("ied_raw", "edit dist. ↓", 2), ("end_m", "END m ↓", 2),
-           ("end_success", "END success ↑", 2), ("ndcg@1", "nDCG@1 ↑", 2), ("ndcg@3", "nDCG@3 ↑", 2),
+           ("end_success", "END success ↑", 2), ("ndcg@1", "nDCG@1 ↑", 3), ("ndcg@3", "nDCG@3 ↑", 3),
            ("corrections", "feedback", 0))
 
 
