@@ -98,7 +98,7 @@ class CoactiveLearner:
     """
 
     def __init__(self, *, grounder, planner, attributor: Attributor, robot: RobotModel, lr_lang: float = 1.0,
-                 lr_plan: float = 0.1, update_lang: bool = True, update_plan: bool = True, mode: str = "online",
+                 lr_plan: float = 1.0, update_lang: bool = True, update_plan: bool = True, mode: str = "online",
                  batch_size: int = 10, boolean_weight: float = 0.3, k: int = 5, average: bool = False) -> None:
         if mode not in ("online", "batch"):
             raise ValueError(f"learning mode must be 'online' or 'batch', got {mode!r}")

@@ -2,7 +2,7 @@
 mode: batch
 batch_size: 10
 lr_lang: 1.0
-lr_plan: 0.1
+lr_plan: 1.0
 update_lang: true
 update_plan: true
 boolean_weight: 0.3

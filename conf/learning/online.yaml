@@ -2,7 +2,7 @@
 mode: online
 batch_size: 1
 lr_lang: 1.0              # η for θ_lang
-lr_plan: 0.1              # η for θ_plan
+lr_plan: 1.0              # η for θ_plan (sets how fast corrections outweigh the engineering default; docs/learning.md)
 update_lang: true
 update_plan: true
 boolean_weight: 0.3       # weight of a boolean judgement's pseudo-correction
