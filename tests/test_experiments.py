@@ -103,3 +103,12 @@ def test_readme_block_is_rewritten_between_its_markers(tiny_study, tmp_path):
     untouched.write_text("no markers\n")
     update_readme(untouched, runs, command="x", commit="y", wall_s=1.0, curve="c.png")
     assert untouched.read_text() == "no markers\n"
+
+
+def test_missing_study_facts_render_as_not_recorded(tmp_path):
+    from coactive_torch.experiments.__main__ import rel_to
+    from coactive_torch.experiments.report import minutes
+
+    assert minutes(float("nan")) == "n/a (not recorded)" and minutes(90.0) == "1.5 min"
+    assert rel_to(tmp_path / "a" / "b.png", tmp_path) == "a/b.png"
+    assert rel_to("/elsewhere/b.png", tmp_path) == "/elsewhere/b.png"

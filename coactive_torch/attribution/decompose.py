@@ -314,7 +314,10 @@ class Attributor:
             for t in dec.plan_pairs:
                 seg = segments[t.segment]
                 delta -= t.feature_difference(seg.features[seg.chosen]).to(delta.dtype)
-            theta_new = (planner.cost.theta.detach() + step * delta).clamp(min=0.0)  # as the update projects
+            theta_new = planner.cost.theta.detach() + step * delta
+            project = getattr(planner.cost, "projected", None)
+            if callable(project) and callable(getattr(planner, "project_parameters_", None)):
+                theta_new = project(theta_new)  # as the update will (``learning.update.apply_delta``)
             d_before = d_after = 0.0
             for t in dec.plan_pairs:
                 seg = segments[t.segment]

@@ -41,19 +41,25 @@ def _commit() -> str:
         return "unknown"
 
 
+def rel_to(path: Path | str, base: Path) -> str:
+    """``path`` relative to ``base`` if it lies below it, else absolute (for links in Markdown)."""
+    p, b = Path(path).resolve(), Path(base).resolve()
+    return str(p.relative_to(b)) if p.is_relative_to(b) else str(p)
+
+
 def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: str | None = None,
            readme: Path | None = None) -> dict:
     """Aggregate ``out/runs`` into the CSV, figures and RESULTS.md; returns a small summary.
 
-    ``commit`` is the code the runs used (default: the current one); with ``readme``, the
-    README's results block is rewritten too.
+    ``commit`` is the code the runs used, as recorded when the sweep started (never guessed
+    from the current checkout); with ``readme``, the README's results block is rewritten too.
     """
-    commit = commit or _commit()
+    commit = commit or "unknown (not recorded)"
     runs = load_runs(out / "runs")
     if not runs:
         raise SystemExit(f"error: no finished runs (result.json) under {out / 'runs'}")
     write_csv(runs, out / "runs.csv")
-    rel = lambda p: str(Path(p).resolve().relative_to(results_md.parent.resolve())) if Path(p).resolve().is_relative_to(results_md.parent.resolve()) else str(Path(p).resolve())  # noqa: E731
+    rel = lambda p: rel_to(p, results_md.parent)  # noqa: E731
     figs = {
         "ied": rel(learning_curve(runs, V.CURVES, "ied", out / "ied_curve.png")),
         "end_m": rel(learning_curve(runs, V.CURVES, "end_m", out / "end_curve.png")),
@@ -66,7 +72,7 @@ def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: 
                   wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine, notes=notes)
     if readme is not None:
         update_readme(readme, runs, command=command, commit=commit, wall_s=wall_s,
-                      curve=str(Path(out / "ied_curve.png").resolve().relative_to(readme.parent.resolve())))
+                      curve=rel_to(out / "ied_curve.png", readme.parent))
     info = {"runs": len(runs), "variants": sorted({r.variant for r in runs}), "csv": str(out / "runs.csv"),
             "results": str(results_md), "wall_s": round(wall_s, 1), "commit": commit, "command": command}
     (out / "study.json").write_text(json.dumps(info, indent=2))
@@ -95,7 +101,10 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     results_md = Path(args.results_md) if args.results_md else (REPO_ROOT / "RESULTS.md" if out.resolve() == (REPO_ROOT / "results").resolve() else out / "RESULTS.md")
     # The repo's README shows the main study's Table 1; other study folders leave it alone.
-    readme = REPO_ROOT / "README.md" if results_md.resolve() == (REPO_ROOT / "RESULTS.md").resolve() else None
+    # (Only for the repo's own results/ folder, and never from a --tiny check.)
+    main_study = (out.resolve() == (REPO_ROOT / "results").resolve()
+                  and results_md.resolve() == (REPO_ROOT / "RESULTS.md").resolve())
+    readme = REPO_ROOT / "README.md" if main_study and not getattr(args, "tiny", False) else None
     if args.command == "report":
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
         info = report(out, command=prev.get("command", "python -m coactive_torch.experiments study"),

@@ -30,6 +30,11 @@ def fmt(mean: float, half: float, digits: int) -> str:
     return f"{mean:.{digits}f} ± {half:.{digits}f}"
 
 
+def minutes(seconds: float) -> str:
+    """``12.3 min``, or ``n/a (not recorded)`` for a missing wall time."""
+    return f"{seconds / 60:.1f} min" if math.isfinite(seconds) else "n/a (not recorded)"
+
+
 def table(groups: dict[str, list[RunResult]], variants: Sequence[str], labels: dict[str, str],
           extra: dict[str, list[str]] | None = None, extra_head: Sequence[str] = ()) -> list[str]:
     """Markdown table rows of mean ± 95 % CI per variant."""
@@ -87,7 +92,7 @@ def write_results(path: Path, runs: Sequence[RunResult], *, command: str, commit
         "# Results",
         "",
         f"Produced by `{command}` at commit `{commit}` on {date}; wall time of the whole study "
-        f"**{wall_s / 60:.1f} min** ({wall_s:.0f} s) on {machine}. {len(runs)} runs: "
+        f"**{minutes(wall_s)}**{f' ({wall_s:.0f} s)' if math.isfinite(wall_s) else ''} on {machine}. {len(runs)} runs: "
         f"{len(groups)} variants × seeds {seeds}. Every number is the mean over seeds ± the half-width of a 95 % "
         f"Student-t confidence interval, on {n_text} test instructions (the test split holds 3 scenes training never "
         "shows) after training. Per-run numbers: [" + csv_path + "](" + csv_path + ").",
@@ -151,7 +156,7 @@ def update_readme(path: Path, runs: Sequence[RunResult], *, command: str, commit
         README_BEGIN,
         "",
         f"Table 1 analogue (mean ± 95 % CI over {len({r.seed for r in runs})} seeds, final test metrics), made by "
-        f"`{command}` at commit `{commit}` in {wall_s / 60:.1f} min on this 2-core machine; the full tables, "
+        f"`{command}` at commit `{commit}` in {minutes(wall_s)} on this 2-core machine; the full tables, "
         "the quality bars and what the metrics mean are in [RESULTS.md](RESULTS.md).",
         "",
         *table(groups, TABLE1, LABELS),

@@ -41,8 +41,8 @@ GAP_EXTRA = 1.5
 FeatureFn = Callable[..., torch.Tensor]
 """``features(trajectory, ctx, *, cache=None) -> (S, F)``: per-segment features (the planner's
 :func:`~coactive_torch.planning.planner.trajectory_features`). ``cache`` is a dict the caller
-keeps to memoise unchanged segments; it is passed only under ``torch.no_grad()``."""
-"""Per-segment trajectory features: (trajectory, scene) -> (S, F), differentiable in ``trajectory.q``."""
+keeps to memoise unchanged segments; it is passed only under ``torch.no_grad()``. Without it the
+result is differentiable in ``trajectory.q``."""
 
 
 @dataclass(frozen=True)

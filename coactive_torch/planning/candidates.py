@@ -241,7 +241,7 @@ def _base_motion(
 
 def base_waypoints(states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerConfig, *,
                    snap: bool) -> tuple[np.ndarray, str | None]:
-    """A planned base path ``states`` (N, 3) as the segment's ``cfg.n_base`` waypoints (n_base, 3).
+    """A planned base path ``states`` (N, 3) as the segment's base waypoints (``cfg.n_base`` + 1, 3).
 
     Resampled by arc length; the heading turns steadily from start to goal (the disc does
     not care), except while carrying, where the heading matters and OMPL's is kept unless

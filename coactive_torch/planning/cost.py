@@ -52,6 +52,11 @@ class PlanCost(nn.Module):
         """``{feature_name: weight}``."""
         return {n: float(v) for n, v in zip(FEATURE_NAMES, self.theta.detach(), strict=True)}
 
+    @staticmethod
+    def projected(theta: torch.Tensor) -> torch.Tensor:
+        """Π(θ) = max(θ, 0): the feasible set of :meth:`project_` (for a tentative θ')."""
+        return theta.clamp(min=0.0)
+
     def project_(self) -> PlanCost:
         """Clamp θ to θ ≥ 0 in place (after an update).
 
@@ -61,7 +66,7 @@ class PlanCost(nn.Module):
         preference lives in (projected perceptron).
         """
         with torch.no_grad():
-            self.theta.clamp_(min=0.0)
+            self.theta.copy_(self.projected(self.theta))
         return self
 
     def forward(self, psi: torch.Tensor) -> torch.Tensor:
