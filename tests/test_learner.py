@@ -96,6 +96,23 @@ def test_edit_scope_splits_stop_and_path_features():
     assert torch.equal(diff[goal], torch.arange(f, dtype=torch.float32)[goal] - 1) and (diff[~goal] == 0).all()
 
 
+def test_edit_kind_tells_a_dragged_stop_from_a_dragged_waypoint():
+    from coactive_torch.attribution.decompose import edit_kind
+
+    seg = torch.zeros(21, 9)
+    seg[:, 0] = torch.linspace(0.0, 2.0, 21)
+    stop = seg.clone()
+    stop[:, 1] += torch.linspace(0.0, 0.5, 21)  # the end dragged 0.5 m sideways, the path carried along
+    waypoint = seg.clone()
+    waypoint[10, 1] = 0.4                        # one waypoint dragged 0.4 m
+    both = stop.clone()
+    both[10, 1] += 0.4
+    assert edit_kind(seg, stop) == (True, False)
+    assert edit_kind(seg, waypoint) == (False, True)
+    assert edit_kind(seg, both) == (True, True)
+    assert edit_kind(seg, seg) == (False, False)
+
+
 def test_planning_update_keeps_cost_weights_non_negative(run):
     from coactive_torch.learning.update import apply_delta
     from coactive_torch.planning.features import FEATURE_INDEX

@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
 import torch
 
 from coactive_torch.attribution.distance import behaviour_distance, edit_distance_to, edited_stops
@@ -39,6 +40,7 @@ from coactive_torch.planning.features import (
     STOP_FEATURES,
     feature_mask,
 )
+from coactive_torch.planning.replan import carried_reference, farthest_deviation
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
 from coactive_torch.world.stops import read_stops
@@ -102,6 +104,23 @@ class PlanTarget:
         """(F,) ψ(target) − ψ(chosen), zero outside :attr:`mask`."""
         diff = self.features - chosen_features.to(self.features.dtype)
         return torch.where(self.mask, diff, torch.zeros_like(diff))
+
+
+def edit_kind(shown_segment: torch.Tensor, corrected_segment: torch.Tensor) -> tuple[bool, bool]:
+    """(stop moved, path moved) of a user's edit of one segment, read from the two segments alone.
+
+    The stop moved if the final base position did by :data:`STOP_MOVED` or more. The path
+    moved if the corrected base path strays that far from the shown one carried along to
+    the corrected ends (shifted by the start and stop displacements in proportion to arc
+    length), so a dragged stop alone is not read as a path edit — the rule
+    ``planning.replan`` uses to place its via point.
+    """
+    shown_xy = shown_segment[:, 0:2].detach().double().numpy()
+    corr_xy = corrected_segment[:, 0:2].detach().double().numpy()
+    start_shift, end_shift = corr_xy[0] - shown_xy[0], corr_xy[-1] - shown_xy[-1]
+    stop_moved = float(np.hypot(*end_shift)) >= STOP_MOVED
+    _, deviation = farthest_deviation(corr_xy, carried_reference(shown_xy, start_shift, end_shift))
+    return stop_moved, deviation >= STOP_MOVED
 
 
 def edit_scope(*, stop_moved: bool, path_moved: bool) -> torch.Tensor:
@@ -214,7 +233,8 @@ class Attributor:
             corrected: ȳ_N.
             planner: The learner's planner (to re-plan ȳ_lang, and re-rank under θ').
             robot: Kinematics.
-            plan_step: η_plan·(nominal weight) used for the tentative planning update.
+            plan_step: η_plan; the check's tentative update takes η_plan times the planning
+                weight the update would get (batch mode: before the 1/n averaging).
             train_network: Take the network's online step on this correction's outcomes.
         """
         shown: Trajectory = interaction.trajectory
@@ -243,17 +263,23 @@ class Attributor:
             else:
                 dec.consistent["lang"] = True
         if pairs:
-            dec.consistent["plan"] = self._plan_consistent(dec, interaction, corrected, planner, plan_step) if self.check else True
+            # Judge the step the update will take if the check passes: η_plan times the weight.
+            nominal = self._weight(dec, "plan")
+            dec.consistent["plan"] = (self._plan_consistent(dec, interaction, corrected, planner, plan_step * nominal)
+                                      if self.check else True)
         if train_network:
             dec.network_loss = self.network.train_step(feats, dec.consistent)
         for m in ("lang", "plan"):
             if m not in dec.consistent or not dec.consistent[m]:
                 dec.weights[m] = 0.0
                 continue
-            h, p = dec.heuristic[m], dec.learned[m]
-            w = h if self.mode == "heuristic" else p if self.mode == "learned" else 0.5 * (h + p)
-            dec.weights[m] = float(w)
+            dec.weights[m] = self._weight(dec, m)
         return dec
+
+    def _weight(self, dec: Decomposition, module: str) -> float:
+        """Module responsibility before the consistency gate: heuristic, learned or their mean."""
+        h, p = dec.heuristic[module], dec.learned[module]
+        return float(h if self.mode == "heuristic" else p if self.mode == "learned" else 0.5 * (h + p))
 
     @staticmethod
     def plan_targets(inf: Inference, interaction, corrected: Trajectory, planner=None, *,
@@ -279,26 +305,25 @@ class Attributor:
                 continue
             seg = segments[i]
             d_chosen = segment_distance(seg.candidates[seg.chosen], target)
-            stop_moved = float((target[-1, 0:2] - shown.segment(i)[-1, 0:2]).norm()) >= STOP_MOVED
-            full = torch.ones(NUM_FEATURES, dtype=torch.bool)
+            stop_moved, path_moved = edit_kind(shown.segment(i), target)
+            mask = edit_scope(stop_moved=stop_moved, path_moved=path_moved) if scoped else torch.ones(NUM_FEATURES, dtype=torch.bool)
             best: tuple[float, PlanTarget] | None = None
             pool_q, pool_f, pool_reached = candidate_pool(seg)
-            # A pool candidate carries no record of the edit: a moved stop is read as a stop
-            # correction, anything else as a path one.
-            pool_mask = edit_scope(stop_moved=stop_moved, path_moved=not stop_moved) if scoped else full
             for c in range(pool_q.shape[0]):
                 if bool(pool_reached[c]):
                     d = segment_distance(pool_q[c], target)
                     if best is None or d < best[0]:
-                        best = (d, PlanTarget(i, j, pool_q[c], pool_f[c], "pool", pool_mask))
+                        best = (d, PlanTarget(i, j, pool_q[c], pool_f[c], "pool", mask))
             if planner is not None and hasattr(planner, "replan_through"):
                 rc = planner.replan_through(interaction.plan, i, target, interaction.ctx)
                 if rc is not None and rc.reached:
                     d = segment_distance(rc.q, target)
                     if best is None or d < best[0]:
-                        mask = edit_scope(stop_moved=rc.end_moved, path_moved=rc.via is not None) if scoped else full
                         best = (d, PlanTarget(i, j, rc.q, rc.features, "replanned", mask))
-            if best is not None and best[0] < d_chosen - 1e-6:
+            if best is None or best[0] >= d_chosen - 1e-6:
+                continue
+            # A target that differs only outside its scope teaches nothing: not a planning pair.
+            if bool((best[1].feature_difference(seg.features[seg.chosen]).abs() > 1e-9).any()):
                 out.append(best[1])
         return out
 
