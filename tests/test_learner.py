@@ -37,15 +37,20 @@ def corrections(run, dataset, limit=30):
             yield ins, inter, fb
 
 
-def test_language_update_raises_the_corrected_sequence(run, dataset):
+def first_blaming(run, dataset, module: str):
+    """(interaction, correction, decomposition) of the first training correction F blames ``module`` for."""
     learner = run.learner
     for _ins, inter, fb in corrections(run, dataset):
         dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
                                            robot=learner.robot, plan_step=0.1, train_network=False)
-        if dec.weights.get("lang", 0) > 0:
-            break
-    else:
-        pytest.fail("no correction in the first 30 training interactions implicated language")
+        if dec.weights.get(module, 0) > 0:
+            return inter, fb, dec
+    pytest.fail(f"no correction in the first 30 training interactions implicated {module}")
+
+
+def test_language_update_raises_the_corrected_sequence(run, dataset):
+    learner = run.learner
+    inter, fb, dec = first_blaming(run, dataset, "lang")
     g = learner.grounder
     target = dec.lang_target
     margin = lambda: float((g.utility(inter.task, inter.ctx, target) - g.utility(inter.task, inter.ctx, inter.sequence)).detach())  # noqa: E731
@@ -59,13 +64,7 @@ def test_language_update_raises_the_corrected_sequence(run, dataset):
 
 def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
     learner = run.learner
-    for _ins, inter, fb in corrections(run, dataset):
-        dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
-                                           robot=learner.robot, plan_step=0.1, train_network=False)
-        if dec.weights.get("plan", 0) > 0:
-            break
-    else:
-        pytest.fail("no correction in the first 30 training interactions implicated planning")
+    inter, fb, dec = first_blaming(run, dataset, "plan")
     segs = inter.plan.segments
     worse = sum(segs[t.segment].features[segs[t.segment].chosen] for t in dec.plan_pairs)
     better = worse + sum(t.feature_difference(segs[t.segment].features[segs[t.segment].chosen]) for t in dec.plan_pairs)

@@ -31,7 +31,12 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
-from coactive_torch.attribution.distance import behaviour_distance, edit_distance_to, edited_stops
+from coactive_torch.attribution.distance import (
+    behaviour_distance,
+    edit_distance_to,
+    edited_stops,
+    resampled_xy,
+)
 from coactive_torch.attribution.inverse import Inference, infer_sequence
 from coactive_torch.attribution.network import AttributionNetwork, DeviationFeatures
 from coactive_torch.planning.features import (
@@ -62,19 +67,9 @@ def candidate_pool(seg) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     return seg.candidates, seg.features, seg.reached
 
 
-def _resample(seg: torch.Tensor, n: int = 16) -> torch.Tensor:
-    xy = seg[:, 0:2].detach().double()
-    if xy.shape[0] == 1:
-        return xy.expand(n, 2)
-    t = torch.linspace(0, xy.shape[0] - 1, n, dtype=torch.float64)
-    i0 = t.floor().long().clamp(max=xy.shape[0] - 2)
-    w = (t - i0)[:, None]
-    return xy[i0] * (1 - w) + xy[i0 + 1] * w
-
-
 def segment_distance(a: torch.Tensor, b: torch.Tensor) -> float:
     """Mean base-path distance plus end-point distance (m) between two segments (T, 9)."""
-    ra, rb = _resample(a), _resample(b)
+    ra, rb = resampled_xy(a, 16), resampled_xy(b, 16)
     return float((ra - rb).norm(dim=-1).mean() + (ra[-1] - rb[-1]).norm())
 
 

@@ -63,7 +63,12 @@ def align_stops(a: list[Stop], b: list[Stop]) -> tuple[list[tuple[int, int]], li
 
 def resampled_base_path(trajectory: Trajectory, n: int = 32) -> torch.Tensor:
     """(n, 2) base positions at evenly spaced fractions of the waypoint sequence."""
-    xy = trajectory.q[:, 0:2].detach().double()
+    return resampled_xy(trajectory.q, n)
+
+
+def resampled_xy(q: torch.Tensor, n: int) -> torch.Tensor:
+    """(n, 2) base positions of waypoints ``q`` (T, 9) at evenly spaced fractions of their index."""
+    xy = q[:, 0:2].detach().double()
     if xy.shape[0] == 1:
         return xy.expand(n, 2)
     t = torch.linspace(0, xy.shape[0] - 1, n, dtype=torch.float64)

@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from coactive_torch.experiments.aggregate import RunResult, by_variant, curve  # noqa: E402
 from coactive_torch.experiments.variants import LABELS  # noqa: E402
+from coactive_torch.world.render import save_figure  # noqa: E402
 
 COLOURS = {"coactive": "#2ca02c", "boolean": "#1f77b4", "random": "#7f7f7f", "expert": "#d62728",
            "baseline": "#000000"}
@@ -37,8 +38,4 @@ def learning_curve(runs: Sequence[RunResult], variants: Sequence[str], metric: s
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     ax.set_title(f"{metric}: mean over seeds, 95 % confidence band", fontsize=9)
-    fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out)

@@ -26,6 +26,7 @@ category (the lexeme/template factorisation of Kwiatkowski et al., EMNLP 2011).
 from __future__ import annotations
 
 import operator
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field, fields
 
 # Spatial relation senses a relation word can take (see spatial.py for the geometry).
@@ -199,11 +200,12 @@ class Plan:
     clauses: tuple[Clause, ...]
 
 
-class Fn:
+class Fn(ABC):
     """A functor meaning; :meth:`apply` gives the meaning of the result (or ``None``)."""
 
-    def apply(self, arg: object) -> object | None:  # pragma: no cover - interface
-        raise NotImplementedError
+    @abstractmethod
+    def apply(self, arg: object) -> object | None:
+        """The meaning of this functor applied to ``arg`` (``None`` if it does not combine)."""
 
 
 @meaning

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from coactive_torch.planning.features import gripper_positions
 from coactive_torch.planning.planner import PlanResult
-from coactive_torch.world.render import draw_path, draw_robot, draw_scene, figure_for
+from coactive_torch.world.render import draw_path, draw_robot, draw_scene, figure_for, save_figure
 from coactive_torch.world.scene import Scene
 
 _SEGMENT_COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf")
@@ -43,9 +42,4 @@ def draw_plan(result: PlanResult, scene: Scene, out: str | Path, *, title: str |
                 ax.scatter([g[-1, 0]], [g[-1, 1]], marker="x", s=30, color=colour, zorder=11)
     ax.legend(loc="upper left", fontsize=6, framealpha=0.8)
     ax.set_title(title or " ".join(str(a) for a in result.sequence) or f"{scene.id}: empty plan", fontsize=8)
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(out)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out)

@@ -15,7 +15,7 @@ import numpy as np
 import pytorch_kinematics as pk
 import torch
 
-from coactive_torch.world.robot import CARRY_ARM, STOW_ARM, RobotModel
+from coactive_torch.world.robot import RobotModel, world_to_base
 
 IK_TOLERANCE = 0.01
 """Gripper position error (m) counted as reaching the interaction point."""
@@ -34,13 +34,6 @@ class IKBatch:
 
     arm: np.ndarray
     error: np.ndarray
-
-
-def world_to_base(base: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
-    """Targets (B, 3) in the frames of bases (B, 3) (x, y, yaw)."""
-    c, s = torch.cos(base[:, 2]), torch.sin(base[:, 2])
-    d = target[:, :2] - base[:, :2]
-    return torch.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], target[:, 2]], dim=-1)
 
 
 def solve_ik_batch(
@@ -68,13 +61,9 @@ def solve_ik_batch(
     b = torch.as_tensor(np.asarray(base, dtype=float), dtype=dtype).reshape(-1, 3)
     t = torch.as_tensor(np.asarray(target, dtype=float), dtype=dtype).reshape(-1, 3)
     local = world_to_base(b, t)
-    gen = torch.Generator().manual_seed(seed)
-    lo, hi = robot.arm_limits[:, 0], robot.arm_limits[:, 1]
-    starts = torch.tensor([STOW_ARM, CARRY_ARM], dtype=dtype)
-    rand = lo + (hi - lo) * torch.rand(max(retries - 2, 0), 5, generator=gen, dtype=dtype)
     solver = pk.PseudoInverseIK(
         robot.arm_chain,
-        retry_configs=torch.cat([starts, rand]),
+        retry_configs=robot.ik_starts(retries, seed),
         joint_limits=robot.arm_limits,
         max_iterations=max_iterations,
         pos_tolerance=IK_TOLERANCE / 2,

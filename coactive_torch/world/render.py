@@ -104,6 +104,11 @@ def render_scene(scene: Scene, out: str | Path) -> Path:
     """Write a labelled top-down PNG of ``scene`` to ``out``; returns the path."""
     fig, ax = figure_for(scene)
     draw_scene(ax, scene)
+    return save_figure(fig, out)
+
+
+def save_figure(fig, out: str | Path) -> Path:
+    """Lay out, write (creating the folder) and close a matplotlib figure; returns the path."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()

@@ -87,6 +87,13 @@ def urdf_bytes() -> bytes:
     return URDF_PATH.read_bytes()
 
 
+def world_to_base(base: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """World points ``target`` (B, 3) in the frames of base poses ``base`` (B, 3) (x, y, yaw)."""
+    c, s = torch.cos(base[:, 2]), torch.sin(base[:, 2])
+    d = target[:, :2] - base[:, :2]
+    return torch.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], target[:, 2]], dim=-1)
+
+
 class RobotModel:
     """Kinematics of the mobile manipulator.
 
@@ -187,6 +194,14 @@ class RobotModel:
         m = self.arm_chain.forward_kinematics(arm.reshape(-1, 5)).get_matrix()
         return m[:, :3, 3].reshape(*lead, 3)
 
+    def ik_starts(self, retries: int, seed: int) -> torch.Tensor:
+        """(max(retries, 2), 5) IK initial configurations: stowed, carry, then seeded random ones."""
+        gen = torch.Generator().manual_seed(seed)
+        lo, hi = self.arm_limits[:, 0], self.arm_limits[:, 1]
+        starts = torch.tensor([STOW_ARM, CARRY_ARM], dtype=self.dtype)
+        rand = lo + (hi - lo) * torch.rand(max(retries - 2, 0), 5, generator=gen, dtype=self.dtype)
+        return torch.cat([starts, rand])
+
     def solve_arm_ik(
         self,
         base: torch.Tensor,
@@ -211,17 +226,10 @@ class RobotModel:
         """
         base = torch.as_tensor(base, dtype=self.dtype).reshape(-1, 3)
         target = torch.as_tensor(target, dtype=self.dtype).reshape(-1, 3)
-        c, s = torch.cos(base[:, 2]), torch.sin(base[:, 2])
-        d = target[:, :2] - base[:, :2]
-        local = torch.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], target[:, 2]], dim=-1)
-        gen = torch.Generator().manual_seed(seed)
-        lo, hi = self.arm_limits[:, 0], self.arm_limits[:, 1]
-        starts = [torch.tensor(STOW_ARM, dtype=self.dtype), torch.tensor(CARRY_ARM, dtype=self.dtype)]
-        rand = lo + (hi - lo) * torch.rand(max(retries - len(starts), 0), 5, generator=gen, dtype=self.dtype)
-        retry = torch.cat([torch.stack(starts), rand])
+        local = world_to_base(base, target)
         solver = pk.PseudoInverseIK(
             self.arm_chain,
-            retry_configs=retry,
+            retry_configs=self.ik_starts(retries, seed),
             joint_limits=self.arm_limits,
             max_iterations=60,
             pos_tolerance=tolerance / 2,
