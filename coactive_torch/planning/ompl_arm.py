@@ -15,7 +15,7 @@ from ompl import base as ob
 from ompl import geometric as og
 
 from coactive_torch.planning.ompl_base import PathResult
-from coactive_torch.planning.ompl_common import ASYMPTOTICALLY_OPTIMAL, Budget, make_planner, reseed
+from coactive_torch.planning.ompl_common import reseed, solve_within_budget
 
 ArmValidity = Callable[[Sequence[float]], bool]
 
@@ -70,13 +70,9 @@ def plan_arm_path(
         s0[j] = float(start[j])
         g0[j] = float(goal[j])
     ss.setStartAndGoalStates(s0, g0, 1e-4)
-    ss.setPlanner(make_planner(planner, si, range_=range_, first_solution=True))
-    if planner in ASYMPTOTICALLY_OPTIMAL:
-        obj = ob.PathLengthOptimizationObjective(si)
-        obj.setCostThreshold(ob.Cost(cost_slack * float(np.linalg.norm(goal - start)) + 1e-3))
-        ss.setOptimizationObjective(obj)
-    budget = Budget(iterations, time_cap)
-    ss.solve(budget.condition())
+    budget = solve_within_budget(ss, si, planner, range_=range_,
+                                 cost_threshold=cost_slack * float(np.linalg.norm(goal - start)) + 1e-3,
+                                 iterations=iterations, time_cap=time_cap)
     if not ss.haveSolutionPath():
         return PathResult(np.asarray([start], dtype=float), False, planner, seed, budget.calls, budget.timed_out)
     exact = bool(ss.haveExactSolutionPath())

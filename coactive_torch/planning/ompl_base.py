@@ -17,7 +17,7 @@ import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 
-from coactive_torch.planning.ompl_common import ASYMPTOTICALLY_OPTIMAL, Budget, make_planner, reseed
+from coactive_torch.planning.ompl_common import reseed, solve_within_budget
 
 Validity2D = Callable[[float, float, float], bool]
 
@@ -143,13 +143,8 @@ def plan_base_path(
     g0.setY(float(goal[1]))
     g0.setYaw(wrap_yaw(float(goal[2])))
     ss.setStartAndGoalStates(s0, g0, 1e-3)
-    ss.setPlanner(make_planner(planner, si, range_=range_, first_solution=True))
-    if planner in ASYMPTOTICALLY_OPTIMAL:
-        obj = ob.PathLengthOptimizationObjective(si)
-        obj.setCostThreshold(ob.Cost(cost_slack * se2_distance(start, goal) + 1e-3))
-        ss.setOptimizationObjective(obj)
-    budget = Budget(iterations, time_cap)
-    ss.solve(budget.condition())
+    budget = solve_within_budget(ss, si, planner, range_=range_, cost_threshold=cost_slack * se2_distance(start, goal) + 1e-3,
+                                 iterations=iterations, time_cap=time_cap)
     if not ss.haveSolutionPath():
         return PathResult(np.asarray([start], dtype=float), False, planner, seed, budget.calls, budget.timed_out)
     exact = bool(ss.haveExactSolutionPath())

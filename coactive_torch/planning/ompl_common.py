@@ -98,3 +98,20 @@ def make_planner(name: str, si: ob.SpaceInformation, *, range_: float | None = N
     if first_solution and hasattr(planner, "setStopOnSolnImprovement"):
         planner.setStopOnSolnImprovement(True)
     return planner
+
+
+def solve_within_budget(ss: og.SimpleSetup, si: ob.SpaceInformation, planner: str, *, range_: float | None,
+                        cost_threshold: float, iterations: int, time_cap: float) -> Budget:
+    """Give ``ss`` the named planner (stopping at its first solution; an asymptotically optimal
+    one also once the path is shorter than ``cost_threshold``) and solve within the budget.
+
+    Returns the :class:`Budget` (its ``calls`` and ``timed_out`` say how the solve ended).
+    """
+    ss.setPlanner(make_planner(planner, si, range_=range_, first_solution=True))
+    if planner in ASYMPTOTICALLY_OPTIMAL:
+        obj = ob.PathLengthOptimizationObjective(si)
+        obj.setCostThreshold(ob.Cost(cost_threshold))
+        ss.setOptimizationObjective(obj)
+    budget = Budget(iterations, time_cap)
+    ss.solve(budget.condition())
+    return budget
