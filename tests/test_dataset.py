@@ -69,3 +69,34 @@ def test_phrasing_is_not_one_template(dataset, vocab):
     assert len(openings) >= 25, openings.most_common(10)
     lengths = [len(words(t)) for t in texts]
     assert min(lengths) <= 3 and max(lengths) >= 18
+
+
+def test_end_can_measure_planning_preferences(dataset):
+    """Some single navigations end where the user's θ* stops and the engineering default does not.
+
+    Without such instructions END would measure grounding only (the planner's default already
+    ends at every other gold goal), and a planning-only learner could not improve it.
+    """
+    import yaml
+
+    from coactive_torch.learning.factory import make_planner, persona_theta
+    from coactive_torch.metrics.spatial import end_distance, end_success
+    from coactive_torch.planning.cost import PlanCost
+    from coactive_torch.world.paths import REPO_ROOT
+    from coactive_torch.world.robot import default_robot
+
+    robot = default_robot()
+    default = make_planner(seed=0)
+    star = make_planner(seed=0)
+    theta = persona_theta(yaml.safe_load((REPO_ROOT / "conf" / "persona" / "considerate.yaml").read_text()))
+    star.cost = PlanCost(theta)
+    for split, least in ((dataset.train, 4), (dataset.test, 2)):
+        n = 0
+        for ins in split:
+            if len(ins.gold) != 1:
+                continue
+            ctx = dataset.context(ins.task.scene_id)
+            d_default = end_distance(default.plan(ins.gold_sequence, ctx).trajectory, ins.final_goal, robot)
+            d_star = end_distance(star.plan(ins.gold_sequence, ctx).trajectory, ins.final_goal, robot)
+            n += int(not end_success(d_default, ins.final_goal) and end_success(d_star, ins.final_goal))
+        assert n >= least, (n, least)

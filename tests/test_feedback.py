@@ -124,3 +124,23 @@ def test_boolean_expert_random_and_noisy_users(setup):
     assert flipped == Judgement(False)
     honest = NoisyUser(CoactiveUser(), fraction=0.0).respond(bad, np.random.default_rng(1))
     assert bad.utility(honest.trajectory) > bad.utility(bad.shown)
+
+
+def test_stop_on_the_wrong_side_of_the_bed_is_dropped_where_it_belongs(setup, dataset):
+    # tr_027: the default planner stops at the far side of the bed; 80 % of the way to the
+    # gold stop is inside the bed, so the user drags the stop all the way (free floor).
+    robot, planner, theta, oracle, _, _ = setup
+    ins = next(i for i in dataset.train if i.id == "tr_027")
+    ctx = dataset.context(ins.task.scene_id)
+    shown = planner.plan(ins.gold_sequence, ctx).trajectory
+    gold = torch.tensor(ins.final_goal.goal, dtype=shown.q.dtype)
+    assert float((shown.q[-1, :2] - gold).norm()) > 0.5
+    u = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
+    q = Query(instruction=ins, ctx=ctx, shown=shown, utility=u, optimal=lambda: oracle.optimal(ins, ctx), robot=robot)
+    partial = shown.q[-1, :2] + 0.8 * (gold - shown.q[-1, :2])
+    from coactive_torch.world.robot import FOOTPRINT_RADIUS
+
+    assert not ctx.grid.is_free(float(partial[0]), float(partial[1]), FOOTPRINT_RADIUS)
+    fb = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))
+    assert isinstance(fb, Correction)
+    assert float((fb.trajectory.q[-1, :2] - gold).norm()) < 1e-4

@@ -106,3 +106,35 @@ def test_moved_stop_near_the_same_object_is_a_planning_matter(kitchen, robot):
     inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
     assert inf.sequence is None
     assert [e.kind for e in inf.edits] == ["move"]
+
+
+def test_stop_dragged_round_to_the_other_side_keeps_its_target(kitchen, robot):
+    # The user wants the robot on another side of the island: a long drag, but it ends at a
+    # place to stand at the same island, so it is the planner's choice, not a new referent.
+    from coactive_torch.world.interaction import approach_poses
+
+    island = kitchen.scene.object("kitchen_island_1")
+    poses = approach_poses(kitchen.scene, island, kitchen.grid)
+    a = next(p for p in poses if p.face == "left")
+    b = next(p for p in poses if p.face == "right")
+    seq = acts("NAVIGATE(kitchen_island_1)")
+    shown = handmade_trajectory(kitchen, robot, seq, stand={"kitchen_island_1": a.xy})
+    corrected = drag_stop(shown, 0, torch.tensor(np.subtract(b.xy, a.xy), dtype=shown.q.dtype))
+    assert np.linalg.norm(np.subtract(b.xy, a.xy)) > 1.0
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is None
+    assert inf.same_target == [True]
+    assert [e.kind for e in inf.edits] == ["move"]
+
+
+def test_base_stop_dragged_to_another_object_still_retargets(kitchen, robot):
+    from coactive_torch.world.interaction import approach_poses
+
+    seq = acts("NAVIGATE(fridge_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    have = shown.q[-1, :2].numpy()
+    want = np.array(approach_poses(kitchen.scene, kitchen.scene.object("sink_1"), kitchen.grid)[0].xy)
+    corrected = drag_stop(shown, 0, torch.as_tensor(0.8 * (want - have), dtype=shown.q.dtype))
+    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    assert inf.sequence is not None and inf.same_target == [False]
+    assert [e.kind for e in inf.edits] == ["substitute"]

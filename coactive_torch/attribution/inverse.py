@@ -111,7 +111,8 @@ def _candidates(scene: Scene, affordance: str | None, exclude: set[str]) -> list
 
 
 KEEP_TARGET_BONUS = 0.1
-"""Metres of residual the current target is forgiven before a drag re-targets a release."""
+"""Metres of residual the current target is forgiven before a drag re-targets a release; a
+base stop dragged to within this of the standing distance of its own target keeps the target."""
 
 
 def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarray) -> tuple[Action, str] | None:
@@ -123,6 +124,10 @@ def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarra
         return None
     if action.name == "PLACE":
         return _retarget_release(scene, action, before, after)
+    if action.name == "NAVIGATE" and scene.has(current) and _navigate_residual(scene, scene.object(current), after) <= KEEP_TARGET_BONUS:
+        # Dragged to another place to stand at the same target (the other side of the bed,
+        # away from someone): which spot is the planner's business, not a new referent.
+        return None
     best: tuple[float, Action] | None = None
     current_owner = footprint_owner(scene, scene.object(current)).id if scene.has(current) else None
     for o in _candidates(scene, aff, exclude={a for i, a in enumerate(action.args) if i != arg}):

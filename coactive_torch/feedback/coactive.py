@@ -171,10 +171,14 @@ class CoactiveUser(SimulatedUser):
             if float(np.linalg.norm(goal - point[: len(goal)])) <= tol or float(np.linalg.norm(delta)) <= 1e-3:
                 continue
             if ACTION_KIND[step.action.name] == "stop":
-                moved = drag_stop(shown, s_idx, torch.as_tensor(self.informativeness * delta))
-                end = moved.q[moved.keyframes[s_idx], 0:2]
-                if free(float(end[0]), float(end[1])):
-                    consider("drag_stop", moved)
+                # Part of the way; if that drops the robot inside furniture (the wrong side of
+                # a bed or table), the user drops it where it belongs: the goal is free floor.
+                for fraction in dict.fromkeys((self.informativeness, 1.0)):
+                    moved = drag_stop(shown, s_idx, torch.as_tensor(fraction * delta))
+                    end = moved.q[moved.keyframes[s_idx], 0:2]
+                    if free(float(end[0]), float(end[1])):
+                        consider("drag_stop", moved)
+                        break
                 continue
             target = point + self.informativeness * (goal - point)
             here = shown.q[shown.keyframes[s_idx]]

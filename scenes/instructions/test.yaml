@@ -100,10 +100,10 @@ instructions:
       - {action: "PLACE(mug_1,on,side_table_1)", goal: [1.61, 3.96, 0.63]}
   - id: te_010
     scene: living_room_05
-    text: "swing by the settee"
-    tags: [navigation, synonym]
+    text: "swing by the white lamp"
+    tags: [navigation, attribute]
     gold:
-      - {action: "NAVIGATE(sofa_1)", goal: [3.0, 1.37]}
+      - {action: "NAVIGATE(lamp_1)", goal: [0.755, 0.392]}
   - id: te_011
     scene: kitchen_06
     text: "the bowl in the microwave's done, pop it on the worktop by the fridge"
@@ -152,10 +152,10 @@ instructions:
       - {action: "NAVIGATE(wardrobe_1)", goal: [1.02, 1.35]}
   - id: te_016
     scene: bedroom_01
-    text: "please position yourself by the dresser"
-    tags: [navigation, paraphrase, chatty]
+    text: "please stand next to the bed"
+    tags: [navigation, chatty]
     gold:
-      - {action: "NAVIGATE(dresser_1)", goal: [0.92, 1.3]}
+      - {action: "NAVIGATE(bed_1)", goal: [3.72, 3.5]}
   - id: te_017
     scene: living_room_05
     text: "switch the telly on, and bring the remote over to the couch after"

@@ -54,10 +54,10 @@ instructions:
       - {action: "PLACE(toy_2,on,bookshelf_1)", goal: [4.29, 1.99, 1.08]}
   - id: tr_007
     scene: living_room_02
-    text: "can you come stand by the window"
-    tags: [navigation, paraphrase, chatty, synonym]
+    text: "can you come stand by the armchair"
+    tags: [navigation, paraphrase, chatty]
     gold:
-      - {action: "NAVIGATE(window_1)", goal: [6.51, 3.35]}
+      - {action: "NAVIGATE(armchair_1)", goal: [1.745, 3.0]}
   - id: tr_008
     scene: kitchen_04
     text: "get the plate out of the cupboard and put it on the table"
@@ -234,11 +234,11 @@ instructions:
       - {action: "NAVIGATE(lamp_1)", goal: [0.87, 4.233]}
       - {action: "TURN_OFF(lamp_1)", goal: [0.13, 4.25, 1.02]}
   - id: tr_027
-    scene: bedroom_04
-    text: "go stand near the door"
+    scene: bedroom_03
+    text: "go stand near the bed"
     tags: [navigation]
     gold:
-      - {action: "NAVIGATE(door_1)", goal: [6.51, 4.3]}
+      - {action: "NAVIGATE(bed_1)", goal: [2.32, 3.5]}
   - id: tr_028
     scene: bedroom_02
     text: "lay the blue towel out on the bed, it's in the wardrobe"
@@ -327,10 +327,10 @@ instructions:
       - {action: "PLACE(mug_2,in,dishwasher_1)", goal: [5.05, 4.65, 0.425]}
   - id: tr_037
     scene: bedroom_02
-    text: "hey, could you go wait next to the desk for a sec?"
+    text: "hey, could you go wait next to the armchair for a sec?"
     tags: [navigation, chatty, paraphrase]
     gold:
-      - {action: "NAVIGATE(desk_1)", goal: [4.88, 3.38]}
+      - {action: "NAVIGATE(armchair_1)", goal: [1.0, 1.32]}
   - id: tr_038
     scene: bedroom_01
     text: "closet pls"
@@ -471,10 +471,10 @@ instructions:
       - {action: "PLACE(mug_3,on,dining_table_1)", goal: [2.86, 1.61, 0.83]}
   - id: tr_053
     scene: living_room_03
-    text: "could u go to teh bookcase"
+    text: "could u go to teh coffee table"
     tags: [navigation, chatty]
     gold:
-      - {action: "NAVIGATE(bookshelf_1)", goal: [3.5, 3.68]}
+      - {action: "NAVIGATE(coffee_table_1)", goal: [1.305, 2.6]}
   - id: tr_054
     scene: bedroom_03
     text: "go over by the toy shelf"
@@ -506,10 +506,10 @@ instructions:
       - {action: "PLACE(bowl_1,in,cabinet_1)", goal: [4.65, 2.5, 0.45]}
   - id: tr_057
     scene: living_room_04
-    text: "go to the lamp by the door"
+    text: "go to the couch by the coffee table"
     tags: [navigation, spatial_relation, synonym]
     gold:
-      - {action: "NAVIGATE(lamp_2)", goal: [0.945, 3.35]}
+      - {action: "NAVIGATE(sofa_1)", goal: [2.38, 4.267]}
   - id: tr_058
     scene: living_room_01
     text: "head over to the settee"
