@@ -175,3 +175,19 @@ def test_ied_definition():
     a = seq("NAVIGATE(mug_1) PICK(mug_1)")
     assert ied(a, a) == 100.0 and ied((), ()) == 100.0
     assert ied(a[:1], a) == 50.0 and ied((), a) == 0.0
+
+
+def test_grounding_memo_is_transparent_and_forgets_on_every_write(grounder, kitchen):  # noqa: F811
+    t = task("go to the couch")
+    first = grounder.ground(t, kitchen)
+    assert grounder.ground(t, kitchen) is first  # no write in between: remembered
+    other = LanguageGrounder()
+    with torch.no_grad():
+        other.theta[F.h("S|couch|noun|sofa")] = 5.0
+    grounder.load_state_dict(other.state_dict())  # a write through load_state_dict
+    after = grounder.ground(t, kitchen)
+    assert after is not first and after.best.score == other.ground(t, kitchen).best.score
+    with torch.no_grad():
+        grounder.theta.add_(0.0)  # any in-place write invalidates, even one that changes nothing
+    again = grounder.ground(t, kitchen)
+    assert again is not after and again.best.score == after.best.score

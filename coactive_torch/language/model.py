@@ -60,6 +60,8 @@ CLAUSE_BOUNDARY = frozenset({",", ";", ".", "!", "?", "and", "then", "first", "n
 """Tokens after which a new clause may begin (for the topic / verbless rules)."""
 FALLBACK_PENALTY = 10.0
 """Score offset per edit of the fallback (best partial match) utility."""
+MEMO_SIZE = 1024
+"""Groundings remembered between writes to θ_lang (cleared when full)."""
 STATE_VERSION = 1
 
 FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
@@ -177,6 +179,7 @@ class LanguageGrounder(nn.Module):
         self.register_buffer("prior", torch.from_numpy(F.initial_theta()[: F.G].copy()))
         self.register_buffer("scale", torch.from_numpy(F.theta_scale()[: F.G].copy()))
         self._wbuf: np.ndarray | None = None
+        self._memo: dict[tuple, tuple[Scene, GroundingResult]] = {}
         self.parser = ChartParser(F.RULE_FEATURE, parse or ParseConfig())
         self.refs = ReferenceModel(self.sense_table)
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
@@ -374,7 +377,23 @@ class LanguageGrounder(nn.Module):
 
         Never raises on bad text: an empty instruction, one without known words or one
         naming an object the scene lacks gives a ranked result with a ``reason``.
+
+        The result is memoised until θ_lang (or its priors) is next written: grounding is a
+        function of the text, the scene and the weights alone, and training re-grounds the
+        same instructions many times between updates.
         """
+        # Torch bumps a tensor's version on every in-place write (updates, averaging, loading).
+        key = (task.text, id(ctx.scene), k, id(self.theta), self.theta._version, self.prior._version, self.scale._version)
+        hit = self._memo.get(key)
+        if hit is not None and hit[0] is ctx.scene:
+            return hit[1]
+        result = self._ground(task, ctx, k=k)
+        if len(self._memo) >= MEMO_SIZE:
+            self._memo.clear()
+        self._memo[key] = (ctx.scene, result)
+        return result
+
+    def _ground(self, task: Task, ctx: SceneContext, *, k: int) -> GroundingResult:
         with torch.no_grad():
             parsed, sf, cands = self._candidates(task, ctx)
         lemmas = tuple(t.lemma for t in parsed.tokens)

@@ -6,6 +6,7 @@ user, oracle and learner, and the checkpoint's state dicts fill them in.
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,7 +17,7 @@ from hydra.utils import get_class, instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from coactive_torch.attribution.decompose import Attributor
-from coactive_torch.data.dataset import Dataset, load_dataset
+from coactive_torch.data.dataset import Dataset, default_instruction_files, load_dataset
 from coactive_torch.errors import DataError
 from coactive_torch.feedback.base import SimulatedUser
 from coactive_torch.feedback.noisy import NoisyUser
@@ -91,7 +92,7 @@ class Run:
     robot: RobotModel
 
 
-_SHARED: dict[tuple, Dataset] = {}
+_SHARED: dict[str, Dataset] = {}
 
 
 def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> Dataset:
@@ -110,13 +111,19 @@ def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> D
     files = [Path(f) for f in files] if files else None
     if not shared:
         return load_dataset(scenes, files)
-    ds = load_dataset(scenes, files)
-    key = (str(scenes.resolve()), tuple(str(f.resolve()) for f in files or ()), ds.fingerprint())
-    if key in _SHARED:
-        ds.close()
-        return _SHARED[key]
-    _SHARED[key] = ds
-    return ds
+    # Keyed by the bytes of every file the load could read, so a hit skips loading and
+    # validating (seconds: every scene's pybullet world) and a changed file misses.
+    h = hashlib.sha256()
+    try:
+        for f in sorted(scenes.glob("*.yaml")) + list(files or default_instruction_files()):
+            h.update(str(Path(f).resolve()).encode())
+            h.update(Path(f).read_bytes())
+    except OSError:
+        return load_dataset(scenes, files)  # raises the DataError naming the missing file
+    key = h.hexdigest()
+    if key not in _SHARED:
+        _SHARED[key] = load_dataset(scenes, files)
+    return _SHARED[key]
 
 
 def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -> Run:

@@ -153,10 +153,16 @@ class Trainer:
             raise ValueError("no training instructions (check data.train_limit and the instruction files)")
         self.order = schedule(len(self.train), config.passes, seed)
         self.last_checkpoint: Path | None = None
+        self._utilities: dict[tuple[str, int], HiddenUtility] = {}
 
     # ------------------------------------------------------------ helpers
     def utility_for(self, ins, ctx) -> HiddenUtility:
-        return HiddenUtility(ins, ctx, self.theta_star, trajectory_features, self.learner.robot)
+        # One per instruction for the whole run: its memo of segment features then serves
+        # every later pass (the optimum and unchanged segments are scored once).
+        key = (ins.id, id(ctx))
+        if key not in self._utilities:
+            self._utilities[key] = HiddenUtility(ins, ctx, self.theta_star, trajectory_features, self.learner.robot)
+        return self._utilities[key]
 
     def evaluate(self) -> dict:
         with self.learner.evaluation():
