@@ -144,3 +144,19 @@ def test_stop_on_the_wrong_side_of_the_bed_is_dropped_where_it_belongs(setup, da
     fb = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))
     assert isinstance(fb, Correction)
     assert float((fb.trajectory.q[-1, :2] - gold).norm()) < 1e-4
+
+
+def test_coactive_answers_are_remembered_only_for_the_same_trajectory_and_utility(setup):
+    q = make_query(setup, wrong_object(setup[4], setup[5].scene))
+    user = CoactiveUser(informativeness=0.8)
+    first = user.respond(q, np.random.default_rng(0))
+    assert user.respond(q, np.random.default_rng(1)) is first
+    fresh = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))
+    assert torch.equal(fresh.trajectory.q, first.trajectory.q)
+    # Another shown trajectory, or the same one judged by another utility object, is answered anew.
+    moved = dataclasses.replace(q, shown=first.trajectory)
+    assert user.respond(moved, np.random.default_rng(0)) is not first
+    robot, planner, theta, oracle, ins, ctx = setup
+    other = dataclasses.replace(q, utility=HiddenUtility(ins, ctx, theta, trajectory_features, robot))
+    again = user.respond(other, np.random.default_rng(0))
+    assert again is not first and torch.equal(again.trajectory.q, first.trajectory.q)

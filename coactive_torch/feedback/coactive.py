@@ -40,6 +40,8 @@ from coactive_torch.world.stops import ACTION_KIND, POUR_ROLL, read_stops
 
 STOP_TOLERANCE = {"stop": 0.25, "reach": 0.08}
 """A stop closer than this to its goal (m) is left alone: base stops / gripper stops."""
+ANSWER_MEMO = 512
+"""Answers remembered per user (shown trajectory → correction; cleared when full)."""
 
 
 @dataclass(frozen=True)
@@ -129,6 +131,7 @@ class CoactiveUser(SimulatedUser):
         self.informativeness = informativeness
         self.waypoint_step = waypoint_step
         self.min_gain = min_gain
+        self._answers: dict[tuple, tuple[object, Feedback]] = {}
 
     # --------------------------------------------------------------- options
     def candidate_edits(self, query: Query) -> list[Edit]:
@@ -246,6 +249,19 @@ class CoactiveUser(SimulatedUser):
         return best
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        # The answer is a function of the hidden utility and the shown trajectory alone (no
+        # randomness), and a learner often shows the same trajectory again on a later pass.
+        key = (id(query.utility), query.shown.keyframes, str(query.shown.q.dtype), query.shown.q.detach().cpu().numpy().tobytes())
+        hit = self._answers.get(key)
+        if hit is not None and hit[0] is query.utility:
+            return hit[1]
+        answer = self._respond(query)
+        if len(self._answers) >= ANSWER_MEMO:
+            self._answers.clear()
+        self._answers[key] = (query.utility, answer)  # holding the utility keeps its id unique
+        return answer
+
+    def _respond(self, query: Query) -> Feedback:
         edits = [e for e in self.candidate_edits(query) if e.gain > self.min_gain]
         if not edits:
             return None
