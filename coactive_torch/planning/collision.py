@@ -48,6 +48,8 @@ CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple(
 """Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
 CARRY_MARGIN = 0.02
 """Vertical clearance (m) the protruding gripper link keeps above what it passes over."""
+_CARRY_LIMITS = tuple((x, y, z - CARRY_MARGIN) for x, y, z in CARRY_POINTS)
+"""CARRY_POINTS with the height each may not have below it (``z - CARRY_MARGIN``, computed once)."""
 ARM_MARGIN = 0.01
 """Clearance (m) arm motions keep from obstacles between their end poses (see ``make_arm_validity``)."""
 ANCHOR_RADIUS = 0.25
@@ -135,6 +137,27 @@ class BaseValidity:
     def _need(self, d: np.ndarray | float):
         return self.radius + self.inflate * np.clip((d - 0.6) / 0.6, 0.0, 1.0)
 
+    def _need_at(self, x: float, y: float) -> float:
+        """``float(self._need(d))`` at one point (d: distance to the nearest anchor), in plain floats.
+
+        numpy's scalar overhead was most of a state check; ``min(max(v, 0.0), 1.0)`` is
+        ``np.clip(v, 0.0, 1.0)`` exactly (comparisons, no rounding), so the value is the same.
+        """
+        d = min(math.hypot(x - ax, y - ay) for ax, ay in self.anchor_pts)
+        return self.radius + self.inflate * min(max((d - 0.6) / 0.6, 0.0), 1.0)
+
+    def _carry_clear(self, x: float, y: float, yaw: float) -> bool:
+        """Whether the carry posture's gripper-link points at pose (x, y, yaw) pass above what is under them."""
+        rows = self.height_rows
+        c, s = math.cos(yaw), math.sin(yaw)
+        ox, oy, inv, h, w = self.ox, self.oy, self.inv, self.h, self.w
+        for px, py, top in _CARRY_LIMITS:
+            gj = int((x + c * px - s * py - ox) * inv + 0.5)
+            gi = int((y + s * px + c * py - oy) * inv + 0.5)
+            if gi < 0 or gj < 0 or gi >= h or gj >= w or rows[gi][gj] > top:
+                return False
+        return True
+
     def __call__(self, x: float, y: float, yaw: float) -> bool:
         fx = (x - self.ox) * self.inv + 0.5
         fy = (y - self.oy) * self.inv + 0.5
@@ -143,22 +166,12 @@ class BaseValidity:
         j, i = int(fx), int(fy)
         if i >= self.h or j >= self.w:
             return False
-        need = self.radius
-        if self.inflate > 0.0 and len(self.anchors):
-            d = min(math.hypot(x - ax, y - ay) for ax, ay in self.anchors)
-            need = float(self._need(d))
+        need = self._need_at(x, y) if self.inflate > 0.0 and self.anchor_pts else self.radius
         c0 = self.sdf_rows[i][j]
         if c0 <= need:
             return False
-        rows = self.height_rows
-        if rows is not None and c0 <= self.far_enough:
-            c, s = math.cos(yaw), math.sin(yaw)
-            ox, oy, inv, h, w = self.ox, self.oy, self.inv, self.h, self.w
-            for px, py, pz in CARRY_POINTS:
-                gj = int((x + c * px - s * py - ox) * inv + 0.5)
-                gi = int((y + s * px + c * py - oy) * inv + 0.5)
-                if gi < 0 or gj < 0 or gi >= h or gj >= w or rows[gi][gj] > pz - CARRY_MARGIN:
-                    return False
+        if self.height_rows is not None and c0 <= self.far_enough:
+            return self._carry_clear(x, y, yaw)
         return True
 
     def motion(self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float) -> bool:
@@ -181,7 +194,7 @@ class BaseValidity:
         inflating = inflate > 0.0 and bool(anchor_pts)
         carry = self.height_rows is not None
         far = self.far_enough
-        close: list[float] = []
+        close: list[tuple[float, float]] = []
         for k in range(n, 0, -1):
             f = k / n
             x = x1 + f * dx
@@ -202,8 +215,16 @@ class BaseValidity:
             if c0 <= need:
                 return False
             if carry and c0 <= far:
-                close.append(f)
-        return all(self(x1 + f * dx, y1 + f * dy, a1 + f * da) for f in close)
+                close.append((f, c0))
+        # The states near something get the carry test of ``__call__`` (its grid lookups passed
+        # above with the same x, y; only its footprint need, computed with hypot, may differ).
+        for f, c0 in close:
+            x, y = x1 + f * dx, y1 + f * dy
+            if inflating and c0 <= self._need_at(x, y):
+                return False
+            if not self._carry_clear(x, y, a1 + f * da):
+                return False
+        return True
 
     def many(self, x: np.ndarray, y: np.ndarray, yaw: np.ndarray) -> bool:
         """Whether every pose (x[i], y[i], yaw[i]) is valid (the same test, vectorised)."""
