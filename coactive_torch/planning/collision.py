@@ -279,6 +279,8 @@ def make_arm_validity(
     faster: only the arm joints move between queries, the still base and mast are
     checked once, and pybullet's own broadphase (``getOverlappingObjects`` on the moving
     links' bounding boxes) picks the bodies that get an exact ``getClosestPoints`` query.
+    Verdicts are remembered per configuration for the checker's lifetime (pybullet's
+    robot is then not moved: nothing else relies on where the checker left it).
 
     Args:
         margin: Clearance (m) demanded from the arm links, except within
@@ -306,39 +308,58 @@ def make_arm_validity(
     heights_max = ws.height_max_rows(exempt) if carrying else None
     grid = ws.grid
     reset, closest, aabb, overlap = pb.resetJointStatesMultiDof, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
+    link_state = pb.getLinkState
     arm_joints = list(ws.joint_indices[3:8])
     moving = ws.moving_links
     gripper_link = ws.joint_indices[-1]
-    skip = ignore | {None}
-    body_boxes = {bid: ws.aabbs[n] for bid, n in names.items()}
+    # Scene bodies that count (the robot and exempt bodies never do), and their boxes as
+    # plain floats: the same comparisons as on the numpy boxes, without numpy's scalar overhead.
+    checked = frozenset(bid for bid, n in names.items() if n not in ignore)
+    body_boxes = {bid: (tuple(map(float, ws.aabbs[n][0])), tuple(map(float, ws.aabbs[n][1]))) for bid, n in names.items()}
     anchor_list = [tuple(float(v) for v in a) for a in anchors]
+    three = len(moving) == 3
+    # Verdicts by (arm angles, margin applied): OMPL asks for some states more than once (the
+    # end poses, states shared by motions); the world is fixed while this checker lives.
+    verdicts: dict[tuple, bool] = {}
 
     def valid(arm: Sequence[float], exact: bool = False) -> bool:
         if fixed_hit:
             return False
+        a0, a1, a2, a3, a4 = arm
         m = 0.0 if exact else margin
         if m > 0.0:
             r = ANCHOR_RADIUS
             for a in anchor_list:
-                if (-r < a[0] - arm[0] < r and -r < a[1] - arm[1] < r and -r < a[2] - arm[2] < r
-                        and -r < a[3] - arm[3] < r and -r < a[4] - arm[4] < r):
+                if (-r < a[0] - a0 < r and -r < a[1] - a1 < r and -r < a[2] - a2 < r
+                        and -r < a[3] - a3 < r and -r < a[4] - a4 < r):
                     m = 0.0
                     break
+        key = (a0, a1, a2, a3, a4, m)
+        hit = verdicts.get(key)
+        if hit is not None:
+            return hit
+        ok = _check(a0, a1, a2, a3, a4, m)
+        verdicts[key] = ok
+        return ok
+
+    def _check(a0: float, a1: float, a2: float, a3: float, a4: float, m: float) -> bool:
         if ws.pb_owner is not token:  # someone else moved the robot: put the base back
             ph.set_configuration(q)
             ws.pb_owner = token
-        reset(robot, arm_joints, [[arm[0]], [arm[1]], [arm[2]], [arm[3]], [arm[4]]], physicsClientId=client)
+        reset(robot, arm_joints, [[a0], [a1], [a2], [a3], [a4]], physicsClientId=client)
         boxes = [aabb(robot, link, physicsClientId=client) for link in moving]
         e = 0.01 + m
-        lows, highs = zip(*boxes, strict=True)
-        xs, ys, zs = zip(*lows, strict=True)
-        lo = [min(xs) - e, min(ys) - e, min(zs) - e]
-        xs, ys, zs = zip(*highs, strict=True)
-        hi = [max(xs) + e, max(ys) + e, max(zs) + e]
-        hits = overlap(lo, hi, physicsClientId=client) or ()
+        if three:  # the usual arm: unpacked, ~1 µs cheaper than the zips below
+            (l0, h0), (l1, h1), (l2, h2) = boxes
+            lo = [min(l0[0], l1[0], l2[0]) - e, min(l0[1], l1[1], l2[1]) - e, min(l0[2], l1[2], l2[2]) - e]
+            hi = [max(h0[0], h1[0], h2[0]) + e, max(h0[1], h1[1], h2[1]) + e, max(h0[2], h1[2], h2[2]) + e]
+        else:
+            lows, highs = zip(*boxes, strict=True)
+            lo = [min(v) - e for v in zip(*lows, strict=True)]
+            hi = [max(v) + e for v in zip(*highs, strict=True)]
         seen = set()
-        for body, _ in hits:
-            if body == robot or body in seen or names.get(body) in skip:
+        for body, _ in overlap(lo, hi, physicsClientId=client) or ():
+            if body == robot or body in seen or body not in checked:  # mostly the robot's own links
                 continue
             seen.add(body)
             # Exact query per moving link whose box reaches the body's box (usually one).
@@ -349,7 +370,7 @@ def make_arm_validity(
                         and closest(robot, body, m, linkIndexA=link, physicsClientId=client)):
                     return False
         if heights is not None:
-            g = pb.getLinkState(robot, gripper_link, computeForwardKinematics=True, physicsClientId=client)[4]
+            g = link_state(robot, gripper_link, computeForwardKinematics=True, physicsClientId=client)[4]
             z = g[2] + GRIPPER_HEIGHT_TOLERANCE
             idx = _grid_index(grid, g[0], g[1])
             if idx is None or (heights_max[idx[0]][idx[1]] > z and surface_above(ws, heights, g[0], g[1], z)):
