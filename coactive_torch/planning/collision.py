@@ -42,14 +42,13 @@ if TYPE_CHECKING:
 
 ARM_REACH_RADIUS = 1.25
 """Horizontal distance (m) from the base centre beyond which no robot link can be."""
-CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple(
-    (x, y, 0.88) for x in (0.32, 0.36, 0.39) for y in (-0.045, 0.0, 0.045)
-)
+_CARRY_X, _CARRY_Y, _CARRY_Z = (0.32, 0.36, 0.39), (-0.045, 0.0, 0.045), 0.88
+CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple((x, y, _CARRY_Z) for x in _CARRY_X for y in _CARRY_Y)
 """Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
 CARRY_MARGIN = 0.02
 """Vertical clearance (m) the protruding gripper link keeps above what it passes over."""
-_CARRY_LIMITS = tuple((x, y, z - CARRY_MARGIN) for x, y, z in CARRY_POINTS)
-"""CARRY_POINTS with the height each may not have below it (``z - CARRY_MARGIN``, computed once)."""
+_CARRY_TOP = _CARRY_Z - CARRY_MARGIN
+"""Height no carry point may have below it."""
 ARM_MARGIN = 0.01
 """Clearance (m) arm motions keep from obstacles between their end poses (see ``make_arm_validity``)."""
 ANCHOR_RADIUS = 0.25
@@ -129,8 +128,14 @@ class BaseValidity:
         self.heights = ws.masked_height(exempt) if carrying else None
         self.height_rows = ws.height_rows(exempt) if carrying else None
         self.points = np.asarray(CARRY_POINTS)
+        reach = float(np.hypot(self.points[:, 0], self.points[:, 1]).max())
         # Beyond this clearance at the base centre nothing is within the gripper link's reach.
-        self.far_enough = float(np.hypot(self.points[:, 0], self.points[:, 1]).max()) + grid.resolution
+        self.far_enough = reach + grid.resolution
+        # Base cells from which every cell a carry point can fall in (any heading) is low
+        # enough: the carry test passes there without looking at the points. A point's
+        # cell index is within ceil(reach / resolution) of the base cell's, +1 for rounding.
+        half = int(math.ceil(reach / grid.resolution)) + 1
+        self.carry_free = ws.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
         self.anchors = np.asarray([np.asarray(a, dtype=float)[:2] for a in anchors]).reshape(-1, 2)
         self.anchor_pts = [(float(a[0]), float(a[1])) for a in self.anchors]
 
@@ -146,16 +151,21 @@ class BaseValidity:
         d = min(math.hypot(x - ax, y - ay) for ax, ay in self.anchor_pts)
         return self.radius + self.inflate * min(max((d - 0.6) / 0.6, 0.0), 1.0)
 
-    def _carry_clear(self, x: float, y: float, yaw: float) -> bool:
-        """Whether the carry posture's gripper-link points at pose (x, y, yaw) pass above what is under them."""
+    def _carry_clear(self, x: float, y: float, yaw: float, i: int, j: int) -> bool:
+        """Whether the carry posture's gripper-link points at pose (x, y, yaw) (base cell (i, j)) pass above what is under them."""
+        if self.carry_free[i][j]:
+            return True
         rows = self.height_rows
         c, s = math.cos(yaw), math.sin(yaw)
         ox, oy, inv, h, w = self.ox, self.oy, self.inv, self.h, self.w
-        for px, py, top in _CARRY_LIMITS:
-            gj = int((x + c * px - s * py - ox) * inv + 0.5)
-            gi = int((y + s * px + c * py - oy) * inv + 0.5)
-            if gi < 0 or gj < 0 or gi >= h or gj >= w or rows[gi][gj] > top:
-                return False
+        for px in _CARRY_X:
+            # The same sums as x + c * px - s * py (left to right), with the products shared.
+            xa, ya = x + c * px, y + s * px
+            for py in _CARRY_Y:
+                gj = int((xa - s * py - ox) * inv + 0.5)
+                gi = int((ya + c * py - oy) * inv + 0.5)
+                if gi < 0 or gj < 0 or gi >= h or gj >= w or rows[gi][gj] > _CARRY_TOP:
+                    return False
         return True
 
     def __call__(self, x: float, y: float, yaw: float) -> bool:
@@ -171,7 +181,7 @@ class BaseValidity:
         if c0 <= need:
             return False
         if self.height_rows is not None and c0 <= self.far_enough:
-            return self._carry_clear(x, y, yaw)
+            return self._carry_clear(x, y, yaw, i, j)
         return True
 
     def motion(self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float) -> bool:
@@ -194,7 +204,7 @@ class BaseValidity:
         inflating = inflate > 0.0 and bool(anchor_pts)
         carry = self.height_rows is not None
         far = self.far_enough
-        close: list[tuple[float, float]] = []
+        close: list[tuple[float, float, int, int]] = []
         for k in range(n, 0, -1):
             f = k / n
             x = x1 + f * dx
@@ -215,14 +225,14 @@ class BaseValidity:
             if c0 <= need:
                 return False
             if carry and c0 <= far:
-                close.append((f, c0))
+                close.append((f, c0, i, j))
         # The states near something get the carry test of ``__call__`` (its grid lookups passed
         # above with the same x, y; only its footprint need, computed with hypot, may differ).
-        for f, c0 in close:
+        for f, c0, i, j in close:
             x, y = x1 + f * dx, y1 + f * dy
             if inflating and c0 <= self._need_at(x, y):
                 return False
-            if not self._carry_clear(x, y, a1 + f * da):
+            if not self._carry_clear(x, y, a1 + f * da, i, j):
                 return False
         return True
 
@@ -312,10 +322,9 @@ def make_arm_validity(
     arm_joints = list(ws.joint_indices[3:8])
     moving = ws.moving_links
     gripper_link = ws.joint_indices[-1]
-    # Scene bodies that count (the robot and exempt bodies never do), and their boxes as
-    # plain floats: the same comparisons as on the numpy boxes, without numpy's scalar overhead.
+    # Scene bodies that count (the robot and exempt bodies never do).
     checked = frozenset(bid for bid, n in names.items() if n not in ignore)
-    body_boxes = {bid: (tuple(map(float, ws.aabbs[n][0])), tuple(map(float, ws.aabbs[n][1]))) for bid, n in names.items()}
+    body_boxes = ws.aabb_floats
     anchor_list = [tuple(float(v) for v in a) for a in anchors]
     three = len(moving) == 3
     # Verdicts by (arm angles, margin applied): OMPL asks for some states more than once (the

@@ -158,6 +158,19 @@ class PlanningWorkspace:
             self._heights[key] = ndimage.maximum_filter(h, size=3, mode="nearest").tolist()
         return self._heights[key]
 
+    def height_window_below_rows(self, exempt: frozenset[str], half: int, top: float) -> list[list[bool]]:
+        """Whether every cell within ``half`` cells (a square window) of each cell is at most ``top`` high.
+
+        Heights are :meth:`masked_height`'s; cells beyond the grid count as infinitely high.
+        Nested lists (see :meth:`height_rows`).
+        """
+        key = ("below", exempt, half, top)
+        if key not in self._heights:
+            h = self.masked_height(exempt)
+            window = ndimage.maximum_filter(h, size=2 * half + 1, mode="constant", cval=np.inf)
+            self._heights[key] = (window <= top).tolist()
+        return self._heights[key]
+
     def masked_height(self, exempt: frozenset[str]) -> np.ndarray:
         """(H, W) surface heights with the cells whose top body is exempt set to 0."""
         if exempt not in self._heights:
@@ -176,6 +189,12 @@ class PlanningWorkspace:
     def aabbs(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """pybullet bounding boxes of the scene bodies."""
         return body_aabbs(self)
+
+    @cached_property
+    def aabb_floats(self) -> dict[int, tuple[tuple[float, ...], tuple[float, ...]]]:
+        """:attr:`aabbs` by pybullet id, as tuples of floats (comparisons without numpy's scalar overhead)."""
+        ids = self.ctx.physics.body_ids
+        return {ids[n]: (tuple(map(float, lo)), tuple(map(float, hi))) for n, (lo, hi) in self.aabbs.items()}
 
     @cached_property
     def footprints(self) -> dict[int, tuple]:
@@ -234,7 +253,7 @@ class PlanningWorkspace:
     # ------------------------------------------------------------ lifecycle
     def precompute(self) -> None:
         """Build what does not change per query: grid, components, IK table (extended where needed), scene tensors."""
-        _ = self.grid, self.components, self.aabbs, self.footprints
+        _ = self.grid, self.components, self.aabbs, self.aabb_floats, self.footprints
         self.reach.precompute(scene_manipulations(self.scene), extend=True)
         self.tensors(torch.float32)
 
