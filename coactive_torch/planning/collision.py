@@ -309,7 +309,8 @@ def make_arm_validity(
     ph.set_configuration(q)
     token = object()
     ws.pb_owner = token
-    near = [b for b, n in names.items() if n not in ignore and n not in ws.far_bodies(base)]
+    far = ws.far_bodies(base)
+    near = [b for b, n in names.items() if n not in ignore and n not in far]
     fixed_hit = any(
         pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
         for b in near for link in ws.fixed_links

@@ -8,6 +8,7 @@ length), so every waypoint lies on the path OMPL validated, and no corner is cut
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -43,29 +44,29 @@ def resample_path(
     if len(states) == 1:
         return np.repeat(states, steps + 1, axis=0)
     d = _diff(states, angles)
-    w = np.ones(states.shape[1]) if weights is None else np.asarray(weights, dtype=float)
-    seg = np.sqrt(((d * w) ** 2).sum(axis=1))
+    # Unit weights leave d unchanged (d * 1.0 == d), so skip the product.
+    seg = np.sqrt(((d if weights is None else d * np.asarray(weights, dtype=float)) ** 2).sum(axis=1))
     n_edges = len(seg)
     total = float(seg.sum())
     if total <= 1e-12:
         return np.repeat(states[:1], steps + 1, axis=0)
     if n_edges <= steps:
-        # Largest-remainder allocation, at least one step per non-empty edge.
-        share = seg / total * steps
-        alloc = np.maximum(np.floor(share).astype(int), (seg > 1e-12).astype(int))
-        while alloc.sum() > steps:
-            i = int(np.argmax(np.where(alloc > 1, alloc - share, -np.inf)))
+        # Largest-remainder allocation, at least one step per non-empty edge. Plain floats
+        # and ints (the same values and first-maximum ties as numpy's argmax): these
+        # arrays are a few elements long, where numpy's per-call overhead dominates.
+        share = (seg / total * steps).tolist()
+        alloc = [max(math.floor(sh), 1 if g > 1e-12 else 0) for sh, g in zip(share, seg.tolist(), strict=True)]
+        edges = range(n_edges)
+        while sum(alloc) > steps:
+            i = max(edges, key=lambda e: alloc[e] - share[e] if alloc[e] > 1 else -math.inf)
             alloc[i] -= 1
-        while alloc.sum() < steps:
-            i = int(np.argmax(share - alloc))
+        while sum(alloc) < steps:
+            i = max(edges, key=lambda e: share[e] - alloc[e])
             alloc[i] += 1
-        pts = [states[:1]]
-        for e in range(n_edges):
-            if alloc[e] == 0:
-                continue
-            f = (np.arange(1, alloc[e] + 1) / alloc[e])[:, None]
-            pts.append(states[e] + f * d[e])
-        out = np.concatenate(pts, axis=0)
+        # Every edge's points at once: row k of edge e is states[e] + (k / alloc[e]) * d[e].
+        idx = np.repeat(np.arange(n_edges), alloc)
+        f = np.array([k / a for a in alloc for k in range(1, a + 1)])[:, None]
+        out = np.concatenate([states[:1], states[idx] + f * d[idx]], axis=0)
     else:
         cum = np.concatenate([[0.0], np.cumsum(seg)])
         s = np.linspace(0.0, total, steps + 1)
