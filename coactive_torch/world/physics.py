@@ -70,6 +70,7 @@ class PhysicsWorld:
         self.link_index = {v: k for k, v in self.link_names.items()}
         self._q_joints = [self._joint_index[n] for n in Q_NAMES[:CHAIN_DOF]]
         self._fingers = [self._joint_index["finger_left"], self._joint_index["finger_right"]]
+        self._reset_joints = self._q_joints + self._fingers
         self.set_configuration(np.zeros(N_DOF))
 
     # ----------------------------------------------------------------- building
@@ -114,11 +115,12 @@ class PhysicsWorld:
     def set_configuration(self, q: Sequence[float] | np.ndarray | torch.Tensor) -> None:
         """Put the robot at whole configuration ``q`` (9,) (see ``robot.Q_NAMES``)."""
         q = np.asarray(q.detach().cpu() if isinstance(q, torch.Tensor) else q, dtype=float)
-        for j, v in zip(self._q_joints, q[:CHAIN_DOF], strict=True):
-            pb.resetJointState(self.robot, j, float(v), physicsClientId=self.client)
         finger = float(np.clip(q[GRIPPER], 0.0, 0.09)) / 2
-        for j in self._fingers:
-            pb.resetJointState(self.robot, j, finger, physicsClientId=self.client)
+        # One call for all joints (positions set, velocities zeroed, forward kinematics run
+        # once): the same link poses and boxes as a resetJointState per joint, ~3x faster.
+        values = [[v] for v in q[:CHAIN_DOF].tolist()]
+        values += [[finger]] * len(self._fingers)
+        pb.resetJointStatesMultiDof(self.robot, self._reset_joints, values, physicsClientId=self.client)
 
     def link_world_position(self, link: str) -> np.ndarray:
         """(3,) world position of a robot link's URDF frame at the current configuration."""
