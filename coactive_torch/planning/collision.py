@@ -138,6 +138,12 @@ class BaseValidity:
         self.carry_free = ws.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
         self.anchors = np.asarray([np.asarray(a, dtype=float)[:2] for a in anchors]).reshape(-1, 2)
         self.anchor_pts = [(float(a[0]), float(a[1])) for a in self.anchors]
+        # For ``_clear_around``: the largest need of any state (the inflated need is at most
+        # radius + inflate), raised to where a carrying state gets its carry test.
+        self.need_max = radius + inflate if inflate > 0.0 and len(self.anchors) else radius
+        if carrying:
+            self.need_max = max(self.need_max, self.far_enough)
+        self.cell_diagonal = math.sqrt(2.0) * grid.resolution
 
     def _need(self, d: np.ndarray | float):
         return self.radius + self.inflate * np.clip((d - 0.6) / 0.6, 0.0, 1.0)
@@ -184,6 +190,26 @@ class BaseValidity:
             return self._carry_clear(x, y, yaw, i, j)
         return True
 
+    def _clear_around(self, x1: float, y1: float, x2: float, y2: float, length: float) -> bool:
+        """Whether every state of the motion (x1, y1) -> (x2, y2) passes, by one lookup at its midpoint (exact).
+
+        The SDF is a Euclidean distance transform of the occupied cells (minus half a cell),
+        so for a free cell ``sdf(b) >= sdf(a) - |a - b|`` (cell centres). Every checked state
+        lies on the segment, within ``length / 2`` of the midpoint; with both state and
+        midpoint up to half a cell diagonal from their cell centres, a midpoint clearance
+        that exceeds the largest footprint need (and, while carrying, the distance below
+        which the gripper link is checked) by that much means no state can fail. Both ends
+        must lie a cell inside the grid, so no state falls off it. ``False`` = not decided.
+        """
+        ox, oy, inv = self.ox, self.oy, self.inv
+        fx1, fy1 = (x1 - ox) * inv + 0.5, (y1 - oy) * inv + 0.5
+        fx2, fy2 = (x2 - ox) * inv + 0.5, (y2 - oy) * inv + 0.5
+        if (min(fx1, fx2) < 1.0 or min(fy1, fy2) < 1.0
+                or max(fx1, fx2) >= self.w - 1 or max(fy1, fy2) >= self.h - 1):
+            return False
+        c = self.sdf_rows[int(0.5 * (fy1 + fy2))][int(0.5 * (fx1 + fx2))]
+        return c - (0.5 * length + self.cell_diagonal + 1e-6) > self.need_max
+
     def motion(self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float) -> bool:
         """Whether the straight SE(2) motion (heading the short way round) is valid every ``step`` m.
 
@@ -193,8 +219,11 @@ class BaseValidity:
         motions (numpy's call overhead dominates there), :meth:`many` for long ones.
         """
         dx, dy = x2 - x1, y2 - y1
+        length = math.hypot(dx, dy)
+        if self._clear_around(x1, y1, x2, y2, length):
+            return True
         da = math.atan2(math.sin(a2 - a1), math.cos(a2 - a1))
-        n = max(1, int(math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step)))
+        n = max(1, int(math.ceil(max(length, 0.4 * abs(da)) / step)))
         if n > 64:
             f = np.arange(1, n + 1) / n
             return self.many(x1 + f * dx, y1 + f * dy, a1 + f * da)
