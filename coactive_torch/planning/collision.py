@@ -224,11 +224,23 @@ class BaseValidity:
             return True
         da = math.atan2(math.sin(a2 - a1), math.cos(a2 - a1))
         n = max(1, int(math.ceil(max(length, 0.4 * abs(da)) / step)))
-        if n > 64:
-            f = np.arange(1, n + 1) / n
-            return self.many(x1 + f * dx, y1 + f * dy, a1 + f * da)
         rows, ox, oy, inv, h, w = self.sdf_rows, self.ox, self.oy, self.inv, self.h, self.w
         radius, inflate = self.radius, self.inflate
+        if n > 64:
+            # Most long motions fail, nearly always at a state this stride finds: a state off
+            # the grid or within the bare footprint radius fails :meth:`many` too (its need
+            # is at least the radius; the states and cells are computed alike), for ~1/5 of its cost.
+            for k in range(n, 0, -8):
+                f = k / n
+                fx = (x1 + f * dx - ox) * inv + 0.5
+                fy = (y1 + f * dy - oy) * inv + 0.5
+                if fx < 0.0 or fy < 0.0:
+                    return False
+                j, i = int(fx), int(fy)
+                if i >= h or j >= w or rows[i][j] <= radius:
+                    return False
+            f = np.arange(1, n + 1) / n
+            return self.many(x1 + f * dx, y1 + f * dy, a1 + f * da)
         anchor_pts = self.anchor_pts
         inflating = inflate > 0.0 and bool(anchor_pts)
         carry = self.height_rows is not None
