@@ -125,7 +125,7 @@ def arm_motion(
         return hit
     out = None
     seed = stable_seed(cfg.seed, ws.scene.id, "arm", *key[:3], planner, salt)
-    limits = ws.robot.arm_limits.double().numpy()
+    limits = ws.arm_limits
     for margin, step_factor, budget_factor in ARM_ATTEMPTS:
         valid = make_arm_validity(ws, base, gripper=grip, exempt=exempt, carrying=carrying, margin=margin,
                                   anchors=(arm_from, arm_to))

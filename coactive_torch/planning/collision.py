@@ -369,6 +369,7 @@ def make_arm_validity(
     body_boxes = ws.aabb_floats
     anchor_list = [tuple(float(v) for v in a) for a in anchors]
     three = len(moving) == 3
+    m0, m1, m2 = moving if three else (None, None, None)
     # Verdicts by (arm angles, margin applied): OMPL asks for some states more than once (the
     # end poses, states shared by motions); the world is fixed while this checker lives.
     verdicts: dict[tuple, bool] = {}
@@ -398,13 +399,15 @@ def make_arm_validity(
             ph.set_configuration(q)
             ws.pb_owner = token
         reset(robot, arm_joints, [[a0], [a1], [a2], [a3], [a4]], physicsClientId=client)
-        boxes = [aabb(robot, link, physicsClientId=client) for link in moving]
         e = 0.01 + m
-        if three:  # the usual arm: unpacked, ~1 µs cheaper than the zips below
+        if three:  # the usual arm: unpacked, ~1 µs cheaper than the list and zips below
+            boxes = (aabb(robot, m0, physicsClientId=client), aabb(robot, m1, physicsClientId=client),
+                     aabb(robot, m2, physicsClientId=client))
             (l0, h0), (l1, h1), (l2, h2) = boxes
             lo = [min(l0[0], l1[0], l2[0]) - e, min(l0[1], l1[1], l2[1]) - e, min(l0[2], l1[2], l2[2]) - e]
             hi = [max(h0[0], h1[0], h2[0]) + e, max(h0[1], h1[1], h2[1]) + e, max(h0[2], h1[2], h2[2]) + e]
         else:
+            boxes = [aabb(robot, link, physicsClientId=client) for link in moving]
             lows, highs = zip(*boxes, strict=True)
             lo = [min(v) - e for v in zip(*lows, strict=True)]
             hi = [max(v) + e for v in zip(*highs, strict=True)]

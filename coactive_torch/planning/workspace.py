@@ -202,6 +202,13 @@ class PlanningWorkspace:
         return body_footprints(self)
 
     @cached_property
+    def arm_limits(self) -> np.ndarray:
+        """(5, 2) arm joint limits (lower, upper) in float64, converted from the robot's tensor once (read-only: shared)."""
+        limits = self.robot.arm_limits.double().numpy()
+        limits.setflags(write=False)
+        return limits
+
+    @cached_property
     def joint_indices(self) -> tuple[int, ...]:
         """pybullet joint indices of ``Q_NAMES[:8]`` followed by the ``gripper_frame`` link index."""
         ph = self.ctx.physics
