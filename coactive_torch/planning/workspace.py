@@ -55,6 +55,8 @@ class PlanningWorkspace:
         self.arm_paths: dict[tuple, object] = {}
         self.routes: dict[tuple, object] = {}
         self.carry_fit: dict[tuple, bool] = {}
+        self.fixed_hits: dict[tuple, bool] = {}
+        """Whether the base and mast touch a non-exempt body, by (base x, y, yaw, exemptions) (see ``collision.make_arm_validity``)."""
         self.candidates: OrderedDict[tuple, object] = OrderedDict()
         self._heights: dict = {}
         self._far: dict[tuple, frozenset[str]] = {}
@@ -265,8 +267,9 @@ class PlanningWorkspace:
         self.tensors(torch.float32)
 
     def clear_caches(self) -> None:
-        """Drop cached candidates, arm paths and routes (the precomputed tables stay)."""
+        """Drop cached candidates, arm paths, routes and base/mast verdicts (the precomputed tables stay)."""
         self.arm_paths.clear()
+        self.fixed_hits.clear()
         self.routes.clear()
         self.candidates.clear()
 
