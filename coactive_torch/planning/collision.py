@@ -42,18 +42,25 @@ if TYPE_CHECKING:
 
 ARM_REACH_RADIUS = 1.25
 """Horizontal distance (m) from the base centre beyond which no robot link can be."""
-CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple(
-    (x, y, 0.88) for x in (0.32, 0.36, 0.39) for y in (-0.045, 0.0, 0.045)
-)
+_CARRY_X, _CARRY_Y, _CARRY_Z = (0.32, 0.36, 0.39), (-0.045, 0.0, 0.045), 0.88
+CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple((x, y, _CARRY_Z) for x in _CARRY_X for y in _CARRY_Y)
 """Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
 CARRY_MARGIN = 0.02
 """Vertical clearance (m) the protruding gripper link keeps above what it passes over."""
+_CARRY_TOP = _CARRY_Z - CARRY_MARGIN
+"""Height no carry point may have below it."""
+_CARRY_ARRAY = np.asarray(CARRY_POINTS)
+_CARRY_ARRAY.setflags(write=False)
+_CARRY_REACH = float(np.hypot(_CARRY_ARRAY[:, 0], _CARRY_ARRAY[:, 1]).max())
+"""Horizontal distance (m) of the farthest carry point from the base centre."""
 ARM_MARGIN = 0.01
 """Clearance (m) arm motions keep from obstacles between their end poses (see ``make_arm_validity``)."""
 ANCHOR_RADIUS = 0.25
 """Joint distance (rad, max over joints) from a motion's end poses within which contact-free is enough."""
 GRIPPER_HEIGHT_TOLERANCE = 0.02
 """While carrying, the gripper point may dip this far (m) below the height of a surface it is over."""
+FIXED_HIT_CACHE_SIZE = 4096
+"""Base/mast verdicts a workspace keeps (see ``make_arm_validity``) before starting afresh."""
 SURFACE_EDGE = 0.01
 """A point within this distance (m) of a body's footprint edge is not over the body (see :func:`surface_above`)."""
 
@@ -126,14 +133,52 @@ class BaseValidity:
         self.inflate = inflate
         self.heights = ws.masked_height(exempt) if carrying else None
         self.height_rows = ws.height_rows(exempt) if carrying else None
-        self.points = np.asarray(CARRY_POINTS)
+        self.points = _CARRY_ARRAY
+        reach = _CARRY_REACH
         # Beyond this clearance at the base centre nothing is within the gripper link's reach.
-        self.far_enough = float(np.hypot(self.points[:, 0], self.points[:, 1]).max()) + grid.resolution
+        self.far_enough = reach + grid.resolution
+        # Base cells from which every cell a carry point can fall in (any heading) is low
+        # enough: the carry test passes there without looking at the points. A point's
+        # cell index is within ceil(reach / resolution) of the base cell's, +1 for rounding.
+        half = int(math.ceil(reach / grid.resolution)) + 1
+        self.carry_free = ws.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
         self.anchors = np.asarray([np.asarray(a, dtype=float)[:2] for a in anchors]).reshape(-1, 2)
         self.anchor_pts = [(float(a[0]), float(a[1])) for a in self.anchors]
+        # For ``_clear_around``: the largest need of any state (the inflated need is at most
+        # radius + inflate), raised to where a carrying state gets its carry test.
+        self.need_max = radius + inflate if inflate > 0.0 and len(self.anchors) else radius
+        if carrying:
+            self.need_max = max(self.need_max, self.far_enough)
+        self.cell_diagonal = math.sqrt(2.0) * grid.resolution
 
     def _need(self, d: np.ndarray | float):
         return self.radius + self.inflate * np.clip((d - 0.6) / 0.6, 0.0, 1.0)
+
+    def _need_at(self, x: float, y: float) -> float:
+        """``float(self._need(d))`` at one point (d: distance to the nearest anchor), in plain floats.
+
+        numpy's scalar overhead was most of a state check; ``min(max(v, 0.0), 1.0)`` is
+        ``np.clip(v, 0.0, 1.0)`` exactly (comparisons, no rounding), so the value is the same.
+        """
+        d = min(math.hypot(x - ax, y - ay) for ax, ay in self.anchor_pts)
+        return self.radius + self.inflate * min(max((d - 0.6) / 0.6, 0.0), 1.0)
+
+    def _carry_clear(self, x: float, y: float, yaw: float, i: int, j: int) -> bool:
+        """Whether the carry posture's gripper-link points at pose (x, y, yaw) (base cell (i, j)) pass above what is under them."""
+        if self.carry_free[i][j]:
+            return True
+        rows = self.height_rows
+        c, s = math.cos(yaw), math.sin(yaw)
+        ox, oy, inv, h, w = self.ox, self.oy, self.inv, self.h, self.w
+        for px in _CARRY_X:
+            # The same sums as x + c * px - s * py (left to right), with the products shared.
+            xa, ya = x + c * px, y + s * px
+            for py in _CARRY_Y:
+                gj = int((xa - s * py - ox) * inv + 0.5)
+                gi = int((ya + c * py - oy) * inv + 0.5)
+                if gi < 0 or gj < 0 or gi >= h or gj >= w or rows[gi][gj] > _CARRY_TOP:
+                    return False
+        return True
 
     def __call__(self, x: float, y: float, yaw: float) -> bool:
         fx = (x - self.ox) * self.inv + 0.5
@@ -143,23 +188,33 @@ class BaseValidity:
         j, i = int(fx), int(fy)
         if i >= self.h or j >= self.w:
             return False
-        need = self.radius
-        if self.inflate > 0.0 and len(self.anchors):
-            d = min(math.hypot(x - ax, y - ay) for ax, ay in self.anchors)
-            need = float(self._need(d))
+        need = self._need_at(x, y) if self.inflate > 0.0 and self.anchor_pts else self.radius
         c0 = self.sdf_rows[i][j]
         if c0 <= need:
             return False
-        rows = self.height_rows
-        if rows is not None and c0 <= self.far_enough:
-            c, s = math.cos(yaw), math.sin(yaw)
-            ox, oy, inv, h, w = self.ox, self.oy, self.inv, self.h, self.w
-            for px, py, pz in CARRY_POINTS:
-                gj = int((x + c * px - s * py - ox) * inv + 0.5)
-                gi = int((y + s * px + c * py - oy) * inv + 0.5)
-                if gi < 0 or gj < 0 or gi >= h or gj >= w or rows[gi][gj] > pz - CARRY_MARGIN:
-                    return False
+        if self.height_rows is not None and c0 <= self.far_enough:
+            return self._carry_clear(x, y, yaw, i, j)
         return True
+
+    def _clear_around(self, x1: float, y1: float, x2: float, y2: float, length: float) -> bool:
+        """Whether every state of the motion (x1, y1) -> (x2, y2) passes, by one lookup at its midpoint (exact).
+
+        The SDF is a Euclidean distance transform of the occupied cells (minus half a cell),
+        so for a free cell ``sdf(b) >= sdf(a) - |a - b|`` (cell centres). Every checked state
+        lies on the segment, within ``length / 2`` of the midpoint; with both state and
+        midpoint up to half a cell diagonal from their cell centres, a midpoint clearance
+        that exceeds the largest footprint need (and, while carrying, the distance below
+        which the gripper link is checked) by that much means no state can fail. Both ends
+        must lie a cell inside the grid, so no state falls off it. ``False`` = not decided.
+        """
+        ox, oy, inv = self.ox, self.oy, self.inv
+        fx1, fy1 = (x1 - ox) * inv + 0.5, (y1 - oy) * inv + 0.5
+        fx2, fy2 = (x2 - ox) * inv + 0.5, (y2 - oy) * inv + 0.5
+        if (min(fx1, fx2) < 1.0 or min(fy1, fy2) < 1.0
+                or max(fx1, fx2) >= self.w - 1 or max(fy1, fy2) >= self.h - 1):
+            return False
+        c = self.sdf_rows[int(0.5 * (fy1 + fy2))][int(0.5 * (fx1 + fx2))]
+        return c - (0.5 * length + self.cell_diagonal + 1e-6) > self.need_max
 
     def motion(self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float) -> bool:
         """Whether the straight SE(2) motion (heading the short way round) is valid every ``step`` m.
@@ -170,18 +225,33 @@ class BaseValidity:
         motions (numpy's call overhead dominates there), :meth:`many` for long ones.
         """
         dx, dy = x2 - x1, y2 - y1
+        length = math.hypot(dx, dy)
+        if self._clear_around(x1, y1, x2, y2, length):
+            return True
         da = math.atan2(math.sin(a2 - a1), math.cos(a2 - a1))
-        n = max(1, int(math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step)))
-        if n > 64:
-            f = np.arange(1, n + 1) / n
-            return self.many(x1 + f * dx, y1 + f * dy, a1 + f * da)
+        n = max(1, int(math.ceil(max(length, 0.4 * abs(da)) / step)))
         rows, ox, oy, inv, h, w = self.sdf_rows, self.ox, self.oy, self.inv, self.h, self.w
         radius, inflate = self.radius, self.inflate
+        if n > 64:
+            # Most long motions fail, nearly always at a state this stride finds: a state off
+            # the grid or within the bare footprint radius fails :meth:`many` too (its need
+            # is at least the radius; the states and cells are computed alike), for ~1/5 of its cost.
+            for k in range(n, 0, -8):
+                f = k / n
+                fx = (x1 + f * dx - ox) * inv + 0.5
+                fy = (y1 + f * dy - oy) * inv + 0.5
+                if fx < 0.0 or fy < 0.0:
+                    return False
+                j, i = int(fx), int(fy)
+                if i >= h or j >= w or rows[i][j] <= radius:
+                    return False
+            f = np.arange(1, n + 1) / n
+            return self.many(x1 + f * dx, y1 + f * dy, a1 + f * da)
         anchor_pts = self.anchor_pts
         inflating = inflate > 0.0 and bool(anchor_pts)
         carry = self.height_rows is not None
         far = self.far_enough
-        close: list[float] = []
+        close: list[tuple[float, float, int, int]] = []
         for k in range(n, 0, -1):
             f = k / n
             x = x1 + f * dx
@@ -202,8 +272,16 @@ class BaseValidity:
             if c0 <= need:
                 return False
             if carry and c0 <= far:
-                close.append(f)
-        return all(self(x1 + f * dx, y1 + f * dy, a1 + f * da) for f in close)
+                close.append((f, c0, i, j))
+        # The states near something get the carry test of ``__call__`` (its grid lookups passed
+        # above with the same x, y; only its footprint need, computed with hypot, may differ).
+        for f, c0, i, j in close:
+            x, y = x1 + f * dx, y1 + f * dy
+            if inflating and c0 <= self._need_at(x, y):
+                return False
+            if not self._carry_clear(x, y, a1 + f * da, i, j):
+                return False
+        return True
 
     def many(self, x: np.ndarray, y: np.ndarray, yaw: np.ndarray) -> bool:
         """Whether every pose (x[i], y[i], yaw[i]) is valid (the same test, vectorised)."""
@@ -258,6 +336,8 @@ def make_arm_validity(
     faster: only the arm joints move between queries, the still base and mast are
     checked once, and pybullet's own broadphase (``getOverlappingObjects`` on the moving
     links' bounding boxes) picks the bodies that get an exact ``getClosestPoints`` query.
+    Verdicts are remembered per configuration for the checker's lifetime (pybullet's
+    robot is then not moved: nothing else relies on where the checker left it).
 
     Args:
         margin: Clearance (m) demanded from the arm links, except within
@@ -273,51 +353,82 @@ def make_arm_validity(
     names = ph.body_names
     ignore = set(exempt)
     q = [float(base[0]), float(base[1]), float(base[2]), *STOW_ARM, float(gripper)]
-    ph.set_configuration(q)
     token = object()
-    ws.pb_owner = token
-    near = [b for b, n in names.items() if n not in ignore and n not in ws.far_bodies(base)]
-    fixed_hit = any(
-        pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
-        for b in near for link in ws.fixed_links
-    )
+    # The base and mast depend on the base pose only: their verdict is shared by the
+    # checkers of one query at the same base (several retries and goal options). The robot
+    # is then positioned by the first check (the token is not the owner yet).
+    fixed_key = (q[0], q[1], q[2], frozenset(ignore))
+    fixed_hit = ws.fixed_hits.get(fixed_key)
+    if fixed_hit is None:
+        if len(ws.fixed_hits) > FIXED_HIT_CACHE_SIZE:  # bounded: a long session may never clear caches
+            ws.fixed_hits.clear()
+        ph.set_configuration(q)
+        ws.pb_owner = token
+        far = ws.far_bodies(base)
+        near = [b for b, n in names.items() if n not in ignore and n not in far]
+        fixed_hit = any(
+            pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
+            for b in near for link in ws.fixed_links
+        )
+        ws.fixed_hits[fixed_key] = fixed_hit
     heights = ws.masked_height(exempt) if carrying else None
     heights_max = ws.height_max_rows(exempt) if carrying else None
     grid = ws.grid
     reset, closest, aabb, overlap = pb.resetJointStatesMultiDof, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
+    link_state = pb.getLinkState
     arm_joints = list(ws.joint_indices[3:8])
     moving = ws.moving_links
     gripper_link = ws.joint_indices[-1]
-    skip = ignore | {None}
-    body_boxes = {bid: ws.aabbs[n] for bid, n in names.items()}
+    # Scene bodies that count (the robot and exempt bodies never do).
+    checked = frozenset(bid for bid, n in names.items() if n not in ignore)
+    body_boxes = ws.aabb_floats
     anchor_list = [tuple(float(v) for v in a) for a in anchors]
+    three = len(moving) == 3
+    m0, m1, m2 = moving if three else (None, None, None)
+    # Verdicts by (arm angles, margin applied): OMPL asks for some states more than once (the
+    # end poses, states shared by motions); the world is fixed while this checker lives.
+    verdicts: dict[tuple, bool] = {}
 
     def valid(arm: Sequence[float], exact: bool = False) -> bool:
         if fixed_hit:
             return False
+        a0, a1, a2, a3, a4 = arm
         m = 0.0 if exact else margin
         if m > 0.0:
             r = ANCHOR_RADIUS
             for a in anchor_list:
-                if (-r < a[0] - arm[0] < r and -r < a[1] - arm[1] < r and -r < a[2] - arm[2] < r
-                        and -r < a[3] - arm[3] < r and -r < a[4] - arm[4] < r):
+                if (-r < a[0] - a0 < r and -r < a[1] - a1 < r and -r < a[2] - a2 < r
+                        and -r < a[3] - a3 < r and -r < a[4] - a4 < r):
                     m = 0.0
                     break
+        key = (a0, a1, a2, a3, a4, m)
+        hit = verdicts.get(key)
+        if hit is not None:
+            return hit
+        ok = _check(a0, a1, a2, a3, a4, m)
+        verdicts[key] = ok
+        return ok
+
+    def _check(a0: float, a1: float, a2: float, a3: float, a4: float, m: float) -> bool:
         if ws.pb_owner is not token:  # someone else moved the robot: put the base back
             ph.set_configuration(q)
             ws.pb_owner = token
-        reset(robot, arm_joints, [[arm[0]], [arm[1]], [arm[2]], [arm[3]], [arm[4]]], physicsClientId=client)
-        boxes = [aabb(robot, link, physicsClientId=client) for link in moving]
+        reset(robot, arm_joints, [[a0], [a1], [a2], [a3], [a4]], physicsClientId=client)
         e = 0.01 + m
-        lows, highs = zip(*boxes, strict=True)
-        xs, ys, zs = zip(*lows, strict=True)
-        lo = [min(xs) - e, min(ys) - e, min(zs) - e]
-        xs, ys, zs = zip(*highs, strict=True)
-        hi = [max(xs) + e, max(ys) + e, max(zs) + e]
-        hits = overlap(lo, hi, physicsClientId=client) or ()
+        if three:  # the usual arm: unpacked, ~1 µs cheaper than the list and zips below
+            boxes = (aabb(robot, m0, physicsClientId=client), aabb(robot, m1, physicsClientId=client),
+                     aabb(robot, m2, physicsClientId=client))
+            (l0, h0), (l1, h1), (l2, h2) = boxes
+            lo = [min(l0[0], l1[0], l2[0]) - e, min(l0[1], l1[1], l2[1]) - e, min(l0[2], l1[2], l2[2]) - e]
+            hi = [max(h0[0], h1[0], h2[0]) + e, max(h0[1], h1[1], h2[1]) + e, max(h0[2], h1[2], h2[2]) + e]
+        else:
+            boxes = [aabb(robot, link, physicsClientId=client) for link in moving]
+            lows, highs = zip(*boxes, strict=True)
+            lo = [min(v) - e for v in zip(*lows, strict=True)]
+            hi = [max(v) + e for v in zip(*highs, strict=True)]
         seen = set()
-        for body, _ in hits:
-            if body == robot or body in seen or names.get(body) in skip:
+        for body, _ in overlap(lo, hi, physicsClientId=client) or ():
+            if body == robot or body in seen or body not in checked:  # mostly the robot's own links
                 continue
             seen.add(body)
             # Exact query per moving link whose box reaches the body's box (usually one).
@@ -328,7 +439,9 @@ def make_arm_validity(
                         and closest(robot, body, m, linkIndexA=link, physicsClientId=client)):
                     return False
         if heights is not None:
-            g = pb.getLinkState(robot, gripper_link, computeForwardKinematics=True, physicsClientId=client)[4]
+            # resetJointStatesMultiDof above already ran forward kinematics: recomputing it
+            # gives bit-identical poses (checked on 20000 random configurations) for ~0.3 µs more.
+            g = link_state(robot, gripper_link, physicsClientId=client)[4]
             z = g[2] + GRIPPER_HEIGHT_TOLERANCE
             idx = _grid_index(grid, g[0], g[1])
             if idx is None or (heights_max[idx[0]][idx[1]] > z and surface_above(ws, heights, g[0], g[1], z)):

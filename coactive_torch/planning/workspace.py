@@ -55,6 +55,8 @@ class PlanningWorkspace:
         self.arm_paths: dict[tuple, object] = {}
         self.routes: dict[tuple, object] = {}
         self.carry_fit: dict[tuple, bool] = {}
+        self.fixed_hits: dict[tuple, bool] = {}
+        """Whether the base and mast touch a non-exempt body, by (base x, y, yaw, exemptions) (see ``collision.make_arm_validity``)."""
         self.candidates: OrderedDict[tuple, object] = OrderedDict()
         self._heights: dict = {}
         self._far: dict[tuple, frozenset[str]] = {}
@@ -158,6 +160,19 @@ class PlanningWorkspace:
             self._heights[key] = ndimage.maximum_filter(h, size=3, mode="nearest").tolist()
         return self._heights[key]
 
+    def height_window_below_rows(self, exempt: frozenset[str], half: int, top: float) -> list[list[bool]]:
+        """Whether every cell within ``half`` cells (a square window) of each cell is at most ``top`` high.
+
+        Heights are :meth:`masked_height`'s; cells beyond the grid count as infinitely high.
+        Nested lists (see :meth:`height_rows`).
+        """
+        key = ("below", exempt, half, top)
+        if key not in self._heights:
+            h = self.masked_height(exempt)
+            window = ndimage.maximum_filter(h, size=2 * half + 1, mode="constant", cval=np.inf)
+            self._heights[key] = (window <= top).tolist()
+        return self._heights[key]
+
     def masked_height(self, exempt: frozenset[str]) -> np.ndarray:
         """(H, W) surface heights with the cells whose top body is exempt set to 0."""
         if exempt not in self._heights:
@@ -178,9 +193,22 @@ class PlanningWorkspace:
         return body_aabbs(self)
 
     @cached_property
+    def aabb_floats(self) -> dict[int, tuple[tuple[float, ...], tuple[float, ...]]]:
+        """:attr:`aabbs` by pybullet id, as tuples of floats (comparisons without numpy's scalar overhead)."""
+        ids = self.ctx.physics.body_ids
+        return {ids[n]: (tuple(map(float, lo)), tuple(map(float, hi))) for n, (lo, hi) in self.aabbs.items()}
+
+    @cached_property
     def footprints(self) -> dict[int, tuple]:
         """Exact footprints of the scene bodies by pybullet id (see ``collision.body_footprints``)."""
         return body_footprints(self)
+
+    @cached_property
+    def arm_limits(self) -> np.ndarray:
+        """(5, 2) arm joint limits (lower, upper) in float64, converted from the robot's tensor once (read-only: shared)."""
+        limits = self.robot.arm_limits.double().numpy()
+        limits.setflags(write=False)
+        return limits
 
     @cached_property
     def joint_indices(self) -> tuple[int, ...]:
@@ -234,13 +262,14 @@ class PlanningWorkspace:
     # ------------------------------------------------------------ lifecycle
     def precompute(self) -> None:
         """Build what does not change per query: grid, components, IK table (extended where needed), scene tensors."""
-        _ = self.grid, self.components, self.aabbs, self.footprints
+        _ = self.grid, self.components, self.aabbs, self.aabb_floats, self.footprints
         self.reach.precompute(scene_manipulations(self.scene), extend=True)
         self.tensors(torch.float32)
 
     def clear_caches(self) -> None:
-        """Drop cached candidates, arm paths and routes (the precomputed tables stay)."""
+        """Drop cached candidates, arm paths, routes and base/mast verdicts (the precomputed tables stay)."""
         self.arm_paths.clear()
+        self.fixed_hits.clear()
         self.routes.clear()
         self.candidates.clear()
 
