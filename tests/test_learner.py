@@ -162,3 +162,21 @@ def test_batch_mode_applies_after_a_batch(run, dataset):
             break
         assert torch.equal(learner.planner.cost.theta.detach(), theta0) or n % 3 == 0
     assert changed_at is not None and changed_at % 3 == 0
+
+
+@pytest.mark.parametrize("mode", ["heuristic", "learned", "combined"])
+def test_responsibility_splits_a_correction_without_shrinking_it(run, dataset, mode):
+    """In every mode the most responsible consistent module takes the full step (weight 1)."""
+    learner = run.learner
+    learner.attributor.mode = mode
+    seen = 0
+    for _ins, inter, fb in corrections(run, dataset, limit=20):
+        dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
+                                           robot=learner.robot, plan_step=1.0, train_network=False)
+        w = [v for v in dec.weights.values() if v > 0]
+        for m, v in dec.weights.items():
+            assert (v > 0) == bool(dec.consistent.get(m, False)), (m, dec.weights, dec.consistent)
+        if w:
+            seen += 1
+            assert max(w) == pytest.approx(1.0) and all(0.0 < v <= 1.0 for v in w)
+    assert seen >= 3

@@ -257,18 +257,22 @@ class Attributor:
                 dec.consistent["lang"] = bool(after < (1.0 - self.lang_margin) * before - 1e-9)
             else:
                 dec.consistent["lang"] = True
+        raw = {m: self._weight(dec, m) for m in ("lang", "plan")}
         if pairs:
-            # Judge the step the update will take if the check passes: η_plan times the weight.
-            nominal = self._weight(dec, "plan")
+            # Judge the step the update will take if the check passes: η_plan times the weight
+            # it will have after normalisation (below), given the language check's outcome.
+            rivals = [raw["lang"]] if dec.consistent.get("lang", False) else []
+            nominal = raw["plan"] / max([raw["plan"], *rivals]) if raw["plan"] > 0 else 0.0
             dec.consistent["plan"] = (self._plan_consistent(dec, interaction, corrected, planner, plan_step * nominal)
                                       if self.check else True)
         if train_network:
             dec.network_loss = self.network.train_step(feats, dec.consistent)
+        active = {m: raw[m] for m in ("lang", "plan") if dec.consistent.get(m, False) and raw[m] > 0}
+        # Responsibility splits a correction between modules; it does not shrink it: the most
+        # responsible module takes the full step (a perceptron's smaller steps only learn slower).
+        top = max(active.values(), default=1.0)
         for m in ("lang", "plan"):
-            if m not in dec.consistent or not dec.consistent[m]:
-                dec.weights[m] = 0.0
-                continue
-            dec.weights[m] = self._weight(dec, m)
+            dec.weights[m] = active[m] / top if m in active else 0.0
         return dec
 
     def _weight(self, dec: Decomposition, module: str) -> float:
