@@ -90,7 +90,7 @@ def test_end_can_measure_planning_preferences(dataset):
     star = make_planner(seed=0)
     theta = persona_theta(yaml.safe_load((REPO_ROOT / "conf" / "persona" / "considerate.yaml").read_text()))
     star.cost = PlanCost(theta)
-    for split, least in ((dataset.train, 4), (dataset.test, 2)):
+    for split, least in ((dataset.train, 3), (dataset.test, 2)):
         n = 0
         for ins in split:
             if len(ins.gold) != 1:

@@ -61,6 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     wall, cpu = [], []
     for _ in range(args.repeats):
         for t in tasks:
+            grounder.clear_memo()  # time the parse, not the memo of an unchanged θ_lang
             w0, c0 = time.perf_counter(), time.thread_time()
             grounder.ground(t, contexts[t.scene_id])
             cpu.append((time.thread_time() - c0) * 1e3)

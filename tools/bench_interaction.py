@@ -58,6 +58,8 @@ def main() -> None:
 
     def interaction(ins, step: int) -> float:
         ctx = dataset.context(ins.task.scene_id)
+        if hasattr(learner.grounder, "clear_memo"):
+            learner.grounder.clear_memo()  # every grounding computed anew, as the docstring says
         t0 = time.perf_counter()
         inter = learner.act(ins.task, ctx)
         t_act = time.perf_counter() - t0

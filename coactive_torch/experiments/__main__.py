@@ -35,7 +35,10 @@ TINY = ["train.passes=1", "train.train_limit=2", "train.test_limit=2", "train.ev
 def _commit() -> str:
     try:
         out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
+        # What the study itself writes (results/, RESULTS.md, README's results block) does not
+        # make the code that produced it dirty; any other change does.
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", ".", ":!results", ":!RESULTS.md", ":!README.md"],
+                               cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
         return out.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "") if out.returncode == 0 else "unknown"
     except (OSError, subprocess.SubprocessError):
         return "unknown"

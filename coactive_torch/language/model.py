@@ -393,6 +393,10 @@ class LanguageGrounder(nn.Module):
         self._memo[key] = (ctx.scene, result)
         return result
 
+    def clear_memo(self) -> None:
+        """Forget remembered groundings (benchmarks time the parse, not the memo)."""
+        self._memo.clear()
+
     def _ground(self, task: Task, ctx: SceneContext, *, k: int) -> GroundingResult:
         with torch.no_grad():
             parsed, sf, cands = self._candidates(task, ctx)

@@ -100,10 +100,10 @@ instructions:
       - {action: "PLACE(mug_1,on,side_table_1)", goal: [1.61, 3.96, 0.63]}
   - id: te_010
     scene: living_room_05
-    text: "swing by the white lamp"
-    tags: [navigation, attribute]
+    text: "swing by the settee"
+    tags: [navigation, synonym]
     gold:
-      - {action: "NAVIGATE(lamp_1)", goal: [0.755, 0.392]}
+      - {action: "NAVIGATE(sofa_1)", goal: [3.0, 1.37]}
   - id: te_011
     scene: kitchen_06
     text: "the bowl in the microwave's done, pop it on the worktop by the fridge"
@@ -152,10 +152,10 @@ instructions:
       - {action: "NAVIGATE(wardrobe_1)", goal: [1.02, 1.35]}
   - id: te_016
     scene: bedroom_01
-    text: "please stand next to the bed"
-    tags: [navigation, chatty]
+    text: "please position yourself by the dresser"
+    tags: [navigation, paraphrase, chatty]
     gold:
-      - {action: "NAVIGATE(bed_1)", goal: [3.72, 3.5]}
+      - {action: "NAVIGATE(dresser_1)", goal: [0.92, 1.3]}
   - id: te_017
     scene: living_room_05
     text: "switch the telly on, and bring the remote over to the couch after"
@@ -260,11 +260,11 @@ instructions:
       - {action: "NAVIGATE(lamp_1)", goal: [0.895, 4.1]}
       - {action: "TURN_OFF(lamp_1)", goal: [0.3, 4.1, 1.45]}
   - id: te_028
-    scene: kitchen_03
-    text: "approach the black chair over by the window"
-    tags: [navigation, attribute, spatial_relation, synonym]
+    scene: bedroom_01
+    text: "approach the white bed"
+    tags: [navigation, attribute]
     gold:
-      - {action: "NAVIGATE(chair_2)", goal: [0.375, 3.955]}
+      - {action: "NAVIGATE(bed_1)", goal: [3.72, 3.5]}
   - id: te_029
     scene: bedroom_02
     text: "i need the white towel out of the closet, leave it on the armchair"
@@ -275,8 +275,8 @@ instructions:
       - {action: "NAVIGATE(armchair_1)", goal: [0.867, 1.32]}
       - {action: "PLACE(towel_1,on,armchair_1)", goal: [0.99, 0.56, 0.98]}
   - id: te_030
-    scene: kitchen_02
-    text: "scoot over to the plant"
-    tags: [navigation, synonym]
+    scene: living_room_05
+    text: "scoot over to the white lamp"
+    tags: [navigation, attribute]
     gold:
-      - {action: "NAVIGATE(plant_1)", goal: [5.625, 0.945]}
+      - {action: "NAVIGATE(lamp_1)", goal: [0.755, 0.392]}

@@ -471,10 +471,10 @@ instructions:
       - {action: "PLACE(mug_3,on,dining_table_1)", goal: [2.86, 1.61, 0.83]}
   - id: tr_053
     scene: living_room_03
-    text: "could u go to teh coffee table"
+    text: "could u go to teh bookcase"
     tags: [navigation, chatty]
     gold:
-      - {action: "NAVIGATE(coffee_table_1)", goal: [1.305, 2.6]}
+      - {action: "NAVIGATE(bookshelf_1)", goal: [3.5, 3.68]}
   - id: tr_054
     scene: bedroom_03
     text: "go over by the toy shelf"
