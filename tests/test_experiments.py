@@ -31,6 +31,10 @@ def test_sweep_command_is_a_hydra_multirun_on_joblib(tmp_path):
     assert "+exp=coactive,boolean" in cmd and "seed=0,1" in cmd
     assert "hydra/launcher=joblib" in cmd and "hydra.launcher.n_jobs=2" in cmd
     assert "hydra/launcher=slurm" in sweep_command(variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, launcher="slurm")
+    # No correction pictures in a study unless asked for, and never the override twice.
+    assert "train.image_every=0" in cmd
+    asked = sweep_command(variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, extra=["train.image_every=10"])
+    assert [o for o in asked if o.startswith("train.image_every=")] == ["train.image_every=10"]
 
 
 @pytest.fixture(scope="module")

@@ -35,6 +35,10 @@ def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, j
         f"checkpoint_dir={out / 'checkpoints'}/${{name}}/seed${{seed}}",
         "train.progress=false",
     ]
+    # The study reads metrics, not pictures: no TensorBoard images of corrections (~0.25 s
+    # each to render) unless an override asks for them.
+    if not any(o.startswith("train.image_every=") for o in extra):
+        cmd.append("train.image_every=0")
     if launcher == "joblib":
         cmd += ["hydra/launcher=joblib", f"hydra.launcher.n_jobs={jobs}"]
     elif launcher == "submitit_local":
