@@ -25,6 +25,19 @@ NAVIGATION_GOAL_RANGE = 1.8
 """A base goal must lie within this distance (m) of the footprint it approaches."""
 
 
+def files_fingerprint(files: Iterable[str | Path]) -> str:
+    """SHA-256 (hex) over the names and bytes of ``files``, in name order.
+
+    Raises:
+        OSError: if a file cannot be read.
+    """
+    h = hashlib.sha256()
+    for p in sorted(map(Path, files), key=lambda p: p.name):
+        h.update(p.name.encode())
+        h.update(p.read_bytes())
+    return h.hexdigest()
+
+
 def default_instruction_files() -> list[Path]:
     """``scenes/instructions/train.yaml`` and ``test.yaml``."""
     return [INSTRUCTIONS_DIR / "train.yaml", INSTRUCTIONS_DIR / "test.yaml"]
@@ -63,11 +76,7 @@ class Dataset:
 
     def fingerprint(self) -> str:
         """SHA-256 over the contents of every data file (names and bytes), hex."""
-        h = hashlib.sha256()
-        for p in sorted(self.files, key=lambda p: p.name):
-            h.update(p.name.encode())
-            h.update(p.read_bytes())
-        return h.hexdigest()
+        return files_fingerprint(self.files)
 
     def close(self) -> None:
         """Release every physics client."""

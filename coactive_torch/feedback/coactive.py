@@ -33,6 +33,7 @@ from coactive_torch.feedback.edits import (
     replace_stop,
 )
 from coactive_torch.feedback.types import Correction, Feedback
+from coactive_torch.memo import OwnedMemo
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
 from coactive_torch.world.robot import GRIPPER_CLOSED, GRIPPER_OPEN, RobotModel
@@ -131,7 +132,7 @@ class CoactiveUser(SimulatedUser):
         self.informativeness = informativeness
         self.waypoint_step = waypoint_step
         self.min_gain = min_gain
-        self._answers: dict[tuple, tuple[object, Feedback]] = {}
+        self._answers = OwnedMemo(ANSWER_MEMO)
 
     # --------------------------------------------------------------- options
     def candidate_edits(self, query: Query) -> list[Edit]:
@@ -252,13 +253,10 @@ class CoactiveUser(SimulatedUser):
         # The answer is a function of the hidden utility and the shown trajectory alone (no
         # randomness), and a learner often shows the same trajectory again on a later pass.
         key = (id(query.utility), query.shown.keyframes, str(query.shown.q.dtype), query.shown.q.detach().cpu().numpy().tobytes())
-        hit = self._answers.get(key)
-        if hit is not None and hit[0] is query.utility:
-            return hit[1]
-        answer = self._respond(query)
-        if len(self._answers) >= ANSWER_MEMO:
-            self._answers.clear()
-        self._answers[key] = (query.utility, answer)  # holding the utility keeps its id unique
+        found, answer = self._answers.get(key, query.utility)
+        if not found:
+            answer = self._respond(query)
+            self._answers.put(key, query.utility, answer)
         return answer
 
     def _respond(self, query: Query) -> Feedback:

@@ -47,6 +47,7 @@ from coactive_torch.language.induction import ANYTHING, CLASS_STARTS, candidate_
 from coactive_torch.language.lexicon import EMPTY_WORDS, FRAME_NAMES, LATERAL_SENSES, Lexicon
 from coactive_torch.language.semantics import FRAMES, RELATIONS, Ref, Word
 from coactive_torch.language.tokens import Token, tokenize
+from coactive_torch.memo import OwnedMemo
 from coactive_torch.world.categories import Vocabulary, load_vocabulary
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
@@ -179,7 +180,7 @@ class LanguageGrounder(nn.Module):
         self.register_buffer("prior", torch.from_numpy(F.initial_theta()[: F.G].copy()))
         self.register_buffer("scale", torch.from_numpy(F.theta_scale()[: F.G].copy()))
         self._wbuf: np.ndarray | None = None
-        self._memo: dict[tuple, tuple[Scene, GroundingResult]] = {}
+        self._memo = OwnedMemo(MEMO_SIZE)
         self.parser = ChartParser(F.RULE_FEATURE, parse or ParseConfig())
         self.refs = ReferenceModel(self.sense_table)
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
@@ -384,13 +385,10 @@ class LanguageGrounder(nn.Module):
         """
         # Torch bumps a tensor's version on every in-place write (updates, averaging, loading).
         key = (task.text, id(ctx.scene), k, id(self.theta), self.theta._version, self.prior._version, self.scale._version)
-        hit = self._memo.get(key)
-        if hit is not None and hit[0] is ctx.scene:
-            return hit[1]
-        result = self._ground(task, ctx, k=k)
-        if len(self._memo) >= MEMO_SIZE:
-            self._memo.clear()
-        self._memo[key] = (ctx.scene, result)
+        found, result = self._memo.get(key, ctx.scene)
+        if not found:
+            result = self._ground(task, ctx, k=k)
+            self._memo.put(key, ctx.scene, result)
         return result
 
     def clear_memo(self) -> None:

@@ -6,7 +6,6 @@ user, oracle and learner, and the checkpoint's state dicts fill them in.
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,7 +16,12 @@ from hydra.utils import get_class, instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from coactive_torch.attribution.decompose import Attributor
-from coactive_torch.data.dataset import Dataset, default_instruction_files, load_dataset
+from coactive_torch.data.dataset import (
+    Dataset,
+    default_instruction_files,
+    files_fingerprint,
+    load_dataset,
+)
 from coactive_torch.errors import DataError
 from coactive_torch.feedback.base import SimulatedUser
 from coactive_torch.feedback.noisy import NoisyUser
@@ -92,7 +96,7 @@ class Run:
     robot: RobotModel
 
 
-_SHARED: dict[str, Dataset] = {}
+_SHARED: dict[tuple, Dataset] = {}
 
 
 def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> Dataset:
@@ -111,16 +115,13 @@ def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> D
     files = [Path(f) for f in files] if files else None
     if not shared:
         return load_dataset(scenes, files)
-    # Keyed by the bytes of every file the load could read, so a hit skips loading and
-    # validating (seconds: every scene's pybullet world) and a changed file misses.
-    h = hashlib.sha256()
+    # Keyed by every file the load could read (before reading them as a dataset), so a hit
+    # skips loading and validating (seconds: every scene's pybullet world) and a change misses.
+    candidates = sorted(scenes.glob("*.yaml")) + list(files or default_instruction_files())
     try:
-        for f in sorted(scenes.glob("*.yaml")) + list(files or default_instruction_files()):
-            h.update(str(Path(f).resolve()).encode())
-            h.update(Path(f).read_bytes())
+        key = (str(scenes.resolve()), tuple(str(Path(f).resolve()) for f in files or ()), files_fingerprint(candidates))
     except OSError:
         return load_dataset(scenes, files)  # raises the DataError naming the missing file
-    key = h.hexdigest()
     if key not in _SHARED:
         _SHARED[key] = load_dataset(scenes, files)
     return _SHARED[key]

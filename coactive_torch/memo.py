@@ -1,0 +1,41 @@
+"""A bounded memo whose entries belong to an owner object (keys may hold ``id(owner)``)."""
+
+from __future__ import annotations
+
+from collections.abc import Hashable
+from typing import Any
+
+
+class OwnedMemo:
+    """Remembers values by key; a hit also needs the same owner object (not just an equal id).
+
+    Keys built from ``id(obj)`` are safe here: the memo holds the owner, so its id cannot be
+    reused by another object while the entry lives. Cleared when ``size`` entries are held.
+
+    Args:
+        size: Most entries kept before starting afresh.
+    """
+
+    def __init__(self, size: int) -> None:
+        self.size = int(size)
+        self._entries: dict[Hashable, tuple[object, Any]] = {}
+
+    def get(self, key: Hashable, owner: object) -> tuple[bool, Any]:
+        """``(True, value)`` if ``key`` was stored for ``owner``, else ``(False, None)``."""
+        hit = self._entries.get(key)
+        if hit is not None and hit[0] is owner:
+            return True, hit[1]
+        return False, None
+
+    def put(self, key: Hashable, owner: object, value: Any) -> None:
+        """Remember ``value`` for ``key`` and ``owner``."""
+        if len(self._entries) >= self.size:
+            self._entries.clear()
+        self._entries[key] = (owner, value)
+
+    def clear(self) -> None:
+        """Forget everything."""
+        self._entries.clear()
+
+    def __len__(self) -> int:
+        return len(self._entries)

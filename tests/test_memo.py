@@ -1,0 +1,22 @@
+"""OwnedMemo: hits need the same owner object, and the memo stays bounded."""
+
+from coactive_torch.memo import OwnedMemo
+
+
+def test_a_hit_needs_the_same_owner_and_none_is_a_value():
+    memo = OwnedMemo(4)
+    a, b = object(), object()
+    memo.put("k", a, None)
+    assert memo.get("k", a) == (True, None)
+    assert memo.get("k", b) == (False, None)
+    assert memo.get("other", a) == (False, None)
+
+
+def test_memo_starts_afresh_when_full():
+    memo = OwnedMemo(2)
+    o = object()
+    memo.put(1, o, "x")
+    memo.put(2, o, "y")
+    assert len(memo) == 2
+    memo.put(3, o, "z")
+    assert len(memo) == 1 and memo.get(3, o) == (True, "z") and memo.get(1, o) == (False, None)
