@@ -74,6 +74,29 @@ def test_hidden_utility_segment_cache_changes_nothing(setup):
         uncached = -u.task_cost(traj) - float(u.path_cost(traj))
         assert u(traj) == pytest.approx(uncached, rel=0, abs=1e-9)
     assert 0 < len(u._segment_cache) <= len(shown.keyframes) + 1
+    # remembered by content: an equal copy hits, a different trajectory does not
+    assert len(u._values) == 2
+    assert u(type(shown)(shown.q.clone(), shown.keyframes)) == u(shown) and len(u._values) == 2
+    assert u(edited) != u(shown)
+
+
+def test_path_cost_gradient_per_segment_equals_one_backward_pass(setup):
+    from coactive_torch.planning.planner import trajectory_cost_gradient
+
+    robot, planner, theta, oracle, ins, ctx = setup
+    shown = planner.plan(ins.gold_sequence, ctx).trajectory
+    q = shown.q.detach().clone().double().requires_grad_(True)
+    plain = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
+    (full,) = torch.autograd.grad(plain.path_cost(type(shown)(q, shown.keyframes)), q)
+    inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
+    stops = [0, *shown.keyframes]
+    fast = HiddenUtility(ins, ctx, theta, trajectory_features, robot, gradient=trajectory_cost_gradient)
+    for u in (plain, fast, fast):  # the last one from the per-segment memo
+        g = u.path_cost_gradient(shown)
+        assert g.shape == shown.q.shape and g.dtype == torch.float64
+        assert torch.equal(g[inner], full[inner]) and not g[stops].any()
+    assert float(full[inner].abs().max()) > 0  # the check compares something
+    assert len(fast._gradient_cache) == sum(1 for i in range(len(shown.keyframes)) if len(shown.segment(i)) > 2)
 
 
 def test_coactive_user_returns_a_better_trajectory_and_nothing_else(setup):

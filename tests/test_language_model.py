@@ -13,6 +13,7 @@ from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.errors import CheckpointError
 from coactive_torch.language import LanguageGrounder
 from coactive_torch.language import features as F
+from coactive_torch.language.ccg import ParseConfig
 from coactive_torch.language.grounding import NUMPY_OPS
 from coactive_torch.language.supervised import evaluate_ied, ied, train_supervised
 
@@ -177,17 +178,26 @@ def test_ied_definition():
     assert ied(a[:1], a) == 50.0 and ied((), a) == 0.0
 
 
-def test_grounding_memo_is_transparent_and_forgets_on_every_write(grounder, kitchen):  # noqa: F811
+def test_grounding_memo_is_keyed_by_content_and_shared_by_equal_grounders(kitchen):  # noqa: F811
     t = task("go to the couch")
-    first = grounder.ground(t, kitchen)
-    assert grounder.ground(t, kitchen) is first  # no write in between: remembered
-    other = LanguageGrounder()
+    a, b = LanguageGrounder(), LanguageGrounder()
+    first = a.ground(t, kitchen)
+    assert a.ground(t, kitchen) is first  # no write in between: remembered
+    assert b.ground(t, kitchen) is first  # another grounder with the same content shares it
     with torch.no_grad():
-        other.theta[F.h("S|couch|noun|sofa")] = 5.0
-    grounder.load_state_dict(other.state_dict())  # a write through load_state_dict
-    after = grounder.ground(t, kitchen)
-    assert after is not first and after.best.score == other.ground(t, kitchen).best.score
+        b.theta[F.h("S|couch|noun|sofa")] = 5.0
+    changed = b.ground(t, kitchen)
+    assert changed is not first and changed.best.score != first.best.score
+    a.load_state_dict(b.state_dict())  # a write through load_state_dict
+    assert a.ground(t, kitchen) is changed
     with torch.no_grad():
-        grounder.theta.add_(0.0)  # any in-place write invalidates, even one that changes nothing
-    again = grounder.ground(t, kitchen)
-    assert again is not after and again.best.score == after.best.score
+        a.theta.add_(0.0)  # a write that changes nothing keeps the content
+    assert a.ground(t, kitchen) is changed
+    with torch.no_grad():
+        a.theta[F.h("S|couch|noun|sofa")] = 0.0
+    assert a.ground(t, kitchen) is first  # back to the first content
+    narrow = LanguageGrounder(parse=ParseConfig(cell_beam=2, cat_beam=1, s_beam=1, roots=1))
+    assert narrow.content_key() != a.content_key()  # the beams are part of the key
+    a.clear_memo()
+    fresh = a.ground(t, kitchen)
+    assert fresh is not first and fresh.best.score == first.best.score and fresh.best.sequence == first.best.sequence

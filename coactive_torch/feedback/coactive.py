@@ -224,10 +224,7 @@ class CoactiveUser(SimulatedUser):
         inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
         if not inner:
             return None
-        q = shown.q.detach().clone().double().requires_grad_(True)
-        cost = query.utility.path_cost(Trajectory(q, shown.keyframes))
-        (grad,) = torch.autograd.grad(cost, q)
-        g_xy = grad[:, 0:2]
+        g_xy = query.utility.path_cost_gradient(shown)[:, 0:2]
         norms = g_xy.norm(dim=-1)
         mask = torch.zeros_like(norms, dtype=torch.bool)
         mask[inner] = True
@@ -252,7 +249,7 @@ class CoactiveUser(SimulatedUser):
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
         # The answer is a function of the hidden utility and the shown trajectory alone (no
         # randomness), and a learner often shows the same trajectory again on a later pass.
-        key = (id(query.utility), query.shown.keyframes, str(query.shown.q.dtype), query.shown.q.detach().cpu().numpy().tobytes())
+        key = (id(query.utility), query.shown.content_key())
         found, answer = self._answers.get(key, query.utility)
         if not found:
             answer = self._respond(query)

@@ -39,6 +39,7 @@ GAP_EXTRA = 1.5
 """Cost of a stop no gold step asks for."""
 
 FeatureFn = Callable[..., torch.Tensor]
+GradientFn = Callable[..., torch.Tensor]
 """``features(trajectory, ctx, *, cache=None) -> (S, F)``: per-segment features (the planner's
 :func:`~coactive_torch.planning.planner.trajectory_features`). ``cache`` is a dict the caller
 keeps to memoise unchanged segments; it is passed only under ``torch.no_grad()``. Without it the
@@ -110,6 +111,10 @@ def align(stops: list[Stop], instruction: LabeledInstruction) -> Alignment:
     return Alignment(tuple(reversed(pairs)), tuple(reversed(missing)), tuple(reversed(extra)), float(cost[n, m]), tuple(reversed(pcs)))
 
 
+VALUE_MEMO = 4096
+"""Most remembered U* values per instruction before starting afresh."""
+
+
 class HiddenUtility:
     """U*(x, ·) for one instruction, held by a simulated user (never by the learner).
 
@@ -119,6 +124,10 @@ class HiddenUtility:
         theta_star: (F,) the user's hidden path-preference weights over ``features`` columns.
         features: Per-segment trajectory features (the planner's definitions).
         robot: Kinematics (to read where the gripper is).
+        gradient: Optional ``(trajectory, ctx, weights, cache=...) → (T, 9)`` gradient of
+            ``weights·features`` at the waypoints inside segments, memoised per segment
+            (:func:`~coactive_torch.planning.planner.trajectory_cost_gradient`); default:
+            one backward pass through ``features``.
     """
 
     def __init__(
@@ -128,14 +137,20 @@ class HiddenUtility:
         theta_star: torch.Tensor,
         features: FeatureFn,
         robot: RobotModel,
+        gradient: GradientFn | None = None,
     ) -> None:
         self.instruction = instruction
         self.ctx = ctx
         self.theta_star = theta_star.detach().double()
         self.features = features
         self.robot = robot
+        self.gradient = gradient
+        self._gradient_cache: dict = {}
         # Candidate edits change one segment: score the others once (no-grad scoring only).
         self._segment_cache: dict = {}
+        # U* is a function of the trajectory alone; the loop's regret and the user's answer
+        # score the same shown trajectory, and y* is scored on every pass.
+        self._values: dict[tuple, float] = {}
 
     def stops(self, trajectory: Trajectory) -> list[Stop]:
         """The trajectory's stops."""
@@ -150,12 +165,31 @@ class HiddenUtility:
         psi = self.features(trajectory, self.ctx)
         return (psi.double() * self.theta_star).sum()
 
+    def path_cost_gradient(self, trajectory: Trajectory) -> torch.Tensor:
+        """``g: (T, 9)``, ∂(θ*·ψ(τ))/∂q at the waypoints strictly inside segments (float64; the
+        start and the stops get 0): which way a person would drag a waypoint."""
+        if self.gradient is not None:
+            return self.gradient(trajectory, self.ctx, self.theta_star, cache=self._gradient_cache)
+        q = trajectory.q.detach().clone().double().requires_grad_(True)
+        with torch.enable_grad():
+            (g,) = torch.autograd.grad(self.path_cost(Trajectory(q, trajectory.keyframes)), q)
+        g = g.clone()
+        g[[0, *trajectory.keyframes]] = 0.0
+        return g
+
     def task_cost(self, trajectory: Trajectory) -> float:
         """W_TASK · A(stops, gold)."""
         return W_TASK * self.alignment(trajectory).cost
 
     def __call__(self, trajectory: Trajectory) -> float:
         """U*(x, τ) (higher is better)."""
-        with torch.no_grad():
-            psi = self.features(trajectory, self.ctx, cache=self._segment_cache)
-            return -self.task_cost(trajectory) - float((psi.double() * self.theta_star).sum())
+        key = trajectory.content_key()
+        value = self._values.get(key)
+        if value is None:
+            with torch.no_grad():
+                psi = self.features(trajectory, self.ctx, cache=self._segment_cache)
+                value = -self.task_cost(trajectory) - float((psi.double() * self.theta_star).sum())
+            if len(self._values) >= VALUE_MEMO:
+                self._values.clear()
+            self._values[key] = value
+        return value

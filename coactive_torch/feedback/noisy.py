@@ -36,9 +36,7 @@ def adversarial_edit(query: Query, *, step: float = 0.8) -> Trajectory | None:
                 cands.append(drag_stop(shown, i, torch.as_tensor(d / n * min(step, n), dtype=shown.q.dtype)))
     inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
     if inner:
-        q = shown.q.detach().clone().double().requires_grad_(True)
-        (g,) = torch.autograd.grad(u.path_cost(Trajectory(q, shown.keyframes)), q)
-        g_xy = g[:, 0:2]
+        g_xy = u.path_cost_gradient(shown)[:, 0:2]
         t = max(inner, key=lambda i: float(g_xy[i].norm()))
         if float(g_xy[t].norm()) > 1e-9:
             cands.append(drag_waypoint(shown, t, (g_xy[t] / g_xy[t].norm() * step).to(shown.q.dtype)))

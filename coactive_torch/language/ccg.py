@@ -28,11 +28,14 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
+from operator import attrgetter
 
 import numpy as np
 
 from coactive_torch.language import semantics as sm
 
+Ref = sm.Ref
+_SCORE = attrgetter("score")
 ATOMS = frozenset({"S", "NP", "N", "PP", "PRT", "CONJ"})
 COORDINABLE = frozenset({"S", "NP"})
 # Composition is licensed only through S (S/S ∘ S/NP = "then pick up", "first open"):
@@ -185,21 +188,42 @@ def combinations(left: Cat, right: Cat) -> tuple[tuple[str, Cat], ...]:
     return tuple(out)
 
 
+def _fapp(left: object, right: object) -> object | None:
+    return left.apply(right) if isinstance(left, sm.Fn) else None
+
+
+def _bapp(left: object, right: object) -> object | None:
+    return right.apply(left) if isinstance(right, sm.Fn) else None
+
+
+def _fcomp(left: object, right: object) -> object | None:
+    return sm.Compose(left, right) if isinstance(left, sm.Fn) and isinstance(right, sm.Fn) else None
+
+
+def _bcomp(left: object, right: object) -> object | None:
+    return sm.Compose(right, left) if isinstance(left, sm.Fn) and isinstance(right, sm.Fn) else None
+
+
+def _conj(left: object, right: object) -> object | None:
+    return sm.Conjoined(left.word, right) if isinstance(left, sm.Conj) else None
+
+
+def _coord(left: object, right: object) -> object | None:
+    return sm.coordinate(left, right) if isinstance(right, sm.Conjoined) else None
+
+
+SEMANTICS: dict[str, Callable[[object, object], object | None]] = {
+    "fapp": _fapp, "bapp": _bapp, "fcomp": _fcomp, "bcomp": _bcomp, "conj": _conj, "coord": _coord,
+}
+"""Binary rule → how it combines the meanings of its left and right children."""
+
+
 def combine_semantics(rule: str, left: object, right: object) -> object | None:
     """The meaning of a binary rule's result, or ``None`` if the meanings do not fit."""
-    if rule == "fapp":
-        return left.apply(right) if isinstance(left, sm.Fn) else None
-    if rule == "bapp":
-        return right.apply(left) if isinstance(right, sm.Fn) else None
-    if rule == "fcomp":
-        return sm.Compose(left, right) if isinstance(left, sm.Fn) and isinstance(right, sm.Fn) else None
-    if rule == "bcomp":
-        return sm.Compose(right, left) if isinstance(left, sm.Fn) and isinstance(right, sm.Fn) else None
-    if rule == "conj":
-        return sm.Conjoined(left.word, right) if isinstance(left, sm.Conj) else None
-    if rule == "coord":
-        return sm.coordinate(left, right) if isinstance(right, sm.Conjoined) else None
-    raise ValueError(f"unknown rule {rule!r}")
+    fn = SEMANTICS.get(rule)
+    if fn is None:
+        raise ValueError(f"unknown rule {rule!r}")
+    return fn(left, right)
 
 
 @dataclass(frozen=True)
@@ -233,22 +257,20 @@ class Item:
         own: θ indices of the features this step adds (entry, rule or skip features).
         lin: θ · (all features of the derivation) under the θ the chart was built with.
         bonus: Optimistic grounding score of the meaning (pruning heuristic).
+        score: ``lin + bonus``, the pruning score.
         rule: The rule that built it (``lex`` for a lexical item).
         kids: Child items.
         lex: The lexical entry for a ``lex`` item.
     """
 
-    __slots__ = ("cat", "sem", "start", "end", "own", "lin", "bonus", "rule", "kids", "lex")
+    __slots__ = ("cat", "sem", "start", "end", "own", "lin", "bonus", "score", "rule", "kids", "lex")
 
     def __init__(self, cat: Cat, sem: object, start: int, end: int, own: tuple[int, ...], lin: float,
                  bonus: float, rule: str, kids: tuple[Item, ...] = (), lex: LexItem | None = None) -> None:
         self.cat, self.sem, self.start, self.end = cat, sem, start, end
         self.own, self.lin, self.bonus, self.rule, self.kids, self.lex = own, lin, bonus, rule, kids, lex
-
-    @property
-    def score(self) -> float:
+        self.score = lin + bonus
         """The pruning score: linear syntactic score plus the grounding bonus."""
-        return self.lin + self.bonus
 
     @property
     def feats(self) -> list[int]:
@@ -383,14 +405,24 @@ class ChartParser:
                     lg, rg = groups.get((i, k)), groups.get((k, j))
                     if not lg or not rg:
                         continue
+                    # The hot loop of the parser: ``add(cell, make(rule, ...))`` inlined, items
+                    # built only when they enter the cell (same scores, same insertion order).
                     for lc, litems in lg.items():
                         for rc, ritems in rg.items():
                             for rule, rcat in combinations(lc, rc):
+                                combine, rw, own = SEMANTICS[rule], rule_w[rule], (rf[rule],)
                                 for L in litems:
+                                    lsem, llin, lbonus = L.sem, L.lin, L.bonus
                                     for R in ritems:
-                                        sem = combine_semantics(rule, L.sem, R.sem)
-                                        if sem is not None:
-                                            add(cell, make(rule, rcat, sem, i, j, (L, R)))
+                                        sem = combine(lsem, R.sem)
+                                        if sem is None:
+                                            continue
+                                        lin = llin + R.lin + rw
+                                        bonus = ref_bonus(sem) if type(sem) is Ref else lbonus + R.bonus
+                                        key = (rcat, sem)
+                                        old = cell.get(key)
+                                        if old is None or lin + bonus > old.score:
+                                            cell[key] = Item(rcat, sem, i, j, own, lin, bonus, rule, (L, R))
                 # X ∅ → X: skip token j-1 after a constituent over (i, j-1).
                 if length > 1:
                     for L in chart.get((i, j - 1), ()):
@@ -421,7 +453,7 @@ class ChartParser:
 
     @staticmethod
     def _prune(cell: dict[tuple[Cat, object], Item], cfg: ParseConfig) -> list[Item]:
-        items = sorted(cell.values(), key=lambda it: -it.score)
+        items = sorted(cell.values(), key=_SCORE, reverse=True)  # stable: ties keep insertion order
         per_cat: dict[Cat, int] = {}
         out: list[Item] = []
         floor = items[0].score - cfg.margin if items else 0.0

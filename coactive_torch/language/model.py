@@ -22,6 +22,7 @@ so the gradient is that of ``S_θ(c)``.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -61,8 +62,12 @@ CLAUSE_BOUNDARY = frozenset({",", ";", ".", "!", "?", "and", "then", "first", "n
 """Tokens after which a new clause may begin (for the topic / verbless rules)."""
 FALLBACK_PENALTY = 10.0
 """Score offset per edit of the fallback (best partial match) utility."""
-MEMO_SIZE = 1024
-"""Groundings remembered between writes to θ_lang (cleared when full)."""
+MEMO_SIZE = 2048
+"""Groundings remembered per process (cleared when full)."""
+_GROUNDINGS = OwnedMemo(MEMO_SIZE)
+"""Groundings by text, scene and the grounder's content (weights, vocabulary, beams), shared by
+every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
+never change it, and a run that repeats another's updates repeats its groundings."""
 STATE_VERSION = 1
 
 FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
@@ -180,7 +185,7 @@ class LanguageGrounder(nn.Module):
         self.register_buffer("prior", torch.from_numpy(F.initial_theta()[: F.G].copy()))
         self.register_buffer("scale", torch.from_numpy(F.theta_scale()[: F.G].copy()))
         self._wbuf: np.ndarray | None = None
-        self._memo = OwnedMemo(MEMO_SIZE)
+        self._content: tuple[tuple, bytes] | None = None
         self.parser = ChartParser(F.RULE_FEATURE, parse or ParseConfig())
         self.refs = ReferenceModel(self.sense_table)
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
@@ -348,10 +353,14 @@ class LanguageGrounder(nn.Module):
         if not parsed.tokens:
             return []
 
+        bonuses: dict[Ref, float] = {}  # the chart asks again for every derivation of a phrase
+
         def bonus(ref: Ref) -> float:
-            if ref.pronoun or sf.n == 0:
-                return 0.0
-            return float(self.refs.scores(ref, sf, theta, NUMPY_OPS, cache).max())
+            v = bonuses.get(ref)
+            if v is None:
+                v = 0.0 if ref.pronoun or sf.n == 0 else float(self.refs.scores(ref, sf, theta, NUMPY_OPS, cache).max())
+                bonuses[ref] = v
+            return v
 
         return self.parser.parse(len(parsed.tokens), self._with_bonus(parsed.lexical, theta), parsed.skips, theta,
                                  bonus, clause_starts=parsed.clause_starts, sentence_ends=parsed.sentence_ends,
@@ -379,21 +388,34 @@ class LanguageGrounder(nn.Module):
         Never raises on bad text: an empty instruction, one without known words or one
         naming an object the scene lacks gives a ranked result with a ``reason``.
 
-        The result is memoised until θ_lang (or its priors) is next written: grounding is a
-        function of the text, the scene and the weights alone, and training re-grounds the
-        same instructions many times between updates.
+        The result is memoised by the grounder's content (see :meth:`content_key`): grounding
+        is a function of the text, the scene, the weights, the vocabulary and the beams alone,
+        and training re-grounds the same instructions many times between updates.
         """
-        # Torch bumps a tensor's version on every in-place write (updates, averaging, loading).
-        key = (task.text, id(ctx.scene), k, id(self.theta), self.theta._version, self.prior._version, self.scale._version)
-        found, result = self._memo.get(key, ctx.scene)
+        key = (task.text, id(ctx.scene), k, self.content_key())
+        found, result = _GROUNDINGS.get(key, ctx.scene)
         if not found:
             result = self._ground(task, ctx, k=k)
-            self._memo.put(key, ctx.scene, result)
+            _GROUNDINGS.put(key, ctx.scene, result)
         return result
 
+    def content_key(self) -> bytes:
+        """A digest of everything ``ground`` reads besides its arguments: θ_lang, the priors and
+        scales, the vocabulary and the parse/decode beams (recomputed only after a write)."""
+        # Torch bumps a tensor's version on every in-place write (updates, averaging, loading).
+        versions = (id(self.theta), self.theta._version, id(self.prior), self.prior._version,
+                    id(self.scale), self.scale._version)
+        if self._content is None or self._content[0] != versions:
+            h = hashlib.sha256(repr((self.vocab, self.parser.config, self.decoder.config)).encode())
+            for t in (self.theta, self.prior, self.scale):
+                h.update(np.ascontiguousarray(t.detach().numpy()))
+            self._content = (versions, h.digest())
+        return self._content[1]
+
     def clear_memo(self) -> None:
-        """Forget remembered groundings (benchmarks time the parse, not the memo)."""
-        self._memo.clear()
+        """Forget remembered groundings, in every grounder of the process (benchmarks time the
+        parse, not the memo)."""
+        _GROUNDINGS.clear()
 
     def _ground(self, task: Task, ctx: SceneContext, *, k: int) -> GroundingResult:
         with torch.no_grad():

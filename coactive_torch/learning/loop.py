@@ -29,7 +29,7 @@ from coactive_torch.learning.logger import Logger
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.learning.update import parameter_norm
 from coactive_torch.metrics.regret import RegretTracker
-from coactive_torch.planning.planner import trajectory_features
+from coactive_torch.planning.planner import trajectory_cost_gradient, trajectory_features
 
 
 @dataclass
@@ -161,7 +161,8 @@ class Trainer:
         # every later pass (the optimum and unchanged segments are scored once).
         key = (ins.id, id(ctx))
         if key not in self._utilities:
-            self._utilities[key] = HiddenUtility(ins, ctx, self.theta_star, trajectory_features, self.learner.robot)
+            self._utilities[key] = HiddenUtility(ins, ctx, self.theta_star, trajectory_features, self.learner.robot,
+                                                       gradient=trajectory_cost_gradient)
         return self._utilities[key]
 
     def evaluate(self) -> dict:

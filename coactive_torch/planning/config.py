@@ -84,6 +84,10 @@ class PlannerConfig:
 
     def generation_key(self) -> tuple:
         """The settings candidate generation depends on (cache key part; ``k`` excluded)."""
-        d = asdict(self)
-        d.pop("k")
-        return tuple(sorted((k, v if not isinstance(v, list) else tuple(v)) for k, v in d.items()))
+        key = self.__dict__.get("_generation_key")
+        if key is None:  # the config is frozen: build the key once (every candidate lookup asks)
+            d = asdict(self)
+            d.pop("k")
+            key = tuple(sorted((k, v if not isinstance(v, list) else tuple(v)) for k, v in d.items()))
+            object.__setattr__(self, "_generation_key", key)
+        return key

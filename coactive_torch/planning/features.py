@@ -415,3 +415,41 @@ def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | N
             row = cache[key] = segment_features(seg, st, focus=f).detach()
         rows.append(row)
     return torch.stack(rows, dim=0)
+
+
+def trajectory_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
+                             cache: dict | None = None) -> torch.Tensor:
+    """``g: (T, 9)``, ∂(Σ_s weights·ψ_s)/∂q at the waypoints strictly inside segments (float64).
+
+    A waypoint inside segment ``s`` enters only ψ_s (the stops' focus points are read
+    without gradient), so each segment's rows come from a backward pass through that
+    segment alone and equal those of one pass through the whole trajectory. Rows of the
+    start and of the stops, which two segments share, are 0. ``cache`` (a dict the caller
+    keeps for one scene and one ``weights``) memoises each segment's rows by its content
+    and focus: a user weighing a trajectory scores mostly segments it has seen.
+
+    Args:
+        trajectory: A :class:`~.trajectory.Trajectory`.
+        st: Scene tensors.
+        weights: (F,) weights of the features.
+        cache: Optional memo, see above.
+    """
+    q = trajectory.q.detach().double()
+    w = weights.detach().double()
+    out = torch.zeros_like(q)
+    for i, f in enumerate(stop_focus(q, trajectory.keyframes)):
+        a, b = trajectory.segment_bounds(i)
+        if b - a < 2:
+            continue
+        seg = q[a : b + 1]
+        key = (seg.numpy().tobytes(), tuple(seg.shape), None if f is None else f.numpy().tobytes())
+        g = None if cache is None else cache.get(key)
+        if g is None:
+            x = seg.clone().requires_grad_(True)
+            with torch.enable_grad():
+                (g,) = torch.autograd.grad((segment_features(x, st, focus=f).double() * w).sum(), x)
+            if cache is not None:
+                cache[key] = g
+        out[a + 1 : b] = g[1:-1]
+    return out
+

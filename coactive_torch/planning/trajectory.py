@@ -101,6 +101,11 @@ class Trajectory:
         """A copy without autograd history."""
         return Trajectory(self.q.detach().clone(), self.keyframes)
 
+    def content_key(self) -> tuple:
+        """A hashable key equal for trajectories with the same stops and bit-identical ``q``
+        (memos of functions of the trajectory alone)."""
+        return (self.keyframes, str(self.q.dtype), tuple(self.q.shape), self.q.detach().cpu().numpy().tobytes())
+
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Trajectory):
             return NotImplemented

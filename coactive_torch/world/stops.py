@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from coactive_torch.memo import OwnedMemo
 from coactive_torch.world.robot import ARM, CARRY_ARM, GRIPPER, STOW_ARM, RobotModel
 
 GRIPPER_CLOSED_BELOW = 0.02
@@ -93,7 +94,7 @@ def read_stops(q: torch.Tensor, keyframes: tuple[int, ...], robot: RobotModel) -
     """Every keyframe of a trajectory ``q: (T, 9)`` as a :class:`Stop`."""
     q = q.detach()
     idx = list(keyframes)
-    grip = robot.fk(q[idx].to(robot.dtype)).gripper.double().numpy()
+    grip = _stop_grippers(q[idx].to(robot.dtype), robot)
     stops = []
     for n, k in enumerate(idx):
         before = q[k - 1] if k > 0 else q[k]
@@ -108,3 +109,20 @@ def read_stops(q: torch.Tensor, keyframes: tuple[int, ...], robot: RobotModel) -
             )
         )
     return stops
+
+
+_GRIPPERS = OwnedMemo(8192)
+"""Gripper positions of stop configurations by content: users, the decomposition and the
+regret read the stops of the same trajectories (and of edits that keep them) many times."""
+
+
+def _stop_grippers(q_stops: torch.Tensor, robot: RobotModel) -> np.ndarray:
+    """(K, 3) read-only gripper positions (FK) of ``q_stops: (K, 9)``, remembered by content."""
+    key = (id(robot), str(q_stops.dtype), tuple(q_stops.shape), q_stops.numpy().tobytes())
+    found, grip = _GRIPPERS.get(key, robot)
+    if not found:
+        grip = robot.fk(q_stops).gripper.double().numpy()
+        grip.flags.writeable = False  # shared by every caller with the same stops
+        _GRIPPERS.put(key, robot, grip)
+    return grip
+
