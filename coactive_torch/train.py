@@ -23,6 +23,7 @@ import hydra
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from coactive_torch.collector import tuned_collector
 from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.learning.checkpoint import atomic_write_json, resolve_checkpoint
 from coactive_torch.learning.evaluate import METRIC_KEYS
@@ -101,7 +102,8 @@ def _hydra_main(cfg: DictConfig) -> None:
     run_dir = hc.runtime.output_dir
     try:
         # In a multirun, jobs sharing a worker process share the dataset and its planning caches.
-        result = run_training(cfg, run_dir, share_data=hc.mode.name == "MULTIRUN")
+        with tuned_collector():
+            result = run_training(cfg, run_dir, share_data=hc.mode.name == "MULTIRUN")
     except (DataError, CheckpointError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         sys.exit(2)

@@ -196,8 +196,10 @@ def test_grounding_memo_is_keyed_by_content_and_shared_by_equal_grounders(kitche
     with torch.no_grad():
         a.theta[F.h("S|couch|noun|sofa")] = 0.0
     assert a.ground(t, kitchen) is first  # back to the first content
+    a.theta.data = b.theta.detach().clone()  # new storage swapped in without a versioned write
+    assert a.ground(t, kitchen) is changed
     narrow = LanguageGrounder(parse=ParseConfig(cell_beam=2, cat_beam=1, s_beam=1, roots=1))
     assert narrow.content_key() != a.content_key()  # the beams are part of the key
     a.clear_memo()
     fresh = a.ground(t, kitchen)
-    assert fresh is not first and fresh.best.score == first.best.score and fresh.best.sequence == first.best.sequence
+    assert fresh is not changed and fresh.best.score == changed.best.score and fresh.best.sequence == changed.best.sequence

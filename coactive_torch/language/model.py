@@ -185,7 +185,7 @@ class LanguageGrounder(nn.Module):
         self.register_buffer("prior", torch.from_numpy(F.initial_theta()[: F.G].copy()))
         self.register_buffer("scale", torch.from_numpy(F.theta_scale()[: F.G].copy()))
         self._wbuf: np.ndarray | None = None
-        self._content: tuple[tuple, bytes] | None = None
+        self._content: tuple[tuple, tuple, bytes] | None = None  # (tensors, versions, digest)
         self.parser = ChartParser(F.RULE_FEATURE, parse or ParseConfig())
         self.refs = ReferenceModel(self.sense_table)
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
@@ -402,15 +402,17 @@ class LanguageGrounder(nn.Module):
     def content_key(self) -> bytes:
         """A digest of everything ``ground`` reads besides its arguments: θ_lang, the priors and
         scales, the vocabulary and the parse/decode beams (recomputed only after a write)."""
-        # Torch bumps a tensor's version on every in-place write (updates, averaging, loading).
-        versions = (id(self.theta), self.theta._version, id(self.prior), self.prior._version,
-                    id(self.scale), self.scale._version)
-        if self._content is None or self._content[0] != versions:
+        # Torch bumps a tensor's version on every in-place write (updates, averaging, loading);
+        # a new tensor, or new storage swapped in through ``.data``, changes identity or pointer.
+        tensors = (self.theta, self.prior, self.scale)
+        versions = tuple((t._version, t.data_ptr()) for t in tensors)
+        c = self._content
+        if c is None or c[1] != versions or any(a is not b for a, b in zip(c[0], tensors, strict=True)):
             h = hashlib.sha256(repr((self.vocab, self.parser.config, self.decoder.config)).encode())
-            for t in (self.theta, self.prior, self.scale):
+            for t in tensors:
                 h.update(np.ascontiguousarray(t.detach().numpy()))
-            self._content = (versions, h.digest())
-        return self._content[1]
+            self._content = c = (tensors, versions, h.digest())
+        return c[2]
 
     def clear_memo(self) -> None:
         """Forget remembered groundings, in every grounder of the process (benchmarks time the
