@@ -99,6 +99,25 @@ def test_path_cost_gradient_per_segment_equals_one_backward_pass(setup):
     assert len(fast._gradient_cache) == sum(1 for i in range(len(shown.keyframes)) if len(shown.segment(i)) > 2)
 
 
+def test_pool_utilities_are_remembered_by_content(setup):
+    from coactive_torch.learning.oracle import segment_hidden_utilities
+    from coactive_torch.planning.workspace import workspace_for
+    from coactive_torch.world.domain import SymbolicState
+
+    robot, planner, theta, oracle, ins, ctx = setup
+    q0 = robot.stow(ctx.scene.robot_start, 0.08).double().numpy()
+    cs = planner.candidates(workspace_for(ctx), ins.gold_sequence[0], SymbolicState.initial(ctx.scene), q0,
+                            ins.gold_sequence[1], frozenset())
+    step = ins.gold[0]
+    u = segment_hidden_utilities(cs.features, cs.q, step, theta, robot)
+    assert segment_hidden_utilities(cs.features.clone(), cs.q.clone(), step, theta, robot) is u  # same content
+    q = cs.q.clone()
+    q[0, -1, 0] += 0.5  # one candidate's stop moved: computed afresh
+    moved = segment_hidden_utilities(cs.features, q, step, theta, robot)
+    assert moved is not u and float(moved[0]) != float(u[0]) and torch.equal(moved[1:], u[1:])
+    assert segment_hidden_utilities(cs.features, cs.q, step, theta * 2, robot) is not u
+
+
 def test_coactive_user_returns_a_better_trajectory_and_nothing_else(setup):
     q = make_query(setup, wrong_object(setup[4], setup[5].scene))
     fb = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))

@@ -145,9 +145,16 @@ def test_boolean_and_expert_feedback_update(run, dataset):
     theta0 = learner.planner.cost.theta.detach().clone()
     rep = learner.learn(inter, Judgement(good=False))
     assert rep.kind == "judgement"
-    rep = learner.learn(inter, Demonstration(sequence=ins.gold_sequence, trajectory=run.oracle.optimal(ins, ctx)))
+    demo = Demonstration(sequence=ins.gold_sequence, trajectory=run.oracle.optimal(ins, ctx))
+    rep = learner.learn(inter, demo)
     assert rep.kind == "demonstration" and rep.applied
     assert not torch.equal(learner.planner.cost.theta.detach(), theta0)
+    # the demonstration's segment rows are remembered, and remembered rows equal fresh ones
+    cache = learner._segment_rows[ctx]
+    assert cache
+    with torch.no_grad():
+        fresh = learner.planner.segment_features(demo.trajectory, ctx)
+        assert torch.equal(learner.planner.segment_features(demo.trajectory, ctx, cache=cache), fresh)
 
 
 def test_batch_mode_applies_after_a_batch(run, dataset):

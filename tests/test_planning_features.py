@@ -198,3 +198,19 @@ def test_features_of_edited_and_single_waypoint_trajectories(ctx, plan):
     assert psi.shape == (len(FEATURE_NAMES),) and float(psi.abs().sum()) == 0.0
     st = workspace_for(ctx).tensors(torch.float64)
     assert trajectory_segment_features(edited.detach(), st).shape == (len(SEQ), len(FEATURE_NAMES))
+
+
+def test_gripper_positions_from_the_arm_memo_equal_the_chain_fk():
+    from coactive_torch.planning.features import gripper_positions, robot_for
+
+    torch.manual_seed(3)
+    for dtype in (torch.float32, torch.float64):
+        q = torch.zeros(40, 9, dtype=dtype)
+        q[:, 0:3] = torch.rand(40, 3, dtype=dtype) * 4
+        q[:20, 3:8] = (torch.rand(20, 5, dtype=dtype) - 0.5) * 2
+        q[20:, 3:8] = q[:20, 3:8]  # the same arm poses at other base poses: memo hits
+        chain = robot_for(dtype).fk(q).gripper  # the whole chain, no memo
+        first = gripper_positions(q)
+        again = gripper_positions(q.flip(0)).flip(0)  # every row from the memo, another batch order
+        assert torch.allclose(first, chain, atol=1e-5 if dtype == torch.float32 else 1e-10)
+        assert torch.equal(first, again)

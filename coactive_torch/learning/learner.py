@@ -11,6 +11,7 @@ only ever receives a :class:`~coactive_torch.data.instructions.Task` and a
 from __future__ import annotations
 
 import contextlib
+import weakref
 from dataclasses import dataclass, field
 
 import torch
@@ -117,6 +118,8 @@ class CoactiveLearner:
         self.average = bool(average)
         self._avg: dict[str, torch.Tensor] = {}
         self._avg_count = 0
+        # Per scene, segment feature rows by content (no-grad scoring of demonstrations).
+        self._segment_rows: weakref.WeakKeyDictionary[SceneContext, dict] = weakref.WeakKeyDictionary()
 
     @property
     def modules(self) -> dict[str, torch.nn.Module]:
@@ -278,9 +281,11 @@ class CoactiveLearner:
             self._stage("lang", self._lang_delta(interaction, gold, interaction.sequence), 1.0, report)
         # The planner is judged on the gold sequence (its own input), not on y_lang.
         own = self.planner.plan(gold, interaction.ctx).trajectory
+        # y* comes back on every pass and the own plan often does: score each segment once.
+        cache = self._segment_rows.setdefault(interaction.ctx, {})
         with torch.no_grad():
-            psi_own = self.planner.segment_features(own, interaction.ctx).sum(0)
-            psi_opt = self.planner.segment_features(demo.trajectory, interaction.ctx).sum(0)
+            psi_own = self.planner.segment_features(own, interaction.ctx, cache=cache).sum(0)
+            psi_opt = self.planner.segment_features(demo.trajectory, interaction.ctx, cache=cache).sum(0)
         self._stage("plan", self._plan_delta(psi_opt, psi_own), 1.0, report)
         return report
 

@@ -17,6 +17,7 @@ import torch
 
 from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.feedback.hidden_utility import W_TASK, match_cost
+from coactive_torch.memo import OwnedMemo
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import workspace_for
 from coactive_torch.world.context import SceneContext
@@ -39,13 +40,24 @@ def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:
     return out
 
 
+_UTILITIES = OwnedMemo(8192)
+"""U*_seg of candidate pools by content: y* and every evaluation's nDCG score the same pools."""
+
+
 def segment_hidden_utilities(features: torch.Tensor, candidates: torch.Tensor, step: GoldStep,
                              theta_star: torch.Tensor, robot: RobotModel) -> torch.Tensor:
-    """U*_seg (K,) of candidate segments for gold ``step``."""
-    path = (features.double() * theta_star.double()).sum(-1)
-    task = torch.tensor([match_cost(s, step.goal, step.action.name) for s in candidate_stops(candidates, robot)],
-                        dtype=torch.float64)
-    return -W_TASK * task - path
+    """U*_seg (K,) of candidate segments for gold ``step`` (remembered by content; do not modify)."""
+    key = (tuple(step.goal), step.action.name, str(candidates.dtype), tuple(candidates.shape),
+           candidates.detach().numpy().tobytes(), str(features.dtype), tuple(features.shape),
+           features.detach().numpy().tobytes(), theta_star.detach().double().numpy().tobytes(), id(robot))
+    found, u = _UTILITIES.get(key, robot)
+    if not found:
+        path = (features.double() * theta_star.double()).sum(-1)
+        task = torch.tensor([match_cost(s, step.goal, step.action.name) for s in candidate_stops(candidates, robot)],
+                            dtype=torch.float64)
+        u = -W_TASK * task - path
+        _UTILITIES.put(key, robot, u)
+    return u
 
 
 @dataclass

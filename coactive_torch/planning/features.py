@@ -49,6 +49,7 @@ from functools import lru_cache
 
 import torch
 
+from coactive_torch.memo import OwnedMemo
 from coactive_torch.planning.scene_tensors import SceneTensors
 from coactive_torch.world.robot import (
     ARM,
@@ -129,11 +130,38 @@ def gripper_positions(q: torch.Tensor) -> torch.Tensor:
     _, inverse, = torch.unique(arm.detach(), dim=0, return_inverse=True)[:2]
     first = torch.zeros(int(inverse.max()) + 1, dtype=torch.long).scatter_(
         0, inverse.flip(0), torch.arange(len(inverse) - 1, -1, -1))
-    local = robot.arm_fk(arm[first])[inverse]  # (N, 3) in the base frame
+    local = _arm_positions(robot, arm[first])[inverse]  # (N, 3) in the base frame
     c, s = torch.cos(flat[:, 2]), torch.sin(flat[:, 2])
     x = flat[:, 0] + c * local[:, 0] - s * local[:, 1]
     y = flat[:, 1] + s * local[:, 0] + c * local[:, 1]
     return torch.stack([x, y, local[:, 2]], dim=-1).reshape(*lead, 3)
+
+
+_ARM_POSITIONS = OwnedMemo(100_000)
+"""Base-frame gripper positions by arm configuration: a dragged stop or base waypoint keeps
+the arm's poses, and the stowed and carry poses recur in every segment."""
+
+
+def _arm_positions(robot: RobotModel, arm: torch.Tensor) -> torch.Tensor:
+    """``(N, 3)`` base-frame gripper positions of arm angles ``arm: (N, 5)`` (no gradient).
+
+    Rows come from the memo or from one FK batch of the rows not seen before; a row's FK
+    does not depend on the batch it is computed in (pytorch-kinematics batches row by row).
+    """
+    rows: list[torch.Tensor | None] = []
+    missing: list[int] = []
+    keys = [(id(robot), r.tobytes()) for r in arm.detach().numpy()]
+    for i, key in enumerate(keys):
+        found, row = _ARM_POSITIONS.get(key, robot)
+        rows.append(row)
+        if not found:
+            missing.append(i)
+    if missing:
+        fresh = robot.arm_fk(arm[missing])
+        for j, i in enumerate(missing):
+            rows[i] = fresh[j]
+            _ARM_POSITIONS.put(keys[i], robot, fresh[j])
+    return torch.stack(rows) if rows else robot.arm_fk(arm)
 
 
 def _norm(v: torch.Tensor) -> torch.Tensor:

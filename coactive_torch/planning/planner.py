@@ -307,9 +307,10 @@ class TrajectoryPlanner(nn.Module):
         self.cost.project_()
 
     # ---------------------------------------------------------------- utility
-    def segment_features(self, trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
-        """(S, F) features of each segment of any trajectory (differentiable in its ``q``)."""
-        return trajectory_features(trajectory, ctx)
+    def segment_features(self, trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None) -> torch.Tensor:
+        """(S, F) features of each segment of any trajectory (differentiable in its ``q``;
+        ``cache``: see :func:`trajectory_features`)."""
+        return trajectory_features(trajectory, ctx, cache=cache)
 
     def features(self, trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
         """(F,) features of a trajectory: the sum over its segments."""
