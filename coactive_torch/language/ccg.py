@@ -34,7 +34,7 @@ import numpy as np
 
 from coactive_torch.language import semantics as sm
 
-Ref = sm.Ref
+Ref = sm.Ref  # module-level name: the parser's hot loop tests ``type(sem) is Ref``
 _SCORE = attrgetter("score")
 ATOMS = frozenset({"S", "NP", "N", "PP", "PRT", "CONJ"})
 COORDINABLE = frozenset({"S", "NP"})

@@ -445,7 +445,7 @@ def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | N
     return torch.stack(rows, dim=0)
 
 
-def trajectory_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
+def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
                              cache: dict | None = None) -> torch.Tensor:
     """``g: (T, 9)``, ∂(Σ_s weights·ψ_s)/∂q at the waypoints strictly inside segments (float64).
 

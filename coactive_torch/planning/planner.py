@@ -30,10 +30,10 @@ from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.cost import PlanCost
 from coactive_torch.planning.features import (
     FEATURE_NAMES,
+    inner_waypoint_cost_gradient,
     segment_features,
     trajectory_segment_features,
 )
-from coactive_torch.planning.features import trajectory_cost_gradient as segment_cost_gradient
 from coactive_torch.planning.goals import SegmentGoal, resolve_goal
 from coactive_torch.planning.refine import refine_segment
 from coactive_torch.planning.trajectory import Trajectory
@@ -333,7 +333,7 @@ def trajectory_features(trajectory: Trajectory, ctx: SceneContext, *, cache: dic
 def trajectory_cost_gradient(trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *,
                              cache: dict | None = None) -> torch.Tensor:
     """(T, 9) gradient of ``weights·ψ(τ)`` at the waypoints inside segments (see
-    :func:`~.features.trajectory_cost_gradient`), in ``ctx``'s scene."""
+    :func:`~.features.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
     ws = workspace_for(ctx)
-    return segment_cost_gradient(trajectory, ws.tensors(torch.float64), weights, cache=cache)
+    return inner_waypoint_cost_gradient(trajectory, ws.tensors(torch.float64), weights, cache=cache)
 
