@@ -1,9 +1,20 @@
-"""A bounded memo whose entries belong to an owner object (keys may hold ``id(owner)``)."""
+"""Memo helpers: a bounded memo whose entries belong to an owner object (keys may hold
+``id(owner)``), and content keys of tensors."""
 
 from __future__ import annotations
 
 from collections.abc import Hashable
 from typing import Any
+
+import torch
+
+
+def tensor_key(t: torch.Tensor | None) -> tuple | None:
+    """A hashable key equal for tensors with the same dtype, shape and bytes (``None`` → ``None``):
+    memos of functions of a tensor's content."""
+    if t is None:
+        return None
+    return (str(t.dtype), tuple(t.shape), t.detach().cpu().numpy().tobytes())
 
 
 class OwnedMemo:

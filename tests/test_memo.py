@@ -20,3 +20,17 @@ def test_memo_starts_afresh_when_full():
     assert len(memo) == 2
     memo.put(3, o, "z")
     assert len(memo) == 1 and memo.get(3, o) == (True, "z") and memo.get(1, o) == (False, None)
+
+
+def test_tensor_key_is_equal_only_for_equal_dtype_shape_and_bytes():
+    import torch
+
+    from coactive_torch.memo import tensor_key
+
+    a = torch.arange(6, dtype=torch.float32)
+    assert tensor_key(a) == tensor_key(a.clone()) and hash(tensor_key(a)) == hash(tensor_key(a.clone()))
+    assert tensor_key(a) != tensor_key(a.double())  # same values, another dtype
+    assert tensor_key(a) != tensor_key(a.reshape(2, 3))  # same bytes, another shape
+    b = a.clone()
+    b[0] = 0.5
+    assert tensor_key(a) != tensor_key(b) and tensor_key(None) is None

@@ -39,11 +39,13 @@ GAP_EXTRA = 1.5
 """Cost of a stop no gold step asks for."""
 
 FeatureFn = Callable[..., torch.Tensor]
-GradientFn = Callable[..., torch.Tensor]
 """``features(trajectory, ctx, *, cache=None) -> (S, F)``: per-segment features (the planner's
 :func:`~coactive_torch.planning.planner.trajectory_features`). ``cache`` is a dict the caller
 keeps to memoise unchanged segments; it is passed only under ``torch.no_grad()``. Without it the
 result is differentiable in ``trajectory.q``."""
+GradientFn = Callable[..., torch.Tensor]
+"""``gradient(trajectory, ctx, weights, *, cache=None) -> (T, 9)``: ∂(weights·ψ)/∂q at the waypoints
+inside segments (the planner's :func:`~coactive_torch.planning.planner.trajectory_cost_gradient`)."""
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ import torch
 
 from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.feedback.hidden_utility import W_TASK, match_cost
-from coactive_torch.memo import OwnedMemo
+from coactive_torch.memo import OwnedMemo, tensor_key
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import workspace_for
 from coactive_torch.world.context import SceneContext
@@ -47,9 +47,8 @@ _UTILITIES = OwnedMemo(8192)
 def segment_hidden_utilities(features: torch.Tensor, candidates: torch.Tensor, step: GoldStep,
                              theta_star: torch.Tensor, robot: RobotModel) -> torch.Tensor:
     """U*_seg (K,) of candidate segments for gold ``step`` (remembered by content; do not modify)."""
-    key = (tuple(step.goal), step.action.name, str(candidates.dtype), tuple(candidates.shape),
-           candidates.detach().numpy().tobytes(), str(features.dtype), tuple(features.shape),
-           features.detach().numpy().tobytes(), theta_star.detach().double().numpy().tobytes(), id(robot))
+    key = (tuple(step.goal), step.action.name, tensor_key(candidates), tensor_key(features),
+           tensor_key(theta_star), id(robot))
     found, u = _UTILITIES.get(key, robot)
     if not found:
         path = (features.double() * theta_star.double()).sum(-1)

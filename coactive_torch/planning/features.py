@@ -49,7 +49,7 @@ from functools import lru_cache
 
 import torch
 
-from coactive_torch.memo import OwnedMemo
+from coactive_torch.memo import OwnedMemo, tensor_key
 from coactive_torch.planning.scene_tensors import SceneTensors
 from coactive_torch.world.robot import (
     ARM,
@@ -436,8 +436,7 @@ def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | N
         if cache is None:
             rows.append(segment_features(seg, st, focus=f))
             continue
-        key = (seg.dtype, tuple(seg.shape), seg.detach().cpu().numpy().tobytes(),
-               None if f is None else f.detach().cpu().numpy().tobytes())
+        key = (tensor_key(seg), tensor_key(f))
         row = cache.get(key)
         if row is None:
             row = cache[key] = segment_features(seg, st, focus=f).detach()
@@ -446,7 +445,7 @@ def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | N
 
 
 def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
-                             cache: dict | None = None) -> torch.Tensor:
+                                 cache: dict | None = None) -> torch.Tensor:
     """``g: (T, 9)``, ∂(Σ_s weights·ψ_s)/∂q at the waypoints strictly inside segments (float64).
 
     A waypoint inside segment ``s`` enters only ψ_s (the stops' focus points are read
@@ -470,7 +469,7 @@ def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Te
         if b - a < 2:
             continue
         seg = q[a : b + 1]
-        key = (seg.numpy().tobytes(), tuple(seg.shape), None if f is None else f.numpy().tobytes())
+        key = (tensor_key(seg), tensor_key(f))
         g = None if cache is None else cache.get(key)
         if g is None:
             x = seg.clone().requires_grad_(True)
@@ -480,4 +479,3 @@ def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Te
                 cache[key] = g
         out[a + 1 : b] = g[1:-1]
     return out
-

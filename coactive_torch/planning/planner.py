@@ -336,4 +336,3 @@ def trajectory_cost_gradient(trajectory: Trajectory, ctx: SceneContext, weights:
     :func:`~.features.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
     ws = workspace_for(ctx)
     return inner_waypoint_cost_gradient(trajectory, ws.tensors(torch.float64), weights, cache=cache)
-

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import torch
 
+from coactive_torch.memo import tensor_key
 from coactive_torch.world.robot import GRIPPER, N_DOF
 
 
@@ -104,7 +105,7 @@ class Trajectory:
     def content_key(self) -> tuple:
         """A hashable key equal for trajectories with the same stops and bit-identical ``q``
         (memos of functions of the trajectory alone)."""
-        return (self.keyframes, str(self.q.dtype), tuple(self.q.shape), self.q.detach().cpu().numpy().tobytes())
+        return (self.keyframes, tensor_key(self.q))
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Trajectory):

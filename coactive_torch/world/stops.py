@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from coactive_torch.memo import OwnedMemo
+from coactive_torch.memo import OwnedMemo, tensor_key
 from coactive_torch.world.robot import ARM, CARRY_ARM, GRIPPER, STOW_ARM, RobotModel
 
 GRIPPER_CLOSED_BELOW = 0.02
@@ -118,11 +118,10 @@ regret read the stops of the same trajectories (and of edits that keep them) man
 
 def _stop_grippers(q_stops: torch.Tensor, robot: RobotModel) -> np.ndarray:
     """(K, 3) read-only gripper positions (FK) of ``q_stops: (K, 9)``, remembered by content."""
-    key = (id(robot), str(q_stops.dtype), tuple(q_stops.shape), q_stops.numpy().tobytes())
+    key = (id(robot), tensor_key(q_stops))
     found, grip = _GRIPPERS.get(key, robot)
     if not found:
         grip = robot.fk(q_stops).gripper.double().numpy()
         grip.flags.writeable = False  # shared by every caller with the same stops
         _GRIPPERS.put(key, robot, grip)
     return grip
-
