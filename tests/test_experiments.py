@@ -28,8 +28,9 @@ def test_mean_ci_matches_a_hand_computed_t_interval():
 def test_sweep_command_is_a_hydra_multirun_on_joblib(tmp_path):
     cmd = sweep_command(variants=["coactive", "boolean"], seeds=[0, 1], out=tmp_path, jobs=2)
     assert cmd[1:4] == ["-m", "coactive_torch.train", "--multirun"]
-    assert "+exp=coactive,boolean" in cmd and "seed=0,1" in cmd
+    assert "+exp=boolean,coactive" in cmd and "seed=0,1" in cmd  # the longer runs first
     assert "hydra/launcher=joblib" in cmd and "hydra.launcher.n_jobs=2" in cmd
+    assert f"planner.pool_store={tmp_path.resolve() / 'pool_store'}" in cmd  # the workers share pools
     assert "hydra/launcher=slurm" in sweep_command(variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, launcher="slurm")
     # No correction pictures in a study unless asked for, and never the override twice.
     assert "train.image_every=0" in cmd
@@ -60,6 +61,10 @@ def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
             v = float(r[k])
             assert lo <= v <= hi, (r["variant"], k, v)
         assert int(r["corrections"]) >= 0
+    # The runs shared one pool store, emptied once the study was done (it is not a result).
+    for run in (out / "runs").glob("*_seed*"):
+        assert f"pool_store: {(out / 'pool_store').resolve()}" in (run / ".hydra" / "config.yaml").read_text()
+    assert not (out / "pool_store").exists()
     md = (out / "RESULTS.md").read_text()
     for heading in ("Table 1 analogue", "Ablations", "Noise robustness", "Attribution", "Quality bars"):
         assert heading in md
@@ -116,3 +121,11 @@ def test_missing_study_facts_render_as_not_recorded(tmp_path):
     assert minutes(float("nan")) == "n/a (not recorded)" and minutes(90.0) == "1.5 min"
     assert rel_to(tmp_path / "a" / "b.png", tmp_path) == "a/b.png"
     assert rel_to("/elsewhere/b.png", tmp_path) == "/elsewhere/b.png"
+
+
+def test_sweep_starts_the_long_runs_first():
+    assert set(V.TYPICAL_S) == set(V.ALL)
+    order = V.sweep_order(V.ALL)
+    assert sorted(order) == sorted(V.ALL)
+    assert [V.TYPICAL_S[v] for v in order] == sorted(V.TYPICAL_S.values(), reverse=True)
+    assert V.sweep_order(["expert", "my_new_variant", "boolean"]) == ["my_new_variant", "boolean", "expert"]

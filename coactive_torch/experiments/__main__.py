@@ -16,6 +16,7 @@ import datetime as dt
 import json
 import platform
 import shlex
+import shutil
 import subprocess
 import sys
 import time
@@ -25,7 +26,7 @@ from coactive_torch.experiments import variants as V
 from coactive_torch.experiments.aggregate import load_runs, write_csv
 from coactive_torch.experiments.plots import learning_curve
 from coactive_torch.experiments.report import update_readme, write_results
-from coactive_torch.experiments.sweep import LAUNCHERS, run_sweep, sweep_command
+from coactive_torch.experiments.sweep import LAUNCHERS, POOL_STORE, run_sweep, sweep_command
 from coactive_torch.world.paths import REPO_ROOT
 
 TINY = ["train.passes=1", "train.train_limit=2", "train.test_limit=2", "train.eval_every=1",
@@ -121,9 +122,12 @@ def main(argv: list[str] | None = None) -> int:
     shown = "python -m coactive_torch.experiments " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
     print(f"sweep: {' '.join(shlex.quote(c) for c in cmd)}", file=sys.stderr)
     commit = _commit()  # the code the runs use, before anything is edited during the sweep
+    # The measured wall time is a study from scratch: no pools from an earlier study.
+    shutil.rmtree(out / POOL_STORE, ignore_errors=True)
     t0 = time.perf_counter()
     code = run_sweep(cmd, out / "sweep.log")
     wall = time.perf_counter() - t0
+    shutil.rmtree(out / POOL_STORE, ignore_errors=True)
     if code != 0:
         print(f"error: the sweep failed (exit {code}); see {out / 'sweep.log'}", file=sys.stderr)
         return code

@@ -7,7 +7,11 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from coactive_torch.experiments.variants import sweep_order
+
 LAUNCHERS = ("joblib", "submitit_local", "slurm", "basic")
+POOL_STORE = "pool_store"
+"""The study folder's shared candidate-pool directory (emptied before and after a study)."""
 
 
 def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, jobs: int, launcher: str = "joblib",
@@ -17,7 +21,8 @@ def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, j
     Args:
         variants: Experiment names (``conf/exp/NAME.yaml``).
         seeds: Seeds per variant.
-        out: Study folder: runs go to ``out/runs/NAME_seedN``, checkpoints to ``out/checkpoints``.
+        out: Study folder: runs go to ``out/runs/NAME_seedN``, checkpoints to ``out/checkpoints``;
+            the runs share candidate pools through ``out/pool_store`` (see ``planning.pool_store``).
         jobs: Parallel jobs (joblib) .
         launcher: ``joblib`` (local, parallel), ``submitit_local`` (local processes through
             submitit), ``slurm`` (``conf/hydra/launcher/slurm.yaml``) or ``basic`` (sequential).
@@ -28,12 +33,15 @@ def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, j
     out = Path(out).resolve()
     cmd = [
         sys.executable, "-m", "coactive_torch.train", "--multirun",
-        f"+exp={','.join(variants)}",
+        f"+exp={','.join(sweep_order(variants))}",
         f"seed={','.join(str(s) for s in seeds)}",
         f"hydra.sweep.dir={out / 'runs'}",
         "hydra.sweep.subdir=${name}_seed${seed}",
         f"checkpoint_dir={out / 'checkpoints'}/${{name}}/seed${{seed}}",
         "train.progress=false",
+        # Pools are a function of (code, scene, seed, key): a pool one worker generated is read,
+        # not generated again, by every other run of the study (results are unchanged).
+        f"planner.pool_store={out / POOL_STORE}",
     ]
     # The study reads metrics, not pictures: no TensorBoard images of corrections (~0.25 s
     # each to render) unless an override asks for them.

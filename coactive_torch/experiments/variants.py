@@ -12,6 +12,22 @@ CURVES = ("coactive", "boolean", "random", "expert")
 ALL = ("baseline", "boolean", "random", "expert", "coactive", "ablation_nolang", "ablation_noplan",
        "noise10", "noise15", "heuristic_only", "learned_only")
 
+TYPICAL_S = {
+    "boolean": 27, "random": 23, "noise10": 20, "noise15": 20, "coactive": 18, "learned_only": 16,
+    "heuristic_only": 15, "ablation_nolang": 15, "ablation_noplan": 14, "baseline": 13, "expert": 11,
+}
+"""Seconds one run of each variant took in the last study (2 cores); the sweep starts the long ones first."""
+
+
+def sweep_order(variants: tuple[str, ...] | list[str]) -> list[str]:
+    """``variants`` longest first (unknown ones first of all), so no long run is left for the end.
+
+    With parallel workers the study ends when its last run does; starting with the long runs
+    leaves short ones to fill the workers' tails (longest-processing-time-first scheduling).
+    """
+    return sorted(variants, key=lambda v: -TYPICAL_S.get(v, float("inf")))
+
+
 LABELS = {
     "baseline": "Baseline (no feedback)",
     "boolean": "Boolean feedback",

@@ -30,6 +30,7 @@ from coactive_torch.learning.oracle import Oracle
 from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.cost import PlanCost, weights_to_tensor
 from coactive_torch.planning.planner import TrajectoryPlanner
+from coactive_torch.planning.pool_store import PoolStore
 from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.robot import RobotModel
 
@@ -37,12 +38,12 @@ from coactive_torch.world.robot import RobotModel
 def make_planner(*, k: int = 5, candidates: int = 8, arm_candidates: int = 5,
                  base_planners: Sequence[str] = ("RRTConnect", "BITstar"),
                  arm_planners: Sequence[str] = ("RRTConnect", "BITstar"), seed: int = 0,
-                 initial_weights: Mapping[str, float] | None = None) -> TrajectoryPlanner:
-    """A :class:`TrajectoryPlanner` from plain config values."""
+                 initial_weights: Mapping[str, float] | None = None, pool_store: str | None = None) -> TrajectoryPlanner:
+    """A :class:`TrajectoryPlanner` from plain config values (``pool_store``: a directory, or ``None``)."""
     cost = PlanCost.from_dict(dict(initial_weights)) if initial_weights else PlanCost()
     config = PlannerConfig(k=int(k), candidates=int(candidates), arm_candidates=int(arm_candidates),
                            base_planners=tuple(base_planners), arm_planners=tuple(arm_planners), seed=int(seed))
-    return TrajectoryPlanner(cost, config=config)
+    return TrajectoryPlanner(cost, config=config, pool_store=PoolStore(pool_store) if pool_store else None)
 
 
 def make_user(feedback_cfg: Mapping[str, Any]) -> SimulatedUser:

@@ -35,6 +35,7 @@ from coactive_torch.planning.features import (
     trajectory_segment_features,
 )
 from coactive_torch.planning.goals import SegmentGoal, resolve_goal
+from coactive_torch.planning.pool_store import PoolStore
 from coactive_torch.planning.refine import refine_segment
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
@@ -147,12 +148,15 @@ class TrajectoryPlanner(nn.Module):
     Args:
         cost: The cost module (default: the engineering default of :class:`PlanCost`).
         config: Candidate generation settings.
+        pool_store: Where pools are shared with other processes (see :mod:`.pool_store`); ``None``: memory only.
     """
 
-    def __init__(self, cost: PlanCost | None = None, *, config: PlannerConfig | None = None) -> None:
+    def __init__(self, cost: PlanCost | None = None, *, config: PlannerConfig | None = None,
+                 pool_store: PoolStore | None = None) -> None:
         super().__init__()
         self.cost = cost if cost is not None else PlanCost()
         self.config = config or PlannerConfig()
+        self.pool_store = pool_store
 
     feature_names = FEATURE_NAMES
 
@@ -161,7 +165,10 @@ class TrajectoryPlanner(nn.Module):
         self, ws: PlanningWorkspace, action: Action, state: SymbolicState, start: np.ndarray,
         next_action: Action | None, prev_exempt: frozenset[str],
     ) -> CandidateSet:
-        """Candidate set (with features) of one action; cached per (action, start, symbolic state)."""
+        """Candidate set (with features) of one action; cached per (action, start, symbolic state).
+
+        A memory miss reads :attr:`pool_store` (if set) before generating, and stores what it generates.
+        """
         cfg = self.config
         key = (
             cfg.generation_key(), str(action), str(next_action) if action.name == "NAVIGATE" else None,
@@ -170,11 +177,16 @@ class TrajectoryPlanner(nn.Module):
         hit = ws.cache_get(key)
         if hit is not None:
             return hit
-        goal = resolve_goal(ws, action, state, start, next_action=next_action)
-        cs = generate_candidates(ws, goal, start, prev_exempt=prev_exempt, cfg=cfg)
-        with torch.no_grad():
-            focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=cs.q.dtype)
-            cs.features = segment_features(cs.q, ws.tensors(cs.q.dtype), focus=focus)
+        store = self.pool_store
+        cs = store.get(ws.scene, key) if store is not None else None
+        if cs is None:
+            goal = resolve_goal(ws, action, state, start, next_action=next_action)
+            cs = generate_candidates(ws, goal, start, prev_exempt=prev_exempt, cfg=cfg)
+            with torch.no_grad():
+                focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=cs.q.dtype)
+                cs.features = segment_features(cs.q, ws.tensors(cs.q.dtype), focus=focus)
+            if store is not None:
+                store.put(ws.scene, key, cs)
         ws.cache_put(key, cs)
         return cs
 

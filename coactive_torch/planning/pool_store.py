@@ -1,0 +1,204 @@
+"""Candidate pools on disk, shared by every process that plans in the same scenes.
+
+A candidate pool (:class:`~.candidates.CandidateSet`) is a pure function of its cache key
+(generation settings including the planner seed, action, rounded start, symbolic state,
+exemptions), the scene and the planning code: every OMPL seed is derived from that key
+(``ompl_common.stable_seed``), never from a process's history. So a pool one process
+generated can be read by another instead of being generated again. A sweep's parallel
+workers each plan every seed's default-θ pools (≈ 17 s of CPU per seed and worker in the
+study); with a shared store each is generated once.
+
+Files are named by a SHA-256 of (format, planning-code digest, scene digest, key), so a
+change to the planning or world code, the robot model or a scene never reads an old pool.
+Each file also holds its canonical key, compared on load. Writes go to a temporary file
+renamed into place (two workers writing the same pool write the same bytes; a reader
+never sees half a file). An unreadable or mismatching file is a miss, regenerated and
+replaced. The format is a ``torch.save`` of tensors and plain values, loaded with
+``weights_only=True`` (no pickled objects).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import logging
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from coactive_torch.planning.candidates import CandidateInfo, CandidateSet
+from coactive_torch.planning.goals import GoalOption, SegmentGoal
+from coactive_torch.world.domain import Action
+
+STORE_FORMAT = 1
+"""Bumped when the file layout changes."""
+_PACKAGE = Path(__file__).resolve().parents[1]
+_CODE_PARTS = ("planning", "world")
+"""Packages whose code (and assets, e.g. the robot's URDF) candidate generation depends on."""
+
+log = logging.getLogger(__name__)
+
+
+def canonical(value: Any) -> Any:
+    """``value`` as JSON-ready data that is equal across processes (sets sorted, floats exact).
+
+    Raises:
+        TypeError: for a type a cache key should not contain.
+    """
+    if isinstance(value, (frozenset, set)):
+        # Sorted by their JSON text: str hashing (set order) differs between processes.
+        return {"set": sorted((canonical(v) for v in value), key=lambda v: json.dumps(v, sort_keys=True))}
+    if isinstance(value, (tuple, list)):
+        return [canonical(v) for v in value]
+    if isinstance(value, dict):
+        return {"dict": sorted(([canonical(k), canonical(v)] for k, v in value.items()),
+                               key=lambda kv: json.dumps(kv, sort_keys=True))}
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return {"f": float(value).hex()}
+    if value is None or isinstance(value, str):
+        return value
+    if isinstance(value, Action):
+        return str(value)
+    if isinstance(value, np.ndarray):
+        return {"a": [str(value.dtype), list(value.shape), [float(v).hex() for v in value.ravel()]]}
+    raise TypeError(f"cannot put a {type(value).__name__} into a pool-store key: {value!r}")
+
+
+_CODE_DIGEST: str | None = None
+
+
+def code_digest() -> str:
+    """SHA-256 of the planning and world packages' files (code and assets), computed once."""
+    global _CODE_DIGEST
+    if _CODE_DIGEST is None:
+        h = hashlib.sha256()
+        for part in _CODE_PARTS:
+            for f in sorted((_PACKAGE / part).rglob("*")):
+                if f.is_file() and "__pycache__" not in f.parts:
+                    h.update(str(f.relative_to(_PACKAGE)).encode())
+                    h.update(f.read_bytes())
+        _CODE_DIGEST = h.hexdigest()
+    return _CODE_DIGEST
+
+
+def scene_digest(scene) -> str:
+    """SHA-256 of a scene's content (everything but the file it came from)."""
+    data = dataclasses.asdict(scene)
+    data.pop("source", None)
+    return hashlib.sha256(json.dumps(canonical(data), sort_keys=True).encode()).hexdigest()
+
+
+def _array(a: np.ndarray) -> torch.Tensor:
+    return torch.from_numpy(np.array(a, copy=True))
+
+
+def _encode_goal(goal: SegmentGoal) -> dict:
+    return {
+        "action": [goal.action.name, list(goal.action.args)], "stay": bool(goal.stay),
+        "options": [{"base": _array(o.base), "face": o.face, "arms": [_array(a) for a in o.arms], "reached": bool(o.reached)}
+                    for o in goal.options],
+        "focus": None if goal.focus is None else _array(goal.focus), "target_point": _array(goal.target_point),
+        "exempt": sorted(goal.exempt), "holding": bool(goal.holding), "held": goal.held,
+        "grip_travel": float(goal.grip_travel), "grip_final": float(goal.grip_final), "pour": bool(goal.pour),
+        "fallback": bool(goal.fallback), "reason": goal.reason,
+    }
+
+
+def _decode_goal(d: dict) -> SegmentGoal:
+    options = tuple(GoalOption(o["base"].numpy(), o["face"], tuple(a.numpy() for a in o["arms"]), o["reached"])
+                    for o in d["options"])
+    return SegmentGoal(
+        action=Action(d["action"][0], tuple(d["action"][1])), stay=d["stay"], options=options,
+        focus=None if d["focus"] is None else d["focus"].numpy(), target_point=d["target_point"].numpy(),
+        exempt=frozenset(d["exempt"]), holding=d["holding"], held=d["held"], grip_travel=d["grip_travel"],
+        grip_final=d["grip_final"], pour=d["pour"], fallback=d["fallback"], reason=d["reason"],
+    )
+
+
+class PoolStore:
+    """A directory of candidate pools (see module doc).
+
+    Args:
+        root: The directory (created on first write).
+    """
+
+    def __init__(self, root: str | os.PathLike) -> None:
+        self.root = Path(root).expanduser()
+        self.hits = 0
+        self.misses = 0
+        self._scenes: dict[int, tuple[object, str]] = {}
+        self._write_failed = False
+
+    def __repr__(self) -> str:
+        return f"PoolStore({str(self.root)!r})"
+
+    def _scene_digest(self, scene) -> str:
+        cached = self._scenes.get(id(scene))
+        if cached is None or cached[0] is not scene:  # the id of a collected scene can be reused
+            cached = (scene, scene_digest(scene))
+            self._scenes[id(scene)] = cached
+        return cached[1]
+
+    def _locate(self, scene, key: tuple) -> tuple[Path, str]:
+        text = json.dumps(canonical(key), sort_keys=True)
+        name = hashlib.sha256(
+            f"{STORE_FORMAT}\n{code_digest()}\n{self._scene_digest(scene)}\n{text}".encode()).hexdigest()
+        return self.root / scene.id / name[:2] / f"{name}.pt", text
+
+    def get(self, scene, key: tuple) -> CandidateSet | None:
+        """The stored pool of ``key`` in ``scene``, or ``None`` (absent or unreadable)."""
+        path, text = self._locate(scene, key)
+        try:
+            d = torch.load(path, weights_only=True)
+        except FileNotFoundError:
+            self.misses += 1
+            return None
+        except Exception as exc:  # noqa: BLE001 - any unreadable file is a miss, regenerated
+            log.warning("pool store: ignoring unreadable %s (%s: %s)", path, type(exc).__name__, exc)
+            self.misses += 1
+            return None
+        if not isinstance(d, dict) or d.get("format") != STORE_FORMAT or d.get("key") != text:
+            log.warning("pool store: ignoring %s (written for another key or format)", path)
+            self.misses += 1
+            return None
+        self.hits += 1
+        info = tuple(CandidateInfo(*row) for row in d["info"])
+        return CandidateSet(_decode_goal(d["goal"]), d["q"], info, d["reached"], d["generation_ms"],
+                            features=d["features"])
+
+    def put(self, scene, key: tuple, pool: CandidateSet) -> None:
+        """Store ``pool`` under ``key`` (atomically); a failing write disables writing, with a warning."""
+        if self._write_failed:
+            return
+        path, text = self._locate(scene, key)
+        record = {
+            "format": STORE_FORMAT, "key": text, "goal": _encode_goal(pool.goal), "q": pool.q, "reached": pool.reached,
+            "features": pool.features, "generation_ms": float(pool.generation_ms),
+            "info": [[int(i.option), i.face, i.base_planner, i.arm_planner, int(i.seed), bool(i.reached), i.note]
+                     for i in pool.info],
+        }
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".pt")
+            try:
+                with os.fdopen(fd, "wb") as f:
+                    torch.save(record, f)
+                os.replace(tmp, path)
+            except BaseException:
+                Path(tmp).unlink(missing_ok=True)
+                raise
+        except OSError as exc:
+            self._write_failed = True
+            log.warning("pool store: cannot write under %s (%s); planning goes on without storing pools", self.root, exc)
+
+
+__all__ = ["PoolStore", "STORE_FORMAT", "canonical", "code_digest", "scene_digest"]
