@@ -101,9 +101,11 @@ def _hydra_main(cfg: DictConfig) -> None:
     hc = HydraConfig.get()
     run_dir = hc.runtime.output_dir
     try:
-        # In a multirun, jobs sharing a worker process share the dataset and its planning caches.
-        with tuned_collector():
-            result = run_training(cfg, run_dir, share_data=hc.mode.name == "MULTIRUN")
+        # In a multirun, jobs sharing a worker process share the dataset and its planning caches
+        # (and leave them frozen for the next job: see tuned_collector).
+        multirun = hc.mode.name == "MULTIRUN"
+        with tuned_collector(stay_frozen=multirun):
+            result = run_training(cfg, run_dir, share_data=multirun)
     except (DataError, CheckpointError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         sys.exit(2)

@@ -26,3 +26,35 @@ def test_collector_is_restored_when_the_block_raises():
     except RuntimeError:
         pass
     assert gc.get_threshold() == before and gc.get_freeze_count() == 0
+
+
+class _Node:
+    def __init__(self) -> None:
+        self.me = self  # a reference cycle: only the cyclic collector frees it
+
+
+def test_stay_frozen_keeps_objects_frozen_and_frees_their_cycles_at_the_next_full_collection(monkeypatch):
+    import weakref
+
+    import coactive_torch.collector as collector
+
+    monkeypatch.setattr(collector, "_entries", 0)
+    before = gc.get_threshold()
+    try:
+        node = _Node()
+        alive = weakref.ref(node)
+        with tuned_collector(stay_frozen=True, full_every=3):  # entry 1: full collection, then freeze
+            del node  # the cycle was alive (frozen) at the start: not collected now
+        assert gc.get_threshold() == before and gc.get_freeze_count() > 0
+        gc.collect()
+        assert alive() is not None
+        with tuned_collector(stay_frozen=True, full_every=3):  # entry 2: only the unfrozen part
+            pass
+        assert alive() is not None
+        with tuned_collector(stay_frozen=True, full_every=3):  # entry 3: still not a full one
+            pass
+        assert alive() is not None
+        with tuned_collector(stay_frozen=True, full_every=3):  # entry 4: unfreezes first
+            assert alive() is None
+    finally:
+        gc.unfreeze()

@@ -12,10 +12,37 @@ import numpy as np
 from coactive_torch.data.dataset import Dataset
 from coactive_torch.data.instructions import LabeledInstruction
 from coactive_torch.learning.oracle import Oracle
+from coactive_torch.memo import OwnedMemo, tensor_key
 from coactive_torch.metrics.sequence import edit_distance, ied
 from coactive_torch.metrics.spatial import end_distance, end_success
 
 METRIC_KEYS = ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
+EVAL_MEMO_SIZE = 512
+"""Evaluations remembered per process."""
+
+_EVALUATIONS = OwnedMemo(EVAL_MEMO_SIZE)
+"""Metrics by everything an evaluation reads (see ``_memo_key``), per dataset: in a sweep worker
+every run's step-0 evaluation of a seed is the same, and so is every evaluation of a run
+whose modules do not change (the baseline)."""
+
+
+def _memo_key(learner, instructions: Sequence[LabeledInstruction], oracle: Oracle) -> tuple | None:
+    """Key of an evaluation's result, or ``None`` if a module has no content digest (not memoised)."""
+    content = getattr(learner.grounder, "content_key", None)
+    planner = learner.planner
+    if content is None or not hasattr(planner, "config"):
+        return None
+    return (
+        type(learner), type(learner.grounder), content(), learner.k,
+        type(planner), planner.config, tuple((n, tensor_key(t)) for n, t in planner.state_dict().items()),
+        type(learner.robot), learner.robot.dtype, type(oracle.robot), oracle.robot.dtype, tensor_key(oracle.theta_star),
+        tuple(id(ins) for ins in instructions),  # the dataset (the entry's owner) holds them
+    )
+
+
+def clear_memo() -> None:
+    """Forget remembered evaluations (benchmarks time the evaluation, not the memo)."""
+    _EVALUATIONS.clear()
 
 
 def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstruction], oracle: Oracle) -> dict[str, float]:
@@ -23,7 +50,21 @@ def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstructio
 
     nDCG is measured on the planner's candidates (every one it generated) for the *gold*
     sequence, so it scores the planner's ranking alone, independent of grounding errors.
+    The result is remembered by the content of θ_lang, θ_plan, θ*, the settings and the
+    instructions, so an evaluation of unchanged modules is computed once per process.
     """
+    key = _memo_key(learner, instructions, oracle)
+    if key is not None:
+        found, metrics = _EVALUATIONS.get(key, dataset)
+        if found:
+            return dict(metrics)
+    metrics = _evaluate(learner, dataset, instructions, oracle)
+    if key is not None:
+        _EVALUATIONS.put(key, dataset, dict(metrics))
+    return metrics
+
+
+def _evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstruction], oracle: Oracle) -> dict[str, float]:
     ieds, raws, ends, succ = [], [], [], []
     nd1, nd3 = [], []
     for ins in instructions:
