@@ -1,12 +1,19 @@
 """Candidate pools on disk, shared by every process that plans in the same scenes.
 
-A candidate pool (:class:`~.candidates.CandidateSet`) is a pure function of its cache key
-(generation settings including the planner seed, action, rounded start, symbolic state,
-exemptions), the scene and the planning code: every OMPL seed is derived from that key
-(``ompl_common.stable_seed``), never from a process's history. So a pool one process
-generated can be read by another instead of being generated again. A sweep's parallel
-workers each plan every seed's default-θ pools (≈ 17 s of CPU per seed and worker in the
-study); with a shared store each is generated once.
+A candidate pool (:class:`~.candidates.CandidateSet`) is a function of its cache key
+(generation settings including the planner seed, action, start rounded to 1 mm / 1 mrad,
+symbolic state, exemptions), the scene and the planning code: every OMPL seed is derived
+from that key (``ompl_common.stable_seed``), never from a process's history. So a pool one
+process generated can be read by another instead of being generated again. A sweep's
+parallel workers each plan every seed's default-θ pools (≈ 17 s of CPU per seed and worker
+in the study); with a shared store each is generated once.
+
+One caveat, as for the in-memory cache: a pool is generated from its first requester's
+exact start, and the key rounds it. Requesters that share a key differ in practice only by
+the float32 and float64 renderings of the same stop (~1e-7), so runs with different
+histories (which run in a worker came first) differ in regret by at most 6e-9 over the
+study's 55 runs, with every reported metric identical. Generating from the rounded start
+removes the caveat (checked) but changes every run's trajectory slightly.
 
 Files are named by a SHA-256 of (format, planning-code digest, scene digest, key), so a
 change to the planning or world code, the robot model or a scene never reads an old pool.
