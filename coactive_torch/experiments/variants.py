@@ -13,10 +13,11 @@ ALL = ("baseline", "boolean", "random", "expert", "coactive", "ablation_nolang",
        "noise10", "noise15", "heuristic_only", "learned_only")
 
 TYPICAL_S = {
-    "boolean": 27, "random": 23, "noise10": 20, "noise15": 20, "coactive": 18, "learned_only": 16,
-    "heuristic_only": 15, "ablation_nolang": 15, "ablation_noplan": 14, "baseline": 13, "expert": 11,
+    "boolean": 46, "random": 26, "noise10": 21, "noise15": 21, "coactive": 18, "learned_only": 17,
+    "heuristic_only": 16, "ablation_noplan": 16, "ablation_nolang": 15, "expert": 12, "baseline": 2,
 }
-"""Seconds one run of each variant took in the last study (2 cores); the sweep starts the long ones first."""
+"""Mean seconds one run of each variant took in the study at ``8e84f7b`` (2 cores; a baseline run
+replays remembered pools, groundings and evaluations); the sweep starts the long ones first."""
 
 
 def sweep_order(variants: tuple[str, ...] | list[str]) -> list[str]:

@@ -11,8 +11,8 @@ in the study); with a shared store each is generated once.
 One caveat, as for the in-memory cache: a pool is generated from its first requester's
 exact start, and the key rounds it. Requesters that share a key differ in practice only by
 the float32 and float64 renderings of the same stop (~1e-7), so runs with different
-histories (which run in a worker came first) differ in regret by at most 6e-9 over the
-study's 55 runs, with every reported metric identical. Generating from the rounded start
+histories (which run in a worker came first) differ by at most 6e-9 in regret and 7e-12 in
+nDCG@3 over the study's 55 runs; every other metric is identical. Generating from the rounded start
 removes the caveat (checked) but changes every run's trajectory slightly.
 
 Files are named by a SHA-256 of (format, planning-code digest, scene digest, key), so a
