@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import pytest
 import torch
 from hydra import compose, initialize_config_dir
@@ -57,3 +59,12 @@ def test_a_changed_module_is_evaluated_again_and_equals_a_fresh_evaluation(make_
     assert evaluation.evaluate(run.learner, dataset, test, run.oracle) == after
     assert len(calls) == 3 * len(test)
     assert set(after) == set(before)
+
+
+def test_instructions_that_the_dataset_does_not_hold_are_never_confused(make_run, dataset):
+    run, calls = make_run()
+    for i in range(6):
+        copies = [copy.copy(ins) for ins in dataset.test[:1]]  # new objects each time, freed after
+        evaluation.evaluate(run.learner, dataset, copies, run.oracle)
+        assert len(calls) == i + 1
+        del copies

@@ -15,7 +15,7 @@ import torch
 
 import coactive_torch.planning.planner as planner_module
 from coactive_torch.planning import PlannerConfig, TrajectoryPlanner, workspace_for
-from coactive_torch.planning.pool_store import PoolStore, canonical, scene_digest
+from coactive_torch.planning.pool_store import STORE_FORMAT, PoolStore, canonical, scene_digest
 from coactive_torch.world.domain import parse_action
 
 SEQ = ["NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(side_table_1)", "PLACE(mug_1,on,side_table_1)"]
@@ -92,6 +92,8 @@ def test_store_keys_separate_seeds_and_scenes(ctx, fresh_ws, tmp_path, living_ro
     moved = dataclasses.replace(living_room.objects[0], center=(9.0, 9.0, 0.0))
     other = dataclasses.replace(living_room, objects=(moved, *living_room.objects[1:]))
     assert scene_digest(other) != scene_digest(living_room)
+    key = next(iter(fresh_ws.candidates))
+    assert store._locate(other, key)[0] != store._locate(living_room, key)[0]
     assert scene_digest(dataclasses.replace(living_room, source="elsewhere.yaml")) == scene_digest(living_room)
 
 
@@ -107,7 +109,7 @@ def test_unreadable_or_foreign_files_are_misses_and_get_replaced(ctx, fresh_ws, 
     assert store.misses == 2 and store.hits == 0
     _assert_same_pool(first.segments[0].pool, again.segments[0].pool)
     record = torch.load(path, weights_only=True)  # the regenerated pool replaced the bad file
-    assert record["format"] == 1 and torch.equal(record["q"], first.segments[0].pool.q)
+    assert record["format"] == STORE_FORMAT and torch.equal(record["q"], first.segments[0].pool.q)
     # A file holding another key's pool (a hash collision, or a copied file) is not used.
     record["key"] = record["key"] + " "
     torch.save(record, path)
@@ -153,3 +155,44 @@ def test_file_names_are_equal_across_processes_with_different_string_hashing(ctx
                              env={**os.environ, "PYTHONHASHSEED": hash_seed})
         names.add(out.stdout.strip().splitlines()[-1])
     assert len(names) == 1
+
+
+def test_a_failing_write_disables_writing_and_planning_goes_on(ctx, fresh_ws, tmp_path, caplog, monkeypatch):
+    def disk_full(*a, **k):  # what torch.save raises when the disk fills mid-file
+        raise RuntimeError("[enforce fail at inline_container.cc] unexpected pos")
+
+    monkeypatch.setattr(torch, "save", disk_full)
+    store = PoolStore(tmp_path / "pools")
+    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.pool_store"):
+        result = _planner(store).plan(_seq(), ctx)
+    assert len(result.segments) == len(SEQ) and caplog.text.count("cannot write") == 1
+    assert not [f for f in (tmp_path / "pools").rglob("*") if f.is_file()]  # no temporary file left behind
+
+
+PLAN_IN_A_NEW_PROCESS = """
+import hashlib, sys
+import coactive_torch.planning.planner as P
+from coactive_torch.planning import PlannerConfig, TrajectoryPlanner
+from coactive_torch.planning.pool_store import PoolStore
+from coactive_torch.world.categories import load_vocabulary
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.domain import parse_action
+from coactive_torch.world.paths import SCENES_DIR
+from coactive_torch.world.scene_io import load_scenes
+ctx = SceneContext(load_scenes(SCENES_DIR, load_vocabulary())["living_room_01"])
+store = PoolStore(sys.argv[1])
+plan = TrajectoryPlanner(config=PlannerConfig(seed=0), pool_store=store).plan([parse_action(a) for a in sys.argv[2:]], ctx)
+print(store.hits, store.misses, hashlib.sha256(plan.trajectory.q.numpy().tobytes()).hexdigest())
+"""
+
+
+def test_a_second_process_reads_every_pool_the_first_wrote(tmp_path):
+    # Two segments: with a NAVIGATE after the PICK, the PICK's tuck check in a process that
+    # generated nothing yet finds its first stop "in collision" where the generating process
+    # found it free (a known, open state dependence of the arm checker; see results/notes.md).
+    seq = SEQ[:2]
+    run = lambda: subprocess.run([sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],  # noqa: E731
+                                 capture_output=True, text=True, check=True).stdout.strip().splitlines()[-1].split()
+    first, second = run(), run()
+    assert first[:2] == ["0", str(len(seq))] and second[:2] == [str(len(seq)), "0"]
+    assert first[2] == second[2]  # the same trajectory, bit for bit

@@ -36,7 +36,7 @@ def _memo_key(learner, instructions: Sequence[LabeledInstruction], oracle: Oracl
         type(learner), type(learner.grounder), content(), learner.k,
         type(planner), planner.config, tuple((n, tensor_key(t)) for n, t in planner.state_dict().items()),
         type(learner.robot), learner.robot.dtype, type(oracle.robot), oracle.robot.dtype, tensor_key(oracle.theta_star),
-        tuple(id(ins) for ins in instructions),  # the dataset (the entry's owner) holds them
+        tuple(id(ins) for ins in instructions),  # safe: the entry keeps the instructions alive
     )
 
 
@@ -54,13 +54,15 @@ def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstructio
     instructions, so an evaluation of unchanged modules is computed once per process.
     """
     key = _memo_key(learner, instructions, oracle)
+    instructions = tuple(instructions)
     if key is not None:
-        found, metrics = _EVALUATIONS.get(key, dataset)
-        if found:
-            return dict(metrics)
+        found, entry = _EVALUATIONS.get(key, dataset)
+        if found and all(a is b for a, b in zip(entry[0], instructions, strict=True)):
+            return dict(entry[1])
     metrics = _evaluate(learner, dataset, instructions, oracle)
     if key is not None:
-        _EVALUATIONS.put(key, dataset, dict(metrics))
+        # The entry holds the instruction objects, so the ids in its key cannot be reused.
+        _EVALUATIONS.put(key, dataset, (instructions, dict(metrics)))
     return metrics
 
 

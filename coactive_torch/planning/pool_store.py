@@ -15,12 +15,13 @@ histories (which run in a worker came first) differ by at most 6e-9 in regret an
 nDCG@3 over the study's 55 runs; every other metric is identical. Generating from the rounded start
 removes the caveat (checked) but changes every run's trajectory slightly.
 
-Files are named by a SHA-256 of (format, planning-code digest, scene digest, key), so a
-change to the planning or world code, the robot model or a scene never reads an old pool.
-Each file also holds its canonical key, compared on load. Writes go to a temporary file
-renamed into place (two workers writing the same pool write the same bytes; a reader
-never sees half a file). An unreadable or mismatching file is a miss, regenerated and
-replaced. The format is a ``torch.save`` of tensors and plain values, loaded with
+Files are named by a SHA-256 of (format, code digest, scene digest, key). The code digest
+covers every file of the package (code and assets, read when this module is imported) and
+the versions of torch, numpy, OMPL, pybullet and pytorch-kinematics, so a change to the
+code, the robot model, a library or a scene never reads an old pool. Each file also holds
+its canonical key, compared on load. Writes go to a temporary file renamed into place: a
+reader never sees half a file, and of two workers writing one pool the last one wins.
+An unreadable or mismatching file is a miss, regenerated and replaced. The format is a ``torch.save`` of tensors and plain values, loaded with
 ``weights_only=True`` (no pickled objects).
 """
 
@@ -28,6 +29,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import importlib.metadata
 import json
 import logging
 import os
@@ -45,8 +47,8 @@ from coactive_torch.world.domain import Action
 STORE_FORMAT = 1
 """Bumped when the file layout changes."""
 _PACKAGE = Path(__file__).resolve().parents[1]
-_CODE_PARTS = ("planning", "world")
-"""Packages whose code (and assets, e.g. the robot's URDF) candidate generation depends on."""
+_LIBRARIES = ("torch", "numpy", "ompl", "pybullet", "pytorch-kinematics")
+"""Distributions whose versions enter the code digest."""
 
 log = logging.getLogger(__name__)
 
@@ -70,7 +72,7 @@ def canonical(value: Any) -> Any:
     if isinstance(value, (int, np.integer)):
         return int(value)
     if isinstance(value, (float, np.floating)):
-        return {"f": float(value).hex()}
+        return {"f": (float(value) + 0.0).hex()}  # + 0.0: -0.0 and 0.0 are one dict key, so one file
     if value is None or isinstance(value, str):
         return value
     if isinstance(value, Action):
@@ -80,20 +82,30 @@ def canonical(value: Any) -> Any:
     raise TypeError(f"cannot put a {type(value).__name__} into a pool-store key: {value!r}")
 
 
-_CODE_DIGEST: str | None = None
+def _library_version(name: str) -> str:
+    try:
+        return importlib.metadata.version(name)
+    except importlib.metadata.PackageNotFoundError:
+        return "?"
+
+
+def _code_digest() -> str:
+    h = hashlib.sha256()
+    for f in sorted(_PACKAGE.rglob("*")):
+        if f.is_file() and "__pycache__" not in f.parts:
+            h.update(str(f.relative_to(_PACKAGE)).encode())
+            h.update(f.read_bytes())
+    for name in _LIBRARIES:
+        h.update(f"{name}=={_library_version(name)}".encode())
+    return h.hexdigest()
+
+
+_CODE_DIGEST = _code_digest()
+"""Read at import, so a worker files pools under the code it runs, even if files change later."""
 
 
 def code_digest() -> str:
-    """SHA-256 of the planning and world packages' files (code and assets), computed once."""
-    global _CODE_DIGEST
-    if _CODE_DIGEST is None:
-        h = hashlib.sha256()
-        for part in _CODE_PARTS:
-            for f in sorted((_PACKAGE / part).rglob("*")):
-                if f.is_file() and "__pycache__" not in f.parts:
-                    h.update(str(f.relative_to(_PACKAGE)).encode())
-                    h.update(f.read_bytes())
-        _CODE_DIGEST = h.hexdigest()
+    """SHA-256 of the package's files (code and assets) and the libraries' versions, as imported."""
     return _CODE_DIGEST
 
 
@@ -183,7 +195,10 @@ class PoolStore:
                             features=d["features"])
 
     def put(self, scene, key: tuple, pool: CandidateSet) -> None:
-        """Store ``pool`` under ``key`` (atomically); a failing write disables writing, with a warning."""
+        """Store ``pool`` under ``key`` (atomically); a failing write disables writing, with a warning.
+
+        ``torch.save`` reports a full disk as ``RuntimeError``, so any exception counts as a failed write.
+        """
         if self._write_failed:
             return
         path, text = self._locate(scene, key)
@@ -203,7 +218,7 @@ class PoolStore:
             except BaseException:
                 Path(tmp).unlink(missing_ok=True)
                 raise
-        except OSError as exc:
+        except Exception as exc:  # noqa: BLE001 - a cache write must never end a run
             self._write_failed = True
             log.warning("pool store: cannot write under %s (%s); planning goes on without storing pools", self.root, exc)
 
