@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Hashable
+from collections.abc import Callable, Hashable
 from typing import Any
 
 import torch
@@ -37,6 +37,14 @@ class OwnedMemo:
         if hit is not None and hit[0] is owner:
             return True, hit[1]
         return False, None
+
+    def get_or_compute(self, key: Hashable, owner: object, compute: Callable[[], Any]) -> Any:
+        """The value stored for ``key`` and ``owner``, else ``compute()`` (then stored)."""
+        found, value = self.get(key, owner)
+        if not found:
+            value = compute()
+            self.put(key, owner, value)
+        return value
 
     def put(self, key: Hashable, owner: object, value: Any) -> None:
         """Remember ``value`` for ``key`` and ``owner``."""

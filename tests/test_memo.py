@@ -12,6 +12,17 @@ def test_a_hit_needs_the_same_owner_and_none_is_a_value():
     assert memo.get("other", a) == (False, None)
 
 
+def test_get_or_compute_computes_once_per_key_and_owner():
+    memo = OwnedMemo(4)
+    a, b = object(), object()
+    calls = []
+    compute = lambda: calls.append(1) or len(calls)  # noqa: E731
+    assert memo.get_or_compute("k", a, compute) == 1
+    assert memo.get_or_compute("k", a, compute) == 1 and len(calls) == 1
+    assert memo.get_or_compute("k", b, compute) == 2  # another owner: computed (and now stored for b)
+    assert memo.get("k", b) == (True, 2)
+
+
 def test_memo_starts_afresh_when_full():
     memo = OwnedMemo(2)
     o = object()

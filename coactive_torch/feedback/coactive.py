@@ -250,11 +250,7 @@ class CoactiveUser(SimulatedUser):
         # The answer is a function of the hidden utility and the shown trajectory alone (no
         # randomness), and a learner often shows the same trajectory again on a later pass.
         key = (id(query.utility), query.shown.content_key())
-        found, answer = self._answers.get(key, query.utility)
-        if not found:
-            answer = self._respond(query)
-            self._answers.put(key, query.utility, answer)
-        return answer
+        return self._answers.get_or_compute(key, query.utility, lambda: self._respond(query))
 
     def _respond(self, query: Query) -> Feedback:
         edits = [e for e in self.candidate_edits(query) if e.gain > self.min_gain]

@@ -393,11 +393,7 @@ class LanguageGrounder(nn.Module):
         and training re-grounds the same instructions many times between updates.
         """
         key = (task.text, id(ctx.scene), k, self.content_key())
-        found, result = _GROUNDINGS.get(key, ctx.scene)
-        if not found:
-            result = self._ground(task, ctx, k=k)
-            _GROUNDINGS.put(key, ctx.scene, result)
-        return result
+        return _GROUNDINGS.get_or_compute(key, ctx.scene, lambda: self._ground(task, ctx, k=k))
 
     def content_key(self) -> bytes:
         """A digest of everything ``ground`` reads besides its arguments: θ_lang, the priors and

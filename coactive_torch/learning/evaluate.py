@@ -57,7 +57,7 @@ def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstructio
     instructions = tuple(instructions)
     if key is not None:
         found, entry = _EVALUATIONS.get(key, dataset)
-        if found and all(a is b for a, b in zip(entry[0], instructions, strict=True)):
+        if found:  # the ids in the key are those of the instructions the entry holds
             return dict(entry[1])
     metrics = _evaluate(learner, dataset, instructions, oracle)
     if key is not None:

@@ -49,14 +49,14 @@ def segment_hidden_utilities(features: torch.Tensor, candidates: torch.Tensor, s
     """U*_seg (K,) of candidate segments for gold ``step`` (remembered by content; do not modify)."""
     key = (tuple(step.goal), step.action.name, tensor_key(candidates), tensor_key(features),
            tensor_key(theta_star), id(robot))
-    found, u = _UTILITIES.get(key, robot)
-    if not found:
+
+    def compute() -> torch.Tensor:
         path = (features.double() * theta_star.double()).sum(-1)
         task = torch.tensor([match_cost(s, step.goal, step.action.name) for s in candidate_stops(candidates, robot)],
                             dtype=torch.float64)
-        u = -W_TASK * task - path
-        _UTILITIES.put(key, robot, u)
-    return u
+        return -W_TASK * task - path
+
+    return _UTILITIES.get_or_compute(key, robot, compute)
 
 
 @dataclass

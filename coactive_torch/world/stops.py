@@ -118,10 +118,9 @@ regret read the stops of the same trajectories (and of edits that keep them) man
 
 def _stop_grippers(q_stops: torch.Tensor, robot: RobotModel) -> np.ndarray:
     """(K, 3) read-only gripper positions (FK) of ``q_stops: (K, 9)``, remembered by content."""
-    key = (id(robot), tensor_key(q_stops))
-    found, grip = _GRIPPERS.get(key, robot)
-    if not found:
+    def compute() -> np.ndarray:
         grip = robot.fk(q_stops).gripper.double().numpy()
         grip.flags.writeable = False  # shared by every caller with the same stops
-        _GRIPPERS.put(key, robot, grip)
-    return grip
+        return grip
+
+    return _GRIPPERS.get_or_compute((id(robot), tensor_key(q_stops)), robot, compute)
