@@ -15,6 +15,10 @@ histories (which run in a worker came first) differ by at most 6e-9 in regret an
 nDCG@3 over the study's 55 runs; every other metric is identical. Generating from the rounded start
 removes the caveat (checked) but changes every run's trajectory slightly.
 
+A second caveat is an open bug (``tools/repro_arm_checker_state.py``): a process that reads
+pools before it has generated any can later choose another candidate. The arm checker
+misjudges a pose until pybullet has run a collision pass, and generation runs one.
+
 Files are named by a SHA-256 of (format, code digest, scene digest, key). The code digest
 covers every file of the package (code and assets, read when this module is imported) and
 the versions of torch, numpy, OMPL, pybullet and pytorch-kinematics, so a change to the
