@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import json
 import sys
+import time
 from pathlib import Path
 
 import hydra
@@ -46,6 +47,7 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_da
     from coactive_torch.learning.logger import TensorBoardLogger
     from coactive_torch.learning.loop import LoopConfig, Trainer
 
+    t0 = time.perf_counter()
     torch.set_num_threads(1)
     resolved = OmegaConf.to_container(cfg, resolve=True)
     run_dir = Path(run_dir)
@@ -89,6 +91,7 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_da
         "corrections": trainer.state.corrections,
         "regret": trainer.state.regret.average,
         "history": trainer.state.history,
+        "wall_s": time.perf_counter() - t0,  # how long the run took (not a result: never compared)
     })
     atomic_write_json(run_dir / "result.json", result)
     return result

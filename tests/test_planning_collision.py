@@ -100,6 +100,49 @@ def test_arm_validity_equals_in_collision(contexts):
         assert hits > 10  # the sample does exercise contacts
 
 
+def test_arm_verdicts_do_not_depend_on_what_moved_the_robot_before(scenes):
+    """A checker's verdicts equal those of the same checker in an untouched world, whatever moved
+    the pybullet robot between its queries: a ray cast that builds the grid (inside the first,
+    carrying, checker of a world that has no grid yet), another checker at another base, a
+    collision query elsewhere. The robot's pose is one shared piece of state (``pose_version``)."""
+    base, exempt = (3.72, 2.2, np.pi), frozenset({"mug_1"})
+    other_base = (2.9, 1.48, 1.43)
+    rng = np.random.default_rng(3)
+    lo, hi = np.array([-0.8, 0.0, -1.8, -1.8, -2.9]), np.array([0.8, 1.9, 1.8, 1.8, 2.9])
+    arms = [lo + rng.random(5) * (hi - lo) for _ in range(60)] + [np.asarray(CARRY_ARM)] * 2
+    verdicts = {}
+    for disturbed in (False, True):
+        ctx = SceneContext(scenes["living_room_01"])
+        try:
+            ws = workspace_for(ctx)
+            assert "grid" not in ws.__dict__  # the checker below builds it: ray casts move the robot
+            valid = make_arm_validity(ws, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
+            other = make_arm_validity(ws, other_base, gripper=GRIPPER_OPEN, exempt=frozenset(), carrying=False)
+            out = []
+            for i, arm in enumerate(arms):
+                if disturbed:
+                    [lambda: other(arm), lambda: ctx.physics.in_collision(np.zeros(9)),
+                     lambda: ctx.physics.ray_down(np.array([[1.0, 1.0]]))][i % 3]()
+                out.append(valid(arm))
+            verdicts[disturbed] = out
+        finally:
+            ctx.close()
+    assert verdicts[True] == verdicts[False]
+    assert 0 < sum(verdicts[False]) < len(arms)  # both verdicts occur
+
+
+def test_only_the_physics_world_moves_the_robot():
+    """Every robot move goes through ``PhysicsWorld.move_joints`` (which bumps ``pose_version``)."""
+    from pathlib import Path
+
+    import coactive_torch
+
+    root = Path(coactive_torch.__file__).parent
+    offenders = [str(p.relative_to(root)) for p in root.rglob("*.py")
+                 if p.name != "physics.py" and any(w in p.read_text() for w in ("resetJointState", "resetBasePosition"))]
+    assert offenders == []
+
+
 def test_exemptions_are_the_documented_ones(scenes):
     scene = scenes["living_room_01"]
     s0 = SymbolicState.initial(scene)

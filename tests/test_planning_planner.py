@@ -12,6 +12,7 @@ import pytest
 import torch
 
 import coactive_torch.planning.candidates as candidates_module
+from coactive_torch.memo import quantized
 from coactive_torch.planning import (
     FEATURE_NAMES,
     PlanCost,
@@ -119,6 +120,41 @@ def test_same_seed_same_plans(ctx):
     other = TrajectoryPlanner(config=PlannerConfig(seed=7))
     ws.clear_caches()
     assert _digest(other.plan(_seq(), ctx)) != a
+    ws.clear_caches()
+
+
+def test_a_cached_plan_does_not_depend_on_which_nearby_start_came_first(ctx):
+    """Candidate sets, arm motions, reach solves and carry verdicts are cached under starts rounded
+    to 10 µm / 10 µrad; a float32 and a float64 rendering of one start share those keys. Whichever
+    asks first, each gets what an empty cache gives it."""
+    planner = TrajectoryPlanner()
+    ws = workspace_for(ctx)
+    ws.clear_caches()
+    stop = planner.plan(_seq(SEQ[:1]), ctx).segments[0].best[-1].double().numpy()
+    arm_out = np.concatenate([np.asarray(ctx.scene.robot_start) + [0.0123456789, -0.0098765432, 0.0011111111],
+                              np.asarray(STOW_ARM) + [0.31234567, 0.0, 0.21234567, 0.0, 0.0], [GRIPPER_OPEN]])
+    cases = [(arm_out, SEQ[:2]), (stop + np.r_[1.23456789e-5, -2.3456789e-5, 1.2345678e-5, np.zeros(6)], SEQ[1:2])]
+    for start64, names in cases:
+        start32 = start64.astype(np.float32).astype(np.float64)
+        assert not np.array_equal(start32, start64) and np.array_equal(quantized(start32), quantized(start64))
+
+        def plan(start, names=names):
+            r = planner.plan(_seq(names), ctx, start=torch.as_tensor(start))
+            return [(sp.candidates, sp.costs, sp.chosen) for sp in r.segments]
+
+        fresh = {}
+        for name, start in (("32", start32), ("64", start64)):
+            ws.clear_caches()
+            fresh[name] = plan(start)
+        for first, second in (("32", "64"), ("64", "32")):
+            ws.clear_caches()
+            plan({"32": start32, "64": start64}[first])
+            warm = plan({"32": start32, "64": start64}[second])
+            for (qa, ca, ka), (qb, cb, kb) in zip(warm, fresh[second], strict=True):
+                assert torch.equal(qa, qb) and torch.equal(ca, cb) and ka == kb
+        # The exact start is kept wherever a candidate holds it (no jump at the first waypoint).
+        sp = planner.plan(_seq(names), ctx, start=torch.as_tensor(start64)).segments[0]
+        assert torch.equal(sp.candidates[:, 0], torch.as_tensor(start64, dtype=torch.float32).expand(len(sp.candidates), 9))
     ws.clear_caches()
 
 

@@ -67,7 +67,6 @@ def _check_like_a_candidate(out: ReplannedCandidate, plan, index: int, ctx: Scen
     exempt = sp.goal.exempt | prev
     for w, q in enumerate(out.q.double().numpy()):
         assert not ctx.physics.in_collision(q, ignore=exempt), f"waypoint {w}: {ctx.physics.contacts(q, ignore=exempt)[:2]}"
-    workspace_for(ctx).pb_owner = None
     focus = None if sp.goal.focus is None else torch.as_tensor(sp.goal.focus, dtype=out.q.dtype)
     expected = segment_features(out.q, workspace_for(ctx).tensors(out.q.dtype), focus=focus)
     assert out.features.shape == (len(TrajectoryPlanner.feature_names),)

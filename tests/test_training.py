@@ -142,3 +142,24 @@ def test_train_command_prints_json_last_line(tmp_path):
     for k in (*METRIC_KEYS, "checkpoint", "run_dir"):
         assert k in last
     assert Path(last["checkpoint"]).exists() and last["run_dir"] == str(tmp_path / "run")
+
+
+def test_checkpoint_bytes_depend_on_the_state_content_alone(tmp_path):
+    """Equal states built differently (strings from a loaded file or from code, shared or separate
+    tensors and lists, keys in another order) save to identical ``.pt`` bytes."""
+    import json
+
+    import torch
+
+    from coactive_torch.learning.checkpoint import save_checkpoint
+
+    w = torch.arange(6, dtype=torch.float64)
+    shared = [1, 2]
+    a = {"step": 3, "blame": {"lang": 1, "plan": 2}, "theta": w, "view": w[:3], "x": shared, "y": shared}
+    loaded = json.loads('{"blame": {"plan": 2, "lang": 1}, "step": 3}')
+    b = {"y": [1, 2], "x": [1, 2], "view": w[:3].clone(), "theta": w.clone(), **loaded}
+    pa = save_checkpoint(tmp_path / "a", 1, a, {})
+    pb = save_checkpoint(tmp_path / "b", 1, b, {})
+    assert pa.read_bytes() == pb.read_bytes()
+    c = dict(a, step=4)
+    assert save_checkpoint(tmp_path / "c", 1, c, {}).read_bytes() != pa.read_bytes()

@@ -27,12 +27,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from functools import lru_cache
 from operator import attrgetter
 
 import numpy as np
 
 from coactive_torch.language import semantics as sm
+from coactive_torch.memo import pure_lru
 
 Ref = sm.Ref  # module-level name: the parser's hot loop tests ``type(sem) is Ref``
 _SCORE = attrgetter("score")
@@ -104,7 +104,7 @@ def _wrap(c: Cat | None) -> str:
     return f"({c})" if c.is_functor else str(c)
 
 
-@lru_cache(maxsize=512)
+@pure_lru(512, key="a category's text")
 def parse_cat(text: str) -> Cat:
     """Parse ``"(S/PP)/NP"`` into a :class:`Cat`.
 
@@ -151,7 +151,7 @@ S_PP = parse_cat("S/PP")
 ELLIPSIS_FROM, ELLIPSIS_TO = parse_cat("(S/PP)/NP"), parse_cat("S/PP")
 
 
-@lru_cache(maxsize=4096)
+@pure_lru(4096, key="two categories")
 def combinations(left: Cat, right: Cat) -> tuple[tuple[str, Cat], ...]:
     """Binary rules that apply to ``left right``: (rule name, result category) pairs."""
     out: list[tuple[str, Cat]] = []

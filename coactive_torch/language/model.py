@@ -64,7 +64,8 @@ FALLBACK_PENALTY = 10.0
 """Score offset per edit of the fallback (best partial match) utility."""
 MEMO_SIZE = 2048
 """Groundings remembered per process (cleared when full)."""
-_GROUNDINGS = OwnedMemo(MEMO_SIZE)
+_GROUNDINGS = OwnedMemo(MEMO_SIZE, name=f"{__name__}._GROUNDINGS",
+                         key="text, scene, k and the grounder's content digest (θ_lang, priors, vocabulary, beams)")
 """Groundings by text, scene and the grounder's content (weights, vocabulary, beams), shared by
 every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
 never change it, and a run that repeats another's updates repeats its groundings."""

@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from functools import lru_cache
 
 import simplemma
+
+from coactive_torch.memo import pure_lru
 
 _TOKEN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?]")
 PUNCTUATION = frozenset(",;.!?")
@@ -42,7 +43,7 @@ class Token:
         return self.surface in PUNCTUATION
 
 
-@lru_cache(maxsize=65536)
+@pure_lru(65536, key="one lower-case word")
 def lemmatize(word: str) -> str:
     """The English lemma of a lower-case ``word`` (simplemma; cached)."""
     if word in _KEEP or word in PUNCTUATION or word.isdigit():

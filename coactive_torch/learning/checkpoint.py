@@ -19,6 +19,7 @@ import hashlib
 import io
 import json
 import os
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -76,11 +77,36 @@ class Checkpoint:
     path: Path
 
 
+def canonical_state(obj: Any) -> Any:
+    """``obj`` rebuilt so that its ``torch.save`` bytes depend on its content alone.
+
+    Pickle refers back to an object it has already written (by identity), so two equal
+    states can serialise differently: a string read from a loaded checkpoint is another
+    object than the same string in code, a tensor may share storage with another. Here
+    every dict is rebuilt with its keys sorted, every string interned, every container new
+    and every tensor its own contiguous copy: equal content, equal bytes (a resumed run's
+    checkpoint is byte-identical to an uninterrupted run's).
+    """
+    if isinstance(obj, dict):
+        items = sorted(obj.items(), key=lambda kv: (type(kv[0]).__name__, str(kv[0])))
+        return {canonical_state(k): canonical_state(v) for k, v in items}
+    if isinstance(obj, list | tuple):
+        return type(obj)(canonical_state(v) for v in obj)
+    if isinstance(obj, str):
+        return sys.intern(str(obj))
+    if isinstance(obj, torch.Tensor):
+        return obj.detach().clone(memory_format=torch.contiguous_format)
+    return obj
+
+
 def save_checkpoint(directory: str | Path, step: int, state: dict[str, Any], meta: dict[str, Any]) -> Path:
-    """Save a checkpoint atomically and point ``latest.json`` at it; returns the ``.pt`` path."""
+    """Save a checkpoint atomically and point ``latest.json`` at it; returns the ``.pt`` path.
+
+    The ``.pt`` bytes are a function of the state's content (:func:`canonical_state`).
+    """
     directory = Path(directory)
     buf = io.BytesIO()
-    torch.save(state, buf)
+    torch.save(canonical_state(state), buf)
     data = buf.getvalue()
     name = f"step_{step:06d}"
     pt = directory / f"{name}.pt"

@@ -20,7 +20,8 @@ METRIC_KEYS = ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
 EVAL_MEMO_SIZE = 512
 """Evaluations remembered per process."""
 
-_EVALUATIONS = OwnedMemo(EVAL_MEMO_SIZE)
+_EVALUATIONS = OwnedMemo(EVAL_MEMO_SIZE, name=f"{__name__}._EVALUATIONS",
+                         key="the content of θ_lang, θ_plan and θ*, the settings and the instructions")
 """Metrics by everything an evaluation reads (see ``_memo_key``), per dataset: in a sweep worker
 every run's step-0 evaluation of a seed is the same, and so is every evaluation of a run
 whose modules do not change (the baseline)."""

@@ -27,6 +27,7 @@ from coactive_torch.feedback.base import SimulatedUser
 from coactive_torch.feedback.noisy import NoisyUser
 from coactive_torch.learning.learner import CoactiveLearner
 from coactive_torch.learning.oracle import Oracle
+from coactive_torch.memo import caching_enabled, register
 from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.cost import PlanCost, weights_to_tensor
 from coactive_torch.planning.planner import TrajectoryPlanner
@@ -98,6 +99,9 @@ class Run:
 
 
 _SHARED: dict[tuple, Dataset] = {}
+register(f"{__name__}._SHARED", owner="process",
+         key="the scenes folder, the instruction files and the bytes of every file a load could read",
+         clear=_SHARED.clear)
 
 
 def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> Dataset:
@@ -123,6 +127,8 @@ def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> D
         key = (str(scenes.resolve()), tuple(str(Path(f).resolve()) for f in files or ()), files_fingerprint(candidates))
     except OSError:
         return load_dataset(scenes, files)  # raises the DataError naming the missing file
+    if not caching_enabled():
+        return load_dataset(scenes, files)
     if key not in _SHARED:
         _SHARED[key] = load_dataset(scenes, files)
     return _SHARED[key]

@@ -17,7 +17,7 @@ import torch
 
 from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.feedback.hidden_utility import W_TASK, match_cost
-from coactive_torch.memo import OwnedMemo, tensor_key
+from coactive_torch.memo import OwnedMemo, caching_enabled, register, tensor_key
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import workspace_for
 from coactive_torch.world.context import SceneContext
@@ -26,6 +26,9 @@ from coactive_torch.world.robot import GRIPPER_OPEN, RobotModel, default_robot
 from coactive_torch.world.stops import Stop, classify_stop
 
 _OPTIMA: weakref.WeakKeyDictionary[SceneContext, dict] = weakref.WeakKeyDictionary()
+register(f"{__name__}._OPTIMA", owner="scene context",
+         key="θ*, the planner's generation settings (seed included), the beam and the gold steps",
+         clear=lambda: [d.clear() for d in list(_OPTIMA.values())])
 
 
 def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:
@@ -40,7 +43,7 @@ def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:
     return out
 
 
-_UTILITIES = OwnedMemo(8192)
+_UTILITIES = OwnedMemo(8192, name=f"{__name__}._UTILITIES", key="the gold step, candidate and feature tensors, θ*")
 """U*_seg of candidate pools by content: y* and every evaluation's nDCG score the same pools."""
 
 
@@ -92,8 +95,9 @@ class Oracle:
         candidate ends where the next action cannot be planned from.
         """
         cache = self._store(ctx)
-        if instruction.id in cache:
-            return cache[instruction.id]
+        key = instruction.gold  # y* is a function of the gold steps (and the scene, the user, the generator)
+        if caching_enabled() and key in cache:
+            return cache[key]
         ws = workspace_for(ctx)
         seq = instruction.gold_sequence
         q0 = default_robot().stow(ctx.scene.robot_start, GRIPPER_OPEN).double().numpy()
@@ -107,13 +111,13 @@ class Oracle:
                 cs = self.planner.candidates(ws, action, state, q, nxt, exempt)
                 u = segment_hidden_utilities(cs.features, cs.q, step, self.theta_star, self.robot)
                 for c in torch.argsort(u, descending=True)[:3].tolist():  # branch on each partial's 3 best
-                    seg = cs.q[c].clone()
-                    seg[0] = torch.as_tensor(q, dtype=seg.dtype)
+                    seg = cs.started_at(c, q)
                     grown.append((total + float(u[c]), [*segs, seg], seg[-1].double().numpy(), cs.goal.exempt))
             beam = sorted(grown, key=lambda b: -b[0])[: self.beam]
             state = ctx.domain.apply(state, action)
         traj = Trajectory.from_segments(beam[0][1])
-        cache[instruction.id] = traj
+        if caching_enabled():
+            cache[key] = traj
         return traj
 
     def ranking_quality(self, plan_result, instruction: LabeledInstruction, cost=None,

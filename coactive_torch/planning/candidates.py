@@ -17,6 +17,7 @@ Each candidate is a whole-robot segment in the fixed phase layout of
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -24,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from coactive_torch.memo import quantized
 from coactive_torch.planning.collision import ARM_MARGIN, make_arm_validity, make_base_validity
 from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.goals import POUR_ANGLE, GoalOption, SegmentGoal
@@ -35,8 +37,6 @@ from coactive_torch.planning.route import grid_route
 from coactive_torch.planning.workspace import PlanningWorkspace
 from coactive_torch.world.robot import ARM, BASE
 
-ARM_PATH_CACHE_SIZE = 20000
-"""Arm motions kept per scene before the cache is emptied."""
 BASE_YAW_WEIGHT = 0.3
 """Weight of heading (per rad) against distance (per m) when sharing waypoints along a base path."""
 
@@ -87,6 +87,23 @@ class CandidateSet:
     def __len__(self) -> int:
         return int(self.q.shape[0])
 
+    def started_at(self, index, start: np.ndarray | torch.Tensor) -> torch.Tensor:
+        """Candidates ``q[index]`` (a copy) begun at the exact ``start`` (9,) instead of the set's own.
+
+        A set is generated from its cache key's rounded start (10 µm / 10 µrad); every waypoint
+        that holds that start's base (a segment that only moves the arm, the tuck before
+        driving) or its arm pose (the base moving with the arm still) holds the exact one here.
+        """
+        cand = self.q[index].clone()
+        own = self.q[0, 0]
+        exact = torch.as_tensor(start, dtype=cand.dtype)
+        base_held = (cand[..., BASE] == own[BASE]).all(-1)
+        arm_held = (cand[..., ARM] == own[ARM]).all(-1)
+        cand[..., BASE] = torch.where(base_held[..., None], exact[BASE], cand[..., BASE])
+        cand[..., ARM] = torch.where(arm_held[..., None], exact[ARM], cand[..., ARM])
+        cand[..., 0, :] = exact
+        return cand
+
 
 # --------------------------------------------------------------------- phases
 ARM_ATTEMPTS: tuple[tuple[float, float, int], ...] = ((ARM_MARGIN, 1.0, 1), (3 * ARM_MARGIN, 1.0, 1), (ARM_MARGIN, 0.25, 4))
@@ -116,13 +133,30 @@ def arm_motion(
     """
     if float(np.abs(arm_to - arm_from).max()) < 1e-4:
         return np.repeat(arm_from[None], steps + 1, axis=0), True, "", True
+    # Planned between the rounded poses of the key (whoever asks first), then given the exact
+    # end poses: the answer is a function of the request alone.
+    base, rounded_from, rounded_to = quantized(base), quantized(arm_from), quantized(arm_to)
     key = (
-        tuple(np.round(base, 3)), tuple(np.round(arm_from, 3)), tuple(np.round(arm_to, 3)), grip > 0.04, exempt,
+        tuple(base.tolist()), tuple(rounded_from.tolist()), tuple(rounded_to.tolist()), grip > 0.04, exempt,
         carrying, planner, cfg.seed, cfg.arm_iterations, cfg.arm_resolution, salt, simplify, steps,
     )
-    hit = ws.arm_paths.get(key)
-    if hit is not None:
-        return hit
+    hit = ws.arm_paths.get_or_compute(key, lambda: _plan_arm_motion(
+        ws, base, rounded_from, rounded_to, grip=grip, exempt=exempt, carrying=carrying, planner=planner, cfg=cfg,
+        steps=steps, salt=salt, simplify=simplify, key=key))
+    path, exact, note, straight = hit
+    path = path.copy()
+    path[0] = arm_from
+    if exact:
+        path[-1] = arm_to
+    else:  # an inexact motion holds the start pose
+        path[:] = arm_from
+    return path, exact, note, straight
+
+
+def _plan_arm_motion(ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarray, arm_to: np.ndarray, *,
+                     grip: float, exempt: frozenset[str], carrying: bool, planner: str, cfg: PlannerConfig,
+                     steps: int, salt: int, simplify: bool, key: tuple) -> tuple[np.ndarray, bool, str, bool]:
+    """:func:`arm_motion` between the poses of its cache ``key`` (uncached)."""
     out = None
     seed = stable_seed(cfg.seed, ws.scene.id, "arm", *key[:3], planner, salt)
     limits = ws.arm_limits
@@ -146,9 +180,7 @@ def arm_motion(
         if all(valid.exact(a) for a in path[1:-1]):
             break
         out = (path, False, "a resampled arm waypoint touches an obstacle", False)
-    if len(ws.arm_paths) > ARM_PATH_CACHE_SIZE:  # bounded: a long session plans many motions
-        ws.arm_paths.clear()
-    ws.arm_paths[key] = out
+    out[0].setflags(write=False)  # shared by every request of the key
     return out
 
 
@@ -313,11 +345,21 @@ def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, 
     Both are deterministic and cached per (start, target, carrying), so every generator
     of a segment that falls back here gets the same path (and duplicates are dropped).
     """
-    key = (tuple(np.round(start, 3)), tuple(np.round(target, 3)), goal.holding, goal.held, cfg.resolution,
+    exact_start, exact_target = np.asarray(start, dtype=float), np.asarray(target, dtype=float)
+    start, target = quantized(start), quantized(target)  # routed between the key's poses (see arm_motion)
+    key = (tuple(start.tolist()), tuple(target.tolist()), goal.holding, goal.held, cfg.resolution,
            cfg.seed, cfg.base_iterations, cfg.time_cap)
-    hit = ws.routes.get(key)
-    if hit is not None:
-        return hit
+    hit = ws.routes.get_or_compute(key, lambda: _route(ws, valid, start, target, seed, cfg))
+    states = hit.states.copy()
+    states[0] = exact_start
+    if hit.exact:
+        states[-1] = exact_target
+    return dataclasses.replace(hit, states=states)
+
+
+def _route(ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndarray, seed: int,
+           cfg: PlannerConfig) -> PathResult:
+    """:func:`_routed` between two given poses (uncached)."""
     states = grid_route(ws, valid, start, target, cfg.resolution)
     if states is not None:
         res = PathResult(states, True, ROUTE_NOTE, seed)
@@ -326,9 +368,6 @@ def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, 
                               seed=stable_seed(seed, "long"), iterations=ROUTE_BUDGET_FACTOR * cfg.base_iterations,
                               time_cap=cfg.time_cap, resolution=cfg.resolution)
         res = PathResult(long.states, long.exact, "long RRTConnect solve (no path in the budget)", long.seed)
-    if len(ws.routes) > ARM_PATH_CACHE_SIZE:
-        ws.routes.clear()
-    ws.routes[key] = res
     return res
 
 

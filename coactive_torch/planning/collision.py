@@ -59,8 +59,6 @@ ANCHOR_RADIUS = 0.25
 """Joint distance (rad, max over joints) from a motion's end poses within which contact-free is enough."""
 GRIPPER_HEIGHT_TOLERANCE = 0.02
 """While carrying, the gripper point may dip this far (m) below the height of a surface it is over."""
-FIXED_HIT_CACHE_SIZE = 4096
-"""Base/mast verdicts a workspace keeps (see ``make_arm_validity``) before starting afresh."""
 SURFACE_EDGE = 0.01
 """A point within this distance (m) of a body's footprint edge is not over the body (see :func:`surface_above`)."""
 
@@ -336,8 +334,9 @@ def make_arm_validity(
     faster: only the arm joints move between queries, the still base and mast are
     checked once, and pybullet's own broadphase (``getOverlappingObjects`` on the moving
     links' bounding boxes) picks the bodies that get an exact ``getClosestPoints`` query.
-    Verdicts are remembered per configuration for the checker's lifetime (pybullet's
-    robot is then not moved: nothing else relies on where the checker left it).
+    Verdicts are remembered per configuration for the checker's lifetime. Between its
+    queries the checker leaves the robot where it put it; ``PhysicsWorld.pose_version``
+    tells it whether anything moved the robot since (then it puts the base back first).
 
     Args:
         margin: Clearance (m) demanded from the arm links, except within
@@ -353,28 +352,23 @@ def make_arm_validity(
     names = ph.body_names
     ignore = set(exempt)
     q = [float(base[0]), float(base[1]), float(base[2]), *STOW_ARM, float(gripper)]
-    token = object()
     # The base and mast depend on the base pose only: their verdict is shared by the
-    # checkers of one query at the same base (several retries and goal options). The robot
-    # is then positioned by the first check (the token is not the owner yet).
+    # checkers of one query at the same base (several retries and goal options).
     fixed_key = (q[0], q[1], q[2], frozenset(ignore))
     fixed_hit = ws.fixed_hits.get(fixed_key)
     if fixed_hit is None:
-        if len(ws.fixed_hits) > FIXED_HIT_CACHE_SIZE:  # bounded: a long session may never clear caches
-            ws.fixed_hits.clear()
         ph.set_configuration(q)
-        ws.pb_owner = token
         far = ws.far_bodies(base)
         near = [b for b, n in names.items() if n not in ignore and n not in far]
         fixed_hit = any(
             pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
             for b in near for link in ws.fixed_links
         )
-        ws.fixed_hits[fixed_key] = fixed_hit
+        ws.fixed_hits.put(fixed_key, fixed_hit)
     heights = ws.masked_height(exempt) if carrying else None
     heights_max = ws.height_max_rows(exempt) if carrying else None
     grid = ws.grid
-    reset, closest, aabb, overlap = pb.resetJointStatesMultiDof, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
+    move, closest, aabb, overlap = ph.move_joints, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
     link_state = pb.getLinkState
     arm_joints = list(ws.joint_indices[3:8])
     moving = ws.moving_links
@@ -388,6 +382,8 @@ def make_arm_validity(
     # Verdicts by (arm angles, margin applied): OMPL asks for some states more than once (the
     # end poses, states shared by motions); the world is fixed while this checker lives.
     verdicts: dict[tuple, bool] = {}
+    # The physics world's pose version right after this checker's last move (-1: none yet).
+    placed = -1
 
     def valid(arm: Sequence[float], exact: bool = False) -> bool:
         if fixed_hit:
@@ -410,10 +406,10 @@ def make_arm_validity(
         return ok
 
     def _check(a0: float, a1: float, a2: float, a3: float, a4: float, m: float) -> bool:
-        if ws.pb_owner is not token:  # someone else moved the robot: put the base back
+        nonlocal placed
+        if ph.pose_version != placed:  # not where this checker left it: put the base back
             ph.set_configuration(q)
-            ws.pb_owner = token
-        reset(robot, arm_joints, [[a0], [a1], [a2], [a3], [a4]], physicsClientId=client)
+        placed = move(arm_joints, [[a0], [a1], [a2], [a3], [a4]])
         e = 0.01 + m
         if three:  # the usual arm: unpacked, ~1 µs cheaper than the list and zips below
             boxes = (aabb(robot, m0, physicsClientId=client), aabb(robot, m1, physicsClientId=client),
@@ -439,7 +435,7 @@ def make_arm_validity(
                         and closest(robot, body, m, linkIndexA=link, physicsClientId=client)):
                     return False
         if heights is not None:
-            # resetJointStatesMultiDof above already ran forward kinematics: recomputing it
+            # move_joints above already ran forward kinematics: recomputing it
             # gives bit-identical poses (checked on 20000 random configurations) for ~0.3 µs more.
             g = link_state(robot, gripper_link, physicsClientId=client)[4]
             z = g[2] + GRIPPER_HEIGHT_TOLERANCE

@@ -45,11 +45,10 @@ gradient; the features are differentiable given it.
 
 from __future__ import annotations
 
-from functools import lru_cache
 
 import torch
 
-from coactive_torch.memo import OwnedMemo, tensor_key
+from coactive_torch.memo import OwnedMemo, pure_lru, tensor_key
 from coactive_torch.planning.scene_tensors import SceneTensors
 from coactive_torch.world.robot import (
     ARM,
@@ -107,7 +106,7 @@ MOVED = 0.05
 _EPS = 1e-9
 
 
-@lru_cache(maxsize=4)
+@pure_lru(4, key="a dtype: one shared robot model per dtype")
 def robot_for(dtype: torch.dtype) -> RobotModel:
     """A shared :class:`RobotModel` computing in ``dtype`` (the default robot for float32)."""
     return default_robot() if dtype == torch.float32 else RobotModel(dtype=dtype)
@@ -137,7 +136,7 @@ def gripper_positions(q: torch.Tensor) -> torch.Tensor:
     return torch.stack([x, y, local[:, 2]], dim=-1).reshape(*lead, 3)
 
 
-_ARM_POSITIONS = OwnedMemo(100_000)
+_ARM_POSITIONS = OwnedMemo(100_000, name=f"{__name__}._ARM_POSITIONS", key="one arm configuration (content) and the robot")
 """Base-frame gripper positions by arm configuration: a dragged stop or base waypoint keeps
 the arm's poses, and the stowed and carry poses recur in every segment."""
 

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from coactive_torch.memo import quantized
 from coactive_torch.planning.collision import (
     GRIPPER_HEIGHT_TOLERANCE,
     exemptions,
@@ -162,7 +163,6 @@ def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOptio
             q = np.concatenate([o.base, CARRY_ARM, [GRIPPER_CLOSED]])
             if ws.ctx.physics.in_collision(q, ignore=carry_exempt):
                 continue
-            ws.pb_owner = None
         ok.append(o)
     return ok, label
 
@@ -229,19 +229,18 @@ def carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) 
     the instruction. The verdict of ``make_arm_validity(..., carrying=True)`` on the carry
     posture (pybullet contacts, then the gripper-height test), cached per (base, exemptions).
     """
-    key = (tuple(np.round(base, 3)), exempt)
-    hit = ws.carry_fit.get(key)
-    if hit is None:
-        q = np.concatenate([base, CARRY_ARM, [GRIPPER_CLOSED]])
-        hit = not ws.ctx.physics.in_collision(q, ignore=exempt)
-        ws.pb_owner = None  # in_collision moved the pybullet robot
-        if hit:
-            off = ws.robot.carry_offset.double().numpy()
-            c, s = math.cos(float(base[2])), math.sin(float(base[2]))
-            x, y = base[0] + c * off[0] - s * off[1], base[1] + s * off[0] + c * off[1]
-            hit = not surface_above(ws, ws.masked_height(exempt), float(x), float(y), float(off[2]) + GRIPPER_HEIGHT_TOLERANCE)
-        ws.carry_fit[key] = hit
-    return hit
+    base = quantized(base)  # judged at the key's pose, whoever asks first
+    return ws.carry_fit.get_or_compute((tuple(base.tolist()), exempt), lambda: _carry_fits(ws, base, exempt))
+
+
+def _carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) -> bool:
+    q = np.concatenate([base, CARRY_ARM, [GRIPPER_CLOSED]])
+    if ws.ctx.physics.in_collision(q, ignore=exempt):
+        return False
+    off = ws.robot.carry_offset.double().numpy()
+    c, s = math.cos(float(base[2])), math.sin(float(base[2]))
+    x, y = base[0] + c * off[0] - s * off[1], base[1] + s * off[0] + c * off[1]
+    return not surface_above(ws, ws.masked_height(exempt), float(x), float(y), float(off[2]) + GRIPPER_HEIGHT_TOLERANCE)
 
 
 def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:

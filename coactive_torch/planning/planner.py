@@ -19,6 +19,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from coactive_torch.memo import quantized
 from coactive_torch.planning.candidates import (
     CandidateInfo,
     CandidateSet,
@@ -167,14 +168,18 @@ class TrajectoryPlanner(nn.Module):
     ) -> CandidateSet:
         """Candidate set (with features) of one action; cached per (action, start, symbolic state).
 
-        A memory miss reads :attr:`pool_store` (if set) before generating, and stores what it generates.
+        The set is generated from the start rounded to 10 µm / 10 µrad (the cache key's), so it
+        is the same whichever nearby start asked first; its first waypoint is that rounded
+        start (:meth:`plan` puts the exact one in its place). A memory miss reads
+        :attr:`pool_store` (if set) before generating, and stores what it generates.
         """
         cfg = self.config
+        start = quantized(start)
         key = (
             cfg.generation_key(), str(action), str(next_action) if action.name == "NAVIGATE" else None,
-            tuple(np.round(start, 3)), _state_key(state), prev_exempt,
+            tuple(start.tolist()), _state_key(state), prev_exempt,
         )
-        hit = ws.cache_get(key)
+        hit = ws.candidates.get(key)
         if hit is not None:
             return hit
         store = self.pool_store
@@ -187,7 +192,7 @@ class TrajectoryPlanner(nn.Module):
                 cs.features = segment_features(cs.q, ws.tensors(cs.q.dtype), focus=focus)
             if store is not None:
                 store.put(ws.scene, key, cs)
-        ws.cache_put(key, cs)
+        ws.candidates.put(key, cs)
         return cs
 
     def rank(self, cs: CandidateSet, k: int) -> tuple[torch.Tensor, torch.Tensor]:
@@ -233,8 +238,7 @@ class TrajectoryPlanner(nn.Module):
             nxt = sequence[i + 1] if i + 1 < len(sequence) else None
             cs = self.candidates(ws, action, state, q, nxt, prev_exempt)
             top, costs = self.rank(cs, k)
-            cand = cs.q[top].clone()
-            cand[:, 0] = torch.as_tensor(q, dtype=cand.dtype)  # exact start (the cache key is rounded)
+            cand = cs.started_at(top, q)  # the set began at the cache key's rounded start
             reached = cs.reached[top]
             after = ctx.domain.apply(state, action)
             chosen = self._first_that_tucks(ws, cand, reached, cs.goal, after, nxt)

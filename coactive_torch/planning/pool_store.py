@@ -1,23 +1,16 @@
 """Candidate pools on disk, shared by every process that plans in the same scenes.
 
 A candidate pool (:class:`~.candidates.CandidateSet`) is a function of its cache key
-(generation settings including the planner seed, action, start rounded to 1 mm / 1 mrad,
+(generation settings including the planner seed, action, start rounded to 10 µm / 10 µrad,
 symbolic state, exemptions), the scene and the planning code: every OMPL seed is derived
 from that key (``ompl_common.stable_seed``), never from a process's history. So a pool one
 process generated can be read by another instead of being generated again. A sweep's
 parallel workers each plan every seed's default-θ pools (≈ 17 s of CPU per seed and worker
 in the study); with a shared store each is generated once.
 
-One caveat, as for the in-memory cache: a pool is generated from its first requester's
-exact start, and the key rounds it. Requesters that share a key differ in practice only by
-the float32 and float64 renderings of the same stop (~1e-7), so runs with different
-histories (which run in a worker came first) differ by at most 6e-9 in regret and 7e-12 in
-nDCG@3 over the study's 55 runs; every other metric is identical. Generating from the rounded start
-removes the caveat (checked) but changes every run's trajectory slightly.
-
-A second caveat is an open bug (``tools/repro_arm_checker_state.py``): a process that reads
-pools before it has generated any can later choose another candidate. The arm checker
-misjudges a pose until pybullet has run a collision pass, and generation runs one.
+A pool is generated from the rounded start of its key (see
+``TrajectoryPlanner.candidates``), so it is the same whichever process or requester asked
+first, and reading it from the store gives what generating it would.
 
 Files are named by a SHA-256 of (format, code digest, scene digest, key). The code digest
 covers every file of the package (code and assets, read when this module is imported) and

@@ -2,7 +2,7 @@
 
 For a manipulation action the gripper target is its ``interaction_point``; the base
 stands at one of ``approach_poses`` around the target's footprint facing that point.
-All (approach pose × interaction point) IK problems of a scene are solved in one
+The (approach pose × interaction point) IK problems of a goal are solved in one
 batched pytorch-kinematics call (:meth:`ReachTable.precompute`) and each distinct
 solution's pybullet contacts are recorded once, so at query time "is this arm pose
 collision-free given these exemptions?" is a set inclusion.
@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from coactive_torch.memo import BoundedCache, quantized
 from coactive_torch.planning.collision import exemptions
 from coactive_torch.planning.ik import IK_TOLERANCE, distinct_solutions, solve_ik_batch
 from coactive_torch.world.domain import Action, SymbolicState
@@ -34,6 +35,8 @@ CLOSE_IN = (0.04, 0.08)
 """How much closer (m) than an approach pose the extended table also stands, where that pose is out of reach."""
 CLOSE_IN_SLACK = 0.03
 """A pose out of reach by more than ``CLOSE_IN[-1]`` plus this (m) gets no closer stands."""
+QUERY_CACHE_SIZE = 20000
+"""Query-time solves kept (least recently used dropped first)."""
 CLOSE_IN_CLEARANCE = 0.02
 """Grid clearance (m) beyond the footprint a closer stand must keep (``approach_poses``' own margin)."""
 
@@ -79,10 +82,10 @@ class ReachOption:
 
 
 def goal_key(scene, action: Action) -> tuple:
-    """Table key of a manipulation action: its footprint owner and interaction point."""
+    """Table key of a manipulation action: its footprint owner and (exact) interaction point."""
     ip = interaction_point(scene, action)
     owner = footprint_owner(scene, scene.object(action.target)).id
-    return (owner, tuple(round(float(v), 4) for v in ip))
+    return (owner, tuple(float(v) for v in ip))
 
 
 class ReachTable:
@@ -100,7 +103,8 @@ class ReachTable:
         self.keep = keep
         self._options: dict[tuple, list[ReachOption]] = {}
         self._extended: dict[tuple, list[ReachOption]] = {}
-        self._here: dict[tuple, ReachOption] = {}
+        self.here = BoundedCache(QUERY_CACHE_SIZE)
+        """Query-time solves at bases that are not table poses, by goal and rounded base (:meth:`from_base`)."""
         self.ik_calls = 0
 
     # ------------------------------------------------------------- building
@@ -117,7 +121,6 @@ class ReachTable:
                                max_iterations=iterations)
         keep = keep or self.keep
         ph = self.ws.ctx.physics
-        self.ws.pb_owner = None  # contacts() moves the pybullet robot
         out = []
         for b in range(len(bases)):
             far = self.ws.far_bodies(bases[b])
@@ -130,10 +133,10 @@ class ReachTable:
         return out
 
     def precompute(self, actions: list[Action], *, extend: bool = False) -> None:
-        """Solve every not-yet-known goal of ``actions`` in one batched IK call.
+        """Solve every not-yet-known goal of ``actions`` (one batched IK call per goal).
 
-        With ``extend``, also :meth:`extend` (one more batched call) the goals the table does
-        not :meth:`serve <served>`; otherwise that happens on demand, per goal.
+        With ``extend``, also :meth:`extend` the goals the table does not
+        :meth:`serve <served>`; otherwise that happens on demand, per goal.
         """
         self._precompute(actions)
         if extend:
@@ -145,19 +148,12 @@ class ReachTable:
             key, poses, ip = self._problems(a)
             if key not in self._options and key not in todo:
                 todo[key] = (poses, ip)
-        if not todo:
-            return
-        bases, targets, owners = [], [], []
+        # One IK batch per goal: a goal's solutions never depend on which other goals were
+        # asked for with it (batched float arithmetic may round differently at other sizes).
         for key, (poses, ip) in todo.items():
-            for p in poses:
-                bases.append(p.pose)
-                targets.append(ip)
-                owners.append((key, p.face))
-        sols = self._solve(np.asarray(bases, dtype=float).reshape(-1, 3), np.asarray(targets, dtype=float).reshape(-1, 3))
-        for key in todo:
-            self._options[key] = []
-        for (key, face), base, s in zip(owners, bases, sols, strict=True):
-            self._options[key].append(ReachOption(np.asarray(base, dtype=float), face, s))
+            bases = np.asarray([p.pose for p in poses], dtype=float).reshape(-1, 3)
+            sols = self._solve(bases, np.repeat(np.asarray(ip, dtype=float)[None], len(bases), axis=0))
+            self._options[key] = [ReachOption(b, p.face, s) for p, b, s in zip(poses, bases, sols, strict=True)]
 
     # -------------------------------------------------------------- queries
     def options(self, action: Action) -> list[ReachOption]:
@@ -184,39 +180,36 @@ class ReachTable:
         reach (by at most ``CLOSE_IN[-1] + CLOSE_IN_SLACK``) is replaced by stands
         :data:`CLOSE_IN` closer to the point (facing it) where the footprint still keeps
         :data:`CLOSE_IN_CLEARANCE` of grid clearance (face ``"<face> close"``).
+        Each goal is solved in its own IK batch (see :meth:`_precompute`).
         """
-        grid = self.ws.grid
-        bases, targets, owners = [], [], []
-        todo: list[tuple] = []
         for action in actions:
             key = goal_key(self.ws.scene, action)
-            if key in self._extended or key in todo:
+            if key not in self._extended:
+                self._extended[key] = self._extend_one(action)
+
+    def _extend_one(self, action: Action) -> list[ReachOption]:
+        grid = self.ws.grid
+        ip = interaction_point(self.ws.scene, action)
+        bases, faces = [], []
+        for opt in self.options(action):
+            if opt.error <= IK_TOLERANCE:
+                bases.append(np.asarray(opt.base, dtype=float))
+                faces.append(opt.face)
                 continue
-            todo.append(key)
-            ip = interaction_point(self.ws.scene, action)
-            for opt in self.options(action):
-                if opt.error <= IK_TOLERANCE:
-                    bases.append(np.asarray(opt.base, dtype=float))
-                    targets.append(ip)
-                    owners.append((key, opt.face))
-                    continue
-                if opt.error > CLOSE_IN[-1] + CLOSE_IN_SLACK:
-                    continue  # out of reach by more than standing closer can make up
-                for d in CLOSE_IN:
-                    xy = opt.base[:2] + d * np.array([np.cos(opt.base[2]), np.sin(opt.base[2])])
-                    if grid.clearance_at(float(xy[0]), float(xy[1])) > FOOTPRINT_RADIUS + CLOSE_IN_CLEARANCE:
-                        yaw = float(np.arctan2(ip[1] - xy[1], ip[0] - xy[0]))
-                        bases.append(np.array([xy[0], xy[1], yaw]))
-                        targets.append(ip)
-                        owners.append((key, f"{opt.face} close"))
-        for key in todo:
-            self._extended[key] = []
+            if opt.error > CLOSE_IN[-1] + CLOSE_IN_SLACK:
+                continue  # out of reach by more than standing closer can make up
+            for d in CLOSE_IN:
+                xy = opt.base[:2] + d * np.array([np.cos(opt.base[2]), np.sin(opt.base[2])])
+                if grid.clearance_at(float(xy[0]), float(xy[1])) > FOOTPRINT_RADIUS + CLOSE_IN_CLEARANCE:
+                    yaw = float(np.arctan2(ip[1] - xy[1], ip[0] - xy[0]))
+                    bases.append(np.array([xy[0], xy[1], yaw]))
+                    faces.append(f"{opt.face} close")
         if not bases:
-            return
+            return []
         b = np.asarray(bases)
-        sols = self._solve(b, np.asarray(targets, dtype=float), retries=DEEP_RETRIES, iterations=60, keep=DEEP_KEEP)
-        for (key, face), base, sol in zip(owners, b, sols, strict=True):
-            self._extended[key].append(ReachOption(base, face, sol))
+        sols = self._solve(b, np.repeat(np.asarray(ip, dtype=float)[None], len(b), axis=0), retries=DEEP_RETRIES,
+                           iterations=60, keep=DEEP_KEEP)
+        return [ReachOption(base, face, sol) for base, face, sol in zip(b, faces, sols, strict=True)]
 
     def served(self, action: Action) -> bool:
         """Whether some table solution reaches ``action``'s goal touching only what the action itself may touch.
@@ -242,16 +235,16 @@ class ReachTable:
             dyaw = abs(np.arctan2(np.sin(d[2]), np.cos(d[2])))
             if d[0] <= BASE_MATCH[0] and d[1] <= BASE_MATCH[0] and dyaw <= BASE_MATCH[1]:
                 return opt
-        key = (goal_key(self.ws.scene, action), tuple(np.round(base, 3)))
-        if key not in self._here:
-            ip = interaction_point(self.ws.scene, action)
-            # Beyond the arm's span IK cannot succeed: skip the solver call.
-            if np.hypot(*(ip[:2] - base[:2])) > 1.0:
-                self._here[key] = ReachOption(np.asarray(base, dtype=float), "here", ())
-            else:
-                # A query-time solve (the base is not a table pose): fewer, shorter retries.
-                (sols,) = self._solve(np.asarray([base], dtype=float), np.asarray([ip], dtype=float),
-                                      retries=6, iterations=40)
-                self._here[key] = ReachOption(np.asarray(base, dtype=float), "here", sols)
-        return self._here[key]
+        base = quantized(base)  # solved at the key's pose, whoever asks first
+        return self.here.get_or_compute((goal_key(self.ws.scene, action), tuple(base.tolist())),
+                                        lambda: self._solve_here(base, action))
+
+    def _solve_here(self, base: np.ndarray, action: Action) -> ReachOption:
+        ip = interaction_point(self.ws.scene, action)
+        # Beyond the arm's span IK cannot succeed: skip the solver call.
+        if np.hypot(*(ip[:2] - base[:2])) > 1.0:
+            return ReachOption(base, "here", ())
+        # A query-time solve (the base is not a table pose): fewer, shorter retries.
+        (sols,) = self._solve(base[None], np.asarray([ip], dtype=float), retries=6, iterations=40)
+        return ReachOption(base, "here", sols)
 

@@ -432,12 +432,9 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
     prev = plan.segments[index - 1].goal.exempt if index > 0 else frozenset()
     exempt = goal.exempt | prev
     ph = ctx.physics
-    try:
-        for w in q.double().numpy():
-            if ph.in_collision(w, ignore=exempt):
-                return None
-    finally:
-        ws.pb_owner = None  # in_collision moved the pybullet robot
+    for w in q.double().numpy():
+        if ph.in_collision(w, ignore=exempt):
+            return None
     with torch.no_grad():
         focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=q.dtype)
         feats = segment_features(q, ws.tensors(q.dtype), focus=focus)

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections import OrderedDict
 from functools import cached_property
 
 import numpy as np
@@ -20,6 +19,7 @@ import pybullet as pb
 import torch
 from scipy import ndimage
 
+from coactive_torch.memo import BoundedCache, register
 from coactive_torch.planning.collision import ARM_REACH_RADIUS, body_aabbs, body_footprints
 from coactive_torch.planning.reach import ReachTable
 from coactive_torch.planning.route import RouteGraph
@@ -37,6 +37,8 @@ from coactive_torch.world.robot import (
 
 CANDIDATE_CACHE_SIZE = 2048
 """Candidate sets kept per scene (least recently used dropped first)."""
+QUERY_CACHE_SIZE = 20000
+"""Entries kept by each of a workspace's other query caches (least recently used dropped first)."""
 
 
 class PlanningWorkspace:
@@ -52,17 +54,20 @@ class PlanningWorkspace:
         self.scene = ctx.scene
         self.robot = robot or default_robot()
         self.reach = ReachTable(self)
-        self.arm_paths: dict[tuple, object] = {}
-        self.routes: dict[tuple, object] = {}
-        self.carry_fit: dict[tuple, bool] = {}
-        self.fixed_hits: dict[tuple, bool] = {}
+        # Query caches (pure functions of their keys, so every run sharing the context may use them).
+        self.arm_paths = BoundedCache(QUERY_CACHE_SIZE)
+        """Arm motions by their rounded end poses and settings (``candidates.arm_motion``)."""
+        self.routes = BoundedCache(QUERY_CACHE_SIZE)
+        """Fallback base routes by rounded start and target (``candidates._routed``)."""
+        self.carry_fit = BoundedCache(QUERY_CACHE_SIZE)
+        """Carry-posture verdicts by rounded base and exemptions (``goals.carry_fits``)."""
+        self.fixed_hits = BoundedCache(QUERY_CACHE_SIZE)
         """Whether the base and mast touch a non-exempt body, by (base x, y, yaw, exemptions) (see ``collision.make_arm_validity``)."""
-        self.candidates: OrderedDict[tuple, object] = OrderedDict()
+        self.candidates = BoundedCache(CANDIDATE_CACHE_SIZE)
+        """Candidate sets by ``TrajectoryPlanner.candidates``' key."""
         self._heights: dict = {}
         self._far: dict[tuple, frozenset[str]] = {}
         self._tensors: dict[torch.dtype, SceneTensors] = {}
-        self.pb_owner: object | None = None
-        """The arm checker that last positioned the pybullet robot (see ``collision.make_arm_validity``)."""
 
     # ------------------------------------------------------------------ grid
     @cached_property
@@ -267,25 +272,9 @@ class PlanningWorkspace:
         self.tensors(torch.float32)
 
     def clear_caches(self) -> None:
-        """Drop cached candidates, arm paths, routes and base/mast verdicts (the precomputed tables stay)."""
-        self.arm_paths.clear()
-        self.fixed_hits.clear()
-        self.routes.clear()
-        self.candidates.clear()
-
-    def cache_get(self, key: tuple):
-        """A cached candidate set (or ``None``), marked recently used."""
-        hit = self.candidates.get(key)
-        if hit is not None:
-            self.candidates.move_to_end(key)
-        return hit
-
-    def cache_put(self, key: tuple, value) -> None:
-        """Store a candidate set, evicting the least recently used beyond the cache size."""
-        self.candidates[key] = value
-        self.candidates.move_to_end(key)
-        while len(self.candidates) > CANDIDATE_CACHE_SIZE:
-            self.candidates.popitem(last=False)
+        """Drop cached candidates, arm paths, routes and verdicts (the precomputed tables stay)."""
+        for cache in (self.arm_paths, self.fixed_hits, self.routes, self.carry_fit, self.candidates, self.reach.here):
+            cache.clear()
 
 
 def scene_manipulations(scene) -> list[Action]:
@@ -314,6 +303,9 @@ def scene_manipulations(scene) -> list[Action]:
 
 
 _WORKSPACES: weakref.WeakKeyDictionary[SceneContext, PlanningWorkspace] = weakref.WeakKeyDictionary()
+register(f"{__name__}._WORKSPACES", owner="scene context",
+         key="the scene context; its query caches are keyed by rounded poses, settings and seeds",
+         clear=lambda: [ws.clear_caches() for ws in list(_WORKSPACES.values())])
 
 
 def workspace_for(ctx: SceneContext) -> PlanningWorkspace:

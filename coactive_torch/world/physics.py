@@ -50,6 +50,12 @@ class PhysicsWorld:
 
     Use as a context manager or call :meth:`close`; each instance owns its own
     physics client, so several scenes can be open at once.
+
+    The robot's pose in pybullet is shared by every query on this world. Every move goes
+    through :meth:`move_joints`, which bumps :attr:`pose_version`: a checker that keeps the
+    robot where it last put it (see ``planning.collision.make_arm_validity``) compares the
+    version it saw after its own move with the current one, so it notices any move made
+    by anyone else since (a collision query, a ray cast, another checker).
     """
 
     def __init__(self, scene: Scene) -> None:
@@ -71,6 +77,8 @@ class PhysicsWorld:
         self._q_joints = [self._joint_index[n] for n in Q_NAMES[:CHAIN_DOF]]
         self._fingers = [self._joint_index["finger_left"], self._joint_index["finger_right"]]
         self._reset_joints = self._q_joints + self._fingers
+        self.pose_version = 0
+        """Bumped by every move of the robot (:meth:`move_joints`)."""
         self.set_configuration(np.zeros(N_DOF))
 
     # ----------------------------------------------------------------- building
@@ -112,6 +120,15 @@ class PhysicsWorld:
             self._register(p.id, col, vis, [*p.xy, p.elevation + p.height / 2], p.yaw)
 
     # ------------------------------------------------------------------ robot
+    def move_joints(self, joints: Sequence[int], values: Sequence[Sequence[float]]) -> int:
+        """Set pybullet joint positions (``values``: one ``[angle]`` per joint index); returns the new :attr:`pose_version`.
+
+        The one place the robot moves: nothing else in the package resets a joint.
+        """
+        pb.resetJointStatesMultiDof(self.robot, joints, values, physicsClientId=self.client)
+        self.pose_version += 1
+        return self.pose_version
+
     def set_configuration(self, q: Sequence[float] | np.ndarray | torch.Tensor) -> None:
         """Put the robot at whole configuration ``q`` (9,) (see ``robot.Q_NAMES``)."""
         q = np.asarray(q.detach().cpu() if isinstance(q, torch.Tensor) else q, dtype=float)
@@ -120,7 +137,7 @@ class PhysicsWorld:
         # once): the same link poses and boxes as a resetJointState per joint, ~3x faster.
         values = [[v] for v in q[:CHAIN_DOF].tolist()]
         values += [[finger]] * len(self._fingers)
-        pb.resetJointStatesMultiDof(self.robot, self._reset_joints, values, physicsClientId=self.client)
+        self.move_joints(self._reset_joints, values)
 
     def link_world_position(self, link: str) -> np.ndarray:
         """(3,) world position of a robot link's URDF frame at the current configuration."""

@@ -10,12 +10,14 @@ everything is batched over leading dimensions and differentiable.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property, lru_cache
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 import pytorch_kinematics as pk
 import torch
+
+from coactive_torch.memo import pure_lru
 
 URDF_PATH = Path(__file__).resolve().parent / "assets" / "mobile_manipulator.urdf"
 
@@ -81,7 +83,7 @@ class ArmIK:
     reached: torch.Tensor
 
 
-@lru_cache(maxsize=1)
+@pure_lru(1, key="nothing: the package's URDF file")
 def urdf_bytes() -> bytes:
     """The robot's URDF contents (pytorch-kinematics builds from contents, not paths)."""
     return URDF_PATH.read_bytes()
@@ -246,7 +248,7 @@ class RobotModel:
         return ArmIK(arm=arm.detach(), error=err.detach(), reached=(err <= tolerance).detach())
 
 
-@lru_cache(maxsize=1)
+@pure_lru(1, key="nothing: one shared float32 robot model")
 def default_robot() -> RobotModel:
     """A shared float32 :class:`RobotModel` (building the chain costs ~50 ms)."""
     return RobotModel()

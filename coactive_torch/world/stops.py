@@ -111,7 +111,7 @@ def read_stops(q: torch.Tensor, keyframes: tuple[int, ...], robot: RobotModel) -
     return stops
 
 
-_GRIPPERS = OwnedMemo(8192)
+_GRIPPERS = OwnedMemo(8192, name=f"{__name__}._GRIPPERS", key="the stop configurations (content) and the robot")
 """Gripper positions of stop configurations by content: users, the decomposition and the
 regret read the stops of the same trajectories (and of edits that keep them) many times."""
 

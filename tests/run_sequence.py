@@ -1,0 +1,42 @@
+"""Runs training configs one after another in this process, as a sweep worker does; prints a
+JSON line per run with its final metrics, regret, corrections and the SHA-256 of its final
+checkpoint (θ and the loop state). Used by ``test_determinism.py`` in fresh processes.
+
+    python tests/run_sequence.py SPEC.json
+
+SPEC: ``{"runs": [{"overrides": [...], "out": DIR}, ...]}``; each run writes into ``DIR``
+(``run/`` and ``checkpoints/``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+from hydra import compose, initialize_config_dir
+
+from coactive_torch.collector import tuned_collector
+from coactive_torch.learning.evaluate import METRIC_KEYS
+from coactive_torch.train import CONF_DIR, run_training
+
+
+def main(spec_path: str) -> None:
+    spec = json.loads(Path(spec_path).read_text())
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        for run in spec["runs"]:
+            out = Path(run["out"])
+            cfg = compose("config", overrides=[*run["overrides"], f"checkpoint_dir={out / 'checkpoints'}",
+                                               "train.progress=false"])
+            with tuned_collector(stay_frozen=True):
+                result = run_training(cfg, out / "run", share_data=True)
+            pt = Path(result["checkpoint"])
+            record = {k: result[k] for k in (*METRIC_KEYS, "regret", "corrections", "steps")}
+            record["pt_sha256"] = hashlib.sha256(pt.read_bytes()).hexdigest()
+            record["history"] = result["history"]
+            print(json.dumps(record), flush=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
