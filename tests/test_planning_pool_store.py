@@ -187,10 +187,9 @@ print(store.hits, store.misses, hashlib.sha256(plan.trajectory.q.numpy().tobytes
 
 
 def test_a_second_process_reads_every_pool_the_first_wrote(tmp_path):
-    # Two segments: with a NAVIGATE after the PICK, the PICK's tuck check in a process that
-    # generated nothing yet finds its first stop "in collision" where the generating process
-    # found it free (a known, open state dependence of the arm checker: tools/repro_arm_checker_state.py).
-    seq = SEQ[:2]
+    # The whole sequence: the PICK's tuck check before the second NAVIGATE runs in a process
+    # that has generated nothing (no grid yet: the checker's own ray casts move the robot).
+    seq = SEQ
     run = lambda: subprocess.run([sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],  # noqa: E731
                                  capture_output=True, text=True, check=True).stdout.strip().splitlines()[-1].split()
     first, second = run(), run()
