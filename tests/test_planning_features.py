@@ -21,6 +21,7 @@ from coactive_torch.planning.features import (
     segment_features,
     trajectory_segment_features,
 )
+from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import parse_action
 from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM
 
@@ -86,9 +87,47 @@ def test_batched_features_equal_per_candidate(ctx, plan):
         batched = segment_features(sp.candidates, st, focus=focus)
         assert batched.shape == (len(sp.candidates), len(FEATURE_NAMES))
         for k in range(len(sp.candidates)):
-            single = segment_features(sp.candidates[k], st, focus=focus)
-            assert torch.allclose(batched[k], single, atol=1e-5, rtol=1e-5)
+            # Bit for bit: batching is an optimisation (memos may batch what they miss).
+            assert torch.equal(batched[k], segment_features(sp.candidates[k], st, focus=focus))
         assert torch.allclose(batched, sp.features, atol=1e-5, rtol=1e-5)
+
+
+def test_a_segments_features_do_not_depend_on_the_batch_around_it(ctx, plan):
+    """ψ of a segment alone equals its row in any batch, bit for bit (float32 and float64, with and
+    without a focus point, carrying or not): memos may batch what they miss without changing results."""
+    gen = torch.Generator().manual_seed(0)
+    segs = torch.cat([sp.pool.q for sp in plan.segments])  # every generated candidate, all phases
+    segs = torch.cat([segs, segs + 0.05 * torch.randn(segs.shape, generator=gen)])
+    for dt in (torch.float32, torch.float64):
+        st = workspace_for(ctx).tensors(dt)
+        q = segs.to(dt)
+        focus = torch.tensor([3.0, 2.2, 0.5], dtype=dt).expand(len(q), 3)
+        for f in (None, focus):
+            alone = torch.stack([segment_features(q[i], st, focus=None if f is None else f[i]) for i in range(len(q))])
+            for size in (2, 3, 5, 8, len(q)):
+                for at in range(0, len(q) - size + 1, max(1, size - 1)):
+                    part = segment_features(q[at : at + size], st, focus=None if f is None else f[at : at + size])
+                    assert torch.equal(part, alone[at : at + size]), (dt, size, at)
+
+
+def test_many_trajectories_at_once_equal_one_at_a_time(ctx, plan):
+    """Features of several edited trajectories, batched through a shared cache, equal one call each."""
+    from coactive_torch.planning.features import trajectories_segment_features
+
+    st = workspace_for(ctx).tensors(torch.float32)
+    trajs = []
+    for w in (3, 10, 40, 70):
+        q = plan.trajectory.q.clone()
+        q[w, 0:2] += 0.15
+        trajs.append(Trajectory(q, plan.trajectory.keyframes))
+    trajs.append(Trajectory(plan.trajectory.q[:41].clone(), (20, 40)))  # segments of other lengths
+    cache: dict = {}
+    with torch.no_grad():
+        many = trajectories_segment_features(trajs, st, cache=cache)
+        again = trajectories_segment_features(trajs[::-1], st, cache=cache)[::-1]
+    for t, m, a in zip(trajs, many, again, strict=True):
+        one = trajectory_segment_features(t, st)
+        assert torch.equal(m, one) and torch.equal(a, one)
 
 
 def test_planner_features_are_the_sum_over_segments(ctx, plan):

@@ -143,10 +143,10 @@ class CoactiveUser(SimulatedUser):
         stops = read_stops(shown.q, shown.keyframes, query.robot)
         al = u.alignment(shown)
         gold = query.instruction.gold
-        out: list[Edit] = []
+        considered: list[tuple[str, Trajectory]] = []
 
         def consider(kind: str, traj: Trajectory) -> None:
-            out.append(Edit(kind, traj, u(traj) - base_u))
+            considered.append((kind, traj))
 
         from coactive_torch.world.robot import FOOTPRINT_RADIUS
 
@@ -213,17 +213,27 @@ class CoactiveUser(SimulatedUser):
         # 3. Remove a stop nobody asked for (the last one first: people undo from the end).
         for s_idx in reversed(al.extra):
             consider("delete_stop", delete_stop(shown, s_idx))
-        # 4. Drag the waypoint the path preference objects to most.
-        edit = self._waypoint_edit(query)
-        if edit is not None:
-            consider("drag_waypoint", edit)
+        # 4. Drag the waypoint the path preference objects to most: a person drags until it
+        #    looks better (a few lengths; the best that helps at all).
+        drags = self._waypoint_drags(query)
+        # Every candidate scored at once: their new segments are one batch of features.
+        gains = [v - base_u for v in u.values([t for _, t in considered] + drags)]
+        out = [Edit(kind, traj, g) for (kind, traj), g in zip(considered, gains, strict=False)]
+        best, best_gain = None, 0.0
+        for traj, gain in zip(drags, gains[len(considered):], strict=True):
+            if gain > best_gain:
+                best, best_gain = traj, gain
+        if best is not None:
+            out.append(Edit("drag_waypoint", best, best_gain))
         return out
 
-    def _waypoint_edit(self, query: Query) -> Trajectory | None:
+    def _waypoint_drags(self, query: Query) -> list[Trajectory]:
+        """The shown trajectory with its most objectionable inner waypoint dragged down the path-cost
+        gradient by a few lengths (those that stay on free floor)."""
         shown = query.shown
         inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
         if not inner:
-            return None
+            return []
         g_xy = query.utility.path_cost_gradient(shown)[:, 0:2]
         norms = g_xy.norm(dim=-1)
         mask = torch.zeros_like(norms, dtype=torch.bool)
@@ -231,20 +241,15 @@ class CoactiveUser(SimulatedUser):
         norms = torch.where(mask, norms, torch.zeros_like(norms))
         t = int(norms.argmax())
         if float(norms[t]) < 1e-6:
-            return None
+            return []
         direction = -g_xy[t] / norms[t]
-        base = query.utility(shown)
-        best, best_gain = None, 0.0
-        # A person drags until it looks better: try a few lengths, keep the best.
+        out = []
         for frac in (1.0, 0.5, 0.25):
             step = frac * self.informativeness * self.waypoint_step
             cand = drag_waypoint(shown, t, (direction * step).to(shown.q.dtype))
-            if not query.ctx.grid.is_free(float(cand.q[t, 0]), float(cand.q[t, 1]), 0.2):
-                continue
-            gain = query.utility(cand) - base
-            if gain > best_gain:
-                best, best_gain = cand, gain
-        return best
+            if query.ctx.grid.is_free(float(cand.q[t, 0]), float(cand.q[t, 1]), 0.2):
+                out.append(cand)
+        return out
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
         # The answer is a function of the hidden utility and the shown trajectory alone (no

@@ -43,6 +43,10 @@ FeatureFn = Callable[..., torch.Tensor]
 :func:`~coactive_torch.planning.planner.trajectory_features`). ``cache`` is a dict the caller
 keeps to memoise unchanged segments; it is passed only under ``torch.no_grad()``. Without it the
 result is differentiable in ``trajectory.q``."""
+FeaturesManyFn = Callable[..., list]
+"""``features_many(trajectories, ctx, *, cache) -> [(S, F), ...]``: :data:`FeatureFn` of many
+trajectories at once, without gradient (the planner's
+:func:`~coactive_torch.planning.planner.trajectories_features`); equal to calling it on each."""
 GradientFn = Callable[..., torch.Tensor]
 """``gradient(trajectory, ctx, weights, *, cache=None) -> (T, 9)``: ∂(weights·ψ)/∂q at the waypoints
 inside segments (the planner's :func:`~coactive_torch.planning.planner.trajectory_cost_gradient`)."""
@@ -130,6 +134,8 @@ class HiddenUtility:
             ``weights·features`` at the waypoints inside segments, memoised per segment
             (:func:`~coactive_torch.planning.planner.trajectory_cost_gradient`); default:
             one backward pass through ``features``.
+        features_many: Optional :data:`FeaturesManyFn` for :meth:`values` (default: ``features``
+            on each trajectory).
     """
 
     def __init__(
@@ -140,6 +146,7 @@ class HiddenUtility:
         features: FeatureFn,
         robot: RobotModel,
         gradient: GradientFn | None = None,
+        features_many: FeaturesManyFn | None = None,
     ) -> None:
         self.instruction = instruction
         self.ctx = ctx
@@ -147,6 +154,7 @@ class HiddenUtility:
         self.features = features
         self.robot = robot
         self.gradient = gradient
+        self.features_many = features_many
         self._gradient_cache: dict = {}
         # Candidate edits change one segment: score the others once (no-grad scoring only).
         self._segment_cache: dict = {}
@@ -185,13 +193,24 @@ class HiddenUtility:
 
     def __call__(self, trajectory: Trajectory) -> float:
         """U*(x, τ) (higher is better)."""
-        key = trajectory.content_key()
-        value = self._values.get(key)
-        if value is None:
+        return self.values([trajectory])[0]
+
+    def values(self, trajectories: list[Trajectory]) -> list[float]:
+        """U*(x, τ) of each trajectory; the segments they add are scored together (the same
+        numbers as one call per trajectory)."""
+        keys = [t.content_key() for t in trajectories]
+        out = [self._values.get(k) for k in keys]
+        todo = [i for i, v in enumerate(out) if v is None]
+        if todo:
             with torch.no_grad():
-                psi = self.features(trajectory, self.ctx, cache=self._segment_cache)
-                value = -self.task_cost(trajectory) - float((psi.double() * self.theta_star).sum())
-            if len(self._values) >= VALUE_MEMO:
-                self._values.clear()
-            self._values[key] = value
-        return value
+                trajs = [trajectories[i] for i in todo]
+                if self.features_many is not None:
+                    psis = self.features_many(trajs, self.ctx, cache=self._segment_cache)
+                else:
+                    psis = [self.features(t, self.ctx, cache=self._segment_cache) for t in trajs]
+            for i, t, psi in zip(todo, trajs, psis, strict=True):
+                out[i] = -self.task_cost(t) - float((psi.double() * self.theta_star).sum())
+                if len(self._values) >= VALUE_MEMO:
+                    self._values.clear()
+                self._values[keys[i]] = out[i]
+        return out  # type: ignore[return-value]

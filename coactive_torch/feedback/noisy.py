@@ -42,7 +42,8 @@ def adversarial_edit(query: Query, *, step: float = 0.8) -> Trajectory | None:
             cands.append(drag_waypoint(shown, t, (g_xy[t] / g_xy[t].norm() * step).to(shown.q.dtype)))
     if not cands:
         return None
-    return min(cands, key=u)
+    values = u.values(cands)  # scored together (one batch of new segments)
+    return cands[min(range(len(cands)), key=values.__getitem__)]
 
 
 class NoisyUser(SimulatedUser):

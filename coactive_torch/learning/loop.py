@@ -29,7 +29,7 @@ from coactive_torch.learning.logger import Logger
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.learning.update import parameter_norm
 from coactive_torch.metrics.regret import RegretTracker
-from coactive_torch.planning.planner import trajectory_cost_gradient, trajectory_features
+from coactive_torch.planning.planner import trajectories_features, trajectory_cost_gradient, trajectory_features
 
 
 @dataclass
@@ -162,7 +162,7 @@ class Trainer:
         key = (ins.id, id(ctx))
         if key not in self._utilities:
             self._utilities[key] = HiddenUtility(ins, ctx, self.theta_star, trajectory_features, self.learner.robot,
-                                                       gradient=trajectory_cost_gradient)
+                                                 gradient=trajectory_cost_gradient, features_many=trajectories_features)
         return self._utilities[key]
 
     def evaluate(self) -> dict:

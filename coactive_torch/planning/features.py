@@ -45,6 +45,8 @@ gradient; the features are differentiable given it.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
 
 import torch
 
@@ -168,8 +170,23 @@ def _norm(v: torch.Tensor) -> torch.Tensor:
     return torch.sqrt((v * v).sum(-1) + _EPS * _EPS) - _EPS
 
 
+# torch's SIMD and scalar loops of ``sigmoid`` and ``atan2`` round differently, so their value for
+# one element depends on where it sits in a tensor (and a row's features on the batch around it).
+# The forms below use only operations whose every element is computed the same way (exp,
+# arithmetic, rounding): a segment's ψ is then bit for bit the same alone or in any batch.
+_TWO_PI = 2.0 * math.pi
+_SIGMOID_RANGE = 40.0
+"""Beyond ±this the logistic is 0 or 1 to double precision (clamped: no overflow, no NaN gradient)."""
+
+
+def _sigmoid(x: torch.Tensor) -> torch.Tensor:
+    """The logistic function, batch-invariant (see above)."""
+    return 1.0 / (1.0 + torch.exp(-x.clamp(-_SIGMOID_RANGE, _SIGMOID_RANGE)))
+
+
 def _wrap(a: torch.Tensor) -> torch.Tensor:
-    return torch.atan2(torch.sin(a), torch.cos(a))
+    """Angles wrapped to [−π, π], batch-invariant (see above)."""
+    return a - _TWO_PI * torch.round(a / _TWO_PI)
 
 
 def _turning(d: torch.Tensor) -> torch.Tensor:
@@ -199,7 +216,7 @@ def _behind(x: torch.Tensor, st: SceneTensors) -> tuple[torch.Tensor, torch.Tens
     rel = x[..., None, :] - st.person_xy
     d = _norm(rel)
     along = (rel * st.person_facing).sum(-1)
-    return d, torch.sigmoid((-0.3 * d - along) / 0.1)
+    return d, _sigmoid((-0.3 * d - along) / 0.1)
 
 
 def _tucked(arm: torch.Tensor) -> torch.Tensor:
@@ -343,11 +360,11 @@ def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor |
     feats["goal_not_front"] = moved * _not_front(xf, idx, st, dt)
     if st.num_people:
         dfp = _norm(xf[:, None, :] - pxy)
-        feats["goal_near_person"] = moved * (sens * torch.sigmoid((personal - dfp) / 0.1)).sum(-1)
+        feats["goal_near_person"] = moved * (sens * _sigmoid((personal - dfp) / 0.1)).sum(-1)
         ef = _segment_distance(xf[:, None, :], pxy, st.attend_xy.to(dt))
-        feats["goal_blocks_view"] = moved * (attends * torch.sigmoid((0.5 - ef) / 0.08)).sum(-1)
+        feats["goal_blocks_view"] = moved * (attends * _sigmoid((0.5 - ef) / 0.08)).sum(-1)
         dfb, backf = _behind(xf, _cast(st, dt))
-        feats["goal_behind_person"] = moved * (torch.sigmoid((1.6 - dfb) / 0.1) * backf).sum(-1)
+        feats["goal_behind_person"] = moved * (_sigmoid((1.6 - dfb) / 0.1) * backf).sum(-1)
     else:
         for n in ("goal_near_person", "goal_blocks_view", "goal_behind_person"):
             feats[n] = torch.zeros(k, dtype=dt)
@@ -383,7 +400,7 @@ def _over_fragile(pts: torch.Tensor, st: SceneTensors, dt: torch.dtype) -> torch
     half = st.fragile_half.to(dt) + FRAGILE_MARGIN
     ax = torch.sqrt(lx * lx + 1e-6)
     ay = torch.sqrt(ly * ly + 1e-6)
-    return (torch.sigmoid((half[:, 0] - ax) / 0.03) * torch.sigmoid((half[:, 1] - ay) / 0.03)).sum(-1)
+    return (_sigmoid((half[:, 0] - ax) / 0.03) * _sigmoid((half[:, 1] - ay) / 0.03)).sum(-1)
 
 
 def _not_front(xf: torch.Tensor, idx: torch.Tensor, st: SceneTensors, dt: torch.dtype) -> torch.Tensor:
@@ -395,7 +412,7 @@ def _not_front(xf: torch.Tensor, idx: torch.Tensor, st: SceneTensors, dt: torch.
     cs = st.obj_cs[owner].to(dt)
     hx = st.obj_half[owner, 0].to(dt)
     local_x = ((xf - c) * cs).sum(-1)
-    in_front = torch.sigmoid((local_x - hx - 0.1) / 0.05)
+    in_front = _sigmoid((local_x - hx - 0.1) / 0.05)
     return front.to(dt) * (1.0 - in_front)
 
 
@@ -421,6 +438,42 @@ def stop_focus(trajectory_q: torch.Tensor, keyframes: tuple[int, ...]) -> list[t
     return out
 
 
+def _segment_rows(pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]], st: SceneTensors,
+                  cache: dict | None) -> list[torch.Tensor]:
+    """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient.
+
+    Rows found in ``cache`` (by segment content and focus) are reused; the others are computed
+    in one :func:`segment_features` batch per (length, dtype, focus given) and stored. A row
+    does not depend on the batch it is computed in (every feature is a per-row reduction;
+    ``tests/test_planning_features.py`` checks batched == one by one bit for bit), so a
+    result never depends on what the cache held.
+    """
+    rows: list[torch.Tensor | None] = [None] * len(pieces)
+    keys = [(tensor_key(seg), tensor_key(f)) for seg, f in pieces]
+    groups: dict[tuple, dict[tuple, list[int]]] = {}
+    for i, ((seg, f), key) in enumerate(zip(pieces, keys, strict=True)):
+        row = cache.get(key) if cache is not None else None
+        if row is not None:
+            rows[i] = row
+        else:
+            groups.setdefault((seg.shape[0], seg.dtype, f is None), {}).setdefault(key, []).append(i)
+    for (_, _, no_focus), members in groups.items():
+        first = [idx[0] for idx in members.values()]
+        q = torch.stack([pieces[i][0] for i in first])
+        focus = None if no_focus else torch.stack([pieces[i][1].to(q.dtype) for i in first])
+        out = segment_features(q, st, focus=focus).detach()
+        for row, (key, idx) in zip(out, members.items(), strict=True):
+            if cache is not None:
+                cache[key] = row
+            for i in idx:
+                rows[i] = row
+    return rows  # type: ignore[return-value]
+
+
+def _pieces(trajectory) -> list[tuple[torch.Tensor, torch.Tensor | None]]:
+    return list(zip(trajectory.segments(), stop_focus(trajectory.q, trajectory.keyframes), strict=True))
+
+
 def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | None = None) -> torch.Tensor:
     """Per-segment features (S, F) of a :class:`~.trajectory.Trajectory` (differentiable in ``q``).
 
@@ -429,18 +482,22 @@ def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | N
     user weighing its candidate edits); cached rows carry no gradient, so pass it only
     under ``torch.no_grad()``.
     """
-    focus = stop_focus(trajectory.q, trajectory.keyframes)
-    rows = []
-    for seg, f in zip(trajectory.segments(), focus, strict=True):
-        if cache is None:
-            rows.append(segment_features(seg, st, focus=f))
-            continue
-        key = (tensor_key(seg), tensor_key(f))
-        row = cache.get(key)
-        if row is None:
-            row = cache[key] = segment_features(seg, st, focus=f).detach()
-        rows.append(row)
-    return torch.stack(rows, dim=0)
+    if cache is None:
+        return torch.stack([segment_features(seg, st, focus=f) for seg, f in _pieces(trajectory)], dim=0)
+    return torch.stack(_segment_rows(_pieces(trajectory), st, cache), dim=0)
+
+
+def trajectories_segment_features(trajectories: Sequence, st: SceneTensors, *, cache: dict | None = None
+                                  ) -> list[torch.Tensor]:
+    """:func:`trajectory_segment_features` of many trajectories at once (no gradient): the
+    segments none of them shares with ``cache`` are computed in a few batches."""
+    pieces = [_pieces(t) for t in trajectories]
+    rows = _segment_rows([p for ps in pieces for p in ps], st, cache)
+    out, at = [], 0
+    for ps in pieces:
+        out.append(torch.stack(rows[at : at + len(ps)], dim=0))
+        at += len(ps)
+    return out
 
 
 def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
@@ -463,6 +520,9 @@ def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Te
     q = trajectory.q.detach().double()
     w = weights.detach().double()
     out = torch.zeros_like(q)
+    # Segments not in the cache, by (length, focus given): one backward pass per group (the
+    # rows of a batch are independent, so each gets the gradient of its own segment alone).
+    groups: dict[tuple, list[tuple[int, int, torch.Tensor, torch.Tensor | None, tuple]]] = {}
     for i, f in enumerate(stop_focus(q, trajectory.keyframes)):
         a, b = trajectory.segment_bounds(i)
         if b - a < 2:
@@ -470,11 +530,17 @@ def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Te
         seg = q[a : b + 1]
         key = (tensor_key(seg), tensor_key(f))
         g = None if cache is None else cache.get(key)
-        if g is None:
-            x = seg.clone().requires_grad_(True)
-            with torch.enable_grad():
-                (g,) = torch.autograd.grad((segment_features(x, st, focus=f).double() * w).sum(), x)
+        if g is not None:
+            out[a + 1 : b] = g[1:-1]
+        else:
+            groups.setdefault((b - a, f is None), []).append((a, b, seg, f, key))
+    for (_, no_focus), members in groups.items():
+        x = torch.stack([m[2] for m in members]).requires_grad_(True)
+        focus = None if no_focus else torch.stack([m[3].double() for m in members])
+        with torch.enable_grad():
+            (grads,) = torch.autograd.grad((segment_features(x, st, focus=focus).double() * w).sum(), x)
+        for (a, b, _, _, key), g in zip(members, grads, strict=True):
             if cache is not None:
                 cache[key] = g
-        out[a + 1 : b] = g[1:-1]
+            out[a + 1 : b] = g[1:-1]
     return out

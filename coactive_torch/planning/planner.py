@@ -33,6 +33,7 @@ from coactive_torch.planning.features import (
     FEATURE_NAMES,
     inner_waypoint_cost_gradient,
     segment_features,
+    trajectories_segment_features,
     trajectory_segment_features,
 )
 from coactive_torch.planning.goals import SegmentGoal, resolve_goal
@@ -344,6 +345,16 @@ def trajectory_features(trajectory: Trajectory, ctx: SceneContext, *, cache: dic
     """
     ws = workspace_for(ctx)
     return trajectory_segment_features(trajectory, ws.tensors(trajectory.q.dtype), cache=cache)
+
+
+def trajectories_features(trajectories: Sequence[Trajectory], ctx: SceneContext, *, cache: dict | None = None
+                          ) -> list[torch.Tensor]:
+    """:func:`trajectory_features` of many trajectories at once (no gradient; their new segments
+    are computed in a few batches, see :func:`~.features.trajectories_segment_features`)."""
+    if not trajectories:
+        return []
+    ws = workspace_for(ctx)
+    return trajectories_segment_features(trajectories, ws.tensors(trajectories[0].q.dtype), cache=cache)
 
 
 def trajectory_cost_gradient(trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *,
