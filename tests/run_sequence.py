@@ -1,6 +1,6 @@
 """Runs training configs one after another in this process, as a sweep worker does; prints a
-JSON line per run with its final metrics, regret, corrections and the SHA-256 of its final
-checkpoint (θ and the loop state). Used by ``test_determinism.py`` in fresh processes.
+JSON line per run with its final metrics, regret, corrections, the SHA-256 of its final
+checkpoint (θ and the loop state) and of the learner's state alone. Used by ``test_determinism.py`` in fresh processes.
 
     python tests/run_sequence.py SPEC.json
 
@@ -11,13 +11,16 @@ SPEC: ``{"runs": [{"overrides": [...], "out": DIR}, ...]}``; each run writes int
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import sys
 from pathlib import Path
 
+import torch
 from hydra import compose, initialize_config_dir
 
 from coactive_torch.collector import tuned_collector
+from coactive_torch.learning.checkpoint import canonical_state
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.train import CONF_DIR, run_training
 
@@ -34,6 +37,10 @@ def main(spec_path: str) -> None:
             pt = Path(result["checkpoint"])
             record = {k: result[k] for k in (*METRIC_KEYS, "regret", "corrections", "steps")}
             record["pt_sha256"] = hashlib.sha256(pt.read_bytes()).hexdigest()
+            learner = torch.load(pt, weights_only=True)["learner"]  # θ and the update state, no history
+            buf = io.BytesIO()
+            torch.save(canonical_state(learner), buf)
+            record["learner_sha256"] = hashlib.sha256(buf.getvalue()).hexdigest()
             record["history"] = result["history"]
             print(json.dumps(record), flush=True)
 

@@ -49,7 +49,7 @@ def runs(tmp_path_factory) -> dict[str, dict]:
     * ``alone``: a fresh process, every cache switched off (``COACTIVE_TORCH_CACHES=off``);
     * ``after_others``: a process that first runs two other variants with another seed (warm
       caches, shared dataset, a pool store being filled), then the target, then the target
-      interrupted after 5 interactions and resumed;
+      interrupted after 5 interactions and resumed, then the target evaluated at the end only;
     * ``from_store``: a fresh process reading the pool store the second one filled.
     """
     tmp = tmp_path_factory.mktemp("determinism")
@@ -63,20 +63,31 @@ def runs(tmp_path_factory) -> dict[str, dict]:
         {"overrides": [*TARGET, *with_store], "out": str(tmp / "after_others")},
         {"overrides": [*TARGET, "train.stop_after=5"], "out": str(tmp / "resumed")},
         {"overrides": [*TARGET, "resume=true"], "out": str(tmp / "resumed")},
+        {"overrides": [*TARGET, "train.eval_every=0"], "out": str(tmp / "final_eval_only")},
     ], env={"PYTHONHASHSEED": "2"})
     a = _records(alone)
     o = _records(others)
     from_store = _records(_run(tmp, "store", [{"overrides": [*TARGET, *with_store], "out": str(tmp / "store")}],
                                env={"PYTHONHASHSEED": "3"}))
-    assert len(a) == 1 and len(o) == 5 and len(from_store) == 1
+    assert len(a) == 1 and len(o) == 6 and len(from_store) == 1
     assert o[3]["steps"] == 5  # the interrupted run did stop early
-    return {"alone": a[0], "after_others": o[2], "resumed": o[4], "from_store": from_store[0], "other": o[0]}
+    return {"alone": a[0], "after_others": o[2], "resumed": o[4], "from_store": from_store[0], "other": o[0],
+            "final_eval_only": o[5]}
 
 
 @pytest.mark.parametrize("way", ["after_others", "resumed", "from_store"])
 def test_one_result_per_config_and_seed(runs, way):
     """Metrics (every evaluation of the run), regret, corrections, θ and checkpoint bytes are identical."""
     assert runs[way] == runs["alone"]
+
+
+def test_evaluating_less_often_changes_nothing_but_the_curve(runs):
+    """Evaluations only read the modules: with test metrics at the start and the end only, the run
+    learns the same θ and ends with the same metrics (its checkpoint holds a shorter history)."""
+    few, every = runs["final_eval_only"], runs["alone"]
+    assert few["learner_sha256"] == every["learner_sha256"] and few["history"][-1] == every["history"][-1]
+    assert {k: few[k] for k in ("regret", "corrections", "steps")} == {k: every[k] for k in ("regret", "corrections", "steps")}
+    assert len(few["history"]) == 2 < len(every["history"])
 
 
 def test_the_other_runs_did_differ(runs):

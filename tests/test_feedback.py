@@ -91,10 +91,13 @@ def test_path_cost_gradient_per_segment_equals_one_backward_pass(setup):
     inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
     stops = [0, *shown.keyframes]
     fast = HiddenUtility(ins, ctx, theta, trajectory_features, robot, gradient=trajectory_cost_gradient)
-    for u in (plain, fast, fast):  # the last one from the per-segment memo
+    full = full[:, 0:2]
+    assert torch.equal(plain.path_cost_gradient(shown)[inner], full[inner])
+    for u in (fast, fast):  # the second from the per-segment memo
         g = u.path_cost_gradient(shown)
-        assert g.shape == shown.q.shape and g.dtype == torch.float64
-        assert torch.equal(g[inner], full[inner]) and not g[stops].any()
+        assert g.shape == (shown.num_waypoints, 2) and g.dtype == torch.float64 and not g[stops].any()
+        # Per segment, the arm's kinematics without a gradient: the same base gradient to rounding.
+        torch.testing.assert_close(g[inner], full[inner], rtol=1e-9, atol=1e-12)
     assert float(full[inner].abs().max()) > 0  # the check compares something
     assert len(fast._gradient_cache) == sum(1 for i in range(len(shown.keyframes)) if len(shown.segment(i)) > 2)
 

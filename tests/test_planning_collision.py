@@ -131,6 +131,21 @@ def test_arm_verdicts_do_not_depend_on_what_moved_the_robot_before(scenes):
     assert 0 < sum(verdicts[False]) < len(arms)  # both verdicts occur
 
 
+def test_workspace_collision_query_skips_only_bodies_out_of_reach(contexts):
+    """``PlanningWorkspace.in_collision`` (far bodies not queried) gives pybullet's full verdict."""
+    ctx = contexts["living_room_01"]
+    ws = workspace_for(ctx)
+    rng = np.random.default_rng(5)
+    lo, hi = np.array([-0.8, 0.0, -1.8, -1.8, -2.9]), np.array([0.8, 1.9, 1.8, 1.8, 2.9])
+    hits = 0
+    for base in _random_poses(ctx.scene, 150, seed=6):
+        q = np.concatenate([base, lo + rng.random(5) * (hi - lo), [GRIPPER_OPEN]])
+        expected = ctx.physics.in_collision(q)
+        hits += expected
+        assert ws.in_collision(q) == expected, q.round(3)
+    assert 10 < hits < 140
+
+
 def test_only_the_physics_world_moves_the_robot():
     """Every robot move goes through ``PhysicsWorld.move_joints`` (which bumps ``pose_version``)."""
     from pathlib import Path

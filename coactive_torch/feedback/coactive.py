@@ -234,7 +234,7 @@ class CoactiveUser(SimulatedUser):
         inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
         if not inner:
             return []
-        g_xy = query.utility.path_cost_gradient(shown)[:, 0:2]
+        g_xy = query.utility.path_cost_gradient(shown)
         norms = g_xy.norm(dim=-1)
         mask = torch.zeros_like(norms, dtype=torch.bool)
         mask[inner] = True

@@ -48,8 +48,8 @@ FeaturesManyFn = Callable[..., list]
 trajectories at once, without gradient (the planner's
 :func:`~coactive_torch.planning.planner.trajectories_features`); equal to calling it on each."""
 GradientFn = Callable[..., torch.Tensor]
-"""``gradient(trajectory, ctx, weights, *, cache=None) -> (T, 9)``: ∂(weights·ψ)/∂q at the waypoints
-inside segments (the planner's :func:`~coactive_torch.planning.planner.trajectory_cost_gradient`)."""
+"""``gradient(trajectory, ctx, weights, *, cache=None) -> (T, 2)``: ∂(weights·ψ)/∂(x, y) of the base at
+the waypoints inside segments (the planner's :func:`~coactive_torch.planning.planner.trajectory_cost_gradient`)."""
 
 
 @dataclass(frozen=True)
@@ -130,8 +130,8 @@ class HiddenUtility:
         theta_star: (F,) the user's hidden path-preference weights over ``features`` columns.
         features: Per-segment trajectory features (the planner's definitions).
         robot: Kinematics (to read where the gripper is).
-        gradient: Optional ``(trajectory, ctx, weights, cache=...) → (T, 9)`` gradient of
-            ``weights·features`` at the waypoints inside segments, memoised per segment
+        gradient: Optional ``(trajectory, ctx, weights, cache=...) → (T, 2)`` gradient of
+            ``weights·features`` in the base position at the waypoints inside segments, memoised per segment
             (:func:`~coactive_torch.planning.planner.trajectory_cost_gradient`); default:
             one backward pass through ``features``.
         features_many: Optional :data:`FeaturesManyFn` for :meth:`values` (default: ``features``
@@ -176,14 +176,14 @@ class HiddenUtility:
         return (psi.double() * self.theta_star).sum()
 
     def path_cost_gradient(self, trajectory: Trajectory) -> torch.Tensor:
-        """``g: (T, 9)``, ∂(θ*·ψ(τ))/∂q at the waypoints strictly inside segments (float64; the
-        start and the stops get 0): which way a person would drag a waypoint."""
+        """``g: (T, 2)``, ∂(θ*·ψ(τ))/∂(x, y) of the base at the waypoints strictly inside segments
+        (float64; the start and the stops get 0): which way a person would drag a waypoint."""
         if self.gradient is not None:
             return self.gradient(trajectory, self.ctx, self.theta_star, cache=self._gradient_cache)
         q = trajectory.q.detach().clone().double().requires_grad_(True)
         with torch.enable_grad():
             (g,) = torch.autograd.grad(self.path_cost(Trajectory(q, trajectory.keyframes)), q)
-        g = g.clone()
+        g = g[:, 0:2].clone()
         g[[0, *trajectory.keyframes]] = 0.0
         return g
 

@@ -36,7 +36,7 @@ def adversarial_edit(query: Query, *, step: float = 0.8) -> Trajectory | None:
                 cands.append(drag_stop(shown, i, torch.as_tensor(d / n * min(step, n), dtype=shown.q.dtype)))
     inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
     if inner:
-        g_xy = u.path_cost_gradient(shown)[:, 0:2]
+        g_xy = u.path_cost_gradient(shown)
         t = max(inner, key=lambda i: float(g_xy[i].norm()))
         if float(g_xy[t].norm()) > 1e-9:
             cands.append(drag_waypoint(shown, t, (g_xy[t] / g_xy[t].norm() * step).to(shown.q.dtype)))

@@ -185,8 +185,8 @@ class LanguageGrounder(nn.Module):
         self.theta = nn.Parameter(torch.zeros(F.G + F.HASH_SIZE, dtype=torch.float64))
         self.register_buffer("prior", torch.from_numpy(F.initial_theta()[: F.G].copy()))
         self.register_buffer("scale", torch.from_numpy(F.theta_scale()[: F.G].copy()))
-        self._wbuf: np.ndarray | None = None
-        self._content: tuple[tuple, tuple, bytes] | None = None  # (tensors, versions, digest)
+        self._wbuf: tuple[tuple, np.ndarray] | None = None  # (stamp, effective weights)
+        self._content: tuple[tuple, bytes] | None = None  # (stamp, digest)
         self.parser = ChartParser(F.RULE_FEATURE, parse or ParseConfig())
         self.refs = ReferenceModel(self.sense_table)
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
@@ -217,15 +217,28 @@ class LanguageGrounder(nn.Module):
         return torch.cat((torch.addcmul(self.prior, self.scale, self.theta[:g]), self.theta[g:]))
 
     def _weights_np(self) -> np.ndarray:
-        """The effective weights as numpy (no graph), written into a reused buffer."""
-        th = self.theta.detach().numpy()
-        if self._wbuf is None or self._wbuf.shape != th.shape:
-            self._wbuf = np.empty_like(th)
-        w = self._wbuf
-        np.copyto(w, th)
-        g = F.G
-        w[:g] = self.prior.numpy() + self.scale.numpy() * th[:g]
-        return w
+        """The effective weights as numpy (no graph; read-only), refreshed only after a write to
+        θ, the priors or the scales (their versions, identities and storage, as :meth:`content_key`)."""
+        if self._wbuf is None or not self._unwritten(self._wbuf[0]):
+            th = self.theta.detach().numpy()
+            w = th.copy()
+            g = F.G
+            w[:g] = self.prior.numpy() + self.scale.numpy() * th[:g]
+            w.setflags(write=False)
+            self._wbuf = (self._stamp(), w)
+        return self._wbuf[1]
+
+    def _stamp(self) -> tuple[tuple, tuple]:
+        """The tensors ``ground`` reads and their write state (see :meth:`_unwritten`)."""
+        tensors = (self.theta, self.prior, self.scale)
+        return tensors, tuple((t._version, t.data_ptr()) for t in tensors)
+
+    def _unwritten(self, stamp: tuple[tuple, tuple]) -> bool:
+        """Whether nothing was written to θ, the priors or the scales since ``stamp`` was taken."""
+        # Torch bumps a tensor's version on every in-place write (updates, averaging, loading);
+        # a new tensor, or new storage swapped in through ``.data``, changes identity or pointer.
+        tensors, versions = self._stamp()
+        return versions == stamp[1] and all(a is b for a, b in zip(stamp[0], tensors, strict=True))
 
     def named_globals(self) -> dict[str, float]:
         """Current effective values of the named global weights."""
@@ -399,17 +412,14 @@ class LanguageGrounder(nn.Module):
     def content_key(self) -> bytes:
         """A digest of everything ``ground`` reads besides its arguments: θ_lang, the priors and
         scales, the vocabulary and the parse/decode beams (recomputed only after a write)."""
-        # Torch bumps a tensor's version on every in-place write (updates, averaging, loading);
-        # a new tensor, or new storage swapped in through ``.data``, changes identity or pointer.
-        tensors = (self.theta, self.prior, self.scale)
-        versions = tuple((t._version, t.data_ptr()) for t in tensors)
         c = self._content
-        if c is None or c[1] != versions or any(a is not b for a, b in zip(c[0], tensors, strict=True)):
+        if c is None or not self._unwritten(c[0]):
+            stamp = self._stamp()
             h = hashlib.sha256(repr((self.vocab, self.parser.config, self.decoder.config)).encode())
-            for t in tensors:
+            for t in stamp[0]:
                 h.update(np.ascontiguousarray(t.detach().numpy()))
-            self._content = c = (tensors, versions, h.digest())
-        return c[2]
+            self._content = c = (stamp, h.digest())
+        return c[1]
 
     def clear_memo(self) -> None:
         """Forget remembered groundings, in every grounder of the process (benchmarks time the

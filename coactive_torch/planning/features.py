@@ -114,16 +114,19 @@ def robot_for(dtype: torch.dtype) -> RobotModel:
     return default_robot() if dtype == torch.float32 else RobotModel(dtype=dtype)
 
 
-def gripper_positions(q: torch.Tensor) -> torch.Tensor:
+def gripper_positions(q: torch.Tensor, *, arm_gradient: bool | None = None) -> torch.Tensor:
     """World gripper positions (..., 3) of configurations ``q: (..., 9)`` (pytorch-kinematics FK).
 
-    Without autograd (ranking candidates), the arm chain's FK runs once per *distinct*
-    arm configuration (along a base motion the arm holds still, so a candidate has a
-    dozen distinct arm poses among its T waypoints) and the base transform is applied
-    in torch; with autograd, the whole chain runs on every configuration.
+    Without a gradient through the arm (ranking candidates, or ``arm_gradient=False``:
+    a gradient in the base pose only), the arm chain's FK runs once per *distinct* arm
+    configuration (along a base motion the arm holds still, so a candidate has a dozen
+    distinct arm poses among its T waypoints) and the base transform is applied in torch;
+    with it (default when ``q`` requires grad), the whole chain runs on every configuration.
     """
     robot = robot_for(q.dtype)
-    if q.requires_grad and torch.is_grad_enabled():
+    if arm_gradient is None:
+        arm_gradient = q.requires_grad and torch.is_grad_enabled()
+    if arm_gradient:
         return robot.fk(q).gripper
     lead = q.shape[:-1]
     flat = q.reshape(-1, q.shape[-1])
@@ -270,7 +273,8 @@ def infer_targets(q_final: torch.Tensor, gripper_final: torch.Tensor, st: SceneT
         return fpt, torch.where(has, idx, torch.full_like(idx, -1)), has
 
 
-def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor | None = None) -> torch.Tensor:
+def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor | None = None,
+                     arm_gradient: bool | None = None) -> torch.Tensor:
     """ψ of trajectory segments.
 
     Args:
@@ -278,6 +282,8 @@ def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor |
         st: Scene tensors (see :class:`SceneTensors`), any dtype (cast to ``q``'s).
         focus: (3,) or (K, 3) point the segment's final pose serves (e.g. the next
             action's interaction point); ``None`` infers it (see module doc).
+        arm_gradient: Whether a gradient flows through the arm joints' forward kinematics
+            (see :func:`gripper_positions`); default: if ``q`` requires grad.
 
     Returns:
         (K, F) features in :data:`FEATURE_NAMES` order (or (F,) for a single segment).
@@ -328,7 +334,7 @@ def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor |
     holding = (q[..., GRIPPER] < GRIPPER_CLOSED_BELOW).detach()
     step_hold = (holding[:, 1:] & holding[:, :-1]).to(dt)
     if bool(step_hold.any()):
-        g = gripper_positions(q)  # (K, T, 3)
+        g = gripper_positions(q, arm_gradient=arm_gradient)  # (K, T, 3)
         dg = _norm(g[:, 1:] - g[:, :-1]) * step_hold
         gm = 0.5 * (g[:, 1:] + g[:, :-1])
         if st.num_people:
@@ -345,7 +351,7 @@ def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor |
             feats[n] = torch.zeros(k, dtype=dt)
         # The stop's gripper matters only where the arm reaches out (see infer_targets).
         reaching = ~_tucked(q[:, -1, ARM].detach())
-        g_final = gripper_positions(q[:, -1]) if bool(reaching.any()) else torch.zeros(k, 3, dtype=dt)
+        g_final = gripper_positions(q[:, -1], arm_gradient=arm_gradient) if bool(reaching.any()) else torch.zeros(k, 3, dtype=dt)
 
     # --- the stop
     qf = q[:, -1]
@@ -502,14 +508,17 @@ def trajectories_segment_features(trajectories: Sequence, st: SceneTensors, *, c
 
 def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
                                  cache: dict | None = None) -> torch.Tensor:
-    """``g: (T, 9)``, ∂(Σ_s weights·ψ_s)/∂q at the waypoints strictly inside segments (float64).
+    """``g: (T, 2)``, ∂(Σ_s weights·ψ_s)/∂(x, y) of the base at the waypoints strictly inside
+    segments (float64): which way a person dragging a waypoint in the top-down view would move it.
 
     A waypoint inside segment ``s`` enters only ψ_s (the stops' focus points are read
     without gradient), so each segment's rows come from a backward pass through that
-    segment alone and equal those of one pass through the whole trajectory. Rows of the
-    start and of the stops, which two segments share, are 0. ``cache`` (a dict the caller
-    keeps for one scene and one ``weights``) memoises each segment's rows by its content
-    and focus: a user weighing a trajectory scores mostly segments it has seen.
+    segment alone and equal those of one pass through the whole trajectory. Only the base
+    position is differentiated: the arm's forward kinematics is read without a gradient
+    (:func:`gripper_positions`), several times cheaper. Rows of the start and of the
+    stops, which two segments share, are 0. ``cache`` (a dict the caller keeps for one
+    scene and one ``weights``) memoises each segment's rows by its content and focus: a user
+    weighing a trajectory scores mostly segments it has seen.
 
     Args:
         trajectory: A :class:`~.trajectory.Trajectory`.
@@ -519,7 +528,7 @@ def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Te
     """
     q = trajectory.q.detach().double()
     w = weights.detach().double()
-    out = torch.zeros_like(q)
+    out = torch.zeros(q.shape[0], 2, dtype=q.dtype)
     # Segments not in the cache, by (length, focus given): one backward pass per group (the
     # rows of a batch are independent, so each gets the gradient of its own segment alone).
     groups: dict[tuple, list[tuple[int, int, torch.Tensor, torch.Tensor | None, tuple]]] = {}
@@ -535,10 +544,13 @@ def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Te
         else:
             groups.setdefault((b - a, f is None), []).append((a, b, seg, f, key))
     for (_, no_focus), members in groups.items():
-        x = torch.stack([m[2] for m in members]).requires_grad_(True)
+        segs = torch.stack([m[2] for m in members])
+        xy = segs[..., 0:2].clone().requires_grad_(True)
         focus = None if no_focus else torch.stack([m[3].double() for m in members])
         with torch.enable_grad():
-            (grads,) = torch.autograd.grad((segment_features(x, st, focus=focus).double() * w).sum(), x)
+            x = torch.cat([xy, segs[..., 2:]], dim=-1)
+            psi = segment_features(x, st, focus=focus, arm_gradient=False)
+            (grads,) = torch.autograd.grad((psi.double() * w).sum(), xy)
         for (a, b, _, _, key), g in zip(members, grads, strict=True):
             if cache is not None:
                 cache[key] = g

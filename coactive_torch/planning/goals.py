@@ -161,7 +161,7 @@ def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOptio
             continue
         if held is not None:
             q = np.concatenate([o.base, CARRY_ARM, [GRIPPER_CLOSED]])
-            if ws.ctx.physics.in_collision(q, ignore=carry_exempt):
+            if ws.in_collision(q, ignore=carry_exempt):
                 continue
         ok.append(o)
     return ok, label
@@ -235,7 +235,7 @@ def carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) 
 
 def _carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) -> bool:
     q = np.concatenate([base, CARRY_ARM, [GRIPPER_CLOSED]])
-    if ws.ctx.physics.in_collision(q, ignore=exempt):
+    if ws.in_collision(q, ignore=exempt):
         return False
     off = ws.robot.carry_offset.double().numpy()
     c, s = math.cos(float(base[2])), math.sin(float(base[2]))

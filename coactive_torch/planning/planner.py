@@ -359,7 +359,7 @@ def trajectories_features(trajectories: Sequence[Trajectory], ctx: SceneContext,
 
 def trajectory_cost_gradient(trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *,
                              cache: dict | None = None) -> torch.Tensor:
-    """(T, 9) gradient of ``weights·ψ(τ)`` at the waypoints inside segments (see
-    :func:`~.features.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
+    """(T, 2) gradient of ``weights·ψ(τ)`` in the base position at the waypoints inside segments
+    (see :func:`~.features.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
     ws = workspace_for(ctx)
     return inner_waypoint_cost_gradient(trajectory, ws.tensors(torch.float64), weights, cache=cache)

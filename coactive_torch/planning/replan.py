@@ -431,9 +431,8 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
     # --- checked like any candidate, in pybullet itself
     prev = plan.segments[index - 1].goal.exempt if index > 0 else frozenset()
     exempt = goal.exempt | prev
-    ph = ctx.physics
     for w in q.double().numpy():
-        if ph.in_collision(w, ignore=exempt):
+        if ws.in_collision(w, ignore=exempt):
             return None
     with torch.no_grad():
         focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=q.dtype)

@@ -257,6 +257,11 @@ class PlanningWorkspace:
             self._far[key] = frozenset(out)
         return self._far[key]
 
+    def in_collision(self, q, *, ignore: frozenset[str] = frozenset()) -> bool:
+        """``PhysicsWorld.in_collision(q, ignore=ignore)``, querying only the bodies within the arm's
+        reach of ``q``'s base (the others cannot be touched: the same verdict, fewer queries)."""
+        return self.ctx.physics.in_collision(q, ignore=ignore | self.far_bodies(q[:2]))
+
     # ------------------------------------------------------------------ torch
     def tensors(self, dtype: torch.dtype = torch.float32) -> SceneTensors:
         """Scene geometry as torch tensors for the features."""

@@ -3,3 +3,6 @@
 defaults:
   - override /attribution: heuristic
 name: heuristic_only
+train:
+  eval_every: 0     # test metrics at the start and the end only: the study reports this variant's
+                    # final numbers (an evaluation never changes a run; train.eval_every=60 draws a curve)
