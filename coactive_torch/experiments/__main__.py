@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import datetime as dt
 import json
+import os
 import platform
 import shlex
 import shutil
@@ -51,8 +52,23 @@ def rel_to(path: Path | str, base: Path) -> str:
     return str(p.relative_to(b)) if p.is_relative_to(b) else str(p)
 
 
+def machine_description() -> str:
+    """The hardware and software a study ran on: ``x86_64, 2 CPU cores (model), Linux, Python 3.11.7``."""
+    model = ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return (f"{platform.machine()}, {cores} CPU cores{f' ({model})' if model else ''}, {platform.system()}, "
+            f"Python {platform.python_version()}")
+
+
 def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: str | None = None,
-           readme: Path | None = None) -> dict:
+           readme: Path | None = None, bench: dict | None = None) -> dict:
     """Aggregate ``out/runs`` into the CSV, figures and RESULTS.md; returns a small summary.
 
     ``commit`` is the code the runs used, as recorded when the sweep started (never guessed
@@ -68,17 +84,19 @@ def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: 
         "ied": rel(learning_curve(runs, V.CURVES, "ied", out / "ied_curve.png")),
         "end_m": rel(learning_curve(runs, V.CURVES, "end_m", out / "end_curve.png")),
     }
-    machine = f"{platform.machine()}, {platform.system()}, Python {platform.python_version()}"
+    machine = machine_description()
     # A hand-written reading of the numbers (out/notes.md), kept beside the study it describes.
     notes_file = out / "notes.md"
     notes = ["## Reading the numbers", "", *notes_file.read_text().strip().splitlines()] if notes_file.exists() else []
     write_results(results_md, runs, command=command, commit=commit, date=dt.date.today().isoformat(),
-                  wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine, notes=notes)
+                  wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine, notes=notes,
+                  bench=bench)
     if readme is not None:
         update_readme(readme, runs, command=command, commit=commit, wall_s=wall_s,
-                      curve=rel_to(out / "ied_curve.png", readme.parent))
+                      curve=rel_to(out / "ied_curve.png", readme.parent), machine=machine)
     info = {"runs": len(runs), "variants": sorted({r.variant for r in runs}), "csv": str(out / "runs.csv"),
-            "results": str(results_md), "wall_s": round(wall_s, 1), "commit": commit, "command": command}
+            "results": str(results_md), "wall_s": round(wall_s, 1), "commit": commit, "command": command,
+            "machine": machine, "bench_run": bench}
     (out / "study.json").write_text(json.dumps(info, indent=2))
     return info
 
@@ -89,7 +107,9 @@ def main(argv: list[str] | None = None) -> int:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
     st = sub.add_parser("study", help="run the sweep and write the results")
-    st.add_argument("--seeds", type=int, default=5, help="seeds per variant (default 5)")
+    st.add_argument("--seeds", type=int, default=10, help="seeds per variant (default 10)")
+    st.add_argument("--bench", type=int, default=1, metavar="N",
+                    help="after the sweep, time N co-active runs alone on one core (tools/bench_run.py; 0 = none)")
     st.add_argument("--jobs", type=int, default=2, help="parallel runs (joblib launcher; default 2)")
     st.add_argument("--variants", nargs="+", default=list(V.ALL), choices=list(V.ALL), metavar="NAME")
     st.add_argument("--launcher", default="joblib", choices=LAUNCHERS)
@@ -113,7 +133,7 @@ def main(argv: list[str] | None = None) -> int:
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
         info = report(out, command=prev.get("command", "python -m coactive_torch.experiments study"),
                       wall_s=float(prev.get("wall_s", float("nan"))), results_md=results_md,
-                      commit=prev.get("commit"), readme=readme)
+                      commit=prev.get("commit"), readme=readme, bench=prev.get("bench_run"))
         print(json.dumps(info))
         return 0
     extra = (TINY if args.tiny else []) + list(args.overrides)
@@ -131,7 +151,13 @@ def main(argv: list[str] | None = None) -> int:
     if code != 0:
         print(f"error: the sweep failed (exit {code}); see {out / 'sweep.log'}", file=sys.stderr)
         return code
-    info = report(out, command=shown, wall_s=wall, results_md=results_md, commit=commit, readme=readme)
+    bench = None
+    if not args.tiny and args.bench > 0:
+        # One run alone, measured after the sweep (not part of its time): seconds per run on one core.
+        from coactive_torch.experiments.bench import bench_run
+
+        bench = bench_run(variant="coactive", seed=0, repeats=args.bench, overrides=tuple(args.overrides))
+    info = report(out, command=shown, wall_s=wall, results_md=results_md, commit=commit, readme=readme, bench=bench)
     (out / "study.json").write_text(json.dumps(info, indent=2))
     print(json.dumps(info))
     return 0

@@ -80,9 +80,20 @@ def quality_bars(groups: dict[str, list[RunResult]]) -> list[tuple[str, bool | N
     return out
 
 
+def bench_sentence(bench: dict | None) -> str:
+    """The per-run benchmark in words (empty without one)."""
+    if not bench:
+        return ""
+    runs = ", ".join(f"{r:.1f}" for r in bench.get("run_s", []))
+    return (f" One {bench.get('variant', 'coactive')} run alone takes **{bench['median_run_s']:.1f} s** (median of "
+            f"{bench.get('repeats', 1)}: {runs} s; seed {bench.get('seed', 0)}, a fresh process on one core, cold caches, "
+            "no pool store: `python tools/bench_run.py`, measured after the sweep).")
+
+
 def write_results(path: Path, runs: Sequence[RunResult], *, command: str, commit: str, date: str, wall_s: float,
-                  figures: dict[str, str], csv_path: str, machine: str, notes: Sequence[str] = ()) -> Path:
-    """Write RESULTS.md (figure and CSV paths relative to it)."""
+                  figures: dict[str, str], csv_path: str, machine: str, notes: Sequence[str] = (),
+                  bench: dict | None = None) -> Path:
+    """Write RESULTS.md (figure and CSV paths relative to it; ``bench``: :func:`~.bench.bench_run`'s figures)."""
     groups = by_variant(runs)
     paper = {v: [f"{p['ied']:.2f}", f"{p['end']:.2f}", f"{p['ndcg']:.2f}"] for v, p in PAPER_TABLE1.items()}
     seeds = sorted({r.seed for r in runs})
@@ -92,7 +103,8 @@ def write_results(path: Path, runs: Sequence[RunResult], *, command: str, commit
         "# Results",
         "",
         f"Produced by `{command}` at commit `{commit}` on {date}; wall time of the whole study "
-        f"**{minutes(wall_s)}**{f' ({wall_s:.0f} s)' if math.isfinite(wall_s) else ''} on {machine}. {len(runs)} runs: "
+        f"**{minutes(wall_s)}**{f' ({wall_s:.0f} s)' if math.isfinite(wall_s) else ''} on {machine}."
+        f"{bench_sentence(bench)} {len(runs)} runs: "
         f"{len(groups)} variants × seeds {seeds}. Every number is the mean over seeds ± the half-width of a 95 % "
         f"Student-t confidence interval, on {n_text} test instructions (the test split holds 3 scenes training never "
         "shows) after training. Per-run numbers: [" + csv_path + "](" + csv_path + ").",
@@ -142,7 +154,7 @@ README_END = "<!-- results:end -->"
 
 
 def update_readme(path: Path, runs: Sequence[RunResult], *, command: str, commit: str, wall_s: float,
-                  curve: str) -> Path:
+                  curve: str, machine: str = "") -> Path:
     """Rewrite the README's block between :data:`README_BEGIN` and :data:`README_END`.
 
     The block holds the Table-1 analogue and one learning curve. A README without the
@@ -156,7 +168,7 @@ def update_readme(path: Path, runs: Sequence[RunResult], *, command: str, commit
         README_BEGIN,
         "",
         f"Table 1 analogue (mean ± 95 % CI over {len({r.seed for r in runs})} seeds, final test metrics), made by "
-        f"`{command}` at commit `{commit}` in {minutes(wall_s)} on this 2-core machine; the full tables, "
+        f"`{command}` at commit `{commit}` in {minutes(wall_s)}{f' on {machine}' if machine else ''}; the full tables, "
         "the quality bars and what the metrics mean are in [RESULTS.md](RESULTS.md).",
         "",
         *table(groups, TABLE1, LABELS),

@@ -13,11 +13,12 @@ ALL = ("baseline", "boolean", "random", "expert", "coactive", "ablation_nolang",
        "noise10", "noise15", "heuristic_only", "learned_only")
 
 TYPICAL_S = {
-    "boolean": 46, "random": 26, "noise10": 21, "noise15": 21, "coactive": 18, "learned_only": 17,
-    "heuristic_only": 16, "ablation_noplan": 16, "ablation_nolang": 15, "expert": 12, "baseline": 2,
+    "boolean": 39, "random": 22, "noise10": 19, "noise15": 19, "coactive": 18, "heuristic_only": 16,
+    "ablation_noplan": 15, "learned_only": 14, "ablation_nolang": 13, "expert": 12, "baseline": 1.5,
 }
-"""Mean seconds one run of each variant took in the study at ``8e84f7b`` (2 cores; a baseline run
-replays remembered pools, groundings and evaluations); the sweep starts the long ones first."""
+"""Typical seconds per run of each variant in a sweep worker (2 cores busy; a worker's later runs reuse
+its scene contexts, and a baseline run replays remembered pools, groundings and evaluations); the
+sweep starts the long ones first."""
 
 
 def sweep_order(variants: tuple[str, ...] | list[str]) -> list[str]:
