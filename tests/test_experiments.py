@@ -129,3 +129,24 @@ def test_sweep_starts_the_long_runs_first():
     assert sorted(order) == sorted(V.ALL)
     assert [V.TYPICAL_S[v] for v in order] == sorted(V.TYPICAL_S.values(), reverse=True)
     assert V.sweep_order(["expert", "my_new_variant", "boolean"]) == ["my_new_variant", "boolean", "expert"]
+
+
+def test_per_run_benchmark_times_a_fresh_run_and_results_print_it(tmp_path, tiny_study):
+    """``bench_run`` runs the train command in a fresh process and reports its seconds; RESULTS.md
+    states them beside the study's time, with the machine's cores."""
+    from coactive_torch.experiments.__main__ import TINY, machine_description
+    from coactive_torch.experiments.aggregate import load_runs
+    from coactive_torch.experiments.bench import bench_run
+    from coactive_torch.experiments.report import write_results
+
+    bench = bench_run(variant="smoke", seed=0, repeats=1, overrides=tuple(TINY))
+    assert bench["repeats"] == 1 and 0 < bench["run_s"][0] <= bench["process_s"][0]
+    assert bench["median_run_s"] == bench["run_s"][0]
+    out, _ = tiny_study
+    md = write_results(tmp_path / "RESULTS.md", load_runs(out / "runs"), command="study", commit="abc", date="d",
+                       wall_s=60.0, figures={"ied": "i.png", "end_m": "e.png"}, csv_path="runs.csv",
+                       machine=machine_description(), bench=bench).read_text()
+    assert f"One smoke run alone takes **{bench['median_run_s']:.1f} s**" in md
+    assert "CPU cores" in md and "tools/bench_run.py" in md
+    with pytest.raises(RuntimeError, match="failed"):
+        bench_run(variant="no_such_experiment", repeats=1)

@@ -115,3 +115,31 @@ def test_counted_phrases_and_put_back(grounder, kitchen):  # noqa: F811
         [a for a in two if a.name == "PLACE"] == list(seq("PLACE(mug_1,in,sink_1) PLACE(mug_2,in,sink_1)"))
     back = grounder.ground(task("pick up the red mug, put it in the sink, then put it back"), kitchen).best.sequence
     assert back[-1] == seq("PLACE(mug_2,on,dining_table_1)")[0]
+
+
+def test_the_parsers_meaning_memo_never_changes_a_grounding(dataset):
+    """A parser builds each meaning once and shares it with later parses: the test split and half
+    the train split, grounded under two θ, gives the same k-best lists, scores, probabilities and
+    derivations from a parser that has parsed everything before as from a fresh one."""
+    import torch
+
+    warm = LanguageGrounder()
+    items = list(dataset.train)[::2] + list(dataset.test)
+    for ins in items:
+        warm.ground(ins.task, dataset.context(ins.task.scene_id), k=5)
+    for perturb in (0.0, 0.3):
+        theta = perturb * torch.sin(torch.arange(warm.theta.numel(), dtype=warm.theta.dtype))
+        with torch.no_grad():
+            warm.theta.copy_(theta)
+        for ins in items[::-1]:  # the other order, too
+            ctx = dataset.context(ins.task.scene_id)
+            fresh = LanguageGrounder()  # has parsed nothing
+            with torch.no_grad():
+                fresh.theta.copy_(theta)
+            fresh.clear_memo()
+            a = fresh.ground(ins.task, ctx, k=5)
+            fresh.clear_memo()
+            b = warm.ground(ins.task, ctx, k=5)
+            assert [(g.sequence, g.score, g.probability, g.derivation) for g in a.candidates] == \
+                   [(g.sequence, g.score, g.probability, g.derivation) for g in b.candidates], ins.id
+    assert len(warm.parser._combined) > 1000  # the memo was used

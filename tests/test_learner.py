@@ -187,3 +187,17 @@ def test_responsibility_splits_a_correction_without_shrinking_it(run, dataset, m
             seen += 1
             assert max(w) == pytest.approx(1.0) and all(0.0 < v <= 1.0 for v in w)
     assert seen >= 3
+
+
+def test_batched_segment_distances_equal_one_call_each():
+    """The decomposition ranks a whole candidate pool against a corrected segment at once."""
+    from coactive_torch.attribution.decompose import segment_distance, segment_distances
+
+    gen = torch.Generator().manual_seed(3)
+    pool = torch.randn(7, 33, 9, generator=gen, dtype=torch.float32)
+    for target in (torch.randn(33, 9, generator=gen), torch.randn(21, 9, generator=gen, dtype=torch.float64),
+                   torch.randn(1, 9, generator=gen)):
+        many = segment_distances(pool, target)
+        assert many.shape == (7,) and many.dtype == torch.float64
+        assert [float(d) for d in many] == [segment_distance(p, target) for p in pool]
+        assert segment_distance(pool[0], pool[0]) == 0.0

@@ -69,8 +69,14 @@ def candidate_pool(seg) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
 
 def segment_distance(a: torch.Tensor, b: torch.Tensor) -> float:
     """Mean base-path distance plus end-point distance (m) between two segments (T, 9)."""
-    ra, rb = resampled_xy(a, 16), resampled_xy(b, 16)
-    return float((ra - rb).norm(dim=-1).mean() + (ra[-1] - rb[-1]).norm())
+    return float(segment_distances(a[None], b)[0])
+
+
+def segment_distances(many: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """(K,) :func:`segment_distance` of each segment of ``many: (K, T, 9)`` to ``b: (T', 9)`` (float64;
+    the same numbers as one call each)."""
+    ra, rb = resampled_xy(many, 16), resampled_xy(b, 16)
+    return (ra - rb).norm(dim=-1).mean(-1) + (ra[:, -1] - rb[-1]).norm(dim=-1)
 
 
 @dataclass(frozen=True)
@@ -308,11 +314,11 @@ class Attributor:
             mask = edit_scope(stop_moved=stop_moved, path_moved=path_moved) if scoped else torch.ones(NUM_FEATURES, dtype=torch.bool)
             best: tuple[float, PlanTarget] | None = None
             pool_q, pool_f, pool_reached = candidate_pool(seg)
-            for c in range(pool_q.shape[0]):
-                if bool(pool_reached[c]):
-                    d = segment_distance(pool_q[c], target)
-                    if best is None or d < best[0]:
-                        best = (d, PlanTarget(i, j, pool_q[c], pool_f[c], "pool", mask))
+            reached = torch.nonzero(pool_reached).flatten()
+            if len(reached):
+                d_pool = segment_distances(pool_q[reached], target)
+                c = int(reached[int(torch.argmin(d_pool))])  # the first of equally close ones
+                best = (float(d_pool.min()), PlanTarget(i, j, pool_q[c], pool_f[c], "pool", mask))
             if planner is not None and hasattr(planner, "replan_through"):
                 rc = planner.replan_through(interaction.plan, i, target, interaction.ctx)
                 if rc is not None and rc.reached:

@@ -67,14 +67,15 @@ def resampled_base_path(trajectory: Trajectory, n: int = 32) -> torch.Tensor:
 
 
 def resampled_xy(q: torch.Tensor, n: int) -> torch.Tensor:
-    """(n, 2) base positions of waypoints ``q`` (T, 9) at evenly spaced fractions of their index."""
-    xy = q[:, 0:2].detach().double()
-    if xy.shape[0] == 1:
-        return xy.expand(n, 2)
-    t = torch.linspace(0, xy.shape[0] - 1, n, dtype=torch.float64)
-    i0 = t.floor().long().clamp(max=xy.shape[0] - 2)
+    """(..., n, 2) base positions of waypoints ``q: (..., T, 9)`` at evenly spaced fractions of their index."""
+    xy = q[..., 0:2].detach().double()
+    t_len = xy.shape[-2]
+    if t_len == 1:
+        return xy.expand(*xy.shape[:-2], n, 2)
+    t = torch.linspace(0, t_len - 1, n, dtype=torch.float64)
+    i0 = t.floor().long().clamp(max=t_len - 2)
     w = (t - i0)[:, None]
-    return xy[i0] * (1 - w) + xy[i0 + 1] * w
+    return xy[..., i0, :] * (1 - w) + xy[..., i0 + 1, :] * w
 
 
 def behaviour_distance(a: Trajectory, b: Trajectory, robot: RobotModel) -> float:

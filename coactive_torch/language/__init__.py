@@ -1,4 +1,4 @@
-"""TellMeDave-style language grounding with θ_lang as torch parameters (issue 3).
+"""TellMeDave-style language grounding with θ_lang as torch parameters.
 
 See ``docs/language.md``. The entry point is :class:`LanguageGrounder`.
 """

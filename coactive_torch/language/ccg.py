@@ -35,6 +35,9 @@ from coactive_torch.language import semantics as sm
 from coactive_torch.memo import pure_lru
 
 Ref = sm.Ref  # module-level name: the parser's hot loop tests ``type(sem) is Ref``
+MEANING_MEMO = 200_000
+"""Combined meanings a parser keeps before starting afresh."""
+_MISS = object()
 _SCORE = attrgetter("score")
 ATOMS = frozenset({"S", "NP", "N", "PP", "PRT", "CONJ"})
 COORDINABLE = frozenset({"S", "NP"})
@@ -333,6 +336,11 @@ class ChartParser:
     def __init__(self, rule_feature: dict[str, int], config: ParseConfig | None = None) -> None:
         self.rule_feature = rule_feature
         self.config = config or ParseConfig()
+        # Meanings are pure functions of the words and of the meanings they combine: each is
+        # built once per parser and shared by every later parse (a training run parses each
+        # instruction again after every update). Bounded; owned by the parser.
+        self._lexical_meanings: dict[tuple, object] = {}
+        self._combined: dict[tuple, object] = {}
 
     def parse(
         self,
@@ -392,12 +400,19 @@ class ChartParser:
 
         groups: dict[tuple[int, int], dict[Cat, list[Item]]] = {}
         segments = _segments(n, sentence_ends)
+        lexical_meanings, combined = self._lexical_meanings, self._combined
+        if len(combined) > MEANING_MEMO:
+            combined.clear()
+            lexical_meanings.clear()
+        miss = _MISS
         for length in range(1, n + 1):
             for i, j in ((a, a + length) for s0, s1 in segments for a in range(s0, s1 - length + 1)):
                 cell: dict[tuple[Cat, object], Item] = {}
                 for lx in by_span.get((i, j), ()):
                     cat = parse_cat(lx.cat)
-                    sem = sm.lexical_semantics(lx.cat, lx.word)
+                    sem = lexical_meanings.get((lx.cat, lx.word), miss)
+                    if sem is miss:
+                        sem = lexical_meanings[(lx.cat, lx.word)] = sm.lexical_semantics(lx.cat, lx.word)
                     lin = float(sum(theta[f] for f in lx.feats))
                     bonus = ref_bonus(sem) if isinstance(sem, sm.Ref) else lx.bonus
                     add(cell, Item(cat, sem, i, j, lx.feats, lin, bonus, "lex", (), lx))
@@ -414,7 +429,10 @@ class ChartParser:
                                 for L in litems:
                                     lsem, llin, lbonus = L.sem, L.lin, L.bonus
                                     for R in ritems:
-                                        sem = combine(lsem, R.sem)
+                                        ck = (rule, lsem, R.sem)
+                                        sem = combined.get(ck, miss)
+                                        if sem is miss:
+                                            sem = combined[ck] = combine(lsem, R.sem)
                                         if sem is None:
                                             continue
                                         lin = llin + R.lin + rw

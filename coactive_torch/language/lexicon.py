@@ -1,6 +1,6 @@
 """The seed lexicon: canonical category names, attribute values, a few verbs, function words.
 
-The seed deliberately knows little (MISSION.md): each category's canonical ``name`` from
+The seed deliberately knows little: each category's canonical ``name`` from
 ``scenes/categories.yaml`` (``sofa``, ``fridge``, ``coffee table``), the attribute values,
 the verbs *go, put, pick (up), open, close, turn (on/off), pour, take*, spatial
 prepositions, determiners, pronouns, sequencing words and a few semantically empty

@@ -41,7 +41,9 @@ class TensorBoardLogger(Logger):
         from torch.utils.tensorboard import SummaryWriter
 
         self.log_dir = Path(log_dir)
-        self.writer = SummaryWriter(str(self.log_dir), purge_step=purge_step)
+        # A run logs thousands of scalars: queue them and write in large chunks (flushed every
+        # 30 s, at every checkpoint and at the end) rather than a few records per write.
+        self.writer = SummaryWriter(str(self.log_dir), purge_step=purge_step, max_queue=2000, flush_secs=30)
 
     def scalar(self, tag: str, value: float, step: int) -> None:
         self.writer.add_scalar(tag, float(value), step)

@@ -184,6 +184,7 @@ class Trainer:
                 "metrics": metrics or (self.state.history[-1] if self.state.history else {}),
                 "saved_at": time.strftime("%Y-%m-%dT%H:%M:%S")}
         self.last_checkpoint = save_checkpoint(self.checkpoint_dir, self.state.step, state, meta)
+        self.logger.flush()  # the curves reach at least as far as the checkpoint a resume starts from
         return self.last_checkpoint
 
     def resume(self, path: str | Path) -> None:

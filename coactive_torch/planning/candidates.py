@@ -94,15 +94,19 @@ class CandidateSet:
         that holds that start's base (a segment that only moves the arm, the tuck before
         driving) or its arm pose (the base moving with the arm still) holds the exact one here.
         """
-        cand = self.q[index].clone()
-        own = self.q[0, 0]
-        exact = torch.as_tensor(start, dtype=cand.dtype)
-        base_held = (cand[..., BASE] == own[BASE]).all(-1)
-        arm_held = (cand[..., ARM] == own[ARM]).all(-1)
-        cand[..., BASE] = torch.where(base_held[..., None], exact[BASE], cand[..., BASE])
-        cand[..., ARM] = torch.where(arm_held[..., None], exact[ARM], cand[..., ARM])
+        held = self.__dict__.get("_held")
+        if held is None:  # which waypoints hold the set's own start base / arm pose (fixed per set)
+            q = self.q.numpy()
+            own = q[0, 0]
+            held = ((q[..., BASE] == own[BASE]).all(-1), (q[..., ARM] == own[ARM]).all(-1))
+            self.__dict__["_held"] = held
+        index = index.numpy() if isinstance(index, torch.Tensor) else index
+        cand = self.q.numpy()[index].copy()
+        exact = np.asarray(start.detach() if isinstance(start, torch.Tensor) else start, dtype=cand.dtype)
+        cand[held[0][index], 0:3] = exact[BASE]
+        cand[held[1][index], 3:8] = exact[ARM]
         cand[..., 0, :] = exact
-        return cand
+        return torch.from_numpy(cand)
 
 
 # --------------------------------------------------------------------- phases

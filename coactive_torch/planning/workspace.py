@@ -76,7 +76,7 @@ class PlanningWorkspace:
 
         Built like ``SceneContext.grid`` (``OccupancyGrid.from_world``) but with the rays
         starting 0.1 m above the tallest body (at least 2.3 m): a ray that starts inside a
-        box does not hit it. ``PhysicsWorld.ray_down`` now starts at 2.6 m, above the 2.4 m
+        box does not hit it. ``PhysicsWorld.ray_down`` starts at 2.6 m, above the 2.4 m
         walls, so for the repository's scenes the two grids agree; this one stays right
         should a body ever stand taller.
         """

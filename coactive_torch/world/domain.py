@@ -1,6 +1,6 @@
 """The symbolic task domain: actions, a STRIPS-like state, preconditions and effects.
 
-The action vocabulary is small and fixed (MISSION.md): ``NAVIGATE(o)``, ``PICK(o)``,
+The action vocabulary is small and fixed: ``NAVIGATE(o)``, ``PICK(o)``,
 ``PLACE(o, rel, target)`` with ``rel`` in {on, in, near}, ``OPEN(o)``, ``CLOSE(o)``,
 ``TURN_ON(o)``, ``TURN_OFF(o)`` and ``POUR(o, target)``. The domain reads the scene's
 state (fridge closed, lamp off) so it can reject impossible sequences and insert the

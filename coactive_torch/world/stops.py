@@ -70,22 +70,30 @@ class Stop:
         return self.base[:2] if self.kind == "stop" else self.gripper
 
 
-def _tucked(arm: torch.Tensor) -> bool:
-    a = arm.double()
-    d = min(float((a - torch.tensor(p, dtype=torch.float64)).norm()) for p in (STOW_ARM, CARRY_ARM))
-    return d < TUCKED_TOLERANCE
+_TUCKED_POSES = np.array([STOW_ARM, CARRY_ARM], dtype=np.float64)
 
 
-def classify_stop(q_before: torch.Tensor, q_at: torch.Tensor) -> str:
+def _tucked(arm: np.ndarray) -> bool:
+    d = np.sqrt(((np.asarray(arm, dtype=np.float64) - _TUCKED_POSES) ** 2).sum(-1)).min()
+    return bool(d < TUCKED_TOLERANCE)
+
+
+def classify_stop(q_before: torch.Tensor | np.ndarray, q_at: torch.Tensor | np.ndarray) -> str:
     """The kind of a keyframe ``q_at`` (9,) reached from waypoint ``q_before`` (9,)."""
-    g0, g1 = float(q_before[GRIPPER]), float(q_at[GRIPPER])
+    before = q_before.detach().double().numpy() if isinstance(q_before, torch.Tensor) else q_before
+    at = q_at.detach().double().numpy() if isinstance(q_at, torch.Tensor) else q_at
+    return _classify(before, at)
+
+
+def _classify(before: np.ndarray, at: np.ndarray) -> str:
+    g0, g1 = float(before[GRIPPER]), float(at[GRIPPER])
     if g0 > GRIPPER_OPEN_ABOVE and g1 < GRIPPER_CLOSED_BELOW:
         return "grasp"
     if g0 < GRIPPER_CLOSED_BELOW and g1 > GRIPPER_OPEN_ABOVE:
         return "release"
-    if g1 < GRIPPER_CLOSED_BELOW and abs(float(q_at[ARM][4])) > POUR_ROLL:
+    if g1 < GRIPPER_CLOSED_BELOW and abs(float(at[ARM][4])) > POUR_ROLL:
         return "pour"
-    if _tucked(q_at[ARM]):
+    if _tucked(at[ARM]):
         return "stop"
     return "touch"
 
@@ -95,19 +103,13 @@ def read_stops(q: torch.Tensor, keyframes: tuple[int, ...], robot: RobotModel) -
     q = q.detach()
     idx = list(keyframes)
     grip = _stop_grippers(q[idx].to(robot.dtype), robot)
+    wanted = sorted({*idx, *(max(k - 1, 0) for k in idx)})  # the keyframes and the waypoints before them
+    at_row = dict(zip(wanted, q[wanted].double().numpy(), strict=True))
     stops = []
     for n, k in enumerate(idx):
-        before = q[k - 1] if k > 0 else q[k]
-        kind = classify_stop(before, q[k])
-        stops.append(
-            Stop(
-                index=k,
-                kind=kind,
-                base=q[k, 0:3].double().numpy().copy(),
-                gripper=grip[n],
-                holding=float(q[k, GRIPPER]) < GRIPPER_CLOSED_BELOW,
-            )
-        )
+        at = at_row[k]
+        stops.append(Stop(index=k, kind=_classify(at_row[max(k - 1, 0)], at), base=at[0:3].copy(), gripper=grip[n],
+                          holding=float(at[GRIPPER]) < GRIPPER_CLOSED_BELOW))
     return stops
 
 
