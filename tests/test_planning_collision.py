@@ -120,9 +120,12 @@ def test_arm_verdicts_do_not_depend_on_what_moved_the_robot_before(scenes):
             other = make_arm_validity(ws, other_base, gripper=GRIPPER_OPEN, exempt=frozenset(), carrying=False)
             out = []
             for i, arm in enumerate(arms):
-                if disturbed:
-                    [lambda: other(arm), lambda: ctx.physics.in_collision(np.zeros(9)),
-                     lambda: ctx.physics.ray_down(np.array([[1.0, 1.0]]))][i % 3]()
+                if disturbed and i % 3 == 0:
+                    other(arm)
+                elif disturbed and i % 3 == 1:
+                    ctx.physics.in_collision(np.zeros(9))
+                elif disturbed:
+                    ctx.physics.ray_down(np.array([[1.0, 1.0]]))
                 out.append(valid(arm))
             verdicts[disturbed] = out
         finally:

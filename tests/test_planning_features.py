@@ -21,7 +21,6 @@ from coactive_torch.planning.features import (
     segment_features,
     trajectory_segment_features,
 )
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import parse_action
 from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM
 
