@@ -2,10 +2,17 @@
 
 from __future__ import annotations
 
+import itertools
+import os
+import socket
+import time
 from abc import ABC, abstractmethod
 from pathlib import Path
 
 import numpy as np
+
+_FILES = itertools.count()
+"""Event files this process opened (part of each file's name)."""
 
 
 class Logger(ABC):
@@ -30,35 +37,65 @@ class Logger(ABC):
 
 
 class TensorBoardLogger(Logger):
-    """Writes TensorBoard event files under ``log_dir`` (``torch.utils.tensorboard``).
+    """Writes a TensorBoard event file under ``log_dir``.
+
+    The records are TensorBoard's own (``torch.utils.tensorboard.summary`` protos framed by
+    ``tensorboard``'s ``RecordWriter``), written through one buffered file: a run logs
+    thousands of scalars, and TensorBoard's file layer opens and closes the file for every
+    record. :meth:`flush` (every checkpoint, and at the end) makes them durable.
 
     Args:
-        log_dir: Directory for the event files.
-        purge_step: On resume, drop events at or after this step (so curves don't double).
+        log_dir: Directory for the event file.
+        purge_step: On resume, events at or after this step in earlier files are ignored by
+            TensorBoard (so curves don't double).
     """
 
     def __init__(self, log_dir: str | Path, *, purge_step: int | None = None) -> None:
-        from torch.utils.tensorboard import SummaryWriter
+        from tensorboard.compat.proto import event_pb2
+        from tensorboard.summary.writer.record_writer import RecordWriter
 
+        self._event = event_pb2
         self.log_dir = Path(log_dir)
-        # A run logs thousands of scalars: queue them and write in large chunks (flushed every
-        # 30 s, at every checkpoint and at the end) rather than a few records per write.
-        self.writer = SummaryWriter(str(self.log_dir), purge_step=purge_step, max_queue=2000, flush_secs=30)
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        name = f"events.out.tfevents.{int(time.time()):010d}.{socket.gethostname()}.{os.getpid()}.{next(_FILES)}"
+        self._file = open(self.log_dir / name, "wb", buffering=1 << 20)  # noqa: SIM115 - closed in close()
+        self._records = RecordWriter(self._file)
+        self._write(event_pb2.Event(wall_time=time.time(), file_version="brain.Event:2"))
+        if purge_step is not None:
+            self._write(event_pb2.Event(wall_time=time.time(), step=int(purge_step),
+                                        session_log=event_pb2.SessionLog(status=event_pb2.SessionLog.START)))
+
+    def _write(self, event) -> None:
+        self._records.write(event.SerializeToString())
+
+    def _summary(self, summary, step: int) -> None:
+        self._write(self._event.Event(wall_time=time.time(), step=int(step), summary=summary))
 
     def scalar(self, tag: str, value: float, step: int) -> None:
-        self.writer.add_scalar(tag, float(value), step)
+        from torch.utils.tensorboard import summary
+
+        self._summary(summary.scalar(tag, float(value)), step)
 
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
-        self.writer.add_image(tag, image, step, dataformats="HWC")
+        from torch.utils.tensorboard import summary
+
+        self._summary(summary.image(tag, image, dataformats="HWC"), step)
 
     def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
-        self.writer.add_text(tag, text, step)
+        from torch.utils.tensorboard import summary
+
+        self._summary(summary.text(tag, text), step)
 
     def flush(self) -> None:  # noqa: B027 - optional hook
-        self.writer.flush()
+        if not self._file.closed:
+            self._file.flush()
+            os.fsync(self._file.fileno())
 
     def close(self) -> None:  # noqa: B027 - optional hook
-        self.writer.close()
+        if not self._file.closed:
+            self.flush()
+            self._file.close()
+
 
 
 class MemoryLogger(Logger):
