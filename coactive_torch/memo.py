@@ -35,7 +35,8 @@ T = TypeVar("T")
 
 KEY_DECIMALS = 5
 """Decimals to which caches of poses round them (10 µm, 10 µrad; :func:`quantized`): a float32
-and a float64 rendering of one pose (≤ 5e-7 apart) share a key, and what is computed from the
+and a float64 rendering of one pose (≤ 5e-7 apart) usually share a key (a coordinate near a
+rounding boundary does not: a miss, never a wrong value), and what is computed from the
 rounded pose differs from the exact one's by far less than any tolerance of the planner."""
 
 _enabled = os.environ.get("COACTIVE_TORCH_CACHES", "on").strip().lower() not in ("off", "0", "false", "no")

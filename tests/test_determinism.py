@@ -47,8 +47,9 @@ def runs(tmp_path_factory) -> dict[str, dict]:
     """The target config run in four ways (each process with its own string-hash seed).
 
     * ``alone``: a fresh process, every cache switched off (``COACTIVE_TORCH_CACHES=off``);
-    * ``after_others``: a process that first runs two other variants with another seed (warm
-      caches, shared dataset, a pool store being filled), then the target, then the target
+    * ``after_others``: a process that first runs two other variants, one with another seed and
+      one with the target's (warm caches, a shared dataset, the same seed's candidate pools in
+      memory and in a pool store being filled), then the target, then the target
       interrupted after 5 interactions and resumed, then the target evaluated at the end only;
     * ``from_store``: a fresh process reading the pool store the second one filled.
     """
@@ -59,7 +60,7 @@ def runs(tmp_path_factory) -> dict[str, dict]:
     with_store = [f"planner.pool_store={store}"]
     others = _run(tmp, "others", [
         {"overrides": ["+exp=boolean", "seed=1", *SMALL, *with_store], "out": str(tmp / "boolean")},
-        {"overrides": ["+exp=ablation_noplan", "seed=1", *SMALL, *with_store], "out": str(tmp / "noplan")},
+        {"overrides": ["+exp=ablation_noplan", "seed=0", *SMALL, *with_store], "out": str(tmp / "noplan")},
         {"overrides": [*TARGET, *with_store], "out": str(tmp / "after_others")},
         {"overrides": [*TARGET, "train.stop_after=5"], "out": str(tmp / "resumed")},
         {"overrides": [*TARGET, "resume=true"], "out": str(tmp / "resumed")},
@@ -127,7 +128,7 @@ def test_a_study_gives_the_same_runs_with_one_or_two_workers_in_any_order(tmp_pa
     for key in shared:
         ra, rb = dict(a[key]), dict(b[key])
         assert ra.pop("pt") == rb.pop("pt"), key
-        assert {k: v for k, v in ra.items() if k != "seconds"} == {k: v for k, v in rb.items() if k != "seconds"}, key
+        assert ra == rb, key
 
     from coactive_torch.experiments.__main__ import TINY
 

@@ -113,20 +113,21 @@ def test_many_trajectories_at_once_equal_one_at_a_time(ctx, plan):
     """Features of several edited trajectories, batched through a shared cache, equal one call each."""
     from coactive_torch.planning.features import trajectories_segment_features
 
-    st = workspace_for(ctx).tensors(torch.float32)
     trajs = []
     for w in (3, 10, 40, 70):
         q = plan.trajectory.q.clone()
         q[w, 0:2] += 0.15
         trajs.append(Trajectory(q, plan.trajectory.keyframes))
     trajs.append(Trajectory(plan.trajectory.q[:41].clone(), (20, 40)))  # segments of other lengths
+    trajs.append(Trajectory(trajs[0].q.double(), trajs[0].keyframes))  # and another dtype
+    tensors = workspace_for(ctx).tensors
     cache: dict = {}
     with torch.no_grad():
-        many = trajectories_segment_features(trajs, st, cache=cache)
-        again = trajectories_segment_features(trajs[::-1], st, cache=cache)[::-1]
+        many = trajectories_segment_features(trajs, tensors, cache=cache)
+        again = trajectories_segment_features(trajs[::-1], tensors, cache=cache)[::-1]
     for t, m, a in zip(trajs, many, again, strict=True):
-        one = trajectory_segment_features(t, st)
-        assert torch.equal(m, one) and torch.equal(a, one)
+        one = trajectory_segment_features(t, tensors(t.q.dtype))
+        assert m.dtype == t.q.dtype and torch.equal(m, one) and torch.equal(a, one)
 
 
 def test_planner_features_are_the_sum_over_segments(ctx, plan):
@@ -252,3 +253,25 @@ def test_gripper_positions_from_the_arm_memo_equal_the_chain_fk():
         again = gripper_positions(q.flip(0)).flip(0)  # every row from the memo, another batch order
         assert torch.allclose(first, chain, atol=1e-5 if dtype == torch.float32 else 1e-10)
         assert torch.equal(first, again)
+
+
+def test_batched_waypoint_gradient_equals_one_backward_pass_per_segment(ctx, plan):
+    """The users' waypoint gradient (in the base position) batches the segments of a trajectory into
+    one backward pass; each row equals the backward pass through its segment alone, bit for bit."""
+    from coactive_torch.planning.features import inner_waypoint_cost_gradient, stop_focus
+
+    st = workspace_for(ctx).tensors(torch.float64)
+    w = torch.linspace(0.1, 1.0, len(FEATURE_NAMES), dtype=torch.float64)
+    q = plan.trajectory.q.clone()
+    q[5, 0:2] += 0.1  # another trajectory than the cached plan's
+    traj = Trajectory(q, plan.trajectory.keyframes)
+    g = inner_waypoint_cost_gradient(traj, st, w)
+    focus = stop_focus(traj.q.double(), traj.keyframes)
+    for i in range(len(traj.keyframes)):
+        a, b = traj.segment_bounds(i)
+        seg = traj.q.double()[a : b + 1]
+        xy = seg[:, 0:2].clone().requires_grad_(True)
+        x = torch.cat([xy, seg[:, 2:]], dim=-1)
+        (alone,) = torch.autograd.grad((segment_features(x, st, focus=focus[i], arm_gradient=False).double() * w).sum(), xy)
+        assert torch.equal(g[a + 1 : b], alone[1:-1]), i
+    assert float(g.abs().max()) > 0

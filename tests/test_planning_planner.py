@@ -125,8 +125,8 @@ def test_same_seed_same_plans(ctx):
 
 def test_a_cached_plan_does_not_depend_on_which_nearby_start_came_first(ctx):
     """Candidate sets, arm motions, reach solves and carry verdicts are cached under starts rounded
-    to 10 µm / 10 µrad; a float32 and a float64 rendering of one start share those keys. Whichever
-    asks first, each gets what an empty cache gives it."""
+    to 10 µm / 10 µrad; a float32 and a float64 rendering of one start usually share those keys
+    (these do). Whichever asks first, each gets what an empty cache gives it."""
     planner = TrajectoryPlanner()
     ws = workspace_for(ctx)
     ws.clear_caches()
@@ -152,9 +152,15 @@ def test_a_cached_plan_does_not_depend_on_which_nearby_start_came_first(ctx):
             warm = plan({"32": start32, "64": start64}[second])
             for (qa, ca, ka), (qb, cb, kb) in zip(warm, fresh[second], strict=True):
                 assert torch.equal(qa, qb) and torch.equal(ca, cb) and ka == kb
-        # The exact start is kept wherever a candidate holds it (no jump at the first waypoint).
+        # The exact start is kept wherever a candidate holds it: the first waypoint, the base
+        # while the arm tucks (or throughout a segment that only moves the arm), the arm while
+        # the base drives if it needed no tuck.
         sp = planner.plan(_seq(names), ctx, start=torch.as_tensor(start64)).segments[0]
-        assert torch.equal(sp.candidates[:, 0], torch.as_tensor(start64, dtype=torch.float32).expand(len(sp.candidates), 9))
+        exact = torch.as_tensor(start64, dtype=torch.float32)
+        assert torch.equal(sp.candidates[:, 0], exact.expand(len(sp.candidates), 9))
+        held = sp.candidates[:, : planner.config.n_retract + 1, 0:3]
+        assert torch.equal(held, exact[0:3].expand_as(held))
+        assert not torch.equal(sp.pool.q[0, 0], exact)  # the set itself began at the rounded start
     ws.clear_caches()
 
 

@@ -163,3 +163,5 @@ def test_checkpoint_bytes_depend_on_the_state_content_alone(tmp_path):
     assert pa.read_bytes() == pb.read_bytes()
     c = dict(a, step=4)
     assert save_checkpoint(tmp_path / "c", 1, c, {}).read_bytes() != pa.read_bytes()
+    with pytest.raises(TypeError, match="sets have no canonical order"):
+        save_checkpoint(tmp_path / "d", 1, {"tags": {"b", "a"}}, {})

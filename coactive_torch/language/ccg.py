@@ -32,7 +32,7 @@ from operator import attrgetter
 import numpy as np
 
 from coactive_torch.language import semantics as sm
-from coactive_torch.memo import pure_lru
+from coactive_torch.memo import caching_enabled, pure_lru
 
 Ref = sm.Ref  # module-level name: the parser's hot loop tests ``type(sem) is Ref``
 MEANING_MEMO = 200_000
@@ -338,9 +338,12 @@ class ChartParser:
         self.config = config or ParseConfig()
         # Meanings are pure functions of the words and of the meanings they combine: each is
         # built once per parser and shared by every later parse (a training run parses each
-        # instruction again after every update). Bounded; owned by the parser.
+        # instruction again after every update). Combinations are keyed by the identity of the
+        # two meanings (the entry holds them, so their ids cannot be reused): equality would
+        # merge meanings that differ in fields it ignores (a Ref's determiner). Bounded; owned
+        # by the parser; off, like every memo, under ``COACTIVE_TORCH_CACHES=off``.
         self._lexical_meanings: dict[tuple, object] = {}
-        self._combined: dict[tuple, object] = {}
+        self._combined: dict[tuple, tuple] = {}
 
     def parse(
         self,
@@ -400,10 +403,13 @@ class ChartParser:
 
         groups: dict[tuple[int, int], dict[Cat, list[Item]]] = {}
         segments = _segments(n, sentence_ends)
-        lexical_meanings, combined = self._lexical_meanings, self._combined
-        if len(combined) > MEANING_MEMO:
-            combined.clear()
-            lexical_meanings.clear()
+        if caching_enabled():
+            lexical_meanings, combined = self._lexical_meanings, self._combined
+            if len(combined) > MEANING_MEMO:
+                combined.clear()
+                lexical_meanings.clear()
+        else:
+            lexical_meanings, combined = {}, {}
         miss = _MISS
         for length in range(1, n + 1):
             for i, j in ((a, a + length) for s0, s1 in segments for a in range(s0, s1 - length + 1)):
@@ -429,10 +435,14 @@ class ChartParser:
                                 for L in litems:
                                     lsem, llin, lbonus = L.sem, L.lin, L.bonus
                                     for R in ritems:
-                                        ck = (rule, lsem, R.sem)
-                                        sem = combined.get(ck, miss)
-                                        if sem is miss:
-                                            sem = combined[ck] = combine(lsem, R.sem)
+                                        rsem = R.sem
+                                        ck = (rule, id(lsem), id(rsem))
+                                        hit = combined.get(ck)
+                                        if hit is not None and hit[0] is lsem and hit[1] is rsem:
+                                            sem = hit[2]
+                                        else:
+                                            sem = combine(lsem, rsem)
+                                            combined[ck] = (lsem, rsem, sem)
                                         if sem is None:
                                             continue
                                         lin = llin + R.lin + rw

@@ -83,13 +83,23 @@ def canonical_state(obj: Any) -> Any:
     Pickle refers back to an object it has already written (by identity), so two equal
     states can serialise differently: a string read from a loaded checkpoint is another
     object than the same string in code, a tensor may share storage with another. Here
-    every dict is rebuilt with its keys sorted, every string interned, every container new
-    and every tensor its own contiguous copy: equal content, equal bytes (a resumed run's
-    checkpoint is byte-identical to an uninterrupted run's).
+    every dict is rebuilt as a plain dict with its keys sorted (a module's state dict loads
+    the same from it), every string interned, every container new and every tensor its own
+    contiguous copy: equal content, equal bytes (a resumed run's checkpoint is byte-identical
+    to an uninterrupted run's).
+
+    Raises:
+        TypeError: for a set (its pickled order follows string hashing, which differs between
+            processes): store a sorted list instead.
     """
     if isinstance(obj, dict):
         items = sorted(obj.items(), key=lambda kv: (type(kv[0]).__name__, str(kv[0])))
         return {canonical_state(k): canonical_state(v) for k, v in items}
+    if isinstance(obj, set | frozenset):
+        raise TypeError(f"checkpoint state holds a {type(obj).__name__} ({sorted(map(repr, obj))[:3]}...): "
+                        "sets have no canonical order; store a sorted list")
+    if isinstance(obj, tuple) and hasattr(obj, "_fields"):  # a named tuple
+        return type(obj)(*(canonical_state(v) for v in obj))
     if isinstance(obj, list | tuple):
         return type(obj)(canonical_state(v) for v in obj)
     if isinstance(obj, str):

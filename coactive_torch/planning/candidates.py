@@ -142,7 +142,7 @@ def arm_motion(
     base, rounded_from, rounded_to = quantized(base), quantized(arm_from), quantized(arm_to)
     key = (
         tuple(base.tolist()), tuple(rounded_from.tolist()), tuple(rounded_to.tolist()), grip > 0.04, exempt,
-        carrying, planner, cfg.seed, cfg.arm_iterations, cfg.arm_resolution, salt, simplify, steps,
+        carrying, planner, cfg.seed, cfg.arm_iterations, cfg.arm_resolution, cfg.time_cap, salt, simplify, steps,
     )
     hit = ws.arm_paths.get_or_compute(key, lambda: _plan_arm_motion(
         ws, base, rounded_from, rounded_to, grip=grip, exempt=exempt, carrying=carrying, planner=planner, cfg=cfg,
@@ -262,7 +262,7 @@ def _base_motion(
     if res is None or not res.exact:  # the variant does not fit here: the plain planner
         res = solve(valid, s, target, seed)
     if not res.exact:  # a narrow passage the budget did not find: the grid's route (cached per motion)
-        res = _routed(ws, goal, valid, s, target, seed, cfg)
+        res = _routed(ws, goal, valid, s, target, cfg)
         if res.exact:
             note = (note + "; " if note else "") + res.planner
     states = np.concatenate([np.asarray(prefix).reshape(-1, 3), res.states]) if prefix else res.states
@@ -342,18 +342,21 @@ ROUTE_BUDGET_FACTOR = 20
 """Iteration budget (x ``base_iterations``) of the last-resort RRTConnect solve when the grid route fails."""
 
 
-def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, target: np.ndarray, seed: int,
+def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, target: np.ndarray,
             cfg: PlannerConfig) -> PathResult:
     """A path where the budgeted solve found none: the grid route, else a long RRTConnect solve.
 
-    Both are deterministic and cached per (start, target, carrying), so every generator
-    of a segment that falls back here gets the same path (and duplicates are dropped).
+    Both are deterministic (the long solve is seeded by the cache key, not by the generator
+    that asked) and cached per (start, target, carrying), so every generator of a segment
+    that falls back here gets the same path (and duplicates are dropped).
     """
     exact_start, exact_target = np.asarray(start, dtype=float), np.asarray(target, dtype=float)
     start, target = quantized(start), quantized(target)  # routed between the key's poses (see arm_motion)
     key = (tuple(start.tolist()), tuple(target.tolist()), goal.holding, goal.held, cfg.resolution,
            cfg.seed, cfg.base_iterations, cfg.time_cap)
-    hit = ws.routes.get_or_compute(key, lambda: _route(ws, valid, start, target, seed, cfg))
+    # Seeded by the key, not by the asking generator: every generator of the segment gets one path.
+    hit = ws.routes.get_or_compute(key, lambda: _route(ws, valid, start, target, stable_seed(ws.scene.id, "route", *key),
+                                                       cfg))
     states = hit.states.copy()
     states[0] = exact_start
     if hit.exact:
@@ -369,7 +372,7 @@ def _route(ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndarray, 
         res = PathResult(states, True, ROUTE_NOTE, seed)
     else:
         long = plan_base_path(valid, ws.scene.bounds, start, target, planner=cfg.base_planners[0],
-                              seed=stable_seed(seed, "long"), iterations=ROUTE_BUDGET_FACTOR * cfg.base_iterations,
+                              seed=seed, iterations=ROUTE_BUDGET_FACTOR * cfg.base_iterations,
                               time_cap=cfg.time_cap, resolution=cfg.resolution)
         res = PathResult(long.states, long.exact, "long RRTConnect solve (no path in the budget)", long.seed)
     return res

@@ -38,8 +38,10 @@ class PlannerConfig:
         resolution: Base motion-check step (m); the footprint radius keeps 5 cm over the drum.
         arm_resolution: Arm motion-check step (rad); motions keep ``collision.ARM_MARGIN``
             between checks and the resampled waypoints are re-checked exactly.
-        time_cap: Wall-clock cap (s) of any single solve: a safety net above every
-            iteration budget (solves end on their budget, which keeps them reproducible).
+        time_cap: Wall-clock cap (s) of any single solve: a safety net far above every
+            iteration budget (solves end on their budget, which keeps them reproducible;
+            the slowest solves of a study take about 0.15 s). A solve the cap stops would
+            depend on the machine's speed, so it logs a warning.
     """
 
     k: int = 5
@@ -58,7 +60,7 @@ class PlannerConfig:
     arm_iterations: int = 80
     resolution: float = 0.03
     arm_resolution: float = 0.1
-    time_cap: float = 0.25
+    time_cap: float = 10.0
 
     def __post_init__(self) -> None:
         if self.k < 1 or self.candidates < 1 or self.arm_candidates < 1:

@@ -46,7 +46,7 @@ gradient; the features are differentiable given it.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import torch
 
@@ -444,9 +444,10 @@ def stop_focus(trajectory_q: torch.Tensor, keyframes: tuple[int, ...]) -> list[t
     return out
 
 
-def _segment_rows(pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]], st: SceneTensors,
-                  cache: dict | None) -> list[torch.Tensor]:
-    """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient.
+def _segment_rows(pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]],
+                  tensors: Callable[[torch.dtype], SceneTensors], cache: dict | None) -> list[torch.Tensor]:
+    """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient; each
+    computed against ``tensors(segment dtype)`` (as a call on that segment alone would be).
 
     Rows found in ``cache`` (by segment content and focus) are reused; the others are computed
     in one :func:`segment_features` batch per (length, dtype, focus given) and stored. A row
@@ -463,11 +464,11 @@ def _segment_rows(pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]], st
             rows[i] = row
         else:
             groups.setdefault((seg.shape[0], seg.dtype, f is None), {}).setdefault(key, []).append(i)
-    for (_, _, no_focus), members in groups.items():
+    for (_, dtype, no_focus), members in groups.items():
         first = [idx[0] for idx in members.values()]
         q = torch.stack([pieces[i][0] for i in first])
         focus = None if no_focus else torch.stack([pieces[i][1].to(q.dtype) for i in first])
-        out = segment_features(q, st, focus=focus).detach()
+        out = segment_features(q, tensors(dtype), focus=focus).detach()
         for row, (key, idx) in zip(out, members.items(), strict=True):
             if cache is not None:
                 cache[key] = row
@@ -490,15 +491,16 @@ def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | N
     """
     if cache is None:
         return torch.stack([segment_features(seg, st, focus=f) for seg, f in _pieces(trajectory)], dim=0)
-    return torch.stack(_segment_rows(_pieces(trajectory), st, cache), dim=0)
+    return torch.stack(_segment_rows(_pieces(trajectory), lambda _: st, cache), dim=0)
 
 
-def trajectories_segment_features(trajectories: Sequence, st: SceneTensors, *, cache: dict | None = None
-                                  ) -> list[torch.Tensor]:
-    """:func:`trajectory_segment_features` of many trajectories at once (no gradient): the
-    segments none of them shares with ``cache`` are computed in a few batches."""
+def trajectories_segment_features(trajectories: Sequence, tensors: Callable[[torch.dtype], SceneTensors], *,
+                                  cache: dict | None = None) -> list[torch.Tensor]:
+    """:func:`trajectory_segment_features` of many trajectories at once (no gradient; ``tensors(dtype)``:
+    the scene's tensors for each trajectory's dtype): the segments none of them shares with ``cache``
+    are computed in a few batches."""
     pieces = [_pieces(t) for t in trajectories]
-    rows = _segment_rows([p for ps in pieces for p in ps], st, cache)
+    rows = _segment_rows([p for ps in pieces for p in ps], tensors, cache)
     out, at = [], 0
     for ps in pieces:
         out.append(torch.stack(rows[at : at + len(ps)], dim=0))

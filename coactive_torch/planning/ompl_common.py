@@ -10,6 +10,7 @@ solve can never hang. OMPL objects are created and dropped inside one function c
 from __future__ import annotations
 
 import hashlib
+import logging
 import time
 from collections.abc import Callable
 
@@ -18,6 +19,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 ou.setLogLevel(ou.LogLevel.LOG_WARN)
+_log = logging.getLogger(__name__)
 
 PLANNERS: dict[str, Callable[[ob.SpaceInformation], ob.Planner]] = {
     "RRTConnect": og.RRTConnect,
@@ -114,4 +116,9 @@ def solve_within_budget(ss: og.SimpleSetup, si: ob.SpaceInformation, planner: st
         ss.setOptimizationObjective(obj)
     budget = Budget(iterations, time_cap)
     ss.solve(budget.condition())
+    if budget.timed_out:
+        # Every solve is meant to end on its iteration budget: one the clock stopped depends on
+        # the machine's speed, so the run that used it is no longer a function of its seed alone.
+        _log.warning("an OMPL %s solve hit the %.1f s wall-clock cap after %d of %d iterations; results "
+                     "that use it depend on this machine's speed", planner, time_cap, budget.calls, iterations)
     return budget

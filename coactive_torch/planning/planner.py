@@ -353,8 +353,7 @@ def trajectories_features(trajectories: Sequence[Trajectory], ctx: SceneContext,
     are computed in a few batches, see :func:`~.features.trajectories_segment_features`)."""
     if not trajectories:
         return []
-    ws = workspace_for(ctx)
-    return trajectories_segment_features(trajectories, ws.tensors(trajectories[0].q.dtype), cache=cache)
+    return trajectories_segment_features(trajectories, workspace_for(ctx).tensors, cache=cache)
 
 
 def trajectory_cost_gradient(trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *,

@@ -10,7 +10,8 @@ in the study); with a shared store each is generated once.
 
 A pool is generated from the rounded start of its key (see
 ``TrajectoryPlanner.candidates``), so it is the same whichever process or requester asked
-first, and reading it from the store gives what generating it would.
+first, and reading it from the store gives what generating it would (every solve ends on
+its iteration budget; the wall-clock cap is a safety net that warns if it fires).
 
 Files are named by a SHA-256 of (format, code digest, scene digest, key). The code digest
 covers every file of the package (code and assets, read when this module is imported) and
