@@ -41,6 +41,9 @@ def test_sweep_command_is_a_hydra_multirun_on_joblib(tmp_path):
 @pytest.fixture(scope="module")
 def tiny_study(tmp_path_factory):
     out = tmp_path_factory.mktemp("study")
+    stale = out / "runs" / "stale_seed9"  # an earlier study's run: replaced, never reported
+    stale.mkdir(parents=True)
+    (stale / "result.json").write_text(json.dumps({"name": "stale", "seed": 9, "history": []}))
     res = subprocess.run(
         [sys.executable, "-m", "coactive_torch.experiments", "study", "--tiny", "--seeds", "2", "--out", str(out)],
         capture_output=True, text=True, timeout=1800,
@@ -56,6 +59,7 @@ def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
         rows = list(csv.DictReader(f))
     assert tuple(rows[0].keys()) == CSV_FIELDS
     assert {r["variant"] for r in rows} == set(V.ALL) and {r["seed"] for r in rows} == {"0", "1"}
+    assert not (out / "runs" / "stale_seed9").exists()
     for r in rows:
         for k, (lo, hi) in RANGES.items():
             v = float(r[k])

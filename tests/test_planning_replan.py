@@ -214,3 +214,23 @@ def test_malformed_input_raises(ctx, planner):
         planner.replan_through(plan, 3, plan.trajectory.segment(0), ctx)
     with pytest.raises(ValueError):
         planner.replan_through(plan, 0, plan.trajectory.segment(0)[:, :3], ctx)
+
+
+def test_a_leg_the_budget_does_not_solve_takes_the_grid_route(ctx, planner, monkeypatch):
+    """Where OMPL finds no path for a leg in its budget, the leg comes from the grid route (the
+    candidates' fallback, seeded by its own key), and the result is still a valid candidate."""
+    import coactive_torch.planning.replan as replan_module
+    from coactive_torch.planning.candidates import ROUTE_NOTE
+    from coactive_torch.planning.ompl_base import PathResult
+
+    plan = planner.plan(NAV_FAR, ctx)
+    chosen = plan.segments[0].best
+    mid = planner.config.phase_slices["base"].start + planner.config.n_base // 2
+    corrected = drag_waypoint(plan.trajectory, mid, _sideways_drag(ctx, chosen, mid, 0.4, carrying=False)).segment(0)
+    workspace_for(ctx).clear_caches()
+    monkeypatch.setattr(replan_module, "plan_base_path",
+                        lambda valid, bounds, start, goal, **kw: PathResult(np.asarray([start]), False, "none", 0))
+    out = planner.replan_through(plan, 0, corrected, ctx)
+    assert out is not None and out.reached and ROUTE_NOTE in out.note
+    _check_like_a_candidate(out, plan, 0, ctx)
+    workspace_for(ctx).clear_caches()

@@ -142,8 +142,10 @@ def main(argv: list[str] | None = None) -> int:
     shown = "python -m coactive_torch.experiments " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
     print(f"sweep: {' '.join(shlex.quote(c) for c in cmd)}", file=sys.stderr)
     commit = _commit()  # the code the runs use, before anything is edited during the sweep
-    # The measured wall time is a study from scratch: no pools from an earlier study.
-    shutil.rmtree(out / POOL_STORE, ignore_errors=True)
+    # The measured wall time is a study from scratch: no pools from an earlier study. Its runs and
+    # checkpoints replace an earlier study's (a run that fails must not leave an old result behind).
+    for own in (POOL_STORE, "runs", "checkpoints"):
+        shutil.rmtree(out / own, ignore_errors=True)
     t0 = time.perf_counter()
     code = run_sweep(cmd, out / "sweep.log")
     wall = time.perf_counter() - t0

@@ -196,7 +196,7 @@ def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: 
         res = plan_base_path(valid, ws.scene.bounds, frm, to, planner=planner, seed=sd, iterations=cfg.base_iterations,
                              time_cap=cfg.time_cap, resolution=cfg.resolution)
         if not res.exact:
-            res = _routed(ws, goal, valid, frm, to, sd, cfg)
+            res = _routed(ws, goal, valid, frm, to, cfg)
             if not res.exact:
                 return None, f"no base path for leg {k}"
             note = "; ".join(x for x in (note, res.planner) if x)
