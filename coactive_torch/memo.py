@@ -87,13 +87,6 @@ def register(name: str, *, owner: str, key: str, clear: Callable[[], None]) -> N
     CACHES[name] = CacheInfo(name, owner, key, clear)
 
 
-def clear_all() -> None:
-    """Forget what every process-wide cache holds (scene-context caches go with their context)."""
-    for info in CACHES.values():
-        if info.owner == "process":
-            info.clear()
-
-
 def quantized(x, decimals: int | None = None) -> np.ndarray:
     """``x`` rounded to ``decimals`` as float64, with −0.0 made 0.0: the value a rounded cache key stands for.
 
@@ -208,9 +201,6 @@ class BoundedCache:
     def clear(self) -> None:
         """Forget everything."""
         self._entries.clear()
-
-    def __contains__(self, key: Hashable) -> bool:
-        return _enabled and key in self._entries
 
     def __iter__(self) -> Iterator[Hashable]:
         return iter(list(self._entries))

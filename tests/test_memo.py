@@ -45,3 +45,33 @@ def test_tensor_key_is_equal_only_for_equal_dtype_shape_and_bytes():
     b = a.clone()
     b[0] = 0.5
     assert tensor_key(a) != tensor_key(b) and tensor_key(None) is None
+
+
+def test_the_caching_switch_turns_registered_memos_and_workspace_caches_off():
+    from coactive_torch.memo import BoundedCache, caching, caching_enabled
+
+    named, owned, bounded = OwnedMemo(4, name="tests.switch_probe", key="a probe"), OwnedMemo(4), BoundedCache(4)
+    o = object()
+    named.put("k", o, 1)
+    owned.put("k", o, 1)
+    bounded.put("k", 1)
+    with caching(False):
+        assert not caching_enabled()
+        assert named.get("k", o) == (False, None) and bounded.get("k") is None  # off: every read misses
+        assert owned.get("k", o) == (True, 1)  # a memo owned by one object (one run) is not switched
+        named.put("j", o, 2)
+        bounded.put("j", 2)
+    assert caching_enabled() and named.get("k", o) == (True, 1) and bounded.get("k") == 1  # kept
+    assert named.get("j", o) == (False, None) and bounded.get("j") is None  # nothing stored while off
+
+
+def test_bounded_cache_drops_the_least_recently_used():
+    from coactive_torch.memo import BoundedCache
+
+    c = BoundedCache(2)
+    c.put("a", 1)
+    c.put("b", 2)
+    assert c.get("a") == 1  # a is now the most recently used
+    c.put("c", 3)
+    assert c.get("b") is None and c.get("a") == 1 and c.get("c") == 3 and len(c) == 2
+    assert c.get_or_compute("d", lambda: 4) == 4 and list(c) == ["c", "d"]
