@@ -18,8 +18,9 @@ from omegaconf import DictConfig
 
 from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.learning.evaluate import METRIC_KEYS
+from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR
 
-CONF_DIR = str(Path(__file__).resolve().parents[1] / "conf")
+CONF_DIR = str(PACKAGED_CONF_DIR)
 
 
 def evaluate_checkpoint(path: str | Path, split: str = "test", limit: int | None = None) -> dict:

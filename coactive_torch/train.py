@@ -1,9 +1,9 @@
-"""``python -m coactive_torch.train``: co-active training (Hydra; see ``conf/config.yaml``).
+"""``python -m coactive_torch.train``: co-active training (Hydra; see ``coactive_torch/conf/config.yaml``).
 
 Examples::
 
     python -m coactive_torch.train                         # co-active defaults
-    python -m coactive_torch.train +exp=ablation_nolang    # an experiment from conf/exp/
+    python -m coactive_torch.train +exp=ablation_nolang    # an experiment from coactive_torch/conf/exp/
     python -m coactive_torch.train feedback=boolean seed=3 # swap one part
     python -m coactive_torch.train resume=true             # continue from the last checkpoint
 
@@ -28,15 +28,16 @@ from coactive_torch.collector import tuned_collector
 from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.learning.checkpoint import atomic_write_json, resolve_checkpoint
 from coactive_torch.learning.evaluate import METRIC_KEYS
+from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR
 
-CONF_DIR = str(Path(__file__).resolve().parents[1] / "conf")
+CONF_DIR = str(PACKAGED_CONF_DIR)
 
 
 def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_data: bool = False) -> dict:
     """Train as configured; returns the result record (also written to ``run_dir/result.json``).
 
     Args:
-        cfg: The composed config (``conf/config.yaml`` plus overrides).
+        cfg: The composed config (``coactive_torch/conf/config.yaml`` plus overrides).
         run_dir: Where TensorBoard logs and ``result.json`` go.
         dataset: An already loaded dataset to reuse (its planning caches are θ-independent);
             default: load the one the config names. A reused dataset is not closed.

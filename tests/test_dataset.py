@@ -82,13 +82,13 @@ def test_end_can_measure_planning_preferences(dataset):
     from coactive_torch.learning.factory import make_planner, persona_theta
     from coactive_torch.metrics.spatial import end_distance, end_success
     from coactive_torch.planning.cost import PlanCost
-    from coactive_torch.world.paths import REPO_ROOT
+    from coactive_torch.world.paths import CONF_DIR
     from coactive_torch.world.robot import default_robot
 
     robot = default_robot()
     default = make_planner(seed=0)
     star = make_planner(seed=0)
-    theta = persona_theta(yaml.safe_load((REPO_ROOT / "conf" / "persona" / "considerate.yaml").read_text()))
+    theta = persona_theta(yaml.safe_load((CONF_DIR / "persona" / "considerate.yaml").read_text()))
     star.cost = PlanCost(theta)
     for split, least in ((dataset.train, 3), (dataset.test, 2)):
         n = 0

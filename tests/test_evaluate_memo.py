@@ -11,12 +11,12 @@ from omegaconf import OmegaConf
 
 import coactive_torch.learning.evaluate as evaluation
 from coactive_torch.learning.factory import build
-from coactive_torch.world.paths import REPO_ROOT
+from coactive_torch.world.paths import CONF_DIR
 
 
 @pytest.fixture()
 def make_run(dataset):
-    with initialize_config_dir(config_dir=str(REPO_ROOT / "conf"), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = OmegaConf.to_container(compose(config_name="config", overrides=["+exp=smoke"]), resolve=True)
 
     def make():

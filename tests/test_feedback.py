@@ -20,7 +20,7 @@ from coactive_torch.learning.factory import make_planner, persona_theta
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.planning.planner import trajectory_features
 from coactive_torch.planning.trajectory import Trajectory
-from coactive_torch.world.paths import REPO_ROOT
+from coactive_torch.world.paths import CONF_DIR
 from coactive_torch.world.robot import default_robot
 from coactive_torch.yaml_io import read_yaml
 
@@ -29,7 +29,7 @@ from coactive_torch.yaml_io import read_yaml
 def setup(dataset):
     robot = default_robot()
     planner = make_planner(seed=0)
-    theta = persona_theta(read_yaml(REPO_ROOT / "conf" / "persona" / "considerate.yaml"))
+    theta = persona_theta(read_yaml(CONF_DIR / "persona" / "considerate.yaml"))
     oracle = Oracle(planner=planner, theta_star=theta, robot=robot)
     ins = next(i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island"))
     ctx = dataset.context(ins.task.scene_id)

@@ -13,12 +13,12 @@ from coactive_torch.feedback.hidden_utility import HiddenUtility
 from coactive_torch.feedback.types import Correction, Demonstration, Judgement
 from coactive_torch.learning.factory import build
 from coactive_torch.planning.planner import trajectory_features
-from coactive_torch.world.paths import REPO_ROOT
+from coactive_torch.world.paths import CONF_DIR
 
 
 @pytest.fixture()
 def run(dataset):
-    with initialize_config_dir(config_dir=str(REPO_ROOT / "conf"), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(config_name="config", overrides=["attribution=heuristic"])
     return build(OmegaConf.to_container(cfg, resolve=True), dataset)
 

@@ -19,7 +19,7 @@ from coactive_torch.feedback.types import Correction
 from coactive_torch.learning.learner import CoactiveLearner
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.train import run_training
-from coactive_torch.world.paths import REPO_ROOT
+from coactive_torch.world.paths import CONF_DIR
 
 LEARNER_MODULES = (
     "coactive_torch.language",
@@ -68,7 +68,7 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
 
     monkeypatch.setattr(LabeledInstruction, "__getattribute__", tripwire)
     monkeypatch.setattr(CoactiveLearner, "act", spy)
-    with initialize_config_dir(config_dir=str(REPO_ROOT / "conf"), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(config_name="config", overrides=["+exp=smoke", f"checkpoint_dir={tmp_path / 'ckpt'}"])
     result = run_training(cfg, tmp_path / "run", dataset=dataset)
     assert result["corrections"] >= 1

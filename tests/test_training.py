@@ -16,10 +16,10 @@ from coactive_torch.eval import evaluate_checkpoint
 from coactive_torch.learning.checkpoint import load_checkpoint
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.train import run_training
-from coactive_torch.world.paths import REPO_ROOT
+from coactive_torch.world.paths import CONF_DIR
 
-CONF = str(REPO_ROOT / "conf")
-EXPERIMENTS = sorted(p.stem for p in (REPO_ROOT / "conf" / "exp").glob("*.yaml"))
+CONF = str(CONF_DIR)
+EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "exp").glob("*.yaml"))
 TINY = ["train.passes=1", "train.train_limit=2", "train.test_limit=2", "train.eval_every=0",
         "train.checkpoint_every=0", "train.image_every=1", "train.progress=false"]
 

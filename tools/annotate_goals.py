@@ -1,7 +1,7 @@
 """Complete draft instructions with the domain and annotate their gold goals.
 
 Usage:
-    python tools/annotate_goals.py DRAFT.yaml --out scenes/instructions/train.yaml
+    python tools/annotate_goals.py DRAFT.yaml --out coactive_torch/scenes/instructions/train.yaml
 
 A draft is an instruction file whose ``gold`` lists bare action strings (the steps a
 person would name); this tool inserts the steps the domain requires (NAVIGATE before

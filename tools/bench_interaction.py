@@ -43,9 +43,9 @@ def main() -> None:
     from coactive_torch.learning.factory import build, load_data
     from coactive_torch.planning.planner import trajectory_features
     from coactive_torch.planning.workspace import workspace_for
-    from coactive_torch.world.paths import REPO_ROOT
+    from coactive_torch.world.paths import CONF_DIR
 
-    with initialize_config_dir(config_dir=str(REPO_ROOT / "conf"), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = OmegaConf.to_container(compose(config_name="config"), resolve=True)
     dataset = load_data(cfg)
     run = build(cfg, dataset)

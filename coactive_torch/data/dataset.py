@@ -39,7 +39,7 @@ def files_fingerprint(files: Iterable[str | Path]) -> str:
 
 
 def default_instruction_files() -> list[Path]:
-    """``scenes/instructions/train.yaml`` and ``test.yaml``."""
+    """``coactive_torch/scenes/instructions/train.yaml`` and ``test.yaml``."""
     return [INSTRUCTIONS_DIR / "train.yaml", INSTRUCTIONS_DIR / "test.yaml"]
 
 

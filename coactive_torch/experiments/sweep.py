@@ -19,13 +19,13 @@ def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, j
     """The ``python -m coactive_torch.train --multirun ...`` command line of a study.
 
     Args:
-        variants: Experiment names (``conf/exp/NAME.yaml``).
+        variants: Experiment names (``coactive_torch/conf/exp/NAME.yaml``).
         seeds: Seeds per variant.
         out: Study folder: runs go to ``out/runs/NAME_seedN``, checkpoints to ``out/checkpoints``;
             the runs share candidate pools through ``out/pool_store`` (see ``planning.pool_store``).
         jobs: Parallel jobs (joblib) .
         launcher: ``joblib`` (local, parallel), ``submitit_local`` (local processes through
-            submitit), ``slurm`` (``conf/hydra/launcher/slurm.yaml``) or ``basic`` (sequential).
+            submitit), ``slurm`` (``coactive_torch/conf/hydra/launcher/slurm.yaml``) or ``basic`` (sequential).
         extra: More overrides (e.g. smaller sizes for a quick check).
     """
     if launcher not in LAUNCHERS:

@@ -117,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
     g = sub.add_parser("ground", help="print the k-best groundings of one instruction in one scene")
     g.add_argument("text", help="the instruction")
     g.add_argument("--scene", required=True, help="scene id (e.g. kitchen_01) or path to a scene .yaml")
-    g.add_argument("--scenes", default=None, help="folder of scene files (default: the repo's scenes/)")
+    g.add_argument("--scenes", default=None, help="folder of scene files (default: the shipped coactive_torch/scenes/)")
     g.add_argument("-k", type=int, default=5, help="how many groundings (default 5)")
     g.add_argument("--checkpoint", default=None, help="a saved LanguageGrounder state_dict")
     g.add_argument("--explain", action="store_true", help="also print the best grounding's explanation (JSON)")

@@ -163,7 +163,7 @@ class LanguageGrounder(nn.Module):
     """Grammar-based language grounding with learnable θ_lang.
 
     Args:
-        vocab: The category vocabulary (default: ``scenes/categories.yaml``).
+        vocab: The category vocabulary (default: ``coactive_torch/scenes/categories.yaml``).
         parse: Chart beam sizes for ``ground``.
         decode: Decoder beam sizes for ``ground``.
 

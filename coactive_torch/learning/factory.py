@@ -135,7 +135,7 @@ def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> D
 
 
 def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -> Run:
-    """Build a run from a resolved config (see ``conf/config.yaml``)."""
+    """Build a run from a resolved config (see ``coactive_torch/conf/config.yaml``)."""
     if isinstance(cfg, DictConfig):
         cfg = OmegaConf.to_container(cfg, resolve=True)
     dataset = dataset or load_data(cfg)

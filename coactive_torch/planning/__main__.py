@@ -36,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("plan", help="plan actions in a scene, print the ranking, draw the top-k")
     p.add_argument("actions", nargs="*", help='actions such as "NAVIGATE(sofa_1)" "PICK(remote_1)"')
     p.add_argument("--scene", required=True, help="scene id (e.g. living_room_01) or a scene .yaml path")
-    p.add_argument("--scenes", default=None, help="folder of scene files (default: the repo's scenes/)")
+    p.add_argument("--scenes", default=None, help="folder of scene files (default: the shipped coactive_torch/scenes/)")
     p.add_argument("--out", default=None, help="PNG to draw the plan into")
     p.add_argument("--k", type=int, default=None, help="candidates per segment (default: the planner's)")
     p.add_argument("--seed", type=int, default=0, help="planner seed")

@@ -87,10 +87,15 @@ def _library_version(name: str) -> str:
         return "?"
 
 
+_CODE_SUFFIXES = (".py", ".urdf")
+"""What the code digest reads: the package's code and robot model (scenes enter by content,
+configs through each pool's key)."""
+
+
 def _code_digest() -> str:
     h = hashlib.sha256()
     for f in sorted(_PACKAGE.rglob("*")):
-        if f.is_file() and "__pycache__" not in f.parts:
+        if f.is_file() and f.suffix in _CODE_SUFFIXES and "__pycache__" not in f.parts:
             h.update(str(f.relative_to(_PACKAGE)).encode())
             h.update(f.read_bytes())
     for name in _LIBRARIES:

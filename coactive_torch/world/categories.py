@@ -72,8 +72,10 @@ class Vocabulary:
 
 
 def default_vocabulary_path() -> Path:
-    """``scenes/categories.yaml`` of this checkout."""
-    return Path(__file__).resolve().parents[2] / "scenes" / "categories.yaml"
+    """The shipped ``coactive_torch/scenes/categories.yaml``."""
+    from coactive_torch.world.paths import SCENES_DIR
+
+    return SCENES_DIR / "categories.yaml"
 
 
 def _require(mapping: Mapping[str, Any], key: str, file: str, field: str) -> Any:
@@ -83,7 +85,7 @@ def _require(mapping: Mapping[str, Any], key: str, file: str, field: str) -> Any
 
 
 def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
-    """Read a category file (see ``scenes/categories.yaml`` for the format).
+    """Read a category file (see ``coactive_torch/scenes/categories.yaml`` for the format).
 
     Args:
         path: The YAML file; defaults to :func:`default_vocabulary_path`.

@@ -1,4 +1,4 @@
-"""Where the repository's data lives, and resolving scene names to files."""
+"""Where the shipped data lives (package data), and resolving scene names to files."""
 
 from __future__ import annotations
 
@@ -6,9 +6,14 @@ from pathlib import Path
 
 from coactive_torch.errors import DataError
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
-SCENES_DIR = REPO_ROOT / "scenes"
+PACKAGE_DIR = Path(__file__).resolve().parents[1]
+CONF_DIR = PACKAGE_DIR / "conf"
+"""The shipped Hydra configs (``--config-dir`` adds a user's own)."""
+SCENES_DIR = PACKAGE_DIR / "scenes"
+"""The shipped scenes, category vocabulary and instruction splits (``data.scenes_dir`` overrides)."""
 INSTRUCTIONS_DIR = SCENES_DIR / "instructions"
+REPO_ROOT = PACKAGE_DIR.parent
+"""The checkout's root, when running from one (the study writes ``results/`` and ``RESULTS.md`` there)."""
 
 
 def resolve_scene_path(scene: str, folder: str | Path | None = None) -> Path:

@@ -1,4 +1,4 @@
-"""Reading scene files (``scenes/*.yaml``) into :class:`~coactive_torch.world.scene.Scene`.
+"""Reading scene files (``coactive_torch/scenes/*.yaml``) into :class:`~coactive_torch.world.scene.Scene`.
 
 The schema is documented in ``docs/scene_format.md`` (with its conventions). Every problem raises
 :class:`~coactive_torch.errors.DataError` naming the file, the field and what is wrong.
@@ -361,7 +361,7 @@ def load_scene(path: str | Path, vocab: Vocabulary | None = None) -> Scene:
 
     Args:
         path: A ``.yaml`` scene file.
-        vocab: The category vocabulary (defaults to ``scenes/categories.yaml``).
+        vocab: The category vocabulary (defaults to ``coactive_torch/scenes/categories.yaml``).
 
     Raises:
         DataError: if the file is missing, unparsable or violates the schema.

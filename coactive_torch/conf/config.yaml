@@ -14,8 +14,8 @@ name: coactive            # experiment name: names the run and checkpoint direct
 seed: 0
 
 data:
-  scenes_dir: null        # null = the repository's scenes/
-  instruction_files: null # null = scenes/instructions/train.yaml and test.yaml
+  scenes_dir: null        # null = the shipped scenes (coactive_torch/scenes/)
+  instruction_files: null # null = the shipped scenes/instructions/train.yaml and test.yaml
 
 train:
   passes: 5               # interactions per training instruction (~5 corrections each)
