@@ -7,7 +7,8 @@ Examples::
     python -m coactive_torch.train feedback=boolean seed=3 # swap one part
     python -m coactive_torch.train resume=true             # continue from the last checkpoint
 
-The run directory (Hydra's output dir) receives ``tb/`` (TensorBoard event files) and
+The run directory (Hydra's output dir) receives ``tb/`` (TensorBoard event files, with the
+run's hparams and final metrics for the HParams tab: :func:`run_hparams`) and
 ``result.json``; checkpoints go to ``checkpoint_dir`` (``checkpoints/NAME/seedN``). The
 last line on stdout is one JSON object with the final test metrics, ``checkpoint`` and
 ``run_dir``.
@@ -30,6 +31,51 @@ from coactive_torch.learning.checkpoint import atomic_write_json, resolve_checkp
 from coactive_torch.learning.evaluate import METRIC_KEYS
 
 CONF_DIR = str(Path(__file__).resolve().parents[1] / "conf")
+
+HPARAM_KEYS: tuple[tuple[str, str], ...] = (
+    ("name", "name"),
+    ("seed", "seed"),
+    ("feedback.user", "feedback.user._target_"),
+    ("feedback.noise.fraction", "feedback.noise.fraction"),
+    ("feedback.noise.adversarial", "feedback.noise.adversarial"),
+    ("persona", "persona.name"),
+    ("attribution.mode", "attribution.mode"),
+    ("learning.mode", "learning.mode"),
+    ("learning.batch_size", "learning.batch_size"),
+    ("learning.lr_lang", "learning.lr_lang"),
+    ("learning.lr_plan", "learning.lr_plan"),
+    ("learning.update_lang", "learning.update_lang"),
+    ("learning.update_plan", "learning.update_plan"),
+    ("learning.average", "learning.average"),
+    ("grounding.k", "grounding.k"),
+    ("planner.k", "planner.k"),
+    ("train.passes", "train.passes"),
+)
+"""TensorBoard hparam name → its dotted path in the resolved config (the knobs the study varies)."""
+
+
+def run_hparams(resolved: dict) -> dict[str, object]:
+    """The hparams a run logs for TensorBoard's HParams tab, read from its resolved config.
+
+    Every run logs the same names (a missing entry is ``None``), because the HParams tab
+    takes its list of hparams from one run's experiment summary. The feedback user is its
+    class name (``CoactiveUser``), not the full ``_target_`` path.
+    """
+    out: dict[str, object] = {}
+    for name, path in HPARAM_KEYS:
+        value: object = resolved
+        for part in path.split("."):
+            value = value.get(part) if isinstance(value, dict) else None
+        if path.endswith("._target_") and isinstance(value, str):
+            value = value.rsplit(".", 1)[-1]
+        out[name] = value
+    return out
+
+
+def run_metrics(final: dict, *, corrections: int, regret: float) -> dict[str, float]:
+    """The scalars the HParams tab compares runs by: final test metrics, corrections, regret."""
+    return {**{f"final/{k}": float(final[k]) for k in METRIC_KEYS},
+            "final/corrections": float(corrections), "final/regret": float(regret)}
 
 
 def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_data: bool = False) -> dict:
@@ -77,6 +123,12 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_da
         if resume_from is not None:
             trainer.resume(resume_from)
         final = trainer.run()
+        # Only a finished schedule's metrics are final (a stopped run is compared after its resume).
+        if trainer.state.step >= len(trainer.order):
+            logger.hparams(run_hparams(resolved),
+                           run_metrics(final, corrections=trainer.state.corrections,
+                                       regret=trainer.state.regret.average),
+                           step=trainer.state.step)
     finally:
         logger.close()
         if owns_dataset:

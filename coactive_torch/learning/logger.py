@@ -7,12 +7,27 @@ import os
 import socket
 import time
 from abc import ABC, abstractmethod
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 _FILES = itertools.count()
 """Event files this process opened (part of each file's name)."""
+
+
+def hparam_value(value: Any) -> str | float | int | bool:
+    """``value`` as a type TensorBoard's HParams plugin accepts (str, float, int, bool).
+
+    NumPy scalars become their Python value; anything else (``None``, lists, dicts) its
+    ``str``, so every run declares the same hparams whatever its config holds.
+    """
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, str | bool | int | float):
+        return value
+    return str(value)
 
 
 class Logger(ABC):
@@ -28,6 +43,16 @@ class Logger(ABC):
 
     def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         """Record text (optional)."""
+
+    def hparams(self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *,  # noqa: B027 - optional hook
+                step: int = 0) -> None:
+        """Record a run's hyperparameters and the metrics to compare runs by (optional).
+
+        Args:
+            hparams: Name → value (see :func:`hparam_value` for the accepted types).
+            metrics: Scalar tag → value; each is also recorded as a scalar at ``step``.
+            step: The step the metric scalars are recorded at (the run's last).
+        """
 
     def flush(self) -> None:  # noqa: B027 - optional hook
         """Make records durable."""
@@ -86,6 +111,21 @@ class TensorBoardLogger(Logger):
 
         self._summary(summary.text(tag, text), step)
 
+    def hparams(self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0) -> None:
+        """Write the HParams plugin's experiment, session-start and session-end summaries.
+
+        The HParams tab reads a metric's value from the scalar series of the same tag in the
+        same run, so each metric is written as a scalar too.
+        """
+        from torch.utils.tensorboard import summary
+
+        values = {str(k): hparam_value(v) for k, v in hparams.items()}
+        scores = {str(k): float(v) for k, v in metrics.items()}
+        for s in summary.hparams(values, scores):  # experiment, session start, session end
+            self._summary(s, step)
+        for tag, v in scores.items():
+            self.scalar(tag, v, step)
+
     def flush(self) -> None:  # noqa: B027 - optional hook
         if not self._file.closed:
             self._file.flush()
@@ -97,7 +137,6 @@ class TensorBoardLogger(Logger):
             self._file.close()
 
 
-
 class MemoryLogger(Logger):
     """Keeps everything in lists (tests, notebooks)."""
 
@@ -105,6 +144,7 @@ class MemoryLogger(Logger):
         self.scalars: dict[str, list[tuple[int, float]]] = {}
         self.images: dict[str, list[tuple[int, tuple[int, ...]]]] = {}
         self.texts: dict[str, list[tuple[int, str]]] = {}
+        self.hparam_sets: list[tuple[int, dict[str, str | float | int | bool], dict[str, float]]] = []
 
     def scalar(self, tag: str, value: float, step: int) -> None:
         self.scalars.setdefault(tag, []).append((step, float(value)))
@@ -114,3 +154,9 @@ class MemoryLogger(Logger):
 
     def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         self.texts.setdefault(tag, []).append((step, text))
+
+    def hparams(self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0) -> None:
+        scores = {str(k): float(v) for k, v in metrics.items()}
+        self.hparam_sets.append((step, {str(k): hparam_value(v) for k, v in hparams.items()}, scores))
+        for tag, v in scores.items():  # as TensorBoardLogger: the metrics are scalars too
+            self.scalar(tag, v, step)

@@ -29,6 +29,7 @@ from coactive_torch.learning.logger import Logger
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.learning.update import parameter_norm
 from coactive_torch.metrics.regret import RegretTracker
+from coactive_torch.planning.features import FEATURE_NAMES
 from coactive_torch.planning.planner import (
     trajectories_features,
     trajectory_cost_gradient,
@@ -224,8 +225,17 @@ class Trainer:
             self.logger.scalar("attribution/network_loss", dec.network_loss, s)
             for k, v in dec.learned.items():
                 self.logger.scalar(f"attribution/learned_{k}", v, s)
-        self.logger.scalar("theta/lang_norm", parameter_norm(self.learner.grounder), s)
-        self.logger.scalar("theta/plan_norm", parameter_norm(self.learner.planner), s)
+        self._log_theta(s)
+
+    def _log_theta(self, step: int) -> None:
+        """θ norms, and θ_plan weight by weight (``theta_plan/<feature>``): reads only, no state changes."""
+        self.logger.scalar("theta/lang_norm", parameter_norm(self.learner.grounder), step)
+        self.logger.scalar("theta/plan_norm", parameter_norm(self.learner.planner), step)
+        # A planner without a PlanCost-like θ over FEATURE_NAMES logs no per-feature curves.
+        theta = getattr(getattr(self.learner.planner, "cost", None), "theta", None)
+        if isinstance(theta, torch.Tensor) and theta.numel() == len(FEATURE_NAMES):
+            for name, w in zip(FEATURE_NAMES, theta.detach().reshape(-1).tolist(), strict=True):
+                self.logger.scalar(f"theta_plan/{name}", w, step)
 
     # --------------------------------------------------------------- run
     def run(self) -> dict:
@@ -260,6 +270,7 @@ class Trainer:
         if self.state.step >= total:
             if self.learner.mode == "batch":
                 self.learner.flush()
+                self._log_theta(self.state.step)  # the last partial batch moved θ after the last update's log
             if not self.state.history or self.state.history[-1]["step"] != self.state.step:
                 self.evaluate()
         final = self.state.history[-1]
