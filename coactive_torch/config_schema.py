@@ -18,7 +18,10 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from hydra.core.config_store import ConfigStore
-from omegaconf import MISSING
+from omegaconf import MISSING, DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from coactive_torch.errors import DataError
 
 # Hydra reads these annotations at runtime: Optional/List spellings, not PEP 604 unions.
 # ruff: noqa: UP045
@@ -156,6 +159,24 @@ SCHEMAS: dict[tuple[str | None, str], type] = {
     ("persona", "persona_schema"): PersonaSchema,
 }
 """(group, name) → dataclass, as the YAML files' defaults lists name them."""
+
+
+def check_config(cfg: DictConfig, schema: type, *, source: str) -> None:
+    """Refuse keys a ``+key=value`` override added that ``schema`` does not know.
+
+    Hydra's ``+`` adds keys even under a structured config (that is what ``+`` means), so a
+    typo such as ``+train.pasess=2`` would be silently ignored; merging into the schema
+    rejects it.
+
+    Raises:
+        DataError: naming ``source`` and Hydra's message (the key and where it sits).
+    """
+    # As plain data: merging the composed (already typed, opened) config would keep the key.
+    plain = OmegaConf.create(OmegaConf.to_container(cfg, resolve=False))
+    try:
+        OmegaConf.merge(OmegaConf.structured(schema), plain)
+    except OmegaConfBaseException as exc:
+        raise DataError(source, str(getattr(exc, "full_key", "") or "<config>"), str(exc).splitlines()[0]) from None
 
 
 def register_schemas() -> None:

@@ -16,6 +16,7 @@ import hydra
 import torch
 from omegaconf import DictConfig
 
+from coactive_torch.config_schema import EvalConfig, check_config
 from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR
@@ -65,6 +66,7 @@ def evaluate_checkpoint(path: str | Path, split: str = "test", limit: int | None
 @hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="eval")
 def _hydra_main(cfg: DictConfig) -> None:
     try:
+        check_config(cfg, EvalConfig, source="<command line>")
         out = evaluate_checkpoint(cfg.checkpoint, cfg.split, cfg.limit)
     except (DataError, CheckpointError) as exc:
         print(f"error: {exc}", file=sys.stderr)

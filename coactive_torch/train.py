@@ -23,9 +23,11 @@ from pathlib import Path
 
 import hydra
 import torch
+from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from coactive_torch.collector import tuned_collector
+from coactive_torch.config_schema import TrainConfig, check_config
 from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.learning.checkpoint import atomic_write_json, resolve_checkpoint
 from coactive_torch.learning.evaluate import METRIC_KEYS
@@ -48,7 +50,7 @@ HPARAM_KEYS: tuple[tuple[str, str], ...] = (
     ("learning.update_lang", "learning.update_lang"),
     ("learning.update_plan", "learning.update_plan"),
     ("learning.average", "learning.average"),
-    ("grounding.k", "grounding.k"),
+    ("learning.k", "learning.k"),
     ("planner.k", "planner.k"),
     ("train.passes", "train.passes"),
 )
@@ -91,7 +93,6 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_da
             same worker process reuse the planning caches of earlier ones).
     """
     from coactive_torch.learning.factory import build, load_data
-    from coactive_torch.learning.logger import TensorBoardLogger
     from coactive_torch.learning.loop import LoopConfig, Trainer
 
     t0 = time.perf_counter()
@@ -116,7 +117,7 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_da
         resume_from = resolve_checkpoint(ckpt_dir)
     meta = {"config": resolved, "name": resolved["name"]}
     # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed step.
-    logger = TensorBoardLogger(run_dir / "tb")
+    logger = instantiate(resolved["logger"], log_dir=run_dir / "tb")
     try:
         trainer = Trainer(learner=run.learner, user=run.user, dataset=dataset, theta_star=run.theta_star,
                           oracle=run.oracle, config=loop_cfg, seed=int(resolved["seed"]), logger=logger,
@@ -159,6 +160,7 @@ def _hydra_main(cfg: DictConfig) -> None:
     try:
         # In a multirun, jobs sharing a worker process share the dataset and its planning caches
         # (and leave them frozen for the next job: see tuned_collector).
+        check_config(cfg, TrainConfig, source="<command line>")
         multirun = hc.mode.name == "MULTIRUN"
         with tuned_collector(stay_frozen=multirun):
             result = run_training(cfg, run_dir, share_data=multirun)

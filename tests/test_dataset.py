@@ -79,7 +79,8 @@ def test_end_can_measure_planning_preferences(dataset):
     """
     import yaml
 
-    from coactive_torch.learning.factory import make_planner, persona_theta
+    from coactive_torch.feedback.persona import persona_weights
+    from coactive_torch.learning.factory import make_planner
     from coactive_torch.metrics.spatial import end_distance, end_success
     from coactive_torch.planning.cost import PlanCost
     from coactive_torch.world.paths import CONF_DIR
@@ -88,7 +89,8 @@ def test_end_can_measure_planning_preferences(dataset):
     robot = default_robot()
     default = make_planner(seed=0)
     star = make_planner(seed=0)
-    theta = persona_theta(yaml.safe_load((CONF_DIR / "persona" / "considerate.yaml").read_text()))
+    persona = yaml.safe_load((CONF_DIR / "persona" / "considerate.yaml").read_text())
+    theta = persona_weights(name=persona["name"], theta=persona["theta"])
     star.cost = PlanCost(theta)
     for split, least in ((dataset.train, 3), (dataset.test, 2)):
         n = 0

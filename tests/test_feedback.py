@@ -14,9 +14,10 @@ from coactive_torch.feedback.coactive import CoactiveUser
 from coactive_torch.feedback.expert import ExpertUser
 from coactive_torch.feedback.hidden_utility import HiddenUtility, align
 from coactive_torch.feedback.noisy import NoisyUser
+from coactive_torch.feedback.persona import persona_weights
 from coactive_torch.feedback.random_user import RandomUser
 from coactive_torch.feedback.types import Correction, Demonstration, Judgement
-from coactive_torch.learning.factory import make_planner, persona_theta
+from coactive_torch.learning.factory import make_planner
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.planning.planner import trajectory_features
 from coactive_torch.planning.trajectory import Trajectory
@@ -29,7 +30,8 @@ from coactive_torch.yaml_io import read_yaml
 def setup(dataset):
     robot = default_robot()
     planner = make_planner(seed=0)
-    theta = persona_theta(read_yaml(CONF_DIR / "persona" / "considerate.yaml"))
+    persona = read_yaml(CONF_DIR / "persona" / "considerate.yaml")
+    theta = persona_weights(name=persona["name"], theta=persona["theta"])
     oracle = Oracle(planner=planner, theta_star=theta, robot=robot)
     ins = next(i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island"))
     ctx = dataset.context(ins.task.scene_id)

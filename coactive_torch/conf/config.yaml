@@ -2,12 +2,14 @@
 # a co-active simulated user, combined attribution, online updates of both modules.
 # Swap a part with a group override (feedback=boolean) or pick an experiment (+exp=noise10).
 defaults:
+  - train_schema          # types and keys (coactive_torch/config_schema.py)
   - grounding: tellmedave
   - planner: planit
   - feedback: coactive
   - persona: considerate
   - attribution: combined
   - learning: online
+  - logger: tensorboard
   - _self_
 
 name: coactive            # experiment name: names the run and checkpoint directories

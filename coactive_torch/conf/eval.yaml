@@ -1,5 +1,8 @@
 # python -m coactive_torch.eval checkpoint=PATH [split=train|test]
 # Rebuilds the run from the checkpoint's saved config and reports its metrics.
+defaults:
+  - eval_schema           # types and keys (coactive_torch/config_schema.py)
+  - _self_
 checkpoint: ???           # a step_*.pt / step_*.json file or a checkpoint directory (its latest)
 split: test               # train | test
 limit: null               # evaluate the first N instructions (null: as the training run did)

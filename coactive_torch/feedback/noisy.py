@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 import torch
 
@@ -76,3 +78,16 @@ class NoisyUser(SimulatedUser):
         else:
             bad = random_edit(query.shown, rng) if query.shown.num_waypoints > 1 else None
         return Correction(trajectory=bad.detach()) if bad is not None else None
+
+
+def with_noise(*, user: SimulatedUser, noise: Mapping[str, float]) -> SimulatedUser:
+    """``user``, wrapped in :class:`NoisyUser` if ``noise["fraction"]`` > 0 (``conf/feedback/*.yaml``).
+
+    Args:
+        user: The simulated user.
+        noise: ``fraction`` of answers replaced by noisy ones, of which ``adversarial`` are adversarial.
+    """
+    fraction = float(noise.get("fraction", 0.0))
+    if fraction > 0:
+        return NoisyUser(user, fraction=fraction, adversarial=float(noise.get("adversarial", 1.0)))
+    return user

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import torch
-from hydra.utils import get_class, instantiate
+from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from coactive_torch.attribution.decompose import Attributor
@@ -22,14 +22,12 @@ from coactive_torch.data.dataset import (
     files_fingerprint,
     load_dataset,
 )
-from coactive_torch.errors import DataError
 from coactive_torch.feedback.base import SimulatedUser
-from coactive_torch.feedback.noisy import NoisyUser
 from coactive_torch.learning.learner import CoactiveLearner
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.memo import caching_enabled, register
 from coactive_torch.planning.config import PlannerConfig
-from coactive_torch.planning.cost import PlanCost, weights_to_tensor
+from coactive_torch.planning.cost import PlanCost
 from coactive_torch.planning.planner import TrajectoryPlanner
 from coactive_torch.planning.pool_store import PoolStore
 from coactive_torch.world.paths import SCENES_DIR
@@ -45,36 +43,6 @@ def make_planner(*, k: int = 5, candidates: int = 8, arm_candidates: int = 5,
     config = PlannerConfig(k=int(k), candidates=int(candidates), arm_candidates=int(arm_candidates),
                            base_planners=tuple(base_planners), arm_planners=tuple(arm_planners), seed=int(seed))
     return TrajectoryPlanner(cost, config=config, pool_store=PoolStore(pool_store) if pool_store else None)
-
-
-def make_user(feedback_cfg: Mapping[str, Any]) -> SimulatedUser:
-    """The configured simulated user, wrapped in noise if ``noise.fraction`` > 0."""
-    user = instantiate(feedback_cfg["user"])
-    noise = feedback_cfg.get("noise") or {}
-    fraction = float(noise.get("fraction", 0.0))
-    if fraction > 0:
-        user = NoisyUser(user, fraction=fraction, adversarial=float(noise.get("adversarial", 1.0)))
-    return user
-
-
-def make_grounder(grounding_cfg: Mapping[str, Any]):
-    """The language module named by ``_target_`` (``k`` is the learner's, not the module's)."""
-    spec = dict(grounding_cfg)
-    cls = get_class(spec.pop("_target_"))
-    spec.pop("k", None)
-    return cls(**spec)
-
-
-def persona_theta(persona_cfg: Mapping[str, Any]) -> torch.Tensor:
-    """θ* (F,) of the configured persona.
-
-    Raises:
-        DataError: naming the unknown feature.
-    """
-    try:
-        return weights_to_tensor(dict(persona_cfg["theta"]))
-    except ValueError as exc:
-        raise DataError(f"conf/persona/{persona_cfg.get('name', '?')}.yaml", "theta", str(exc)) from None
 
 
 @dataclass
@@ -135,28 +103,26 @@ def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> D
 
 
 def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -> Run:
-    """Build a run from a resolved config (see ``coactive_torch/conf/config.yaml``)."""
+    """Build a run from a resolved config (see ``coactive_torch/conf/config.yaml``).
+
+    Every part is ``hydra.utils.instantiate``-d from its group's ``_target_``: the language
+    module (``grounding``), the planner, the simulated user with its noise (``feedback``),
+    θ* (``persona``), the attributor and the learner (``learning``, given the other modules).
+    """
     if isinstance(cfg, DictConfig):
         cfg = OmegaConf.to_container(cfg, resolve=True)
     dataset = dataset or load_data(cfg)
     robot = RobotModel()
-    grounder = make_grounder(cfg["grounding"])
-    planner_cfg = dict(cfg["planner"])
-    planner_cfg.pop("_target_", None)
-    planner = make_planner(**planner_cfg)
+    grounder = instantiate(cfg["grounding"])
+    planner = instantiate(cfg["planner"])
     attributor = instantiate(cfg["attribution"])
     if not isinstance(attributor, Attributor):
         raise TypeError(f"attribution._target_ must build an Attributor, got {type(attributor).__name__}")
-    lcfg = dict(cfg["learning"])
-    learner = CoactiveLearner(
-        grounder=grounder, planner=planner, attributor=attributor, robot=robot,
-        lr_lang=lcfg["lr_lang"], lr_plan=lcfg["lr_plan"], update_lang=lcfg["update_lang"],
-        update_plan=lcfg["update_plan"], mode=lcfg["mode"], batch_size=lcfg["batch_size"],
-        boolean_weight=lcfg["boolean_weight"], k=int(cfg["grounding"].get("k", 5)),
-        average=bool(lcfg.get("average", False)),
-    )
-    theta_star = persona_theta(cfg["persona"])
+    learner = instantiate(cfg["learning"], grounder=grounder, planner=planner, attributor=attributor, robot=robot)
+    user = instantiate(cfg["feedback"])
+    if not isinstance(user, SimulatedUser):
+        raise TypeError(f"feedback._target_ must build a SimulatedUser, got {type(user).__name__}")
+    theta_star = instantiate(cfg["persona"])
     # The oracle ranks with the same candidate generator the learner's planner uses.
     oracle = Oracle(planner=planner, theta_star=theta_star, robot=robot)
-    return Run(dataset=dataset, learner=learner, user=make_user(cfg["feedback"]), theta_star=theta_star,
-               oracle=oracle, robot=robot)
+    return Run(dataset=dataset, learner=learner, user=user, theta_star=theta_star, oracle=oracle, robot=robot)

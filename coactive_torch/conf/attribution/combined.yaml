@@ -1,4 +1,7 @@
 # Credit assignment: F (φ inverse mapping + consistency check) with combined responsibility weights.
+defaults:
+  - attribution_schema
+  - _self_
 _target_: coactive_torch.attribution.decompose.Attributor
 mode: combined
 hidden: 16                # attribution network hidden units

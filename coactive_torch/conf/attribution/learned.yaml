@@ -1,10 +1,5 @@
 # Credit assignment: F (φ inverse mapping + consistency check) with learned responsibility weights.
-_target_: coactive_torch.attribution.decompose.Attributor
+defaults:
+  - combined
+  - _self_
 mode: learned
-hidden: 16                # attribution network hidden units
-lr: 0.02                  # attribution network learning rate (online Adam)
-seed: ${seed}
-lang_margin: 0.05         # relative improvement ȳ_lang must show in the consistency check
-check: true               # run the consistency check
-replan: true              # map planning corrections by re-planning through them (OMPL)
-scope_features: true      # learn from a planning correction only on the features its edit speaks to

@@ -1,6 +1,8 @@
 # No feedback at all: the untrained baseline.
+defaults:
+  - feedback_schema
+  - noise: none
+  - _self_
+_target_: coactive_torch.feedback.noisy.with_noise
 user:
   _target_: coactive_torch.feedback.base.SilentUser
-noise:
-  fraction: 0.0
-  adversarial: 1.0

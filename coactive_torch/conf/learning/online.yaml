@@ -1,4 +1,9 @@
 # Co-active updates after every piece of feedback.
+defaults:
+  - learning_schema
+  - _self_
+_target_: coactive_torch.learning.learner.CoactiveLearner
+k: 5                      # k-best groundings the learner asks the language module for
 mode: online
 batch_size: 1
 lr_lang: 1.0              # η for θ_lang

@@ -3,6 +3,10 @@
 # minds people - keeps a distance, does not cross between someone and what they watch,
 # does not come up behind them, does not carry things over them or over fragile things,
 # and wants the robot to stop on the front side of furniture, out of people's way.
+defaults:
+  - persona_schema
+  - _self_
+_target_: coactive_torch.feedback.persona.persona_weights
 name: considerate
 theta:
   length: 1.0

@@ -1,4 +1,8 @@
 # A hurried user: wants short paths above all, cares a little about people.
+defaults:
+  - persona_schema
+  - _self_
+_target_: coactive_torch.feedback.persona.persona_weights
 name: hurried
 theta:
   length: 3.0

@@ -1,4 +1,7 @@
 # PlanIt-style planner: OMPL candidates ranked by θ_plan·ψ (coactive_torch.planning).
+defaults:
+  - planner_schema
+  - _self_
 _target_: coactive_torch.learning.factory.make_planner
 k: 5                      # candidates kept (ranked) per action segment (nDCG's list; F maps
                           # corrections onto the full generated pool)
