@@ -15,7 +15,8 @@ from coactive_torch.language import LanguageGrounder
 from coactive_torch.language import features as F
 from coactive_torch.language.ccg import ParseConfig
 from coactive_torch.language.grounding import NUMPY_OPS
-from coactive_torch.language.supervised import evaluate_ied, ied, train_supervised
+from coactive_torch.language.supervised import evaluate_ied, train_supervised
+from coactive_torch.metrics.sequence import ied
 
 
 @pytest.fixture()

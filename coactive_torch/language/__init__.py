@@ -7,7 +7,6 @@ from coactive_torch.language.model import (
     Grounding,
     GroundingResult,
     LanguageGrounder,
-    token_edit_distance,
 )
 
-__all__ = ["Grounding", "GroundingResult", "LanguageGrounder", "token_edit_distance"]
+__all__ = ["Grounding", "GroundingResult", "LanguageGrounder"]

@@ -29,7 +29,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import torch
-from rapidfuzz.distance import Levenshtein
 from torch import nn
 
 from coactive_torch.data.instructions import Task
@@ -49,6 +48,7 @@ from coactive_torch.language.lexicon import EMPTY_WORDS, FRAME_NAMES, LATERAL_SE
 from coactive_torch.language.semantics import FRAMES, RELATIONS, Ref, Word
 from coactive_torch.language.tokens import Token, tokenize
 from coactive_torch.memo import OwnedMemo
+from coactive_torch.metrics.sequence import edit_distance
 from coactive_torch.world.categories import Vocabulary, load_vocabulary
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
@@ -142,11 +142,6 @@ def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
             out.append(end)
         start = end + 1
     return out
-
-
-def token_edit_distance(a: Sequence[Action], b: Sequence[Action]) -> int:
-    """Levenshtein distance between two action sequences over action tokens."""
-    return int(Levenshtein.distance([str(x) for x in a], [str(x) for x in b]))
 
 
 @dataclass
@@ -490,8 +485,8 @@ class LanguageGrounder(nn.Module):
                     free = (self.decoder.decode(roots, sf, ctx.domain, theta, cache=cache, config=FORCED_DECODE)
                             if roots and sf.n else [])
                     free.append(self._empty(theta))
-                best = min(free, key=lambda c: (token_edit_distance(c.sequence, target), -c.score))
-                out.append((best, -FALLBACK_PENALTY * token_edit_distance(best.sequence, target)))
+                best = min(free, key=lambda c: (edit_distance(c.sequence, target), -c.score))
+                out.append((best, -FALLBACK_PENALTY * edit_distance(best.sequence, target)))
         return out, sf
 
     def _forced(self, task: Task, ctx: SceneContext, target: tuple[Action, ...]) -> tuple[Candidate, float, SceneFeatures]:

@@ -12,8 +12,7 @@ sequence, found by forced decoding) and the gradients come from autograd — the
 update the co-active learner makes with the user's correction in place of y*. With
 ``average=True`` the returned θ is the average over all steps (Collins, 2002).
 
-``ied`` is a minimal IED for the ``evaluate`` command only; the project's metrics
-module owns the canonical definition.
+IED comes from :mod:`coactive_torch.metrics.sequence`, which owns the definition.
 """
 
 from __future__ import annotations
@@ -25,17 +24,9 @@ import numpy as np
 import torch
 
 from coactive_torch.data.instructions import LabeledInstruction
-from coactive_torch.language.model import LanguageGrounder, token_edit_distance
+from coactive_torch.language.model import LanguageGrounder
+from coactive_torch.metrics.sequence import ied
 from coactive_torch.world.context import SceneContext
-from coactive_torch.world.domain import Action
-
-
-def ied(pred: Sequence[Action], gold: Sequence[Action]) -> float:
-    """IED = 100·(1 − Lev(ŷ, y*) / max(|ŷ|, |y*|)) over action tokens (100 if both empty)."""
-    n = max(len(pred), len(gold))
-    if n == 0:
-        return 100.0
-    return 100.0 * (1.0 - token_edit_distance(pred, gold) / n)
 
 
 @dataclass
