@@ -15,7 +15,7 @@ import torch
 
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.robot import RobotModel
-from coactive_torch.world.stops import Stop, read_stops
+from coactive_torch.world.stops import Stop, align_in_order, read_stops
 
 DIST_CAP = 2.0
 KIND_MISMATCH = 1.0
@@ -34,31 +34,12 @@ def stop_distance(a: Stop, b: Stop) -> float:
 
 def align_stops(a: list[Stop], b: list[Stop]) -> tuple[list[tuple[int, int]], list[int], list[int], float]:
     """Order-preserving alignment: (pairs, unmatched in a, unmatched in b, total cost)."""
-    n, m = len(a), len(b)
-    cost = np.zeros((n + 1, m + 1))
-    back = np.zeros((n + 1, m + 1), dtype=np.int8)
-    cost[1:, 0] = np.arange(1, n + 1) * GAP
-    back[1:, 0] = 1
-    cost[0, 1:] = np.arange(1, m + 1) * GAP
-    back[0, 1:] = 2
-    for i in range(1, n + 1):
-        for j in range(1, m + 1):
-            opts = (cost[i - 1, j - 1] + stop_distance(a[i - 1], b[j - 1]), cost[i - 1, j] + GAP, cost[i, j - 1] + GAP)
-            k = int(np.argmin(opts))
-            cost[i, j], back[i, j] = opts[k], k
-    pairs, only_a, only_b = [], [], []
-    i, j = n, m
-    while i > 0 or j > 0:
-        if i > 0 and j > 0 and back[i, j] == 0:
-            pairs.append((i - 1, j - 1))
-            i, j = i - 1, j - 1
-        elif i > 0 and (j == 0 or back[i, j] == 1):
-            only_a.append(i - 1)
-            i -= 1
-        else:
-            only_b.append(j - 1)
-            j -= 1
-    return list(reversed(pairs)), list(reversed(only_a)), list(reversed(only_b)), float(cost[n, m])
+    pair = np.zeros((len(a), len(b)))
+    for i, sa in enumerate(a):
+        for j, sb in enumerate(b):
+            pair[i, j] = stop_distance(sa, sb)
+    pairs, only_a, only_b, cost, _ = align_in_order(pair, GAP, GAP)
+    return pairs, only_a, only_b, cost
 
 
 def resampled_base_path(trajectory: Trajectory, n: int = 32) -> torch.Tensor:
@@ -121,10 +102,6 @@ def edit_distance_to(candidate: Trajectory, corrected: list[Stop], edited: list[
     for j in edited:
         total += stop_distance(stops[matched[j]], corrected[j]) if j in matched else GAP
     for d in removed:
-        if any(t.kind == d.kind and float(np.linalg.norm(_pt(t) - _pt(d))) < DELETED_RADIUS for t in stops):
+        if any(t.kind == d.kind and float(np.linalg.norm(t.point - d.point)) < DELETED_RADIUS for t in stops):
             total += 1.0
     return total
-
-
-def _pt(s: Stop) -> np.ndarray:
-    return s.base[:2] if s.kind == "stop" else s.gripper

@@ -25,7 +25,7 @@ from coactive_torch.data.instructions import LabeledInstruction
 from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.robot import RobotModel
-from coactive_torch.world.stops import ACTION_KIND, Stop, read_stops
+from coactive_torch.world.stops import ACTION_KIND, Stop, align_in_order, read_stops
 
 W_TASK = 10.0
 """Weight of the task term against the path preference (per metre of goal error)."""
@@ -84,37 +84,12 @@ def match_cost(stop: Stop, goal: tuple[float, ...], action_name: str) -> float:
 def align(stops: list[Stop], instruction: LabeledInstruction) -> Alignment:
     """Order-preserving alignment of stops with gold steps (Needleman–Wunsch with fixed gaps)."""
     gold = instruction.gold
-    n, m = len(stops), len(gold)
-    cost = np.zeros((n + 1, m + 1))
-    back = np.zeros((n + 1, m + 1), dtype=np.int8)  # 0 match, 1 extra stop, 2 missing gold
-    cost[1:, 0] = np.arange(1, n + 1) * GAP_EXTRA
-    back[1:, 0] = 1
-    cost[0, 1:] = np.arange(1, m + 1) * GAP_MISSING
-    back[0, 1:] = 2
-    pair = np.zeros((n, m))
-    for i in range(n):
-        for j in range(m):
-            pair[i, j] = match_cost(stops[i], gold[j].goal, gold[j].action.name)
-    for i in range(1, n + 1):
-        for j in range(1, m + 1):
-            opts = (cost[i - 1, j - 1] + pair[i - 1, j - 1], cost[i - 1, j] + GAP_EXTRA, cost[i, j - 1] + GAP_MISSING)
-            k = int(np.argmin(opts))
-            cost[i, j], back[i, j] = opts[k], k
-    pairs, missing, extra, pcs = [], [], [], []
-    i, j = n, m
-    while i > 0 or j > 0:
-        b = back[i, j]
-        if i > 0 and j > 0 and b == 0:
-            pairs.append((i - 1, j - 1))
-            pcs.append(float(pair[i - 1, j - 1]))
-            i, j = i - 1, j - 1
-        elif i > 0 and (j == 0 or b == 1):
-            extra.append(i - 1)
-            i -= 1
-        else:
-            missing.append(j - 1)
-            j -= 1
-    return Alignment(tuple(reversed(pairs)), tuple(reversed(missing)), tuple(reversed(extra)), float(cost[n, m]), tuple(reversed(pcs)))
+    pair = np.zeros((len(stops), len(gold)))
+    for i, stop in enumerate(stops):
+        for j, step in enumerate(gold):
+            pair[i, j] = match_cost(stop, step.goal, step.action.name)
+    pairs, extra, missing, cost, pcs = align_in_order(pair, GAP_EXTRA, GAP_MISSING)
+    return Alignment(tuple(pairs), tuple(missing), tuple(extra), cost, tuple(pcs))
 
 
 VALUE_MEMO = 4096

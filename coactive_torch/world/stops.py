@@ -70,6 +70,49 @@ class Stop:
         return self.base[:2] if self.kind == "stop" else self.gripper
 
 
+def align_in_order(pair_cost: np.ndarray, gap_a: float, gap_b: float
+                   ) -> tuple[list[tuple[int, int]], list[int], list[int], float, list[float]]:
+    """Order-preserving alignment of two sequences (Needleman–Wunsch with fixed gaps).
+
+    Args:
+        pair_cost: (n, m) cost of matching item ``i`` of the first sequence with item ``j``
+            of the second.
+        gap_a: Cost of leaving an item of the first sequence unmatched.
+        gap_b: Cost of leaving an item of the second sequence unmatched.
+
+    Returns:
+        (pairs ``(i, j)`` in order, unmatched ``i``, unmatched ``j``, total cost, cost of each pair).
+        Ties prefer a match, then skipping an item of the first sequence.
+    """
+    n, m = pair_cost.shape
+    cost = np.zeros((n + 1, m + 1))
+    back = np.zeros((n + 1, m + 1), dtype=np.int8)  # 0 match, 1 skip a[i], 2 skip b[j]
+    cost[1:, 0] = np.arange(1, n + 1) * gap_a
+    back[1:, 0] = 1
+    cost[0, 1:] = np.arange(1, m + 1) * gap_b
+    back[0, 1:] = 2
+    for i in range(1, n + 1):
+        for j in range(1, m + 1):
+            opts = (cost[i - 1, j - 1] + pair_cost[i - 1, j - 1], cost[i - 1, j] + gap_a, cost[i, j - 1] + gap_b)
+            k = int(np.argmin(opts))
+            cost[i, j], back[i, j] = opts[k], k
+    pairs, only_a, only_b, pcs = [], [], [], []
+    i, j = n, m
+    while i > 0 or j > 0:
+        b = back[i, j]
+        if i > 0 and j > 0 and b == 0:
+            pairs.append((i - 1, j - 1))
+            pcs.append(float(pair_cost[i - 1, j - 1]))
+            i, j = i - 1, j - 1
+        elif i > 0 and (j == 0 or b == 1):
+            only_a.append(i - 1)
+            i -= 1
+        else:
+            only_b.append(j - 1)
+            j -= 1
+    return list(reversed(pairs)), list(reversed(only_a)), list(reversed(only_b)), float(cost[n, m]), list(reversed(pcs))
+
+
 _TUCKED_POSES = np.array([STOW_ARM, CARRY_ARM], dtype=np.float64)
 
 
