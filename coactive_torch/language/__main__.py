@@ -14,11 +14,8 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
-import tempfile
 import time
-from pathlib import Path
 
 from coactive_torch.errors import CheckpointError, DataError
 
@@ -66,16 +63,9 @@ def _ground(args: argparse.Namespace) -> int:
 def _save(grounder, path: str) -> None:
     import torch
 
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, suffix=".tmp")
-    os.close(fd)
-    try:
-        torch.save(grounder.state_dict(), tmp)
-        os.replace(tmp, target)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    from coactive_torch.atomic_io import atomic_write
+
+    atomic_write(path, lambda f: torch.save(grounder.state_dict(), f), durable=False)
 
 
 def _evaluate(args: argparse.Namespace) -> int:

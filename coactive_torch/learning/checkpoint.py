@@ -7,9 +7,9 @@ A checkpoint is two files in a checkpoint directory:
 * ``step_000120.json`` — metadata: step, resolved config, dataset fingerprint, metrics,
   the ``.pt`` file's SHA-256.
 
-``latest.json`` names the newest checkpoint. Every file is written to a temporary file
-in the same directory, flushed, fsynced and ``os.replace``d, so a crash leaves either
-the old or the new version, never a torn one; a checksum mismatch is reported as a
+``latest.json`` names the newest checkpoint. Every file is written atomically and durably
+(:mod:`coactive_torch.atomic_io`), so a crash leaves either the old or the new version,
+never a torn one; a checksum mismatch is reported as a
 corrupt checkpoint.
 """
 
@@ -18,48 +18,17 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import os
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import torch
 
+from coactive_torch.atomic_io import atomic_write_bytes, atomic_write_json
 from coactive_torch.errors import CheckpointError
 
 FORMAT_VERSION = 1
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically (temp file + fsync + rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    try:  # make the rename itself durable
-        dir_fd = os.open(path.parent, os.O_RDONLY)
-        try:
-            os.fsync(dir_fd)
-        finally:
-            os.close(dir_fd)
-    except OSError:
-        pass
-
-
-def atomic_write_json(path: Path, obj: Any) -> None:
-    """Write ``obj`` as pretty JSON, atomically."""
-    atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n").encode())
 
 
 @dataclass(frozen=True)

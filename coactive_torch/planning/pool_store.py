@@ -31,13 +31,13 @@ import importlib.metadata
 import json
 import logging
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
 
+from coactive_torch.atomic_io import atomic_write
 from coactive_torch.planning.candidates import CandidateInfo, CandidateSet
 from coactive_torch.planning.goals import GoalOption, SegmentGoal
 from coactive_torch.world.domain import Action
@@ -212,15 +212,7 @@ class PoolStore:
                      for i in pool.info],
         }
         try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".pt")
-            try:
-                with os.fdopen(fd, "wb") as f:
-                    torch.save(record, f)
-                os.replace(tmp, path)
-            except BaseException:
-                Path(tmp).unlink(missing_ok=True)
-                raise
+            atomic_write(path, lambda f: torch.save(record, f), durable=False)
         except Exception as exc:  # noqa: BLE001 - a cache write must never end a run
             self._write_failed = True
             log.warning("pool store: cannot write under %s (%s); planning goes on without storing pools", self.root, exc)
