@@ -26,6 +26,7 @@ import numpy as np
 import torch
 
 from coactive_torch.memo import quantized
+from coactive_torch.planning.angles import wrap_angle, wrap_angles
 from coactive_torch.planning.collision import ARM_MARGIN, make_arm_validity, make_base_validity
 from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.goals import POUR_ANGLE, GoalOption, SegmentGoal
@@ -320,16 +321,16 @@ def _snap_to_checked(states: np.ndarray, path: np.ndarray, bad: list[int], valid
     lattice = [np.asarray(states[0], dtype=float)]
     for a, b in zip(states[:-1], states[1:], strict=True):
         dx, dy = float(b[0] - a[0]), float(b[1] - a[1])
-        da = math.atan2(math.sin(b[2] - a[2]), math.cos(b[2] - a[2]))
+        da = wrap_angle(b[2] - a[2])
         n = max(1, int(math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step)))
         f = np.arange(1, n + 1) / n
         lattice.extend(np.column_stack([a[0] + f * dx, a[1] + f * dy, a[2] + f * da]))
     pts = np.asarray(lattice)
     out = path.copy()
     for i in bad:
-        dyaw = np.abs(np.arctan2(np.sin(pts[:, 2] - out[i, 2]), np.cos(pts[:, 2] - out[i, 2])))
+        dyaw = np.abs(wrap_angles(pts[:, 2] - out[i, 2]))
         j = int(np.argmin(np.hypot(pts[:, 0] - out[i, 0], pts[:, 1] - out[i, 1]) + BASE_YAW_WEIGHT * dyaw))
-        yaw = float(out[i, 2]) if keep_yaw else math.atan2(math.sin(pts[j, 2]), math.cos(pts[j, 2]))
+        yaw = float(out[i, 2]) if keep_yaw else wrap_angle(pts[j, 2])
         if not valid(float(pts[j, 0]), float(pts[j, 1]), yaw):
             return None
         out[i] = (pts[j, 0], pts[j, 1], yaw)

@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pybullet as pb
 
+from coactive_torch.planning.angles import wrap_angle
 from coactive_torch.world.domain import Action, SymbolicState
 from coactive_torch.world.robot import FOOTPRINT_RADIUS, STOW_ARM
 from coactive_torch.world.scene import Scene
@@ -226,7 +227,7 @@ class BaseValidity:
         length = math.hypot(dx, dy)
         if self._clear_around(x1, y1, x2, y2, length):
             return True
-        da = math.atan2(math.sin(a2 - a1), math.cos(a2 - a1))
+        da = wrap_angle(a2 - a1)
         n = max(1, int(math.ceil(max(length, 0.4 * abs(da)) / step)))
         rows, ox, oy, inv, h, w = self.sdf_rows, self.ox, self.oy, self.inv, self.h, self.w
         radius, inflate = self.radius, self.inflate

@@ -17,6 +17,7 @@ import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 
+from coactive_torch.planning.angles import wrap_angle
 from coactive_torch.planning.ompl_common import reseed, solve_within_budget
 
 Validity2D = Callable[[float, float, float], bool]
@@ -69,13 +70,13 @@ class PathResult:
 
 def wrap_yaw(yaw: float) -> float:
     """Heading in [-π, π) (OMPL's SO(2) bounds reject +π)."""
-    y = math.atan2(math.sin(yaw), math.cos(yaw))
+    y = wrap_angle(yaw)
     return -math.pi if y >= math.pi else y
 
 
 def se2_distance(a: np.ndarray, b: np.ndarray, yaw_weight: float = 0.5) -> float:
     """OMPL's SE(2) distance: Euclidean in (x, y) plus ``yaw_weight`` times the angle."""
-    d = math.atan2(math.sin(b[2] - a[2]), math.cos(b[2] - a[2]))
+    d = wrap_angle(b[2] - a[2])
     return math.hypot(b[0] - a[0], b[1] - a[1]) + yaw_weight * abs(d)
 
 

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from coactive_torch.memo import BoundedCache, quantized
+from coactive_torch.planning.angles import wrap_angles
 from coactive_torch.planning.collision import exemptions
 from coactive_torch.planning.ik import IK_TOLERANCE, distinct_solutions, solve_ik_batch
 from coactive_torch.world.domain import Action, SymbolicState
@@ -223,7 +224,7 @@ class ReachTable:
         """The :meth:`extended` option standing at ``base`` (3,), if there is one."""
         for opt in self.extended(action):
             d = np.abs(opt.base - base)
-            dyaw = abs(np.arctan2(np.sin(d[2]), np.cos(d[2])))
+            dyaw = abs(wrap_angles(d[2]))
             if d[0] <= BASE_MATCH[0] and d[1] <= BASE_MATCH[0] and dyaw <= BASE_MATCH[1]:
                 return opt
         return None
@@ -232,7 +233,7 @@ class ReachTable:
         """IK solutions reaching ``action``'s goal without moving the base from ``base`` (3,)."""
         for opt in self.options(action):
             d = np.abs(opt.base - base)
-            dyaw = abs(np.arctan2(np.sin(d[2]), np.cos(d[2])))
+            dyaw = abs(wrap_angles(d[2]))
             if d[0] <= BASE_MATCH[0] and d[1] <= BASE_MATCH[0] and dyaw <= BASE_MATCH[1]:
                 return opt
         base = quantized(base)  # solved at the key's pose, whoever asks first

@@ -47,6 +47,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from coactive_torch.planning.angles import wrap_angle
 from coactive_torch.planning.candidates import (
     _assemble,
     _final_arm,
@@ -163,10 +164,6 @@ def _facing(xy: np.ndarray, point: np.ndarray) -> float:
     return math.atan2(float(point[1] - xy[1]), float(point[0] - xy[0]))
 
 
-def _wrap(a: float) -> float:
-    return math.atan2(math.sin(a), math.cos(a))
-
-
 # -------------------------------------------------------------------- motion
 def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: list[np.ndarray], end: np.ndarray,
              seed: int, cfg: PlannerConfig) -> tuple[np.ndarray | None, str]:
@@ -217,7 +214,7 @@ def _via_pose(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, via_x
     d0 = float(np.hypot(*(via_xy - start[:2])))
     d1 = float(np.hypot(*(end[:2] - via_xy)))
     f = d0 / (d0 + d1) if d0 + d1 > 1e-9 else 0.5
-    steady = _wrap(float(start[2]) + f * _wrap(float(end[2]) - float(start[2])))
+    steady = wrap_angle(float(start[2]) + f * wrap_angle(float(end[2]) - float(start[2])))
     straight = _facing(start[:2], end[:2])
     yaws = [steady, tangent, straight, *(k * math.pi / 4 - math.pi for k in range(8))]
 

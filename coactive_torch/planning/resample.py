@@ -13,15 +13,13 @@ from collections.abc import Sequence
 
 import numpy as np
 
-
-def _wrap(a: np.ndarray) -> np.ndarray:
-    return np.arctan2(np.sin(a), np.cos(a))
+from coactive_torch.planning.angles import wrap_angles
 
 
 def _diff(states: np.ndarray, angles: Sequence[int]) -> np.ndarray:
     d = np.diff(states, axis=0)
     for j in angles:
-        d[:, j] = _wrap(d[:, j])
+        d[:, j] = wrap_angles(d[:, j])
     return d
 
 
@@ -75,7 +73,7 @@ def resample_path(
         out = states[e] + f * d[e]
         out[-1] = states[-1]
     for j in angles:
-        out[:, j] = _wrap(out[:, j])
+        out[:, j] = wrap_angles(out[:, j])
     return out
 
 
@@ -84,5 +82,5 @@ def interpolate_yaw(xy: np.ndarray, yaw0: float, yaw1: float) -> np.ndarray:
     seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
     cum = np.concatenate([[0.0], np.cumsum(seg)])
     f = cum / cum[-1] if cum[-1] > 1e-9 else np.linspace(0.0, 1.0, len(xy))
-    dyaw = float(_wrap(np.asarray(yaw1 - yaw0)))
-    return _wrap(yaw0 + f * dyaw)
+    dyaw = float(wrap_angles(np.asarray(yaw1 - yaw0)))
+    return wrap_angles(yaw0 + f * dyaw)

@@ -24,6 +24,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
+from coactive_torch.planning.angles import wrap_angle
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
 
 if TYPE_CHECKING:
@@ -158,14 +159,14 @@ def grid_route(ws: PlanningWorkspace, valid: BaseValidity, start: np.ndarray, go
             good = lo
         h = leg(i, good, yaw, more)
         if carrying:
-            if abs(math.atan2(math.sin(h - yaw), math.cos(h - yaw))) > 1e-6:
+            if abs(wrap_angle(h - yaw)) > 1e-6:
                 states.append(np.array([pts[i][0], pts[i][1], h]))
             yaw = h
         states.append(np.array([pts[good][0], pts[good][1], yaw]))
         i = good
     end = np.asarray(goal, dtype=float)
     if carrying:
-        if abs(math.atan2(math.sin(goal_yaw - yaw), math.cos(goal_yaw - yaw))) > 1e-6:
+        if abs(wrap_angle(goal_yaw - yaw)) > 1e-6:
             states.append(end.copy())
     states[-1] = end.copy()
     return np.asarray(states)
