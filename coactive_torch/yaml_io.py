@@ -3,17 +3,25 @@
 PyYAML follows YAML 1.1, where the bare words ``on``, ``off``, ``yes`` and ``no`` are
 booleans. Scene files use ``on:`` as a key (``on: table_1``, ``state: {on: true}``), so
 only ``true``/``false`` are booleans here.
+
+:class:`FieldReader` is the one set of field checks the data loaders (scenes, categories,
+instructions) validate a parsed document with.
 """
 
 from __future__ import annotations
 
+import math
 import re
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from coactive_torch.errors import DataError
+
+ID_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
+"""What an id in a data file looks like."""
 
 
 class DataLoader(yaml.SafeLoader):
@@ -52,3 +60,55 @@ def read_yaml(path: str | Path) -> Any:
     except (UnicodeDecodeError, IsADirectoryError) as exc:
         raise DataError(path, "<file>", f"cannot read: {exc}") from None
     return parse_yaml(text, path)
+
+
+class FieldReader:
+    """Checked access to a parsed data file's fields: every problem is a :class:`DataError`
+    naming the file and the dotted field path (scene, category and instruction files)."""
+
+    def __init__(self, file: str) -> None:
+        self.file = file
+
+    def fail(self, field: str, problem: str) -> DataError:
+        """The error to raise for ``problem`` at ``field``."""
+        return DataError(self.file, field, problem)
+
+    def mapping(self, value: Any, field: str) -> Mapping[str, Any]:
+        if not isinstance(value, Mapping):
+            raise self.fail(field, f"expected a mapping, got {type(value).__name__}")
+        return value
+
+    def require(self, m: Mapping[str, Any], key: str, field: str, *, allow_none: bool = False) -> Any:
+        """``m[key]``; missing (or ``None`` unless ``allow_none``, or ``m`` not a mapping) is an error."""
+        if not isinstance(m, Mapping) or key not in m or (m[key] is None and not allow_none):
+            raise self.fail(f"{field}.{key}" if field else key, "missing required field")
+        return m[key]
+
+    def no_unknown(self, m: Mapping[str, Any], allowed: set[str], field: str) -> None:
+        unknown = sorted(set(m) - allowed)
+        if unknown:
+            where = f"{field}.{unknown[0]}" if field else unknown[0]
+            raise self.fail(where, f"unknown field (allowed: {', '.join(sorted(allowed))})")
+
+    def number(self, value: Any, field: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.fail(field, f"expected a number, got {value!r}")
+        if not math.isfinite(float(value)):
+            raise self.fail(field, f"expected a finite number, got {value!r}")
+        return float(value)
+
+    def numbers(self, value: Any, field: str, lengths: Sequence[int]) -> list[float]:
+        if not isinstance(value, Sequence) or isinstance(value, str) or len(value) not in lengths:
+            want = " or ".join(str(n) for n in lengths)
+            raise self.fail(field, f"expected a list of {want} numbers, got {value!r}")
+        return [self.number(v, f"{field}[{i}]") for i, v in enumerate(value)]
+
+    def ident(self, value: Any, field: str) -> str:
+        if not isinstance(value, str) or not ID_PATTERN.match(value):
+            raise self.fail(field, f"{value!r} is not an id (lower-case letters, digits, '_')")
+        return value
+
+    def choice(self, value: Any, allowed: Sequence[str], field: str, what: str) -> str:
+        if value not in allowed:
+            raise self.fail(field, f"unknown {what} {value!r} (known: {', '.join(allowed)})")
+        return str(value)

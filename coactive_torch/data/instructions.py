@@ -13,9 +13,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from coactive_torch.errors import DataError
 from coactive_torch.world.domain import Action, parse_action
-from coactive_torch.yaml_io import read_yaml
+from coactive_torch.yaml_io import FieldReader, read_yaml
 
 TAGS = frozenset(
     {
@@ -97,10 +96,6 @@ class LabeledInstruction:
         return self.gold[-1]
 
 
-def _fail(file: str, field: str, problem: str) -> DataError:
-    return DataError(file, field, problem)
-
-
 def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_goals: bool = True) -> LabeledInstruction:
     """Validate one instruction entry (structure only; scene checks come later).
 
@@ -111,24 +106,18 @@ def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_go
         split: The split the file declares.
         require_goals: If false, gold steps may be bare action strings without goals.
     """
-    if not isinstance(raw, Mapping):
-        raise _fail(file, field, f"expected a mapping, got {type(raw).__name__}")
-    unknown = sorted(set(raw) - INSTRUCTION_FIELDS)
-    if unknown:
-        raise _fail(file, f"{field}.{unknown[0]}", f"unknown field (allowed: {', '.join(sorted(INSTRUCTION_FIELDS))})")
-    for key in ("id", "scene", "text", "gold"):
-        if key not in raw or raw[key] is None:
-            raise _fail(file, f"{field}.{key}", "missing required field")
-    iid, scene_id, text = raw["id"], raw["scene"], raw["text"]
+    r = FieldReader(file)
+    raw = r.mapping(raw, field)
+    r.no_unknown(raw, INSTRUCTION_FIELDS, field)
+    iid, scene_id, text, gold_raw = (r.require(raw, key, field) for key in ("id", "scene", "text", "gold"))
     if not isinstance(iid, str) or not iid.strip():
-        raise _fail(file, f"{field}.id", f"expected a non-empty string, got {iid!r}")
+        raise r.fail(f"{field}.id", f"expected a non-empty string, got {iid!r}")
     if not isinstance(scene_id, str):
-        raise _fail(file, f"{field}.scene", f"expected a scene id, got {scene_id!r}")
+        raise r.fail(f"{field}.scene", f"expected a scene id, got {scene_id!r}")
     if not isinstance(text, str) or not text.strip():
-        raise _fail(file, f"{field}.text", "expected non-empty text")
-    gold_raw = raw["gold"]
+        raise r.fail(f"{field}.text", "expected non-empty text")
     if not isinstance(gold_raw, Sequence) or isinstance(gold_raw, str) or not gold_raw:
-        raise _fail(file, f"{field}.gold", "expected a non-empty list of steps")
+        raise r.fail(f"{field}.gold", "expected a non-empty list of steps")
     steps: list[GoldStep] = []
     for k, step in enumerate(gold_raw):
         sf = f"{field}.gold[{k}]"
@@ -136,18 +125,18 @@ def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_go
             action_text, goal_raw = step, None
         elif isinstance(step, Mapping):
             if "action" not in step:
-                raise _fail(file, f"{sf}.action", "missing required field")
+                raise r.fail(f"{sf}.action", "missing required field")
             action_text, goal_raw = step["action"], step.get("goal")
         else:
-            raise _fail(file, sf, "expected {action: NAME(args), goal: [x, y(, z)]}")
+            raise r.fail(sf, "expected {action: NAME(args), goal: [x, y(, z)]}")
         try:
             action = parse_action(str(action_text))
         except ValueError as exc:
-            raise _fail(file, f"{sf}.action", str(exc)) from None
+            raise r.fail(f"{sf}.action", str(exc)) from None
         goal: tuple[float, ...] = ()
         if goal_raw is None:
             if require_goals:
-                raise _fail(file, f"{sf}.goal", "missing required field")
+                raise r.fail(f"{sf}.goal", "missing required field")
         else:
             want = 2 if action.name == "NAVIGATE" else 3
             if (
@@ -157,15 +146,15 @@ def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_go
                 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in goal_raw)
             ):
                 kind = "(x, y) base goal" if want == 2 else "(x, y, z) gripper goal"
-                raise _fail(file, f"{sf}.goal", f"{action.name} needs a {kind} of {want} finite numbers, got {goal_raw!r}")
+                raise r.fail(f"{sf}.goal", f"{action.name} needs a {kind} of {want} finite numbers, got {goal_raw!r}")
             goal = tuple(float(v) for v in goal_raw)
         steps.append(GoldStep(action, goal))
     tags_raw = raw.get("tags") or []
     if not isinstance(tags_raw, Sequence) or isinstance(tags_raw, str):
-        raise _fail(file, f"{field}.tags", "expected a list of tags")
+        raise r.fail(f"{field}.tags", "expected a list of tags")
     bad = sorted(set(tags_raw) - TAGS)
     if bad:
-        raise _fail(file, f"{field}.tags", f"unknown tag {bad[0]!r} (known: {', '.join(sorted(TAGS))})")
+        raise r.fail(f"{field}.tags", f"unknown tag {bad[0]!r} (known: {', '.join(sorted(TAGS))})")
     return LabeledInstruction(
         task=Task(iid.strip(), scene_id, text),
         gold=tuple(steps),
@@ -185,21 +174,22 @@ def load_instruction_file(path: str | Path, *, require_goals: bool = True) -> li
     path = Path(path)
     file = str(path)
     doc = read_yaml(path)
+    r = FieldReader(file)
     if not isinstance(doc, Mapping):
-        raise _fail(file, "<file>", "expected a mapping with 'split' and 'instructions'")
+        raise r.fail("<file>", "expected a mapping with 'split' and 'instructions'")
     unknown = sorted(set(doc) - {"split", "instructions", "description"})
     if unknown:
-        raise _fail(file, unknown[0], "unknown field (allowed: split, instructions, description)")
+        raise r.fail(unknown[0], "unknown field (allowed: split, instructions, description)")
     split = doc.get("split")
     if split not in ("train", "test"):
-        raise _fail(file, "split", f"expected 'train' or 'test', got {split!r}")
+        raise r.fail("split", f"expected 'train' or 'test', got {split!r}")
     items = doc.get("instructions")
     if not isinstance(items, Sequence) or isinstance(items, str) or not items:
-        raise _fail(file, "instructions", "expected a non-empty list")
+        raise r.fail("instructions", "expected a non-empty list")
     out = [parse_instruction(item, file, f"instructions[{i}]", split, require_goals=require_goals) for i, item in enumerate(items)]
     seen: dict[str, int] = {}
     for i, ins in enumerate(out):
         if ins.id in seen:
-            raise _fail(file, f"instructions[{i}].id", f"duplicate id {ins.id!r} (first at instructions[{seen[ins.id]}])")
+            raise r.fail(f"instructions[{i}].id", f"duplicate id {ins.id!r} (first at instructions[{seen[ins.id]}])")
         seen[ins.id] = i
     return out

@@ -5,10 +5,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
-from coactive_torch.errors import DataError
-from coactive_torch.yaml_io import read_yaml
+from coactive_torch.yaml_io import FieldReader, read_yaml
 
 AFFORDANCES = frozenset(
     {"pickable", "surface", "container", "openable", "switchable", "pourable", "receptacle"}
@@ -78,12 +76,6 @@ def default_vocabulary_path() -> Path:
     return SCENES_DIR / "categories.yaml"
 
 
-def _require(mapping: Mapping[str, Any], key: str, file: str, field: str) -> Any:
-    if not isinstance(mapping, Mapping) or key not in mapping:
-        raise DataError(file, f"{field}.{key}" if field else key, "missing required field")
-    return mapping[key]
-
-
 def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
     """Read a category file (see ``coactive_torch/scenes/categories.yaml`` for the format).
 
@@ -96,23 +88,22 @@ def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
     path = Path(path) if path is not None else default_vocabulary_path()
     file = str(path)
     raw = read_yaml(path)
+    r = FieldReader(file)
     if not isinstance(raw, Mapping):
-        raise DataError(file, "<file>", "expected a mapping at the top level")
-    cats_raw = _require(raw, "categories", file, "")
+        raise r.fail("<file>", "expected a mapping at the top level")
+    cats_raw = r.require(raw, "categories", "", allow_none=True)
     if not isinstance(cats_raw, Mapping) or not cats_raw:
-        raise DataError(file, "categories", "expected a non-empty mapping")
+        raise r.fail("categories", "expected a non-empty mapping")
     categories: dict[str, Category] = {}
     for key, spec in cats_raw.items():
         field = f"categories.{key}"
-        kind = _require(spec, "kind", file, field)
+        kind = r.require(spec, "kind", field, allow_none=True)
         if kind not in KINDS:
-            raise DataError(file, f"{field}.kind", f"{kind!r} is not one of {sorted(KINDS)}")
+            raise r.fail(f"{field}.kind", f"{kind!r} is not one of {sorted(KINDS)}")
         affs = spec.get("affordances", [])
         unknown = set(affs) - AFFORDANCES
         if unknown:
-            raise DataError(
-                file, f"{field}.affordances", f"unknown {sorted(unknown)}; known {sorted(AFFORDANCES)}"
-            )
+            raise r.fail(f"{field}.affordances", f"unknown {sorted(unknown)}; known {sorted(AFFORDANCES)}")
         categories[str(key)] = Category(
             key=str(key),
             kind=kind,

@@ -7,19 +7,16 @@ The schema is documented in ``docs/scene_format.md`` (with its conventions). Eve
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from coactive_torch.errors import DataError
 from coactive_torch.world.categories import Vocabulary, load_vocabulary
 from coactive_torch.world.scene import Person, Scene, SceneObject, Wall
-from coactive_torch.yaml_io import read_yaml
+from coactive_torch.yaml_io import FieldReader, read_yaml
 
-ID_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
 SCENE_FIELDS = {"id", "room_type", "description", "bounds", "walls", "objects", "people", "robot"}
 OBJECT_FIELDS = {"id", "category", "attributes", "pose", "extents", "state", "on", "in", "elevation", "fragile"}
 PERSON_FIELDS = {"id", "pose", "activity", "posture", "attends_to"}
@@ -27,55 +24,6 @@ PERSON_FIELDS = {"id", "pose", "activity", "posture", "attends_to"}
 WALL_FIXTURE_TOLERANCE = 0.25
 # Numerical slack when testing containment.
 EPS = 0.01
-
-
-class _Reader:
-    """Field access with errors that name the file and the dotted field path."""
-
-    def __init__(self, file: str) -> None:
-        self.file = file
-
-    def fail(self, field: str, problem: str) -> DataError:
-        return DataError(self.file, field, problem)
-
-    def mapping(self, value: Any, field: str) -> Mapping[str, Any]:
-        if not isinstance(value, Mapping):
-            raise self.fail(field, f"expected a mapping, got {type(value).__name__}")
-        return value
-
-    def require(self, m: Mapping[str, Any], key: str, field: str) -> Any:
-        if key not in m or m[key] is None:
-            raise self.fail(f"{field}.{key}" if field else key, "missing required field")
-        return m[key]
-
-    def no_unknown(self, m: Mapping[str, Any], allowed: set[str], field: str) -> None:
-        unknown = sorted(set(m) - allowed)
-        if unknown:
-            where = f"{field}.{unknown[0]}" if field else unknown[0]
-            raise self.fail(where, f"unknown field (allowed: {', '.join(sorted(allowed))})")
-
-    def number(self, value: Any, field: str) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise self.fail(field, f"expected a number, got {value!r}")
-        if not math.isfinite(float(value)):
-            raise self.fail(field, f"expected a finite number, got {value!r}")
-        return float(value)
-
-    def numbers(self, value: Any, field: str, lengths: Sequence[int]) -> list[float]:
-        if not isinstance(value, Sequence) or isinstance(value, str) or len(value) not in lengths:
-            want = " or ".join(str(n) for n in lengths)
-            raise self.fail(field, f"expected a list of {want} numbers, got {value!r}")
-        return [self.number(v, f"{field}[{i}]") for i, v in enumerate(value)]
-
-    def ident(self, value: Any, field: str) -> str:
-        if not isinstance(value, str) or not ID_PATTERN.match(value):
-            raise self.fail(field, f"{value!r} is not an id (lower-case letters, digits, '_')")
-        return value
-
-    def choice(self, value: Any, allowed: Sequence[str], field: str, what: str) -> str:
-        if value not in allowed:
-            raise self.fail(field, f"unknown {what} {value!r} (known: {', '.join(allowed)})")
-        return str(value)
 
 
 def _polygon_overlap(a: np.ndarray, b: np.ndarray) -> bool:
@@ -104,7 +52,7 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
     """Validate a parsed YAML document and build the :class:`Scene`.
 
     Args:
-        raw: The document (as returned by ``yaml.safe_load``).
+        raw: The document (as returned by :func:`~coactive_torch.yaml_io.parse_yaml`).
         file: Name used in error messages.
         vocab: Categories, attribute values, activities allowed.
         expected_id: If given, the scene's ``id`` must equal it (the file stem).
@@ -112,7 +60,7 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
     Raises:
         DataError: naming the file, field and problem.
     """
-    r = _Reader(file)
+    r = FieldReader(file)
     doc = r.mapping(raw, "<file>")
     r.no_unknown(doc, SCENE_FIELDS, "")
     scene_id = r.ident(r.require(doc, "id", ""), "id")
