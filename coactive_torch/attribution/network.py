@@ -38,10 +38,6 @@ class DeviationFeatures:
 
     values: torch.Tensor
 
-    def as_dict(self) -> dict[str, float]:
-        """Feature name → value."""
-        return {n: float(v) for n, v in zip(FEATURE_NAMES, self.values, strict=True)}
-
 
 class AttributionNetwork(nn.Module):
     """MLP: deviation features (F,) → responsibility probabilities (2,) for (lang, plan).

@@ -9,8 +9,6 @@ dragged one follow smoothly so the path stays a path. Every edit returns a new
 
 from __future__ import annotations
 
-import math
-
 import torch
 
 from coactive_torch.planning.trajectory import Trajectory
@@ -142,14 +140,3 @@ def delete_stop(trajectory: Trajectory, stop: int) -> Trajectory:
     del kf[stop]
     return Trajectory(trajectory.q.detach().clone(), tuple(kf))
 
-
-def segment_length(trajectory: Trajectory, i: int) -> float:
-    """Base path length (m) of segment ``i``."""
-    s = trajectory.segment(i)[:, 0:2]
-    return float((s[1:] - s[:-1]).norm(dim=-1).sum()) if s.shape[0] > 1 else 0.0
-
-
-def heading_towards(src_xy: torch.Tensor, dst_xy: torch.Tensor) -> float:
-    """Yaw (rad) of the direction from ``src_xy`` to ``dst_xy``."""
-    d = torch.as_tensor(dst_xy) - torch.as_tensor(src_xy)
-    return math.atan2(float(d[1]), float(d[0]))

@@ -44,8 +44,6 @@ COORDINABLE = frozenset({"S", "NP"})
 # Composition is licensed only through S (S/S ∘ S/NP = "then pick up", "first open"):
 # composing noun modifiers would only add spurious derivations of the same meanings.
 COMPOSABLE = frozenset({"S"})
-RULES: tuple[str, ...] = ("fapp", "bapp", "fcomp", "bcomp", "conj", "coord", "bare_np", "ellipsis", "topic", "verbless",
-                          "skip", "discourse")
 
 
 class Cat:

@@ -75,7 +75,6 @@ class SceneFeatures:
         cats = list(lexicon.vocab.categories)
         ci = {c: k for k, c in enumerate(cats)}
         self.cat_index = np.array([ci.get(o.category.key, 0) for o in objs], dtype=np.int64)
-        self.categories_present = frozenset(o.category.key for o in objs)
         self.afford = {a: np.array([o.is_(a) for o in objs], dtype=bool) for a in AFFORDANCES}
         self.afford["receptacle_or_support"] = self.afford["surface"] | self.afford["container"]
         senses = list(lexicon.attribute_values) + list(LATERAL_SENSES)
@@ -121,9 +120,6 @@ class Ops:
     def const(self, a: np.ndarray, name: str | None = None, sf: SceneFeatures | None = None):
         return a
 
-    def take(self, theta, idx: np.ndarray):
-        return theta[idx]
-
     def dot_rows(self, theta, idx: np.ndarray, val: np.ndarray):
         """(…, K) index/value rows → (…,) ``Σ_k θ[idx]·val``."""
         return (theta[idx] * val).sum(-1)
@@ -163,9 +159,6 @@ class TorchOps(Ops):
         if name is not None and sf is not None:
             return sf.tensor(name)
         return torch.from_numpy(np.ascontiguousarray(a))
-
-    def take(self, theta, idx: np.ndarray):
-        return theta[torch.from_numpy(idx)]
 
     def dot_rows(self, theta, idx: np.ndarray, val: np.ndarray):
         return (theta[torch.from_numpy(idx)] * torch.from_numpy(val)).sum(-1)

@@ -167,9 +167,6 @@ class Lexicon:
             for cat, cls, seed in specs:
                 self._add(LexEntry(words, cat, cls, seed))
         self.known_words: frozenset[str] = frozenset(w for ws in self.entries for w in ws) | EMPTY_WORDS
-        self.content_words: frozenset[str] = frozenset(
-            w for ws, es in self.entries.items() for w in ws if any(e.cls in ("noun", "verb", "adj") for e in es)
-        )
 
     def _add(self, entry: LexEntry) -> None:
         lst = self.entries.setdefault(entry.words, [])

@@ -106,7 +106,6 @@ class ReachTable:
         self._extended: dict[tuple, list[ReachOption]] = {}
         self.here = BoundedCache(QUERY_CACHE_SIZE)
         """Query-time solves at bases that are not table poses, by goal and rounded base (:meth:`from_base`)."""
-        self.ik_calls = 0
 
     # ------------------------------------------------------------- building
     def _problems(self, action: Action) -> tuple[tuple, list, np.ndarray]:
@@ -117,7 +116,6 @@ class ReachTable:
 
     def _solve(self, bases: np.ndarray, targets: np.ndarray, *, retries: int | None = None,
                iterations: int = 60, keep: int | None = None) -> list[tuple[ReachSolution, ...]]:
-        self.ik_calls += 1
         batch = solve_ik_batch(self.ws.robot, bases, targets, retries=retries or self.retries, seed=0,
                                max_iterations=iterations)
         keep = keep or self.keep

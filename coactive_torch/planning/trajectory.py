@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import torch
 
 from coactive_torch.memo import tensor_key
-from coactive_torch.world.robot import GRIPPER, N_DOF
+from coactive_torch.world.robot import N_DOF
 
 
 @dataclass(frozen=True)
@@ -80,19 +80,10 @@ class Trajectory:
         """All segments in order."""
         return [self.segment(i) for i in range(self.num_segments)]
 
-    def keyframe_configs(self) -> torch.Tensor:
-        """(K, 9) configurations at the stops."""
-        return self.q[list(self.keyframes)]
-
     @property
     def base_xy(self) -> torch.Tensor:
         """(T, 2) base positions."""
         return self.q[:, 0:2]
-
-    @property
-    def gripper_opening(self) -> torch.Tensor:
-        """(T,) gripper opening (m)."""
-        return self.q[:, GRIPPER]
 
     def with_q(self, q: torch.Tensor) -> Trajectory:
         """A copy with new waypoints and the same stops."""

@@ -204,7 +204,3 @@ def _dedupe(poses: list[ApproachPose], tol: float = 0.15) -> list[ApproachPose]:
             out.append(p)
     return out
 
-
-def goal_kind(action: Action) -> str:
-    """``"base"`` for NAVIGATE (goal is a base position), ``"gripper"`` otherwise."""
-    return "base" if action.name == "NAVIGATE" else "gripper"

@@ -75,13 +75,6 @@ class OccupancyGrid:
             return float(self.sdf[i, j])
         return -np.inf
 
-    def height_at_point(self, x: float, y: float) -> float:
-        """Height of the highest surface at a point (nearest cell); inf outside the grid."""
-        i, j = self._index(x, y)
-        if 0 <= i < self.height.shape[0] and 0 <= j < self.height.shape[1]:
-            return float(self.height[i, j])
-        return np.inf
-
     def is_free(self, x: float, y: float, radius: float) -> bool:
         """Whether a disc of ``radius`` at (x, y) touches nothing (grid resolution)."""
         return self.clearance_at(x, y) > radius
@@ -110,7 +103,3 @@ class OccupancyGrid:
     def clearance(self, xy: torch.Tensor) -> torch.Tensor:
         """Bilinear signed distance at (..., 2) points; differentiable in ``xy``."""
         return self._bilinear(self._tensor("sdf", xy.dtype), xy)
-
-    def surface_height(self, xy: torch.Tensor) -> torch.Tensor:
-        """Bilinear surface height at (..., 2) points; differentiable in ``xy``."""
-        return self._bilinear(self._tensor("height", xy.dtype), xy)

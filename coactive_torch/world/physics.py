@@ -139,13 +139,6 @@ class PhysicsWorld:
         values += [[finger]] * len(self._fingers)
         self.move_joints(self._reset_joints, values)
 
-    def link_world_position(self, link: str) -> np.ndarray:
-        """(3,) world position of a robot link's URDF frame at the current configuration."""
-        state = pb.getLinkState(
-            self.robot, self.link_index[link], computeForwardKinematics=True, physicsClientId=self.client
-        )
-        return np.array(state[4])
-
     def contacts(
         self, q, *, margin: float = 0.0, ignore: Iterable[str] = (), links: Iterable[str] | None = None
     ) -> list[Contact]:
@@ -180,13 +173,6 @@ class PhysicsWorld:
             if pb.getClosestPoints(self.robot, body, margin, physicsClientId=self.client):
                 return True
         return False
-
-    def penetration(self, q, *, ignore: Iterable[str] = ()) -> float:
-        """Deepest penetration (m, >= 0) of the robot at ``q`` into any scene body."""
-        worst = 0.0
-        for c in self.contacts(q, margin=0.0, ignore=ignore):
-            worst = max(worst, -c.distance)
-        return worst
 
     def base_clearance(self, q, *, max_distance: float = 3.0, ignore: Iterable[str] = ()) -> float:
         """Distance (m) from the base drum to the nearest scene body (negative if inside)."""

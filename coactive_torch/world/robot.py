@@ -177,11 +177,6 @@ class RobotModel:
         return self.chain.jacobian(q[:, :CHAIN_DOF])[:, :3, :]
 
     @cached_property
-    def stow_offset(self) -> torch.Tensor:
-        """(3,) gripper position in the base frame with the arm stowed."""
-        return self._arm_offset(torch.tensor(STOW_ARM, dtype=self.dtype))
-
-    @cached_property
     def carry_offset(self) -> torch.Tensor:
         """(3,) gripper position in the base frame in the carry posture."""
         return self._arm_offset(torch.tensor(CARRY_ARM, dtype=self.dtype))

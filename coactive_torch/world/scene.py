@@ -109,11 +109,6 @@ class SceneObject:
         """Whether the object's category has ``affordance``."""
         return self.category.can(affordance)
 
-    def describe(self) -> str:
-        """A short human description (``red ceramic mug``)."""
-        words = [self.attributes[k] for k in ("size", "colour", "material") if k in self.attributes]
-        return " ".join([*words, self.category.name])
-
 
 PERSON_SHAPES: Mapping[str, tuple[float, float]] = {
     # posture → (radius, height) of the cylinder a person occupies
@@ -245,10 +240,6 @@ class Scene:
             if p.id == person_id:
                 return p
         raise KeyError(f"scene {self.id!r} has no person {person_id!r}")
-
-    def of_category(self, category: str) -> tuple[SceneObject, ...]:
-        """All objects of ``category``."""
-        return tuple(o for o in self.objects if o.category.key == category)
 
     def supported_by(self, object_id: str) -> tuple[SceneObject, ...]:
         """Objects standing on or inside ``object_id``."""
