@@ -82,7 +82,7 @@ class PlannerSchema:
 
 @dataclass
 class AttributionSchema:
-    """Credit assignment (``attribution.decompose.Attributor``)."""
+    """Credit assignment (``attribution.attributor.Attributor``)."""
 
     _target_: str = MISSING
     mode: str = MISSING

@@ -27,9 +27,9 @@ from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from coactive_torch.atomic_io import atomic_write_json
-from coactive_torch.collector import tuned_collector
 from coactive_torch.config_schema import TrainConfig, check_config
 from coactive_torch.errors import CheckpointError, DataError
+from coactive_torch.gc_tuning import tuned_collector
 from coactive_torch.learning.checkpoint import resolve_checkpoint
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR

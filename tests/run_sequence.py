@@ -19,7 +19,7 @@ from pathlib import Path
 import torch
 from hydra import compose, initialize_config_dir
 
-from coactive_torch.collector import tuned_collector
+from coactive_torch.gc_tuning import tuned_collector
 from coactive_torch.learning.checkpoint import canonical_state
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.train import CONF_DIR, run_training

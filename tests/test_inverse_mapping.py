@@ -10,9 +10,9 @@ from handmade import handmade_trajectory
 from coactive_torch.attribution.inverse import infer_sequence
 from coactive_torch.feedback.coactive import stop_configs
 from coactive_torch.feedback.edits import delete_stop, drag_stop, drag_waypoint, insert_stop
+from coactive_torch.world.action_sites import interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import format_sequence, parse_action
-from coactive_torch.world.interaction import interaction_point
 from coactive_torch.world.stops import read_stops
 
 
@@ -111,7 +111,7 @@ def test_moved_stop_near_the_same_object_is_a_planning_matter(kitchen, robot):
 def test_stop_dragged_round_to_the_other_side_keeps_its_target(kitchen, robot):
     # The user wants the robot on another side of the island: a long drag, but it ends at a
     # place to stand at the same island, so it is the planner's choice, not a new referent.
-    from coactive_torch.world.interaction import approach_poses
+    from coactive_torch.world.action_sites import approach_poses
 
     island = kitchen.scene.object("kitchen_island_1")
     poses = approach_poses(kitchen.scene, island, kitchen.grid)
@@ -128,7 +128,7 @@ def test_stop_dragged_round_to_the_other_side_keeps_its_target(kitchen, robot):
 
 
 def test_base_stop_dragged_to_another_object_still_retargets(kitchen, robot):
-    from coactive_torch.world.interaction import approach_poses
+    from coactive_torch.world.action_sites import approach_poses
 
     seq = acts("NAVIGATE(fridge_1)")
     shown = handmade_trajectory(kitchen, robot, seq)

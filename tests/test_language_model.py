@@ -12,7 +12,7 @@ from test_language_fixtures import kitchen, seq, task  # noqa: F401  (fixture)
 from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.errors import CheckpointError
 from coactive_torch.language import LanguageGrounder
-from coactive_torch.language import features as F
+from coactive_torch.language import features as lex_features
 from coactive_torch.language.ccg import ParseConfig
 from coactive_torch.language.grounding import NUMPY_OPS
 from coactive_torch.language.supervised import evaluate_ied, train_supervised
@@ -29,7 +29,7 @@ def test_theta_is_a_parameter_starting_at_zero(grounder):
     assert names == ["theta"]
     assert grounder.theta.dtype == torch.float64 and not grounder.theta.detach().any()
     w = grounder.named_globals()
-    assert w["seed_sense"] == F.GLOBAL_FEATURES["seed_sense"][0]
+    assert w["seed_sense"] == lex_features.GLOBAL_FEATURES["seed_sense"][0]
 
 
 def test_utility_gradient_matches_finite_differences(grounder, kitchen):  # noqa: F811
@@ -63,7 +63,7 @@ def test_utility_difference_has_a_useful_gradient(grounder, kitchen):  # noqa: F
     u = grounder.utilities(t, kitchen, [better, y])
     (grad,) = torch.autograd.grad(u[0] - u[1], grounder.theta)
     assert grad.abs().sum() > 0
-    assert grad[F.h("S|couch|noun|sofa")] > 0  # more weight on couch ⊢ N : sofa
+    assert grad[lex_features.h("S|couch|noun|sofa")] > 0  # more weight on couch ⊢ N : sofa
     with torch.no_grad():
         grounder.theta.add_(grad, alpha=2.0)
     assert grounder.ground(t, kitchen).best.sequence == better
@@ -73,7 +73,7 @@ def test_scores_depend_on_theta(grounder, kitchen):  # noqa: F811
     t = task("go to the couch")
     before = grounder.ground(t, kitchen).best
     with torch.no_grad():
-        grounder.theta[F.h("S|couch|noun|sofa")] = 5.0
+        grounder.theta[lex_features.h("S|couch|noun|sofa")] = 5.0
     after = grounder.ground(t, kitchen).best
     assert after.sequence == seq("NAVIGATE(sofa_1)") and after.score != before.score
 
@@ -186,7 +186,7 @@ def test_grounding_memo_is_keyed_by_content_and_shared_by_equal_grounders(kitche
     assert a.ground(t, kitchen) is first  # no write in between: remembered
     assert b.ground(t, kitchen) is first  # another grounder with the same content shares it
     with torch.no_grad():
-        b.theta[F.h("S|couch|noun|sofa")] = 5.0
+        b.theta[lex_features.h("S|couch|noun|sofa")] = 5.0
     changed = b.ground(t, kitchen)
     assert changed is not first and changed.best.score != first.best.score
     a.load_state_dict(b.state_dict())  # a write through load_state_dict
@@ -195,7 +195,7 @@ def test_grounding_memo_is_keyed_by_content_and_shared_by_equal_grounders(kitche
         a.theta.add_(0.0)  # a write that changes nothing keeps the content
     assert a.ground(t, kitchen) is changed
     with torch.no_grad():
-        a.theta[F.h("S|couch|noun|sofa")] = 0.0
+        a.theta[lex_features.h("S|couch|noun|sofa")] = 0.0
     assert a.ground(t, kitchen) is first  # back to the first content
     a.theta.data = b.theta.detach().clone()  # new storage swapped in without a versioned write
     assert a.ground(t, kitchen) is changed

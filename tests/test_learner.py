@@ -81,7 +81,7 @@ def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
 
 
 def test_edit_scope_splits_stop_and_path_features():
-    from coactive_torch.attribution.decompose import PlanTarget, edit_scope
+    from coactive_torch.attribution.attributor import PlanTarget, edit_scope
     from coactive_torch.planning.features import FEATURE_NAMES
 
     goal = torch.tensor([n.startswith("goal_") for n in FEATURE_NAMES])
@@ -96,7 +96,7 @@ def test_edit_scope_splits_stop_and_path_features():
 
 
 def test_edit_kind_tells_a_dragged_stop_from_a_dragged_waypoint():
-    from coactive_torch.attribution.decompose import edit_kind
+    from coactive_torch.attribution.attributor import edit_kind
 
     seg = torch.zeros(21, 9)
     seg[:, 0] = torch.linspace(0.0, 2.0, 21)
@@ -191,7 +191,7 @@ def test_responsibility_splits_a_correction_without_shrinking_it(run, dataset, m
 
 def test_batched_segment_distances_equal_one_call_each():
     """The decomposition ranks a whole candidate pool against a corrected segment at once."""
-    from coactive_torch.attribution.decompose import segment_distance, segment_distances
+    from coactive_torch.attribution.attributor import segment_distance, segment_distances
 
     gen = torch.Generator().manual_seed(3)
     pool = torch.randn(7, 33, 9, generator=gen, dtype=torch.float32)

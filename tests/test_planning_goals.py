@@ -11,9 +11,9 @@ import torch
 
 from coactive_torch.planning import TrajectoryPlanner, workspace_for
 from coactive_torch.planning.ik import IK_TOLERANCE
+from coactive_torch.world.action_sites import interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import parse_action
-from coactive_torch.world.interaction import interaction_point
 from coactive_torch.world.robot import RobotModel
 from coactive_torch.world.scene import Wall
 from coactive_torch.world.stops import ACTION_KIND, POUR_ROLL, read_stops
@@ -140,7 +140,7 @@ def test_goal_features_can_express_the_datasets_stop_convention(scenes):
     """Weights mirroring data/annotation.py's NAVIGATE convention pick the gold stop among the candidates."""
     from coactive_torch.data.annotation import annotate_goals
     from coactive_torch.planning import PlanCost
-    from coactive_torch.planning.samples import fetch_and_place, single_actions
+    from coactive_torch.planning.bench_sequences import fetch_and_place, single_actions
 
     convention = PlanCost.from_dict({"goal_not_front": 1.0, "goal_near_person": 1.5, "goal_blocks_view": 2.0,
                                      "goal_behind_person": 1.0, "goal_reach": 0.5, "length": 0.01})

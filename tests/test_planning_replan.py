@@ -14,9 +14,9 @@ from coactive_torch.planning.collision import make_base_validity
 from coactive_torch.planning.features import gripper_positions
 from coactive_torch.planning.ik import IK_TOLERANCE
 from coactive_torch.planning.replan import ReplannedCandidate
+from coactive_torch.world.action_sites import interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
-from coactive_torch.world.interaction import interaction_point
 
 NAV_FAR = (Action("NAVIGATE", ("side_table_1",)),)
 """From the robot's start (4.2, 0.7) to the reading corner: between the coffee table and the TV, across the view."""
@@ -221,7 +221,7 @@ def test_a_leg_the_budget_does_not_solve_takes_the_grid_route(ctx, planner, monk
     candidates' fallback, seeded by its own key), and the result is still a valid candidate."""
     import coactive_torch.planning.replan as replan_module
     from coactive_torch.planning.candidates import ROUTE_NOTE
-    from coactive_torch.planning.ompl_base import PathResult
+    from coactive_torch.planning.ompl_mobile_base import PathResult
 
     plan = planner.plan(NAV_FAR, ctx)
     chosen = plan.segments[0].best

@@ -33,7 +33,7 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from coactive_torch.planning import PlannerConfig, TrajectoryPlanner, workspace_for  # noqa: E402
-from coactive_torch.planning.samples import fetch_and_place  # noqa: E402
+from coactive_torch.planning.bench_sequences import fetch_and_place  # noqa: E402
 from coactive_torch.world.context import SceneContext  # noqa: E402
 from coactive_torch.world.paths import SCENES_DIR  # noqa: E402
 from coactive_torch.world.scene_io import load_scenes  # noqa: E402

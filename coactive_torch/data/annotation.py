@@ -11,14 +11,14 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
-from coactive_torch.world.context import SceneContext
-from coactive_torch.world.domain import Action, SymbolicState
-from coactive_torch.world.interaction import (
+from coactive_torch.world.action_sites import (
     ApproachPose,
     approach_poses,
     footprint_owner,
     interaction_point,
 )
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.domain import Action, SymbolicState
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
 from coactive_torch.world.scene import Person, Scene
 

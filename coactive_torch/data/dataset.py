@@ -11,9 +11,9 @@ import numpy as np
 
 from coactive_torch.data.instructions import LabeledInstruction, load_instruction_file
 from coactive_torch.errors import DataError
+from coactive_torch.world.action_sites import footprint_owner
 from coactive_torch.world.categories import Vocabulary, load_vocabulary
 from coactive_torch.world.context import SceneContext
-from coactive_torch.world.interaction import footprint_owner
 from coactive_torch.world.paths import INSTRUCTIONS_DIR, SCENES_DIR
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
 from coactive_torch.world.scene import Scene

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from coactive_torch.language import features as F
+from coactive_torch.language import features as lex_features
 from coactive_torch.language.ccg import Item
 from coactive_torch.language.grounding import NUMPY_OPS, Ops, ReferenceModel, SceneFeatures
 from coactive_torch.language.semantics import (
@@ -241,16 +241,16 @@ class Decoder:
             if o not in distinct and o not in used:
                 distinct.append(o)
         for o, name in zip(distinct[:2], ("pron_recent", "pron_second"), strict=False):
-            feats.setdefault(o, []).append(F.g(name))
+            feats.setdefault(o, []).append(lex_features.g(name))
         if holding is not None and holding not in used:
-            feats.setdefault(holding, []).append(F.g("pron_held"))
+            feats.setdefault(holding, []).append(lex_features.g("pron_held"))
         if not feats:
             pool = forced if forced is not None else range(sf.n)
             for o in pool:
-                feats[o] = [F.g("pron_none")]
+                feats[o] = [lex_features.g("pron_none")]
         elif forced is not None:
             for o in forced:
-                feats.setdefault(o, [F.g("pron_other")])
+                feats.setdefault(o, [lex_features.g("pron_other")])
         out = []
         for o, fs in feats.items():
             out.append((o, float(sum(theta[f] for f in fs)), tuple(fs)))
@@ -283,12 +283,12 @@ class Decoder:
 
         ids = sf.ids
         af = sf.afford
-        viol_w = float(theta[F.g("dom_violation")])
-        clause_w = float(theta[F.g("clause")])
+        viol_w = float(theta[lex_features.g("dom_violation")])
+        clause_w = float(theta[lex_features.g("clause")])
         theme_cache: dict[str | None, list] = {}
 
         group = st.group if (np_arg is not None and np_arg.plural and len(st.group) > 1) else None
-        group_w = float(theta[F.g("pron_group")])
+        group_w = float(theta[lex_features.g("pron_group")])
 
         def theme_for(frame: str) -> list[tuple]:
             if np_arg is None:
@@ -304,7 +304,7 @@ class Decoder:
                 else:
                     cands = objects_for(np_arg, (), need)
                 if group is not None:  # "them" = the whole group; stands for its first member here
-                    cands = [(group[0], group_w, (F.g("pron_group"),), True, group)] + cands
+                    cands = [(group[0], group_w, (lex_features.g("pron_group"),), True, group)] + cands
                 theme_cache[key] = cands
             return theme_cache[key]
 
@@ -389,7 +389,7 @@ class Decoder:
             senses = [(fidx, fval, (fk,))]
             if rk:
                 senses.append((ridx, rval, rk))
-            pron = xf + yf + (F.g("clause"),)
+            pron = xf + yf + (lex_features.g("clause"),)
             refs = []
             if x >= 0 and not xf and np_arg is not None and not np_arg.pronoun:
                 refs.extend((np_arg, mm) for mm in (members or (x,)))
@@ -446,9 +446,9 @@ class Decoder:
         if target is not None:
             ids = {o for a in target for o in a.objects}
             forced = [sf.index[o] for o in sorted(ids) if o in sf.index]
-        viol_w = float(theta[F.g("dom_violation")])
-        ins_w = float(theta[F.g("dom_inserted")])
-        red_w = float(theta[F.g("dom_redundant")])
+        viol_w = float(theta[lex_features.g("dom_violation")])
+        ins_w = float(theta[lex_features.g("dom_inserted")])
+        red_w = float(theta[lex_features.g("dom_redundant")])
         allowed_actions: frozenset[Action] | None = None
         if target is not None:
             allowed_actions = frozenset(target)
@@ -504,13 +504,13 @@ class Decoder:
                 rec.senses.extend(ch.senses)
                 rec.refs.extend(ch.refs)
             if viol:
-                rec.idx.append(F.g("dom_violation"))
+                rec.idx.append(lex_features.g("dom_violation"))
                 rec.val.append(float(len(viol)))
             if inserted:
-                rec.idx.append(F.g("dom_inserted"))
+                rec.idx.append(lex_features.g("dom_inserted"))
                 rec.val.append(float(inserted))
             if redundant:
-                rec.idx.append(F.g("dom_redundant"))
+                rec.idx.append(lex_features.g("dom_redundant"))
                 rec.val.append(float(redundant))
             cand = Candidate(seq, st.raw, score, root, st.choices, viol, inserted, rec)
             if seq not in out or score > out[seq].score:

@@ -32,7 +32,7 @@ from collections.abc import Callable
 import numpy as np
 import torch
 
-from coactive_torch.language import features as F
+from coactive_torch.language import features as lex_features
 from coactive_torch.language.lexicon import LATERAL_SENSES, Lexicon
 from coactive_torch.language.semantics import RELATIONS, Ref, Word
 from coactive_torch.language.spatial import (
@@ -101,7 +101,7 @@ class SceneFeatures:
         diag = max(float(np.hypot(w, d)), 1e-6)
         near = np.array([1.0 - min(float(np.hypot(o.xy[0] - x, o.xy[1] - y)) / diag, 1.0) for o in objs])
         item = np.array([1.0 if o.category.kind == "item" else 0.0 for o in objs])
-        self.salience_idx = np.tile(np.array([F.g("sal_near_robot"), F.g("sal_item")], dtype=np.int64), (self.n, 1))
+        self.salience_idx = np.tile(np.array([lex_features.g("sal_near_robot"), lex_features.g("sal_item")], dtype=np.int64), (self.n, 1))
         self.salience_val = np.stack([near, item], axis=1) if self.n else np.zeros((0, 2))
         self._torch: dict[str, torch.Tensor] = {}
 
@@ -258,9 +258,9 @@ class ReferenceModel:
         idx, val = self.tables(w, "N/N")
         log_p = ops.log_softmax(ops.dot_rows(theta, idx, val))  # (A,)
         ev = (
-            theta[F.g("attr_match")] * ops.const(sf.attr_match, "attr_match", sf)
-            + theta[F.g("attr_conflict")] * ops.const(sf.attr_conflict, "attr_conflict", sf)
-            + theta[F.g("lateral")] * ops.const(sf.lateral, "lateral", sf)
+            theta[lex_features.g("attr_match")] * ops.const(sf.attr_match, "attr_match", sf)
+            + theta[lex_features.g("attr_conflict")] * ops.const(sf.attr_conflict, "attr_conflict", sf)
+            + theta[lex_features.g("lateral")] * ops.const(sf.lateral, "lateral", sf)
         )  # (N, A)
         return ops.logsumexp(ev + log_p, axis=1)
 
@@ -272,7 +272,7 @@ class ReferenceModel:
         R = ops.const(sf.relations, "relations", sf)  # (R, N, N)
         prob = ops.matvec(p_r, ops.matvec(R, p_l))  # (N,)
         evidence = ops.max(landmark, axis=0)  # the landmark phrase's own best match
-        return theta[F.g("rel_weight")] * ops.log(prob + LOG_EPS) + evidence
+        return theta[lex_features.g("rel_weight")] * ops.log(prob + LOG_EPS) + evidence
 
     def explain(self, ref: Ref, sf: SceneFeatures, theta: np.ndarray, obj: int, cache: dict | None = None) -> dict:
         """Which sense of each word in ``ref`` the object ``obj`` was matched with."""
@@ -285,8 +285,8 @@ class ReferenceModel:
         for w in ref.adjs:
             idx, val = self.tables(w, "N/N")
             log_p = NUMPY_OPS.log_softmax((theta[idx] * val).sum(-1))
-            ev = (theta[F.g("attr_match")] * sf.attr_match[obj] + theta[F.g("attr_conflict")] * sf.attr_conflict[obj]
-                  + theta[F.g("lateral")] * sf.lateral[obj])
+            ev = (theta[lex_features.g("attr_match")] * sf.attr_match[obj] + theta[lex_features.g("attr_conflict")] * sf.attr_conflict[obj]
+                  + theta[lex_features.g("lateral")] * sf.lateral[obj])
             a = int(np.argmax(log_p + ev))
             out["adjectives"].append({"word": w.key, "sense": sf.adj_senses[a], "p_sense": float(np.exp(log_p[a])),
                                       "evidence": float(ev[a]), "seed": bool(w.seed)})

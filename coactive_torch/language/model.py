@@ -33,7 +33,7 @@ from torch import nn
 
 from coactive_torch.data.instructions import Task
 from coactive_torch.errors import CheckpointError
-from coactive_torch.language import features as F
+from coactive_torch.language import features as lex_features
 from coactive_torch.language.ccg import ChartParser, Item, LexItem, ParseConfig
 from coactive_torch.language.decode import Candidate, DecodeConfig, Decoder, Recipe, sense_scores
 from coactive_torch.language.grounding import (
@@ -177,12 +177,12 @@ class LanguageGrounder(nn.Module):
         self.vocab = vocab or load_vocabulary()
         self.lexicon = Lexicon(self.vocab)
         # θ_lang: deviations from the seed grammar's priors, all starting at 0.
-        self.theta = nn.Parameter(torch.zeros(F.G + F.HASH_SIZE, dtype=torch.float64))
-        self.register_buffer("prior", torch.from_numpy(F.initial_theta()[: F.G].copy()))
-        self.register_buffer("scale", torch.from_numpy(F.theta_scale()[: F.G].copy()))
+        self.theta = nn.Parameter(torch.zeros(lex_features.G + lex_features.HASH_SIZE, dtype=torch.float64))
+        self.register_buffer("prior", torch.from_numpy(lex_features.initial_theta()[: lex_features.G].copy()))
+        self.register_buffer("scale", torch.from_numpy(lex_features.theta_scale()[: lex_features.G].copy()))
         self._wbuf: tuple[tuple, np.ndarray] | None = None  # (stamp, effective weights)
         self._content: tuple[tuple, bytes] | None = None  # (stamp, digest)
-        self.parser = ChartParser(F.RULE_FEATURE, parse or ParseConfig())
+        self.parser = ChartParser(lex_features.RULE_FEATURE, parse or ParseConfig())
         self.refs = ReferenceModel(self.sense_table)
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
         self._tables: dict[tuple, SenseTable] = {}
@@ -193,7 +193,7 @@ class LanguageGrounder(nn.Module):
     # ------------------------------------------------------------ persistence
     def get_extra_state(self) -> dict:
         """Layout of θ (plain JSON-able data) so a mismatched checkpoint fails clearly."""
-        return {"version": STATE_VERSION, "globals": list(F.GLOBAL_NAMES), "hash_size": F.HASH_SIZE}
+        return {"version": STATE_VERSION, "globals": list(lex_features.GLOBAL_NAMES), "hash_size": lex_features.HASH_SIZE}
 
     def set_extra_state(self, state: dict) -> None:
         """Check that a loaded θ has this module's layout.
@@ -201,14 +201,14 @@ class LanguageGrounder(nn.Module):
         Raises:
             CheckpointError: if the feature layout differs.
         """
-        if not isinstance(state, dict) or state.get("hash_size") != F.HASH_SIZE or list(state.get("globals", [])) != list(F.GLOBAL_NAMES):
+        if not isinstance(state, dict) or state.get("hash_size") != lex_features.HASH_SIZE or list(state.get("globals", [])) != list(lex_features.GLOBAL_NAMES):
             raise CheckpointError("language grounder checkpoint has a different θ layout "
-                                  f"(expected {len(F.GLOBAL_NAMES)} globals and {F.HASH_SIZE} hashed slots)")
+                                  f"(expected {len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed slots)")
 
     def weights(self) -> torch.Tensor:
         """Effective weights ``w``: (P,), differentiable in θ_lang — the G globals are
         ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself."""
-        g = F.G
+        g = lex_features.G
         return torch.cat((torch.addcmul(self.prior, self.scale, self.theta[:g]), self.theta[g:]))
 
     def _weights_np(self) -> np.ndarray:
@@ -217,7 +217,7 @@ class LanguageGrounder(nn.Module):
         if self._wbuf is None or not self._unwritten(self._wbuf[0]):
             th = self.theta.detach().numpy()
             w = th.copy()
-            g = F.G
+            g = lex_features.G
             w[:g] = self.prior.numpy() + self.scale.numpy() * th[:g]
             w.setflags(write=False)
             self._wbuf = (self._stamp(), w)
@@ -238,7 +238,7 @@ class LanguageGrounder(nn.Module):
     def named_globals(self) -> dict[str, float]:
         """Current effective values of the named global weights."""
         t = self._weights_np()
-        return {n: float(t[i]) for i, n in enumerate(F.GLOBAL_NAMES)}
+        return {n: float(t[i]) for i, n in enumerate(lex_features.GLOBAL_NAMES)}
 
     # ------------------------------------------------------------ tables
     def sense_table(self, word: Word, cat: str) -> SenseTable:
@@ -254,15 +254,15 @@ class LanguageGrounder(nn.Module):
                 c = len(self._categories)
                 t = (np.zeros((c, 4), dtype=np.int64), np.zeros((c, 4)))
             else:
-                t = F.sense_table(word.key, "noun", self._categories, word.seed, lx.category_names, lx.category_heads,
+                t = lex_features.sense_table(word.key, "noun", self._categories, word.seed, lx.category_names, lx.category_heads,
                                   template="noun")
         elif kind == "ADJ":
             senses = list(lx.attribute_values) + list(LATERAL_SENSES)
-            t = F.sense_table(word.key, "adj", senses, word.seed, {v: v for v in lx.attribute_values}, template="adj")
+            t = lex_features.sense_table(word.key, "adj", senses, word.seed, {v: v for v in lx.attribute_values}, template="adj")
         elif kind == "REL":
-            t = F.sense_table(word.key, "rel", RELATIONS, word.seed, template="rel")
+            t = lex_features.sense_table(word.key, "rel", RELATIONS, word.seed, template="rel")
         elif kind in FRAMES:
-            t = F.sense_table(word.key, "verb", FRAMES[kind], word.seed, FRAME_NAMES, template=kind)
+            t = lex_features.sense_table(word.key, "verb", FRAMES[kind], word.seed, FRAME_NAMES, template=kind)
         else:
             raise ValueError(f"no senses for category {cat!r}")
         self._tables[key] = t
@@ -293,7 +293,7 @@ class LanguageGrounder(nn.Module):
             if e.cls in ("noun", "verb", "adj"):
                 content.update(range(i, j))
             w = Word(e.key, e.cls, (i, j), e.seed)
-            items.append(LexItem(i, j, e.cat, w, F.lexical_features(e.key, e.cat, e.cls, True)))
+            items.append(LexItem(i, j, e.cat, w, lex_features.lexical_features(e.key, e.cat, e.cls, True)))
         known = bool(covered) or any(t.lemma in EMPTY_WORDS for t in tokens)
         starts: list[frozenset[str]] = []
         for t in tokens:
@@ -314,7 +314,7 @@ class LanguageGrounder(nn.Module):
             next_starts = starts[nxt] if nxt < len(tokens) else frozenset()
             for cat, cls in candidate_categories(t, next_starts, any(prt_at[t.index + 1:])):
                 w = Word(t.lemma, cls, (t.index, t.index + 1))
-                items.append(LexItem(t.index, t.index + 1, cat, w, F.lexical_features(t.lemma, cat, cls, False)))
+                items.append(LexItem(t.index, t.index + 1, cat, w, lex_features.lexical_features(t.lemma, cat, cls, False)))
         # Induced two-word nouns over unknown words ("bedside table", "breakfast bar").
         for a, b in zip(tokens, tokens[1:], strict=False):
             if a.is_punct or b.is_punct or a.lemma in EMPTY_WORDS or b.lemma in EMPTY_WORDS:
@@ -324,11 +324,11 @@ class LanguageGrounder(nn.Module):
             if any(unknown) and all(open_class) and a.lemma.isalpha() and b.lemma.isalpha():
                 key = f"{a.lemma}_{b.lemma}"
                 w = Word(key, "noun", (a.index, b.index + 1))
-                items.append(LexItem(a.index, b.index + 1, "N", w, F.lexical_features(key, "N", "noun", False)))
+                items.append(LexItem(a.index, b.index + 1, "N", w, lex_features.lexical_features(key, "N", "noun", False)))
         # Skipping a word the seed lexicon gives a meaning (a determiner, preposition, noun,
         # verb ...) is expensive; only semantically empty words and unknown words skip cheaply.
         function = [t.lemma in EMPTY_WORDS or t.is_punct for t in tokens]
-        skips = [F.skip_features(t.lemma, function[t.index], t.index in covered and not function[t.index])
+        skips = [lex_features.skip_features(t.lemma, function[t.index], t.index in covered and not function[t.index])
                  for t in tokens]
         # A clause may begin at the start, after a clause boundary, or after a run of
         # function words from such a place ("could you ..., then please ...").
@@ -376,8 +376,8 @@ class LanguageGrounder(nn.Module):
                                  config=config)
 
     def _empty(self, theta: np.ndarray) -> Candidate:
-        rec = Recipe([F.g("empty_plan")], [1.0])
-        return Candidate((), (), float(theta[F.g("empty_plan")]), None, (), [], 0, rec)
+        rec = Recipe([lex_features.g("empty_plan")], [1.0])
+        return Candidate((), (), float(theta[lex_features.g("empty_plan")]), None, (), [], 0, rec)
 
     def _candidates(self, task: Task, ctx: SceneContext) -> tuple[_Parsed, SceneFeatures, list[Candidate]]:
         theta = self._weights_np()

@@ -15,7 +15,7 @@ import torch
 from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
-from coactive_torch.attribution.decompose import Attributor
+from coactive_torch.attribution.attributor import Attributor
 from coactive_torch.data.dataset import (
     Dataset,
     default_instruction_files,

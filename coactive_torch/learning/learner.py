@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import torch
 
-from coactive_torch.attribution.decompose import Attributor, Decomposition
+from coactive_torch.attribution.attributor import Attributor, Decomposition
 from coactive_torch.data.instructions import Task
 from coactive_torch.feedback.types import Correction, Demonstration, Feedback, Judgement
 from coactive_torch.learning.update import Delta, add_deltas, apply_delta, coactive_delta

@@ -127,7 +127,7 @@ class Oracle:
         The ranked list is every candidate the planner generated for the segment, ordered
         by ``cost`` (the learner's θ_plan; default: the plan's own top-k order).
         """
-        from coactive_torch.attribution.decompose import candidate_pool
+        from coactive_torch.attribution.attributor import candidate_pool
         from coactive_torch.metrics.ranking import ndcg_at_k
 
         out: dict[int, list[float]] = {k: [] for k in ks}

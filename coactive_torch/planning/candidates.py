@@ -31,8 +31,8 @@ from coactive_torch.planning.collision import ARM_MARGIN, make_arm_validity, mak
 from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.goals import POUR_ANGLE, GoalOption, SegmentGoal
 from coactive_torch.planning.ompl_arm import plan_arm_path
-from coactive_torch.planning.ompl_base import PathResult, plan_base_path
 from coactive_torch.planning.ompl_common import ASYMPTOTICALLY_OPTIMAL, stable_seed
+from coactive_torch.planning.ompl_mobile_base import PathResult, plan_base_path
 from coactive_torch.planning.resample import interpolate_yaw, resample_path
 from coactive_torch.planning.route import grid_route
 from coactive_torch.planning.workspace import PlanningWorkspace

@@ -36,8 +36,8 @@ from coactive_torch.planning.collision import (
 from coactive_torch.planning.ik import IK_TOLERANCE
 from coactive_torch.planning.reach import ReachOption
 from coactive_torch.planning.workspace import PlanningWorkspace
+from coactive_torch.world.action_sites import approach_poses, interaction_point
 from coactive_torch.world.domain import MANIPULATION, Action, SymbolicState
-from coactive_torch.world.interaction import approach_poses, interaction_point
 from coactive_torch.world.robot import ARM, BASE, CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM
 from coactive_torch.world.stops import POUR_ROLL
 

@@ -14,8 +14,8 @@ import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 
-from coactive_torch.planning.ompl_base import PathResult
 from coactive_torch.planning.ompl_common import reseed, solve_within_budget
+from coactive_torch.planning.ompl_mobile_base import PathResult
 
 ArmValidity = Callable[[Sequence[float]], bool]
 

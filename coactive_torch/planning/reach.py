@@ -19,8 +19,8 @@ from coactive_torch.memo import BoundedCache, quantized
 from coactive_torch.planning.angles import wrap_angles
 from coactive_torch.planning.collision import exemptions
 from coactive_torch.planning.ik import IK_TOLERANCE, distinct_solutions, solve_ik_batch
+from coactive_torch.world.action_sites import approach_poses, footprint_owner, interaction_point
 from coactive_torch.world.domain import Action, SymbolicState
-from coactive_torch.world.interaction import approach_poses, footprint_owner, interaction_point
 from coactive_torch.world.robot import FOOTPRINT_RADIUS, GRIPPER_OPEN
 
 if TYPE_CHECKING:

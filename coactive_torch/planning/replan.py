@@ -4,7 +4,7 @@ A co-active user corrects a shown segment by dragging one waypoint of it across 
 (go round the other side of the coffee table) or by dragging its stop (stop on the front
 side of the sofa). A drag leaves kinks no planner would make, so learning from the edited
 waypoints themselves would teach the cost to like kinks; mapping the edit onto the
-closest *existing* candidate (``attribution.decompose``) rarely changes anything for a
+closest *existing* candidate (``attribution.attributor``) rarely changes anything for a
 small drag. Here the segment is planned again with the planner's own machinery, through
 what the user showed:
 
@@ -65,8 +65,8 @@ from coactive_torch.planning.goals import (
     _reachable,
     carry_fits,
 )
-from coactive_torch.planning.ompl_base import plan_base_path
 from coactive_torch.planning.ompl_common import stable_seed
+from coactive_torch.planning.ompl_mobile_base import plan_base_path
 from coactive_torch.planning.reach import BASE_MATCH
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
 from coactive_torch.world.context import SceneContext

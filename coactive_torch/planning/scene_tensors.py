@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import torch
 
-from coactive_torch.world.interaction import footprint_owner
+from coactive_torch.world.action_sites import footprint_owner
 from coactive_torch.world.occupancy import OccupancyGrid
 from coactive_torch.world.scene import Scene
 

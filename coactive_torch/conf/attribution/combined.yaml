@@ -2,7 +2,7 @@
 defaults:
   - attribution_schema
   - _self_
-_target_: coactive_torch.attribution.decompose.Attributor
+_target_: coactive_torch.attribution.attributor.Attributor
 mode: combined
 hidden: 16                # attribution network hidden units
 lr: 0.02                  # attribution network learning rate (online Adam)

@@ -2,10 +2,10 @@
 
 import gc
 
-from coactive_torch.collector import tuned_collector
+from coactive_torch.gc_tuning import tuned_collector
 
 
-def test_collector_is_tuned_inside_and_restored_after():
+def test_gc_is_tuned_inside_and_restored_after():
     before = gc.get_threshold()
     keep = [[i] for i in range(1000)]  # long-lived objects alive when the block starts
     with tuned_collector(young_threshold=12_345):
@@ -18,7 +18,7 @@ def test_collector_is_tuned_inside_and_restored_after():
     assert gc.get_threshold() == before and gc.get_freeze_count() == 0
 
 
-def test_collector_is_restored_when_the_block_raises():
+def test_gc_is_restored_when_the_block_raises():
     before = gc.get_threshold()
     try:
         with tuned_collector():
@@ -36,9 +36,9 @@ class _Node:
 def test_stay_frozen_keeps_objects_frozen_and_frees_their_cycles_at_the_next_full_collection(monkeypatch):
     import weakref
 
-    import coactive_torch.collector as collector
+    import coactive_torch.gc_tuning as gc_tuning
 
-    monkeypatch.setattr(collector, "_entries", 0)
+    monkeypatch.setattr(gc_tuning, "_entries", 0)
     before = gc.get_threshold()
     try:
         node = _Node()
