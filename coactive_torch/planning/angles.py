@@ -1,4 +1,4 @@
-"""Angle wrapping, one definition per kind of number.
+"""Angles: wrapping, one definition per kind of number, and the heading towards a point.
 
 * :func:`wrap_angle` — a Python float, with ``math`` (libm);
 * :func:`wrap_angles` — NumPy arrays and scalars, with NumPy's ufuncs;
@@ -26,4 +26,9 @@ def wrap_angles(a: np.ndarray) -> np.ndarray:
     return np.arctan2(np.sin(a), np.cos(a))
 
 
-__all__ = ["wrap_angle", "wrap_angles"]
+def heading_to(xy: np.ndarray, point: np.ndarray) -> float:
+    """Yaw (rad) of the direction from ``xy`` to ``point`` (their first two coordinates)."""
+    return math.atan2(float(point[1] - xy[1]), float(point[0] - xy[0]))
+
+
+__all__ = ["heading_to", "wrap_angle", "wrap_angles"]

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from coactive_torch.memo import quantized
+from coactive_torch.planning.angles import heading_to
 from coactive_torch.planning.collision import (
     GRIPPER_HEIGHT_TOLERANCE,
     exemptions,
@@ -102,10 +103,6 @@ class SegmentGoal:
         return np.asarray(CARRY_ARM if self.holding else STOW_ARM, dtype=float)
 
 
-def _facing(xy: np.ndarray, point: np.ndarray) -> float:
-    return math.atan2(float(point[1] - xy[1]), float(point[0] - xy[0]))
-
-
 def next_focus(ws: PlanningWorkspace, state: SymbolicState, action: Action, nxt: Action | None) -> np.ndarray | None:
     """The interaction point of ``nxt`` if it will be performed from where ``action`` stops."""
     if action.name != "NAVIGATE" or nxt is None or nxt.name not in MANIPULATION:
@@ -171,10 +168,10 @@ def _fallback_option(ws: PlanningWorkspace, label: int, near: np.ndarray, face_p
                      held: str | None = None) -> GoalOption | None:
     """The free pose of component ``label`` nearest ``near``, facing ``face_point`` (valid while carrying ``held``)."""
     valid = make_base_validity(ws, carrying=held is not None, exempt=frozenset({held}) if held else frozenset())
-    xy = ws.nearest_in_component(label, near, accept=lambda x, y: valid(x, y, _facing(np.array([x, y]), face_point))) if label else None
+    xy = ws.nearest_in_component(label, near, accept=lambda x, y: valid(x, y, heading_to(np.array([x, y]), face_point))) if label else None
     if xy is None:
         return None
-    return GoalOption(np.array([xy[0], xy[1], _facing(xy, face_point)]), "nearest", tuple(arms), False)
+    return GoalOption(np.array([xy[0], xy[1], heading_to(xy, face_point)]), "nearest", tuple(arms), False)
 
 
 def _navigate_goal(ws, action, state, start, next_action, holding, common) -> SegmentGoal:

@@ -47,7 +47,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from coactive_torch.planning.angles import wrap_angle
+from coactive_torch.planning.angles import heading_to, wrap_angle
 from coactive_torch.planning.candidates import (
     _assemble,
     _final_arm,
@@ -160,10 +160,6 @@ def carried_reference(chosen_xy: np.ndarray, start_shift: np.ndarray, end_shift:
     return ref + (1.0 - f) * start_shift[None] + f * end_shift[None]
 
 
-def _facing(xy: np.ndarray, point: np.ndarray) -> float:
-    return math.atan2(float(point[1] - xy[1]), float(point[0] - xy[0]))
-
-
 # -------------------------------------------------------------------- motion
 def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: list[np.ndarray], end: np.ndarray,
              seed: int, cfg: PlannerConfig) -> tuple[np.ndarray | None, str]:
@@ -215,7 +211,7 @@ def _via_pose(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, via_x
     d1 = float(np.hypot(*(end[:2] - via_xy)))
     f = d0 / (d0 + d1) if d0 + d1 > 1e-9 else 0.5
     steady = wrap_angle(float(start[2]) + f * wrap_angle(float(end[2]) - float(start[2])))
-    straight = _facing(start[:2], end[:2])
+    straight = heading_to(start[:2], end[:2])
     yaws = [steady, tangent, straight, *(k * math.pi / 4 - math.pi for k in range(8))]
 
     def heading(x: float, y: float) -> float | None:
@@ -264,7 +260,7 @@ def _moved_end(ws: PlanningWorkspace, ctx: SceneContext, goal: SegmentGoal, stat
             return _End(np.asarray(o.base, dtype=float), tuple(o.arms), bool(o.reached), True, "dragged onto a goal option")
     manip = goal.action.name != "NAVIGATE"
     point = goal.target_point if manip or goal.focus is None else goal.focus
-    base = np.array([float(xy[0]), float(xy[1]), _facing(xy, point)])
+    base = np.array([float(xy[0]), float(xy[1]), heading_to(xy, point)])
     ok, _label = _reachable(ws, start, [GoalOption(base, "dragged", (), True)], goal.held)
     if not ok:
         return None
@@ -363,7 +359,7 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
         seg = arc_resample(corr_xy)
         i = int(np.argmin(np.linalg.norm(seg - xy, axis=1)))
         j0, j1 = max(i - 1, 0), min(i + 1, len(seg) - 1)
-        tangent = _facing(seg[j0], seg[j1]) if j1 > j0 else _facing(start[:2], base_end[:2])
+        tangent = heading_to(seg[j0], seg[j1]) if j1 > j0 else heading_to(start[:2], base_end[:2])
         pose = _via_pose(ws, goal, start, xy, base_end, label, tangent)
         if pose is None:
             return None
