@@ -76,12 +76,39 @@ def runs(tmp_path_factory) -> dict[str, dict]:
             "final_eval_only": o[5]}
 
 
+TINY = ["train.train_limit=3", "train.test_limit=2", "train.passes=2", "train.eval_every=3",
+        "train.checkpoint_every=0", "train.image_every=0"]
+"""The fast check's size: 6 interactions, 3 evaluations."""
+
+
+def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path):
+    """The default suite's check (the six-run one is ``slow``): a tiny co-active run alone in a
+    fresh process with every cache off equals the same run in a process that first ran another
+    variant with another seed and one with the same seed, sharing a pool store — on every
+    evaluation, regret, corrections, θ and checkpoint bytes."""
+    target = ["+exp=coactive", "seed=0", *TINY]
+    store = [f"planner.pool_store={tmp_path / 'pools'}"]
+    alone = _run(tmp_path, "alone", [{"overrides": target, "out": str(tmp_path / "alone")}],
+                 env={"PYTHONHASHSEED": "1", "COACTIVE_TORCH_CACHES": "off"})
+    warm = _run(tmp_path, "warm", [
+        {"overrides": ["+exp=boolean", "seed=1", *TINY, *store], "out": str(tmp_path / "boolean")},
+        {"overrides": ["+exp=ablation_noplan", "seed=0", *TINY, *store], "out": str(tmp_path / "noplan")},
+        {"overrides": [*target, *store], "out": str(tmp_path / "warm")},
+    ], env={"PYTHONHASHSEED": "2"})
+    (a,), w = _records(alone), _records(warm)
+    assert len(w) == 3 and a["corrections"] > 0
+    assert w[2] == a
+    assert w[0]["pt_sha256"] != a["pt_sha256"]  # the comparison can fail: another variant and seed differ
+
+
+@pytest.mark.slow  # six runs in three processes; the fast check in this file covers fresh vs warm
 @pytest.mark.parametrize("way", ["after_others", "resumed", "from_store"])
 def test_one_result_per_config_and_seed(runs, way):
     """Metrics (every evaluation of the run), regret, corrections, θ and checkpoint bytes are identical."""
     assert runs[way] == runs["alone"]
 
 
+@pytest.mark.slow  # shares the six-run fixture
 def test_evaluating_less_often_changes_nothing_but_the_curve(runs):
     """Evaluations only read the modules: with test metrics at the start and the end only, the run
     learns the same θ and ends with the same metrics (its checkpoint holds a shorter history)."""
@@ -91,6 +118,7 @@ def test_evaluating_less_often_changes_nothing_but_the_curve(runs):
     assert len(few["history"]) == 2 < len(every["history"])
 
 
+@pytest.mark.slow  # shares the six-run fixture
 def test_the_other_runs_did_differ(runs):
     """The comparison can fail: another variant and seed gives another result."""
     assert runs["other"]["pt_sha256"] != runs["alone"]["pt_sha256"]
@@ -113,6 +141,7 @@ def _study_runs(out: Path) -> dict[tuple[str, str], dict]:
     return rows
 
 
+@pytest.mark.slow  # two sweeps (~80 s); the fast check in this file covers process independence
 def test_a_study_gives_the_same_runs_with_one_or_two_workers_in_any_order(tmp_path):
     """Per-run metrics and final checkpoints of a sweep with 2 workers equal those of a sweep with 1
     worker that runs the variants in another order and beside other variants; and a CSV row is

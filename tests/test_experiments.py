@@ -52,6 +52,7 @@ def tiny_study(tmp_path_factory):
     return out, json.loads(res.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.slow  # a real sweep (~30 s); aggregation and reports are unit-tested here
 def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
     out, info = tiny_study
     assert info["runs"] == 2 * len(V.ALL)
@@ -79,6 +80,7 @@ def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
         assert f"]({png})" in md
 
 
+@pytest.mark.slow  # needs the tiny study
 def test_report_regenerates_from_an_existing_study(tiny_study, tmp_path):
     out, _ = tiny_study
     res = subprocess.run([sys.executable, "-m", "coactive_torch.experiments", "report", "--out", str(out),
@@ -87,6 +89,7 @@ def test_report_regenerates_from_an_existing_study(tiny_study, tmp_path):
     assert "Table 1 analogue" in (tmp_path / "R.md").read_text()
 
 
+@pytest.mark.slow  # a submitit job (~20 s); the sweep command is unit-tested here
 def test_submitit_local_launcher_runs_a_job(tmp_path):
     cmd = sweep_command(variants=["smoke"], seeds=[0], out=tmp_path, jobs=1, launcher="submitit_local",
                         extra=["train.train_limit=1", "train.test_limit=1"])
@@ -98,6 +101,7 @@ def test_submitit_local_launcher_runs_a_job(tmp_path):
     assert r["name"] == "smoke" and np.isfinite(r["ied"])
 
 
+@pytest.mark.slow  # needs the tiny study
 def test_readme_block_is_rewritten_between_its_markers(tiny_study, tmp_path):
     from coactive_torch.experiments.aggregate import load_runs
     from coactive_torch.experiments.report import README_BEGIN, README_END, update_readme
@@ -135,6 +139,7 @@ def test_sweep_starts_the_long_runs_first():
     assert V.sweep_order(["expert", "my_new_variant", "boolean"]) == ["my_new_variant", "boolean", "expert"]
 
 
+@pytest.mark.slow  # a fresh timed run (~16 s)
 def test_per_run_benchmark_times_a_fresh_run_and_results_print_it(tmp_path, tiny_study):
     """``bench_run`` runs the train command in a fresh process and reports its seconds; RESULTS.md
     states them beside the study's time, with the machine's cores."""

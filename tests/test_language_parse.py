@@ -117,6 +117,7 @@ def test_counted_phrases_and_put_back(grounder, kitchen):  # noqa: F811
     assert back[-1] == seq("PLACE(mug_2,on,dining_table_1)")[0]
 
 
+@pytest.mark.slow  # grounds the whole dataset twice (~10 s)
 def test_the_parsers_meaning_memo_never_changes_a_grounding(dataset):
     """A parser builds each meaning once and shares it with later parses: the test split and half
     the train split, grounded under two θ, gives the same k-best lists, scores, probabilities and

@@ -140,6 +140,7 @@ def test_canonical_keys_ignore_set_order_and_keep_floats_exact():
         canonical(object())
 
 
+@pytest.mark.slow  # two planning subprocesses; canonical keys are unit-tested here
 def test_file_names_are_equal_across_processes_with_different_string_hashing(ctx, tmp_path):
     code = (
         "import sys; from coactive_torch.planning.pool_store import PoolStore;"
@@ -186,6 +187,7 @@ print(store.hits, store.misses, hashlib.sha256(plan.trajectory.q.numpy().tobytes
 """
 
 
+@pytest.mark.slow  # two planning subprocesses; in-process read-back is tested here
 def test_a_second_process_reads_every_pool_the_first_wrote(tmp_path):
     # The whole sequence: the PICK's tuck check before the second NAVIGATE runs in a process
     # that has generated nothing (no grid yet: the checker's own ray casts move the robot).

@@ -63,6 +63,7 @@ def test_smoke_run_logs_metrics_attribution_and_pictures(tmp_path, dataset):
     assert "correction/before_after" in ev.Tags()["images"]
 
 
+@pytest.mark.slow  # two full smoke trainings; tests/test_determinism.py's fast check covers same-seed identity
 def test_same_seed_gives_identical_theta_and_eval_equals_train(tmp_path, dataset):
     a = run_training(make_cfg(tmp_path / "a", "+exp=smoke"), tmp_path / "a" / "run", dataset=dataset)
     # The second run loads its own dataset: nothing cached from the first can leak into it.
@@ -131,6 +132,7 @@ def test_missing_and_corrupt_checkpoints_are_clear_errors(tmp_path, dataset):
     assert res.returncode == 2 and "no checkpoint" in res.stderr
 
 
+@pytest.mark.slow  # a training subprocess; tests/test_config.py runs the command line
 def test_train_command_prints_json_last_line(tmp_path):
     res = subprocess.run(
         [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "train.train_limit=1", "train.test_limit=1",
