@@ -12,12 +12,12 @@ import math
 import numpy as np
 import torch
 
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.action_sites import approach_poses, interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
 from coactive_torch.world.robot import GRIPPER_CLOSED, GRIPPER_OPEN, RobotModel
 from coactive_torch.world.stops import POUR_ROLL
+from coactive_torch.world.trajectory import Trajectory
 
 STEPS = 8
 

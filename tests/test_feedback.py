@@ -20,9 +20,9 @@ from coactive_torch.feedback.types import Correction, Demonstration, Judgement
 from coactive_torch.learning.factory import make_planner
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.planning.planner import trajectory_features
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.paths import CONF_DIR
 from coactive_torch.world.robot import default_robot
+from coactive_torch.world.trajectory import Trajectory
 from coactive_torch.yaml_io import read_yaml
 
 

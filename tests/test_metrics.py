@@ -17,8 +17,8 @@ from coactive_torch.metrics import (
     ied,
     ndcg_at_k,
 )
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import parse_action
+from coactive_torch.world.trajectory import Trajectory
 
 
 def seq(*t):

@@ -17,9 +17,9 @@ from hydra import compose, initialize_config_dir
 from coactive_torch.data.instructions import LabeledInstruction, Task
 from coactive_torch.feedback.types import Correction
 from coactive_torch.learning.learner import CoactiveLearner
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.train import run_training
 from coactive_torch.world.paths import CONF_DIR
+from coactive_torch.world.trajectory import Trajectory
 
 LEARNER_MODULES = (
     "coactive_torch.language",

@@ -46,9 +46,9 @@ from coactive_torch.planning.features import (
     feature_mask,
 )
 from coactive_torch.planning.replan import carried_reference, farthest_deviation
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
 from coactive_torch.world.stops import read_stops
+from coactive_torch.world.trajectory import Trajectory
 
 MODES = ("heuristic", "learned", "combined")
 STOP_MOVED = 0.1

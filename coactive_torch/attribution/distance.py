@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.robot import RobotModel
 from coactive_torch.world.stops import Stop, align_in_order, read_stops
+from coactive_torch.world.trajectory import Trajectory
 
 DIST_CAP = 2.0
 KIND_MISMATCH = 1.0

@@ -23,13 +23,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from coactive_torch.attribution.distance import align_stops
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.action_sites import APPROACH_GAP, footprint_owner, interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import RELATIONS, Action, SymbolicState
 from coactive_torch.world.robot import FOOTPRINT_RADIUS, RobotModel
 from coactive_torch.world.scene import Scene, SceneObject
 from coactive_torch.world.stops import Stop, read_stops
+from coactive_torch.world.trajectory import Trajectory
 
 MOVED = 0.12
 """A stop displaced less than this (m) did not move."""

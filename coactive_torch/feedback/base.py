@@ -11,9 +11,9 @@ import numpy as np
 from coactive_torch.data.instructions import LabeledInstruction
 from coactive_torch.feedback.hidden_utility import HiddenUtility
 from coactive_torch.feedback.types import Feedback
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.robot import RobotModel
+from coactive_torch.world.trajectory import Trajectory
 
 
 @dataclass(frozen=True)

@@ -34,10 +34,10 @@ from coactive_torch.feedback.edits import (
 )
 from coactive_torch.feedback.types import Correction, Feedback
 from coactive_torch.memo import OwnedMemo
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
 from coactive_torch.world.robot import GRIPPER_CLOSED, GRIPPER_OPEN, RobotModel
 from coactive_torch.world.stops import ACTION_KIND, POUR_ROLL, read_stops
+from coactive_torch.world.trajectory import Trajectory
 
 STOP_TOLERANCE = {"stop": 0.25, "reach": 0.08}
 """A stop closer than this to its goal (m) is left alone: base stops / gripper stops."""

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import torch
 
-from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.trajectory import Trajectory
 
 
 def _smoothstep(t: torch.Tensor) -> torch.Tensor:

@@ -22,10 +22,10 @@ import numpy as np
 import torch
 
 from coactive_torch.data.instructions import LabeledInstruction
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.robot import RobotModel
 from coactive_torch.world.stops import ACTION_KIND, Stop, align_in_order, read_stops
+from coactive_torch.world.trajectory import Trajectory
 
 W_TASK = 10.0
 """Weight of the task term against the path preference (per metre of goal error)."""

@@ -11,8 +11,8 @@ from coactive_torch.feedback.base import Query, SimulatedUser
 from coactive_torch.feedback.edits import drag_stop, drag_waypoint
 from coactive_torch.feedback.random_user import random_edit
 from coactive_torch.feedback.types import Correction, Demonstration, Feedback, Judgement
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.stops import read_stops
+from coactive_torch.world.trajectory import Trajectory
 
 
 def adversarial_edit(query: Query, *, step: float = 0.8) -> Trajectory | None:

@@ -8,7 +8,7 @@ import torch
 from coactive_torch.feedback.base import Query, SimulatedUser
 from coactive_torch.feedback.edits import drag_stop, drag_waypoint
 from coactive_torch.feedback.types import Correction, Feedback
-from coactive_torch.planning.trajectory import Trajectory
+from coactive_torch.world.trajectory import Trajectory
 
 
 def random_edit(trajectory: Trajectory, rng: np.random.Generator, *, scale: float = 0.7) -> Trajectory:

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.domain import Action
+from coactive_torch.world.trajectory import Trajectory
 
 
 @dataclass(frozen=True)

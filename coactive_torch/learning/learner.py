@@ -20,10 +20,10 @@ from coactive_torch.attribution.attributor import Attributor, Decomposition
 from coactive_torch.data.instructions import Task
 from coactive_torch.feedback.types import Correction, Demonstration, Feedback, Judgement
 from coactive_torch.learning.update import Delta, add_deltas, apply_delta, coactive_delta
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
 from coactive_torch.world.robot import RobotModel
+from coactive_torch.world.trajectory import Trajectory
 
 
 @dataclass

@@ -18,12 +18,12 @@ import torch
 from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.feedback.hidden_utility import W_TASK, match_cost
 from coactive_torch.memo import OwnedMemo, caching_enabled, register, tensor_key
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import workspace_for
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import SymbolicState
 from coactive_torch.world.robot import GRIPPER_OPEN, RobotModel, default_robot
 from coactive_torch.world.stops import Stop, classify_stop
+from coactive_torch.world.trajectory import Trajectory
 
 _OPTIMA: weakref.WeakKeyDictionary[SceneContext, dict] = weakref.WeakKeyDictionary()
 register(f"{__name__}._OPTIMA", owner="scene context",

@@ -8,8 +8,8 @@ from collections.abc import Mapping
 import torch
 
 from coactive_torch.data.instructions import GoldStep
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.world.robot import RobotModel
+from coactive_torch.world.trajectory import Trajectory
 
 END_TOLERANCE: Mapping[str, float] = {"base": 0.35, "gripper": 0.15}
 """Success radius (m) by goal kind: a base goal (NAVIGATE) or a gripper goal (everything else)."""

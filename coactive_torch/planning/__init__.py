@@ -14,8 +14,8 @@ from coactive_torch.planning.planner import (
     TrajectoryPlanner,
     trajectory_features,
 )
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
+from coactive_torch.world.trajectory import Trajectory
 
 __all__ = [
     "DEFAULT_WEIGHTS",

@@ -39,7 +39,6 @@ from coactive_torch.planning.features import (
 from coactive_torch.planning.goals import SegmentGoal, resolve_goal
 from coactive_torch.planning.pool_store import PoolStore
 from coactive_torch.planning.refine import refine_segment
-from coactive_torch.planning.trajectory import Trajectory
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action, SymbolicState
@@ -52,6 +51,7 @@ from coactive_torch.world.robot import (
     N_DOF,
     STOW_ARM,
 )
+from coactive_torch.world.trajectory import Trajectory
 
 UNREACHED_PENALTY = 1e6
 """Ranking offset that puts candidates missing their goal after every one that attains it."""

@@ -1,6 +1,6 @@
 """Reading a trajectory's stops as a person would: where the robot stood and what its hand did.
 
-A :class:`~coactive_torch.planning.trajectory.Trajectory` carries no labels. Its
+A :class:`~coactive_torch.world.trajectory.Trajectory` carries no labels. Its
 keyframes are where the robot stops to act, and what it did there is visible:
 
 * ``stop``    - the arm is tucked (stowed or carrying): the robot only went somewhere;
