@@ -35,7 +35,7 @@ def test_base_validity_is_sound_against_pybullet(contexts, carrying):
     """Every pose the grid test accepts is collision-free in pybullet (stowed, or carrying)."""
     for sid, ctx in contexts.items():
         ws = workspace_for(ctx)
-        valid = make_base_validity(ws, carrying=carrying)
+        valid = make_base_validity(ws.geometry, carrying=carrying)
         arm, grip = (CARRY_ARM, GRIPPER_CLOSED) if carrying else (STOW_ARM, GRIPPER_OPEN)
         accepted = 0
         for pose in _random_poses(ctx.scene, 1500, seed=1 + carrying):
@@ -50,7 +50,7 @@ def test_base_validity_is_not_overly_conservative(contexts):
     """Poses with ample clearance in pybullet (> 0.15 m beyond the footprint) are accepted."""
     for sid, ctx in contexts.items():
         ws = workspace_for(ctx)
-        valid = make_base_validity(ws, carrying=False)
+        valid = make_base_validity(ws.geometry, carrying=False)
         rejected = checked = 0
         for pose in _random_poses(ctx.scene, 400, seed=7):
             q = np.concatenate([pose, STOW_ARM, [GRIPPER_OPEN]])
@@ -67,7 +67,7 @@ def test_motion_check_matches_state_checks(contexts):
     ws = workspace_for(ctx)
     anchors = (np.array([4.2, 0.7]), np.array([2.5, 4.0]))
     for carrying, inflate in ((False, 0.0), (True, 0.0), (False, 0.25)):
-        valid = make_base_validity(ws, carrying=carrying, inflate=inflate, anchors=anchors)
+        valid = make_base_validity(ws.geometry, carrying=carrying, inflate=inflate, anchors=anchors)
         poses = [p for p in _random_poses(ctx.scene, 400, seed=3) if valid(*p)]
         for a, b in zip(poses, poses[1:], strict=False):
             d = float(np.hypot(*(b[:2] - a[:2])))
@@ -89,7 +89,7 @@ def test_arm_validity_equals_in_collision(contexts):
     hi = np.array([0.8, 1.9, 1.8, 1.8, 2.9])
     for base, exempt in (((3.72, 2.2, np.pi), frozenset({"mug_1"})), ((3.72, 2.2, np.pi), frozenset()),
                          ((2.9, 1.48, 1.43), frozenset())):
-        valid = make_arm_validity(ws, base, gripper=GRIPPER_OPEN, exempt=exempt, carrying=False)
+        valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_OPEN, exempt=exempt, carrying=False)
         hits = 0
         for _ in range(300):
             arm = lo + rng.random(5) * (hi - lo)
@@ -115,9 +115,9 @@ def test_arm_verdicts_do_not_depend_on_what_moved_the_robot_before(scenes):
         ctx = SceneContext(scenes["living_room_01"])
         try:
             ws = workspace_for(ctx)
-            assert "grid" not in ws.__dict__  # the checker below builds it: ray casts move the robot
-            valid = make_arm_validity(ws, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
-            other = make_arm_validity(ws, other_base, gripper=GRIPPER_OPEN, exempt=frozenset(), carrying=False)
+            assert "grid" not in ws.geometry.__dict__  # the checker below builds it: ray casts move the robot
+            valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
+            other = make_arm_validity(ws.geometry, ws.fixed_hits, other_base, gripper=GRIPPER_OPEN, exempt=frozenset(), carrying=False)
             out = []
             for i, arm in enumerate(arms):
                 if disturbed and i % 3 == 0:

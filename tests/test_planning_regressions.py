@@ -73,20 +73,20 @@ def test_gripper_over_a_surface_uses_exact_footprints(dataset):
     ctx = dataset.context("kitchen_05")
     ws = workspace_for(ctx)
     island = ctx.scene.object("kitchen_island_1")
-    heights = ws.masked_height(frozenset())
+    heights = ws.geometry.masked_height(frozenset())
     face = island.xy + island.front * island.extents[0] / 2
     z = 0.90  # the carry posture's gripper height, below the island's top
     # Just outside the front face, and right at it: not over the island.
     for out in (0.015, 0.0):
         p = face + island.front * out
-        assert not surface_above(ws, heights, float(p[0]), float(p[1]), z)
+        assert not surface_above(ws.geometry, heights, float(p[0]), float(p[1]), z)
     # Clearly inside it: over it (but not above it).
     p = face - island.front * (2 * SURFACE_EDGE + 0.02)
-    assert surface_above(ws, heights, float(p[0]), float(p[1]), z)
-    assert not surface_above(ws, heights, float(p[0]), float(p[1]), island.top_z + 0.01)
+    assert surface_above(ws.geometry, heights, float(p[0]), float(p[1]), z)
+    assert not surface_above(ws.geometry, heights, float(p[0]), float(p[1]), island.top_z + 0.01)
     # Outside the room.
     x0, _, y0, _ = ctx.scene.bounds
-    assert surface_above(ws, heights, x0 - 0.1, y0 - 0.1, z)
+    assert surface_above(ws.geometry, heights, x0 - 0.1, y0 - 0.1, z)
 
 
 def test_a_pick_stop_the_arm_cannot_tuck_from_is_avoided(dataset, planner, monkeypatch):
@@ -133,7 +133,7 @@ def test_carry_fits_is_the_arm_checkers_verdict(dataset):
         base = np.array([rng.uniform(x0, x1), rng.uniform(y0, y1), rng.uniform(-np.pi, np.pi)])
         if not ws.grid.is_free(float(base[0]), float(base[1]), 0.30):
             continue
-        valid = make_arm_validity(ws, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
+        valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
         expected = bool(valid(np.asarray(CARRY_ARM, dtype=float)))
         assert carry_fits(ws, base, exempt) == expected, f"base {base.round(3)}"
         checked += 1

@@ -83,7 +83,7 @@ def _sideways_drag(ctx, chosen: torch.Tensor, index: int, amount: float, carryin
     d = (chosen[index + 1, :2] - chosen[index - 1, :2]).double()
     d = d / d.norm()
     normal = torch.stack([-d[1], d[0]])
-    valid = make_base_validity(workspace_for(ctx), carrying=carrying)
+    valid = make_base_validity(workspace_for(ctx).geometry, carrying=carrying)
     g = workspace_for(ctx).grid
     for sign in (1.0, -1.0):
         tgt = chosen[index, :2].double() + sign * amount * normal
@@ -118,7 +118,7 @@ def test_moved_stop_along_the_face_ends_there(ctx, planner):
     sp = plan.segments[0]
     shelf = ctx.scene.object("bookshelf_1")
     along = torch.as_tensor(shelf.side, dtype=torch.float64)  # the front face runs along the shelf's side axis
-    valid = make_base_validity(workspace_for(ctx), carrying=False)
+    valid = make_base_validity(workspace_for(ctx).geometry, carrying=False)
     end = sp.best[-1, :2].double()
     delta = next((s * 0.3 * along for s in (1.0, -1.0) if valid(*map(float, end + s * 0.3 * along), 0.0)), None)
     assert delta is not None

@@ -166,7 +166,7 @@ def _plan_arm_motion(ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarr
     seed = stable_seed(cfg.seed, ws.scene.id, "arm", *key[:3], planner, salt)
     limits = ws.arm_limits
     for margin, step_factor, budget_factor in ARM_ATTEMPTS:
-        valid = make_arm_validity(ws, base, gripper=grip, exempt=exempt, carrying=carrying, margin=margin,
+        valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=grip, exempt=exempt, carrying=carrying, margin=margin,
                                   anchors=(arm_from, arm_to))
         if not valid(arm_from):
             out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm start in collision", False)
@@ -228,7 +228,7 @@ def _base_motion(
     """
     planner, _, mode = variant.partition("+")
     carry_exempt = frozenset({goal.held}) if goal.held else frozenset()
-    valid = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt)
+    valid = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt)
     note = ""
     prefix: list[np.ndarray] = []
     s = np.asarray(start, dtype=float)
@@ -248,7 +248,7 @@ def _base_motion(
 
     res = None
     if mode == "clearance":
-        wide = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
+        wide = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
                                   anchors=(s[:2], target[:2]))
         res = solve(wide, s, target, seed)
     elif mode == "detour":
@@ -368,7 +368,7 @@ def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, 
 def _route(ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndarray, seed: int,
            cfg: PlannerConfig) -> PathResult:
     """:func:`_routed` between two given poses (uncached)."""
-    states = grid_route(ws, valid, start, target, cfg.resolution)
+    states = grid_route(ws.route_graph, valid, start, target, cfg.resolution)
     if states is not None:
         res = PathResult(states, True, ROUTE_NOTE, seed)
     else:
@@ -388,7 +388,7 @@ def _final_arm(ws: PlanningWorkspace, base: np.ndarray, arm: np.ndarray, goal: S
     """
     if not goal.pour:
         return arm, ""
-    valid = make_arm_validity(ws, base, gripper=goal.grip_final, exempt=goal.exempt, carrying=False)
+    valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=goal.grip_final, exempt=goal.exempt, carrying=False)
     first = 1.0 if arm[4] >= 0 else -1.0
     for sign in (first, -first):
         rolled = arm.copy()
@@ -519,7 +519,7 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
             if oi in straight and kind in ("optimal", "clearance"):
                 if kind == "optimal":
                     continue
-                wide = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
+                wide = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
                                           anchors=(base0[:2], opt.base[:2]))
                 if all(wide(*map(float, p)) for p in straight[oi]):
                     continue

@@ -28,21 +28,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pybullet as pb
 
+from coactive_torch.memo import BoundedCache
 from coactive_torch.planning.angles import wrap_angle
+from coactive_torch.planning.geometry import SceneGeometry
 from coactive_torch.world.domain import Action, SymbolicState
 from coactive_torch.world.robot import FOOTPRINT_RADIUS, STOW_ARM
 from coactive_torch.world.scene import Scene
 
-if TYPE_CHECKING:
-    from coactive_torch.planning.workspace import PlanningWorkspace
-
-ARM_REACH_RADIUS = 1.25
-"""Horizontal distance (m) from the base centre beyond which no robot link can be."""
 _CARRY_X, _CARRY_Y, _CARRY_Z = (0.32, 0.36, 0.39), (-0.045, 0.0, 0.045), 0.88
 CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple((x, y, _CARRY_Z) for x in _CARRY_X for y in _CARRY_Y)
 """Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
@@ -110,7 +106,7 @@ class BaseValidity:
     OMPL's motion checker): both apply the same test.
 
     Args:
-        ws: The scene's planning workspace.
+        geometry: The scene's grid and height maps.
         carrying: Check the protruding gripper link of the carry posture too.
         exempt: Bodies whose cells the gripper link may pass over (the held object).
         radius: Footprint radius (m).
@@ -120,18 +116,18 @@ class BaseValidity:
         anchors: (2,) points (start, goal) near which ``inflate`` fades out.
     """
 
-    def __init__(self, ws: PlanningWorkspace, *, carrying: bool, exempt: frozenset[str] = frozenset(),
+    def __init__(self, geometry: SceneGeometry, *, carrying: bool, exempt: frozenset[str] = frozenset(),
                  radius: float = FOOTPRINT_RADIUS, inflate: float = 0.0, anchors: Sequence[np.ndarray] = ()) -> None:
-        grid = ws.grid
+        grid = geometry.grid
         self.sdf = grid.sdf
-        self.sdf_rows = ws.sdf_rows  # nested lists: faster scalar lookups than numpy indexing
+        self.sdf_rows = geometry.sdf_rows  # nested lists: faster scalar lookups than numpy indexing
         self.ox, self.oy = grid.origin
         self.inv = 1.0 / grid.resolution
         self.h, self.w = grid.sdf.shape
         self.radius = radius
         self.inflate = inflate
-        self.heights = ws.masked_height(exempt) if carrying else None
-        self.height_rows = ws.height_rows(exempt) if carrying else None
+        self.heights = geometry.masked_height(exempt) if carrying else None
+        self.height_rows = geometry.height_rows(exempt) if carrying else None
         self.points = _CARRY_ARRAY
         reach = _CARRY_REACH
         # Beyond this clearance at the base centre nothing is within the gripper link's reach.
@@ -140,7 +136,7 @@ class BaseValidity:
         # enough: the carry test passes there without looking at the points. A point's
         # cell index is within ceil(reach / resolution) of the base cell's, +1 for rounding.
         half = int(math.ceil(reach / grid.resolution)) + 1
-        self.carry_free = ws.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
+        self.carry_free = geometry.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
         self.anchors = np.asarray([np.asarray(a, dtype=float)[:2] for a in anchors]).reshape(-1, 2)
         self.anchor_pts = [(float(a[0]), float(a[1])) for a in self.anchors]
         # For ``_clear_around``: the largest need of any state (the inflated need is at most
@@ -313,13 +309,56 @@ class BaseValidity:
         return True
 
 
-def make_base_validity(ws: PlanningWorkspace, **kwargs) -> BaseValidity:
+def make_base_validity(geometry: SceneGeometry, **kwargs) -> BaseValidity:
     """A :class:`BaseValidity` (keyword arguments as its constructor's)."""
-    return BaseValidity(ws, **kwargs)
+    return BaseValidity(geometry, **kwargs)
+
+
+class FixedHits:
+    """Whether the robot's still parts (base and mast) touch a non-exempt body, by base pose and exemptions.
+
+    The base and mast depend on the base pose only, so their verdict is shared by the arm
+    checkers of one query at the same base (several retries and goal options). Keys are
+    (base x, y, yaw, exemptions); :meth:`hit` is the only method that fills it. Owned by the
+    scene's planning workspace (``PlanningWorkspace.fixed_hits``), which hands it to every
+    :func:`make_arm_validity` call and empties it in ``clear_caches``; it lives as long as
+    that workspace (one per scene context).
+
+    Args:
+        size: Entries kept (least recently used dropped first).
+    """
+
+    def __init__(self, size: int) -> None:
+        self._verdicts = BoundedCache(size)
+
+    def hit(self, geometry: SceneGeometry, q: list[float], ignore: frozenset[str]) -> bool:
+        """Whether the base and mast at whole-robot configuration ``q`` (its base part counts) touch a body not in ``ignore``.
+
+        Computed on a miss with the robot put at ``q`` in pybullet.
+        """
+        key = (q[0], q[1], q[2], ignore)
+        hit = self._verdicts.get(key)
+        if hit is None:
+            ph = geometry.physics
+            robot, client = ph.robot, ph.client
+            ph.set_configuration(q)
+            far = geometry.far_bodies(q)
+            near = [b for b, n in ph.body_names.items() if n not in ignore and n not in far]
+            hit = any(
+                pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
+                for b in near for link in geometry.fixed_links
+            )
+            self._verdicts.put(key, hit)
+        return hit
+
+    def clear(self) -> None:
+        """Forget every verdict."""
+        self._verdicts.clear()
 
 
 def make_arm_validity(
-    ws: PlanningWorkspace,
+    geometry: SceneGeometry,
+    fixed_hits: FixedHits,
     base: Sequence[float],
     *,
     gripper: float,
@@ -340,6 +379,8 @@ def make_arm_validity(
     tells it whether anything moved the robot since (then it puts the base back first).
 
     Args:
+        geometry: The scene's grid, height maps and pybullet tables.
+        fixed_hits: The scene's shared verdicts on the base and mast (see :class:`FixedHits`).
         margin: Clearance (m) demanded from the arm links, except within
             :data:`ANCHOR_RADIUS` (rad) of an ``anchors`` configuration: motions then
             keep a little room between their checked states, while a goal pose may
@@ -348,35 +389,23 @@ def make_arm_validity(
 
     ``valid.exact(arm)`` applies the test without the margin.
     """
-    ph = ws.ctx.physics
+    ph = geometry.physics
     robot, client = ph.robot, ph.client
     names = ph.body_names
     ignore = set(exempt)
     q = [float(base[0]), float(base[1]), float(base[2]), *STOW_ARM, float(gripper)]
-    # The base and mast depend on the base pose only: their verdict is shared by the
-    # checkers of one query at the same base (several retries and goal options).
-    fixed_key = (q[0], q[1], q[2], frozenset(ignore))
-    fixed_hit = ws.fixed_hits.get(fixed_key)
-    if fixed_hit is None:
-        ph.set_configuration(q)
-        far = ws.far_bodies(base)
-        near = [b for b, n in names.items() if n not in ignore and n not in far]
-        fixed_hit = any(
-            pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
-            for b in near for link in ws.fixed_links
-        )
-        ws.fixed_hits.put(fixed_key, fixed_hit)
-    heights = ws.masked_height(exempt) if carrying else None
-    heights_max = ws.height_max_rows(exempt) if carrying else None
-    grid = ws.grid
+    fixed_hit = fixed_hits.hit(geometry, q, frozenset(ignore))
+    heights = geometry.masked_height(exempt) if carrying else None
+    heights_max = geometry.height_max_rows(exempt) if carrying else None
+    grid = geometry.grid
     move, closest, aabb, overlap = ph.move_joints, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
     link_state = pb.getLinkState
-    arm_joints = list(ws.joint_indices[3:8])
-    moving = ws.moving_links
-    gripper_link = ws.joint_indices[-1]
+    arm_joints = list(geometry.joint_indices[3:8])
+    moving = geometry.moving_links
+    gripper_link = geometry.joint_indices[-1]
     # Scene bodies that count (the robot and exempt bodies never do).
     checked = frozenset(bid for bid, n in names.items() if n not in ignore)
-    body_boxes = ws.aabb_floats
+    body_boxes = geometry.aabb_floats
     anchor_list = [tuple(float(v) for v in a) for a in anchors]
     three = len(moving) == 3
     m0, m1, m2 = moving if three else (None, None, None)
@@ -441,7 +470,7 @@ def make_arm_validity(
             g = link_state(robot, gripper_link, physicsClientId=client)[4]
             z = g[2] + GRIPPER_HEIGHT_TOLERANCE
             idx = _grid_index(grid, g[0], g[1])
-            if idx is None or (heights_max[idx[0]][idx[1]] > z and surface_above(ws, heights, g[0], g[1], z)):
+            if idx is None or (heights_max[idx[0]][idx[1]] > z and surface_above(geometry, heights, g[0], g[1], z)):
                 return False
         return True
 
@@ -449,7 +478,7 @@ def make_arm_validity(
     return valid
 
 
-def surface_above(ws: PlanningWorkspace, heights: np.ndarray, x: float, y: float, z: float) -> bool:
+def surface_above(geometry: SceneGeometry, heights: np.ndarray, x: float, y: float, z: float) -> bool:
     """Whether something stands higher than ``z`` under the point (x, y) (``heights``: a masked height map).
 
     The grid answers where it is unambiguous: nothing higher than ``z`` among the 3x3
@@ -459,7 +488,7 @@ def surface_above(ws: PlanningWorkspace, heights: np.ndarray, x: float, y: float
     cell, which at an approach pose - where the carry posture holds the gripper right
     at the furniture's face - would put the gripper over a counter it is in front of.
     """
-    grid = ws.grid
+    grid = geometry.grid
     idx = _grid_index(grid, x, y)
     if idx is None:
         return True
@@ -469,11 +498,11 @@ def surface_above(ws: PlanningWorkspace, heights: np.ndarray, x: float, y: float
     high = block > z
     if not high.any():
         return False
-    feet = ws.footprints
+    feet = geometry.footprints
     for bid in set(grid.body[i0 : i + 2, j0 : j + 2][high].tolist()):
         f = feet.get(bid)
         if f is None:  # outside the room
-            x0, x1, y0, y1 = ws.scene.bounds
+            x0, x1, y0, y1 = geometry.scene.bounds
             if not (x0 + SURFACE_EDGE < x < x1 - SURFACE_EDGE and y0 + SURFACE_EDGE < y < y1 - SURFACE_EDGE):
                 return True
         elif f[0] == "box":
@@ -485,30 +514,3 @@ def surface_above(ws: PlanningWorkspace, heights: np.ndarray, x: float, y: float
             return True
     return False
 
-
-def body_footprints(ws: PlanningWorkspace) -> dict[int, tuple]:
-    """Footprint of every scene body in pybullet, by body id.
-
-    ``("box", cx, cy, cos yaw, sin yaw, half x, half y)`` or ``("disc", cx, cy, radius)``.
-    """
-    ph = ws.ctx.physics
-    out: dict[int, tuple] = {}
-    for bid in ph.body_names:
-        pos, orn = pb.getBasePositionAndOrientation(bid, physicsClientId=ph.client)
-        yaw = pb.getEulerFromQuaternion(orn)[2]
-        shape = pb.getCollisionShapeData(bid, -1, physicsClientId=ph.client)[0]
-        if shape[2] == pb.GEOM_BOX:
-            out[bid] = ("box", pos[0], pos[1], math.cos(yaw), math.sin(yaw), shape[3][0] / 2, shape[3][1] / 2)
-        else:  # people: cylinders (height, radius)
-            out[bid] = ("disc", pos[0], pos[1], shape[3][1])
-    return out
-
-
-def body_aabbs(ws: PlanningWorkspace) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Axis-aligned bounding boxes of every scene body in pybullet, by name."""
-    ph = ws.ctx.physics
-    out = {}
-    for bid, name in ph.body_names.items():
-        lo, hi = pb.getAABB(bid, physicsClientId=ph.client)
-        out[name] = (np.asarray(lo), np.asarray(hi))
-    return out

@@ -147,7 +147,7 @@ def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOptio
     the grid test of the protruding gripper link is exact only to a cell.
     """
     carry_exempt = frozenset({held}) if held else frozenset()
-    valid = make_base_validity(ws, carrying=held is not None, exempt=carry_exempt)
+    valid = make_base_validity(ws.geometry, carrying=held is not None, exempt=carry_exempt)
     label = ws.component_at(float(start[0]), float(start[1]))
     if label == 0:  # the start itself is not free: use the component it escapes into
         esc = ws.nearest_in_component_any(start[:2])
@@ -167,7 +167,7 @@ def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOptio
 def _fallback_option(ws: PlanningWorkspace, label: int, near: np.ndarray, face_point: np.ndarray, arms=(),
                      held: str | None = None) -> GoalOption | None:
     """The free pose of component ``label`` nearest ``near``, facing ``face_point`` (valid while carrying ``held``)."""
-    valid = make_base_validity(ws, carrying=held is not None, exempt=frozenset({held}) if held else frozenset())
+    valid = make_base_validity(ws.geometry, carrying=held is not None, exempt=frozenset({held}) if held else frozenset())
     xy = ws.nearest_in_component(label, near, accept=lambda x, y: valid(x, y, heading_to(np.array([x, y]), face_point))) if label else None
     if xy is None:
         return None
@@ -214,7 +214,7 @@ def _arm_options(ws, opt: ReachOption, exempt, prefer, held: str | None, reached
     tol = IK_TOLERANCE if reached_only else float("inf")
     arms = [s.arm for s in opt.arms(exempt, prefer=prefer, tolerance=tol)]
     if held is not None and arms:
-        valid = make_arm_validity(ws, opt.base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
+        valid = make_arm_validity(ws.geometry, ws.fixed_hits, opt.base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
         arms = [a for a in arms if valid(a)]
     return tuple(arms)
 
@@ -237,7 +237,7 @@ def _carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str])
     off = ws.robot.carry_offset.double().numpy()
     c, s = math.cos(float(base[2])), math.sin(float(base[2]))
     x, y = base[0] + c * off[0] - s * off[1], base[1] + s * off[0] + c * off[1]
-    return not surface_above(ws, ws.masked_height(exempt), float(x), float(y), float(off[2]) + GRIPPER_HEIGHT_TOLERANCE)
+    return not surface_above(ws.geometry, ws.geometry.masked_height(exempt), float(x), float(y), float(off[2]) + GRIPPER_HEIGHT_TOLERANCE)
 
 
 def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:

@@ -11,20 +11,17 @@ collision-free given these exemptions?" is a set inclusion.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from coactive_torch.memo import BoundedCache, quantized
 from coactive_torch.planning.angles import wrap_angles
 from coactive_torch.planning.collision import exemptions
+from coactive_torch.planning.geometry import SceneGeometry
 from coactive_torch.planning.ik import IK_TOLERANCE, distinct_solutions, solve_ik_batch
 from coactive_torch.world.action_sites import approach_poses, footprint_owner, interaction_point
 from coactive_torch.world.domain import Action, SymbolicState
-from coactive_torch.world.robot import FOOTPRINT_RADIUS, GRIPPER_OPEN
-
-if TYPE_CHECKING:
-    from coactive_torch.planning.workspace import PlanningWorkspace
+from coactive_torch.world.robot import FOOTPRINT_RADIUS, GRIPPER_OPEN, RobotModel
 
 BASE_MATCH = (0.02, 0.03)
 """(m, rad) within which a base pose counts as a table pose."""
@@ -93,13 +90,15 @@ class ReachTable:
     """Lazily filled, batched IK table of a scene (see module doc).
 
     Args:
-        ws: The scene's planning workspace.
+        geometry: The scene's grid and pybullet tables (approach poses, contacts).
+        robot: Kinematics for the IK.
         retries: IK initial configurations per problem.
         keep: Distinct solutions kept per (pose, point).
     """
 
-    def __init__(self, ws: PlanningWorkspace, *, retries: int = 16, keep: int = 8) -> None:
-        self.ws = ws
+    def __init__(self, geometry: SceneGeometry, robot: RobotModel, *, retries: int = 16, keep: int = 8) -> None:
+        self.geometry = geometry
+        self.robot = robot
         self.retries = retries
         self.keep = keep
         self._options: dict[tuple, list[ReachOption]] = {}
@@ -109,20 +108,20 @@ class ReachTable:
 
     # ------------------------------------------------------------- building
     def _problems(self, action: Action) -> tuple[tuple, list, np.ndarray]:
-        scene = self.ws.scene
+        scene = self.geometry.scene
         ip = interaction_point(scene, action)
-        poses = approach_poses(scene, scene.object(action.target), self.ws.grid, focus=ip)
+        poses = approach_poses(scene, scene.object(action.target), self.geometry.grid, focus=ip)
         return goal_key(scene, action), poses, ip
 
     def _solve(self, bases: np.ndarray, targets: np.ndarray, *, retries: int | None = None,
                iterations: int = 60, keep: int | None = None) -> list[tuple[ReachSolution, ...]]:
-        batch = solve_ik_batch(self.ws.robot, bases, targets, retries=retries or self.retries, seed=0,
+        batch = solve_ik_batch(self.robot, bases, targets, retries=retries or self.retries, seed=0,
                                max_iterations=iterations)
         keep = keep or self.keep
-        ph = self.ws.ctx.physics
+        ph = self.geometry.physics
         out = []
         for b in range(len(bases)):
-            far = self.ws.far_bodies(bases[b])
+            far = self.geometry.far_bodies(bases[b])
             sols = []
             for arm, err in distinct_solutions(batch.arm[b], batch.error[b], keep=keep):
                 q = np.concatenate([bases[b], arm, [GRIPPER_OPEN]])
@@ -157,14 +156,14 @@ class ReachTable:
     # -------------------------------------------------------------- queries
     def options(self, action: Action) -> list[ReachOption]:
         """Approach poses of ``action``'s goal with their IK solutions (table order)."""
-        key = goal_key(self.ws.scene, action)
+        key = goal_key(self.geometry.scene, action)
         if key not in self._options:
             self.precompute([action])
         return self._options[key]
 
     def extended(self, action: Action) -> list[ReachOption]:
         """The table's options solved harder, for goals the table cannot serve (see :meth:`extend`)."""
-        key = goal_key(self.ws.scene, action)
+        key = goal_key(self.geometry.scene, action)
         if key not in self._extended:
             self.extend([action])
         return self._extended[key]
@@ -182,13 +181,13 @@ class ReachTable:
         Each goal is solved in its own IK batch (see :meth:`_precompute`).
         """
         for action in actions:
-            key = goal_key(self.ws.scene, action)
+            key = goal_key(self.geometry.scene, action)
             if key not in self._extended:
                 self._extended[key] = self._extend_one(action)
 
     def _extend_one(self, action: Action) -> list[ReachOption]:
-        grid = self.ws.grid
-        ip = interaction_point(self.ws.scene, action)
+        grid = self.geometry.grid
+        ip = interaction_point(self.geometry.scene, action)
         bases, faces = [], []
         for opt in self.options(action):
             if opt.error <= IK_TOLERANCE:
@@ -215,7 +214,7 @@ class ReachTable:
 
         "May touch": its exemptions from the scene's initial state (``collision.exemptions``).
         """
-        natural = exemptions(self.ws.scene, SymbolicState.initial(self.ws.scene), action)
+        natural = exemptions(self.geometry.scene, SymbolicState.initial(self.geometry.scene), action)
         return any(s.error <= IK_TOLERANCE and s.contacts <= natural for o in self.options(action) for s in o.solutions)
 
     def extended_from_base(self, base: np.ndarray, action: Action) -> ReachOption | None:
@@ -235,11 +234,11 @@ class ReachTable:
             if d[0] <= BASE_MATCH[0] and d[1] <= BASE_MATCH[0] and dyaw <= BASE_MATCH[1]:
                 return opt
         base = quantized(base)  # solved at the key's pose, whoever asks first
-        return self.here.get_or_compute((goal_key(self.ws.scene, action), tuple(base.tolist())),
+        return self.here.get_or_compute((goal_key(self.geometry.scene, action), tuple(base.tolist())),
                                         lambda: self._solve_here(base, action))
 
     def _solve_here(self, base: np.ndarray, action: Action) -> ReachOption:
-        ip = interaction_point(self.ws.scene, action)
+        ip = interaction_point(self.geometry.scene, action)
         # Beyond the arm's span IK cannot succeed: skip the solver call.
         if np.hypot(*(ip[:2] - base[:2])) > 1.0:
             return ReachOption(base, "here", ())

@@ -69,7 +69,7 @@ def refine_segment(
     movable = torch.zeros(q.shape[0], dtype=torch.bool)
     movable[sl.start : sl.stop - 1] = True  # the last base waypoint is where the robot stops
     carrying = bool((q[sl, 8] < GRIPPER_CLOSED_BELOW).any())
-    valid = make_base_validity(ws, carrying=carrying, exempt=frozenset({held}) if held else frozenset())
+    valid = make_base_validity(ws.geometry, carrying=carrying, exempt=frozenset({held}) if held else frozenset())
     st = ws.tensors(torch.float64)
     f = None if focus is None else torch.as_tensor(focus, dtype=torch.float64)
 

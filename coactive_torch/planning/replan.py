@@ -171,7 +171,7 @@ def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: 
     """
     planner = cfg.base_planners[0]
     carry_exempt = frozenset({goal.held}) if goal.held else frozenset()
-    valid = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt)
+    valid = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt)
     s = np.asarray(start, dtype=float)
     prefix: list[np.ndarray] = []
     note = ""
@@ -206,7 +206,7 @@ def _via_pose(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, via_x
               label: int, tangent: float) -> np.ndarray | None:
     """A valid base pose (3,) at (or, if the base does not fit there, nearest to) ``via_xy``."""
     carry_exempt = frozenset({goal.held}) if goal.held else frozenset()
-    valid = make_base_validity(ws, carrying=goal.holding, exempt=carry_exempt)
+    valid = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt)
     d0 = float(np.hypot(*(via_xy - start[:2])))
     d1 = float(np.hypot(*(end[:2] - via_xy)))
     f = d0 / (d0 + d1) if d0 + d1 > 1e-9 else 0.5

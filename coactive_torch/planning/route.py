@@ -18,18 +18,15 @@ RRTConnect solve).
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from coactive_torch.planning.angles import wrap_angle
+from coactive_torch.planning.collision import BaseValidity
+from coactive_torch.world.occupancy import OccupancyGrid
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
-
-if TYPE_CHECKING:
-    from coactive_torch.planning.collision import BaseValidity
-    from coactive_torch.planning.workspace import PlanningWorkspace
 
 CLEARANCE_PREFERENCE = 2.0
 """Extra cost per metre (relative) of stepping through a cell with no clearance beyond the footprint."""
@@ -41,11 +38,11 @@ class RouteGraph:
     """The 4-connected graph of grid cells the footprint fits in (built once per scene).
 
     Args:
-        ws: The scene's planning workspace.
+        grid: The planner's occupancy grid of the scene.
     """
 
-    def __init__(self, ws: PlanningWorkspace) -> None:
-        g = ws.grid
+    def __init__(self, grid: OccupancyGrid) -> None:
+        g = grid
         free = g.sdf > FOOTPRINT_RADIUS
         self.shape = free.shape
         self.index = np.full(free.shape, -1, dtype=np.int64)
@@ -93,18 +90,18 @@ def _heading(a: np.ndarray, b: np.ndarray, default: float) -> float:
     return math.atan2(float(d[1]), float(d[0])) if float(np.hypot(*d)) > 1e-9 else default
 
 
-def grid_route(ws: PlanningWorkspace, valid: BaseValidity, start: np.ndarray, goal: np.ndarray,
+def grid_route(graph: RouteGraph, valid: BaseValidity, start: np.ndarray, goal: np.ndarray,
                step: float) -> np.ndarray | None:
     """A valid SE(2) path (N, 3) from ``start`` to ``goal`` along the grid, or None.
 
     Args:
-        ws: The scene's planning workspace.
+        graph: The scene's route graph (``PlanningWorkspace.route_graph``).
         valid: The base validity of the segment (carrying or not).
         start: (3,) start pose (valid).
         goal: (3,) goal pose (valid).
         step: Motion-check step (m), as OMPL's.
     """
-    cells = ws.route_graph.cells_between(start[:2], goal[:2])
+    cells = graph.cells_between(start[:2], goal[:2])
     if cells is None:
         return None
     pts = np.concatenate([np.asarray(start[:2], dtype=float)[None], cells, np.asarray(goal[:2], dtype=float)[None]])
