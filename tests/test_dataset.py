@@ -82,7 +82,7 @@ def test_end_can_measure_planning_preferences(dataset):
     from coactive_torch.feedback.persona import persona_weights
     from coactive_torch.learning.factory import make_planner
     from coactive_torch.metrics.spatial import end_distance, end_success
-    from coactive_torch.planning.cost import PlanCost
+    from coactive_torch.planning.cost.plan_cost import PlanCost
     from coactive_torch.world.paths import CONF_DIR
     from coactive_torch.world.robot import default_robot
 

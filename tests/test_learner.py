@@ -82,7 +82,7 @@ def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
 
 def test_edit_scope_splits_stop_and_path_features():
     from coactive_torch.attribution.attributor import PlanTarget, edit_scope
-    from coactive_torch.planning.features import FEATURE_NAMES
+    from coactive_torch.planning.cost.features import FEATURE_NAMES
 
     goal = torch.tensor([n.startswith("goal_") for n in FEATURE_NAMES])
     assert torch.equal(edit_scope(stop_moved=True, path_moved=False), goal)
@@ -114,7 +114,7 @@ def test_edit_kind_tells_a_dragged_stop_from_a_dragged_waypoint():
 
 def test_planning_update_keeps_cost_weights_non_negative(run):
     from coactive_torch.learning.update import apply_delta
-    from coactive_torch.planning.features import FEATURE_INDEX
+    from coactive_torch.planning.cost.features import FEATURE_INDEX
 
     planner = run.learner.planner
     theta0 = planner.cost.theta.detach().clone()

@@ -8,7 +8,9 @@ import torch
 
 from coactive_torch.planning import TrajectoryPlanner, workspace_for
 from coactive_torch.planning.bench_sequences import fetch_and_place, single_actions
-from coactive_torch.planning.collision import exemptions, make_arm_validity, make_base_validity
+from coactive_torch.planning.validity.arm import make_arm_validity
+from coactive_torch.planning.validity.base import make_base_validity
+from coactive_torch.planning.validity.exemptions import exemptions
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action, SymbolicState
 from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM

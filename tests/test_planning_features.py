@@ -15,12 +15,12 @@ from coactive_torch.planning import (
     TrajectoryPlanner,
     workspace_for,
 )
-from coactive_torch.planning.cost import DEFAULT_WEIGHTS
-from coactive_torch.planning.features import (
+from coactive_torch.planning.cost.features import (
     FEATURE_INDEX,
     segment_features,
     trajectory_segment_features,
 )
+from coactive_torch.planning.cost.plan_cost import DEFAULT_WEIGHTS
 from coactive_torch.world.domain import parse_action
 from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM
 
@@ -111,7 +111,7 @@ def test_a_segments_features_do_not_depend_on_the_batch_around_it(ctx, plan):
 
 def test_many_trajectories_at_once_equal_one_at_a_time(ctx, plan):
     """Features of several edited trajectories, batched through a shared cache, equal one call each."""
-    from coactive_torch.planning.features import trajectories_segment_features
+    from coactive_torch.planning.cost.features import trajectories_segment_features
 
     trajs = []
     for w in (3, 10, 40, 70):
@@ -240,7 +240,7 @@ def test_features_of_edited_and_single_waypoint_trajectories(ctx, plan):
 
 
 def test_gripper_positions_from_the_arm_memo_equal_the_chain_fk():
-    from coactive_torch.planning.features import gripper_positions, robot_for
+    from coactive_torch.planning.cost.kinematics import gripper_positions, robot_for
 
     torch.manual_seed(3)
     for dtype in (torch.float32, torch.float64):
@@ -258,7 +258,8 @@ def test_gripper_positions_from_the_arm_memo_equal_the_chain_fk():
 def test_batched_waypoint_gradient_equals_one_backward_pass_per_segment(ctx, plan):
     """The users' waypoint gradient (in the base position) batches the segments of a trajectory into
     one backward pass; each row equals the backward pass through its segment alone, bit for bit."""
-    from coactive_torch.planning.features import inner_waypoint_cost_gradient, stop_focus
+    from coactive_torch.planning.cost.features import stop_focus
+    from coactive_torch.planning.cost.gradient import inner_waypoint_cost_gradient
 
     st = workspace_for(ctx).tensors(torch.float64)
     w = torch.linspace(0.1, 1.0, len(FEATURE_NAMES), dtype=torch.float64)

@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from coactive_torch.planning import TrajectoryPlanner, workspace_for
-from coactive_torch.planning.ik import IK_TOLERANCE
+from coactive_torch.planning.goals.ik import IK_TOLERANCE
 from coactive_torch.world.action_sites import interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import parse_action

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import torch
 
-import coactive_torch.planning.candidates as candidates_module
+import coactive_torch.planning.candidates.phases as candidates_module
 from coactive_torch.memo import quantized
 from coactive_torch.planning import (
     FEATURE_NAMES,

@@ -15,7 +15,12 @@ import torch
 
 import coactive_torch.planning.planner as planner_module
 from coactive_torch.planning import PlannerConfig, TrajectoryPlanner, workspace_for
-from coactive_torch.planning.pool_store import STORE_FORMAT, PoolStore, canonical, scene_digest
+from coactive_torch.planning.candidates.pool_store import (
+    STORE_FORMAT,
+    PoolStore,
+    canonical,
+    scene_digest,
+)
 from coactive_torch.world.domain import parse_action
 
 SEQ = ["NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(side_table_1)", "PLACE(mug_1,on,side_table_1)"]
@@ -103,7 +108,7 @@ def test_unreadable_or_foreign_files_are_misses_and_get_replaced(ctx, fresh_ws, 
     (path,) = list((tmp_path / "pools").rglob("*.pt"))
     path.write_bytes(b"not a torch file")
     fresh_ws.clear_caches()
-    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.pool_store"):
+    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.candidates.pool_store"):
         again = _planner(store).plan(_seq()[:1], ctx)
     assert "unreadable" in caplog.text and str(path) in caplog.text
     assert store.misses == 2 and store.hits == 0
@@ -115,7 +120,7 @@ def test_unreadable_or_foreign_files_are_misses_and_get_replaced(ctx, fresh_ws, 
     torch.save(record, path)
     fresh_ws.clear_caches()
     caplog.clear()
-    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.pool_store"):
+    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.candidates.pool_store"):
         _planner(store).plan(_seq()[:1], ctx)
     assert "another key" in caplog.text and store.hits == 0
 
@@ -124,7 +129,7 @@ def test_unwritable_store_warns_once_and_planning_goes_on(ctx, fresh_ws, tmp_pat
     blocker = tmp_path / "file"
     blocker.write_text("a file where the store's directory would be")
     store = PoolStore(blocker)
-    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.pool_store"):
+    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.candidates.pool_store"):
         result = _planner(store).plan(_seq(), ctx)
     assert len(result.segments) == len(SEQ)
     assert caplog.text.count("cannot write") == 1
@@ -142,7 +147,7 @@ def test_canonical_keys_ignore_set_order_and_keep_floats_exact():
 
 def test_file_names_are_equal_across_processes_with_different_string_hashing(ctx, tmp_path):
     code = (
-        "import sys; from coactive_torch.planning.pool_store import PoolStore;"
+        "import sys; from coactive_torch.planning.candidates.pool_store import PoolStore;"
         "from coactive_torch.world.scene_io import load_scenes; from coactive_torch.world.categories import load_vocabulary;"
         "from coactive_torch.world.paths import SCENES_DIR;"
         "s = load_scenes(SCENES_DIR, load_vocabulary())['living_room_01'];"
@@ -163,7 +168,7 @@ def test_a_failing_write_disables_writing_and_planning_goes_on(ctx, fresh_ws, tm
 
     monkeypatch.setattr(torch, "save", disk_full)
     store = PoolStore(tmp_path / "pools")
-    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.pool_store"):
+    with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.candidates.pool_store"):
         result = _planner(store).plan(_seq(), ctx)
     assert len(result.segments) == len(SEQ) and caplog.text.count("cannot write") == 1
     assert not [f for f in (tmp_path / "pools").rglob("*") if f.is_file()]  # no temporary file left behind
@@ -173,7 +178,7 @@ PLAN_IN_A_NEW_PROCESS = """
 import hashlib, sys
 import coactive_torch.planning.planner as P
 from coactive_torch.planning import PlannerConfig, TrajectoryPlanner
-from coactive_torch.planning.pool_store import PoolStore
+from coactive_torch.planning.candidates.pool_store import PoolStore
 from coactive_torch.world.categories import load_vocabulary
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import parse_action

@@ -17,8 +17,8 @@ import torch
 
 from coactive_torch.metrics import end_distance, end_success
 from coactive_torch.planning import PlannerConfig, TrajectoryPlanner, workspace_for
-from coactive_torch.planning.candidates import ROUTE_NOTE
-from coactive_torch.planning.collision import SURFACE_EDGE, surface_above
+from coactive_torch.planning.candidates.phases import ROUTE_NOTE
+from coactive_torch.planning.validity.arm import SURFACE_EDGE, surface_above
 
 PREVIOUSLY_FAILING = ("te_004", "tr_001", "tr_019", "tr_023", "tr_014", "tr_022", "te_017")
 
@@ -119,8 +119,8 @@ def test_a_pick_stop_the_arm_cannot_tuck_from_is_avoided(dataset, planner, monke
 
 def test_carry_fits_is_the_arm_checkers_verdict(dataset):
     """``carry_fits`` (pybullet + gripper height) equals ``make_arm_validity(carrying=True)`` on the carry posture."""
-    from coactive_torch.planning.collision import make_arm_validity
-    from coactive_torch.planning.goals import carry_fits
+    from coactive_torch.planning.goals.resolve import carry_fits
+    from coactive_torch.planning.validity.arm import make_arm_validity
     from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED
 
     ctx = dataset.context("kitchen_05")

@@ -10,10 +10,10 @@ import torch
 
 from coactive_torch.feedback.edits import drag_stop, drag_waypoint
 from coactive_torch.planning import TrajectoryPlanner, segment_features, workspace_for
-from coactive_torch.planning.collision import make_base_validity
-from coactive_torch.planning.features import gripper_positions
-from coactive_torch.planning.ik import IK_TOLERANCE
-from coactive_torch.planning.replan import ReplannedCandidate
+from coactive_torch.planning.candidates.replan import ReplannedCandidate
+from coactive_torch.planning.cost.kinematics import gripper_positions
+from coactive_torch.planning.goals.ik import IK_TOLERANCE
+from coactive_torch.planning.validity.base import make_base_validity
 from coactive_torch.world.action_sites import interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
@@ -219,9 +219,9 @@ def test_malformed_input_raises(ctx, planner):
 def test_a_leg_the_budget_does_not_solve_takes_the_grid_route(ctx, planner, monkeypatch):
     """Where OMPL finds no path for a leg in its budget, the leg comes from the grid route (the
     candidates' fallback, seeded by its own key), and the result is still a valid candidate."""
-    import coactive_torch.planning.replan as replan_module
-    from coactive_torch.planning.candidates import ROUTE_NOTE
-    from coactive_torch.planning.ompl_mobile_base import PathResult
+    import coactive_torch.planning.candidates.replan as replan_module
+    from coactive_torch.planning.candidates.phases import ROUTE_NOTE
+    from coactive_torch.planning.ompl.mobile_base import PathResult
 
     plan = planner.plan(NAV_FAR, ctx)
     chosen = plan.segments[0].best

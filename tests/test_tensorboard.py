@@ -11,7 +11,7 @@ from hydra import compose, initialize_config_dir
 from coactive_torch.learning.checkpoint import load_checkpoint
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.learning.logger import MemoryLogger, TensorBoardLogger, hparam_value
-from coactive_torch.planning.features import FEATURE_NAMES
+from coactive_torch.planning.cost.features import FEATURE_NAMES
 from coactive_torch.train import CONF_DIR, HPARAM_KEYS, run_training
 
 

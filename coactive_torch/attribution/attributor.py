@@ -39,13 +39,13 @@ from coactive_torch.attribution.distance import (
 )
 from coactive_torch.attribution.inverse import Inference, infer_sequence
 from coactive_torch.attribution.network import AttributionNetwork, DeviationFeatures
-from coactive_torch.planning.features import (
+from coactive_torch.planning.candidates.replan import carried_reference, farthest_deviation
+from coactive_torch.planning.cost.features import (
     NUM_FEATURES,
     PATH_FEATURES,
     STOP_FEATURES,
     feature_mask,
 )
-from coactive_torch.planning.replan import carried_reference, farthest_deviation
 from coactive_torch.world.domain import Action
 from coactive_torch.world.stops import read_stops
 from coactive_torch.world.trajectory import Trajectory

@@ -7,7 +7,7 @@ from collections.abc import Mapping
 import torch
 
 from coactive_torch.errors import DataError
-from coactive_torch.planning.cost import weights_to_tensor
+from coactive_torch.planning.cost.plan_cost import weights_to_tensor
 
 
 def persona_weights(*, name: str, theta: Mapping[str, float]) -> torch.Tensor:

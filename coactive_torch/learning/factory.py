@@ -26,10 +26,10 @@ from coactive_torch.feedback.base import SimulatedUser
 from coactive_torch.learning.learner import CoactiveLearner
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.memo import caching_enabled, register
+from coactive_torch.planning.candidates.pool_store import PoolStore
 from coactive_torch.planning.config import PlannerConfig
-from coactive_torch.planning.cost import PlanCost
+from coactive_torch.planning.cost.plan_cost import PlanCost
 from coactive_torch.planning.planner import TrajectoryPlanner
-from coactive_torch.planning.pool_store import PoolStore
 from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.robot import RobotModel
 

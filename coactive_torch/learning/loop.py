@@ -29,7 +29,7 @@ from coactive_torch.learning.logger import Logger
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.learning.update import parameter_norm
 from coactive_torch.metrics.regret import RegretTracker
-from coactive_torch.planning.features import FEATURE_NAMES
+from coactive_torch.planning.cost.features import FEATURE_NAMES
 from coactive_torch.planning.planner import (
     trajectories_features,
     trajectory_cost_gradient,

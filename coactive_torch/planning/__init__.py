@@ -6,8 +6,8 @@ Main entry points: :class:`TrajectoryPlanner` (``plan``, ``utility``, ``features
 """
 
 from coactive_torch.planning.config import PlannerConfig
-from coactive_torch.planning.cost import DEFAULT_WEIGHTS, PlanCost
-from coactive_torch.planning.features import FEATURE_NAMES, segment_features
+from coactive_torch.planning.cost.features import FEATURE_NAMES, segment_features
+from coactive_torch.planning.cost.plan_cost import DEFAULT_WEIGHTS, PlanCost
 from coactive_torch.planning.planner import (
     PlanResult,
     SegmentPlan,

@@ -46,8 +46,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     from coactive_torch.planning.config import PlannerConfig
-    from coactive_torch.planning.cost import PlanCost
-    from coactive_torch.planning.features import FEATURE_NAMES
+    from coactive_torch.planning.cost.features import FEATURE_NAMES
+    from coactive_torch.planning.cost.plan_cost import PlanCost
     from coactive_torch.planning.planner import TrajectoryPlanner
     from coactive_torch.world.categories import load_vocabulary
     from coactive_torch.world.context import SceneContext

@@ -2,7 +2,7 @@
 
 * :func:`wrap_angle` — a Python float, with ``math`` (libm);
 * :func:`wrap_angles` — NumPy arrays and scalars, with NumPy's ufuncs;
-* torch tensors: ``features._wrap``, a batch-invariant form (``a − 2π·round(a / 2π)``) that the
+* torch tensors: ``cost.features._wrap``, a batch-invariant form (``a − 2π·round(a / 2π)``) that the
   trajectory features need to be bit for bit the same alone or in a batch.
 
 The three are kept apart on purpose: libm, NumPy and torch may round ``sin``/``cos``/``atan2``

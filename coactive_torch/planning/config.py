@@ -26,7 +26,7 @@ class PlannerConfig:
             paths. Per goal option the generators go: a plain planner, a detour through
             a sampled via point, a "wide berth" demanding ``clearance`` more room from
             furniture and people, the other plain planner, more detours (see
-            ``candidates.BASE_GENERATORS``).
+            ``generate.BASE_GENERATORS``).
         clearance: Extra clearance (m) of the wide-berth generator.
         detour: Longest detour, as a multiple of the straight-line distance.
         arm_planners: Planners for arm motions.
@@ -36,7 +36,7 @@ class PlannerConfig:
             straight line).
         arm_iterations: Iteration budget of an arm solve (successful ones need < 25).
         resolution: Base motion-check step (m); the footprint radius keeps 5 cm over the drum.
-        arm_resolution: Arm motion-check step (rad); motions keep ``collision.ARM_MARGIN``
+        arm_resolution: Arm motion-check step (rad); motions keep ``validity.arm.ARM_MARGIN``
             between checks and the resampled waypoints are re-checked exactly.
         time_cap: Wall-clock cap (s) of any single solve: a safety net far above every
             iteration budget (solves end on their budget, which keeps them reproducible;

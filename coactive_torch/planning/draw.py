@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from coactive_torch.planning.features import gripper_positions
+from coactive_torch.planning.cost.kinematics import gripper_positions
 from coactive_torch.planning.planner import PlanResult
 from coactive_torch.world.render import draw_path, draw_robot, draw_scene, figure_for, save_figure
 from coactive_torch.world.scene import Scene

@@ -20,25 +20,22 @@ import torch
 from torch import nn
 
 from coactive_torch.memo import quantized
-from coactive_torch.planning.candidates import (
-    CandidateInfo,
-    CandidateSet,
-    arm_motion,
-    generate_candidates,
-)
-from coactive_torch.planning.collision import exemptions
+from coactive_torch.planning.candidates.candidate_set import CandidateInfo, CandidateSet
+from coactive_torch.planning.candidates.generate import generate_candidates
+from coactive_torch.planning.candidates.phases import arm_motion
+from coactive_torch.planning.candidates.pool_store import PoolStore
+from coactive_torch.planning.candidates.refine import refine_segment
 from coactive_torch.planning.config import PlannerConfig
-from coactive_torch.planning.cost import PlanCost
-from coactive_torch.planning.features import (
+from coactive_torch.planning.cost.features import (
     FEATURE_NAMES,
-    inner_waypoint_cost_gradient,
     segment_features,
     trajectories_segment_features,
     trajectory_segment_features,
 )
-from coactive_torch.planning.goals import SegmentGoal, resolve_goal
-from coactive_torch.planning.pool_store import PoolStore
-from coactive_torch.planning.refine import refine_segment
+from coactive_torch.planning.cost.gradient import inner_waypoint_cost_gradient
+from coactive_torch.planning.cost.plan_cost import PlanCost
+from coactive_torch.planning.goals.resolve import SegmentGoal, resolve_goal
+from coactive_torch.planning.validity.exemptions import exemptions
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action, SymbolicState
@@ -310,12 +307,12 @@ class TrajectoryPlanner(nn.Module):
         """Segment ``index`` of ``plan`` re-planned with OMPL through the user's correction (see :mod:`.replan`).
 
         ``corrected_segment`` (T, 9) is the user's version of the segment (a waypoint dragged, its stop
-        moved). Returns a :class:`~.replan.ReplannedCandidate` (``q`` (T_seg, 9), ``features`` (F,),
+        moved). Returns a :class:`~.candidates.replan.ReplannedCandidate` (``q`` (T_seg, 9), ``features`` (F,),
         ``reached``, ``via``, ``end_moved``) in this segment's layout with features computed as the
         pool's, or ``None`` if nothing moved ≥ 0.1 m usably, the segment only moves the arm, or no
         valid path was found.
         """
-        from coactive_torch.planning.replan import replan_through  # noqa: PLC0415 - imported on first use
+        from coactive_torch.planning.candidates.replan import replan_through  # noqa: PLC0415 - imported on first use
 
         return replan_through(self, plan, index, corrected_segment, ctx)
 
@@ -341,7 +338,7 @@ class TrajectoryPlanner(nn.Module):
 def trajectory_features(trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None) -> torch.Tensor:
     """(S, F) per-segment features of ``trajectory`` in ``ctx``'s scene (shared with simulated users).
 
-    ``cache``: see :func:`~.features.trajectory_segment_features` (no-grad callers only).
+    ``cache``: see :func:`~.cost.features.trajectory_segment_features` (no-grad callers only).
     """
     ws = workspace_for(ctx)
     return trajectory_segment_features(trajectory, ws.tensors(trajectory.q.dtype), cache=cache)
@@ -350,7 +347,7 @@ def trajectory_features(trajectory: Trajectory, ctx: SceneContext, *, cache: dic
 def trajectories_features(trajectories: Sequence[Trajectory], ctx: SceneContext, *, cache: dict | None = None
                           ) -> list[torch.Tensor]:
     """:func:`trajectory_features` of many trajectories at once (no gradient; their new segments
-    are computed in a few batches, see :func:`~.features.trajectories_segment_features`)."""
+    are computed in a few batches, see :func:`~.cost.features.trajectories_segment_features`)."""
     if not trajectories:
         return []
     return trajectories_segment_features(trajectories, workspace_for(ctx).tensors, cache=cache)
@@ -359,6 +356,6 @@ def trajectories_features(trajectories: Sequence[Trajectory], ctx: SceneContext,
 def trajectory_cost_gradient(trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *,
                              cache: dict | None = None) -> torch.Tensor:
     """(T, 2) gradient of ``weights·ψ(τ)`` in the base position at the waypoints inside segments
-    (see :func:`~.features.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
+    (see :func:`~.cost.gradient.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
     ws = workspace_for(ctx)
     return inner_waypoint_cost_gradient(trajectory, ws.tensors(torch.float64), weights, cache=cache)

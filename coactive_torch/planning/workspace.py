@@ -3,9 +3,9 @@
 A :class:`PlanningWorkspace` sits beside a :class:`~coactive_torch.world.context.SceneContext`
 (one per context, see :func:`workspace_for`) and holds: free-space components of the
 grid (to tell unreachable goals apart before any OMPL solve), the
-:class:`~.geometry.SceneGeometry` the validity checks read (grid, height maps, body
-footprints and bounding boxes), the batched IK :class:`~.reach.ReachTable`, the grid
-:class:`~.route.RouteGraph`, the torch :class:`~.scene_tensors.SceneTensors`, and the
+:class:`~.validity.geometry.SceneGeometry` the validity checks read (grid, height maps, body
+footprints and bounding boxes), the batched IK :class:`~.goals.reach.ReachTable`, the grid
+:class:`~.candidates.route.RouteGraph`, the torch :class:`~.cost.scene_tensors.SceneTensors`, and the
 caches of arm paths, grid routes, base-and-mast verdicts and candidate sets (which never
 depend on θ_plan). It owns what it builds: none of those modules imports this one.
 """
@@ -20,11 +20,11 @@ import torch
 from scipy import ndimage
 
 from coactive_torch.memo import BoundedCache, register
-from coactive_torch.planning.collision import FixedHits
-from coactive_torch.planning.geometry import SceneGeometry
-from coactive_torch.planning.reach import ReachTable
-from coactive_torch.planning.route import RouteGraph
-from coactive_torch.planning.scene_tensors import SceneTensors
+from coactive_torch.planning.candidates.route import RouteGraph
+from coactive_torch.planning.cost.scene_tensors import SceneTensors
+from coactive_torch.planning.goals.reach import ReachTable
+from coactive_torch.planning.validity.arm import FixedHits
+from coactive_torch.planning.validity.geometry import SceneGeometry
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
 from coactive_torch.world.occupancy import OccupancyGrid
@@ -53,13 +53,13 @@ class PlanningWorkspace:
         self.reach = ReachTable(self.geometry, self.robot)
         # Query caches (pure functions of their keys, so every run sharing the context may use them).
         self.arm_paths = BoundedCache(QUERY_CACHE_SIZE)
-        """Arm motions by their rounded end poses and settings (``candidates.arm_motion``)."""
+        """Arm motions by their rounded end poses and settings (``phases.arm_motion``)."""
         self.routes = BoundedCache(QUERY_CACHE_SIZE)
-        """Fallback base routes by rounded start and target (``candidates._routed``)."""
+        """Fallback base routes by rounded start and target (``phases._routed``)."""
         self.carry_fit = BoundedCache(QUERY_CACHE_SIZE)
-        """Carry-posture verdicts by rounded base and exemptions (``goals.carry_fits``)."""
+        """Carry-posture verdicts by rounded base and exemptions (``resolve.carry_fits``)."""
         self.fixed_hits = FixedHits(QUERY_CACHE_SIZE)
-        """Base-and-mast verdicts shared by the arm checkers (``collision.FixedHits``; pass it to ``make_arm_validity``)."""
+        """Base-and-mast verdicts shared by the arm checkers (``validity.arm.FixedHits``; pass it to ``make_arm_validity``)."""
         self.candidates = BoundedCache(CANDIDATE_CACHE_SIZE)
         """Candidate sets by ``TrajectoryPlanner.candidates``' key."""
         self._tensors: dict[torch.dtype, SceneTensors] = {}

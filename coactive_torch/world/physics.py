@@ -53,7 +53,7 @@ class PhysicsWorld:
 
     The robot's pose in pybullet is shared by every query on this world. Every move goes
     through :meth:`move_joints`, which bumps :attr:`pose_version`: a checker that keeps the
-    robot where it last put it (see ``planning.collision.make_arm_validity``) compares the
+    robot where it last put it (see ``planning.validity.arm.make_arm_validity``) compares the
     version it saw after its own move with the current one, so it notices any move made
     by anyone else since (a collision query, a ray cast, another checker).
     """

@@ -12,4 +12,4 @@ arm_planners: [RRTConnect, BITstar]
 seed: ${seed}             # every OMPL solve's seed derives from it
 initial_weights: null     # null = the engineering default (length, clearance, smoothness)
 pool_store: null          # a directory shared by runs/workers: candidate pools generated once, read by all
-                          # (keyed by code, scene and seed; see coactive_torch/planning/pool_store.py)
+                          # (keyed by code, scene and seed; see coactive_torch/planning/candidates/pool_store.py)

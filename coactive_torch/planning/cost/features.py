@@ -50,16 +50,15 @@ from collections.abc import Callable, Sequence
 
 import torch
 
-from coactive_torch.memo import OwnedMemo, pure_lru, tensor_key
-from coactive_torch.planning.scene_tensors import SceneTensors
+from coactive_torch.memo import tensor_key
+from coactive_torch.planning.cost.kinematics import gripper_positions
+from coactive_torch.planning.cost.scene_tensors import SceneTensors
 from coactive_torch.world.robot import (
     ARM,
     CARRY_ARM,
     FOOTPRINT_RADIUS,
     GRIPPER,
     STOW_ARM,
-    RobotModel,
-    default_robot,
 )
 from coactive_torch.world.stops import GRIPPER_CLOSED_BELOW, TUCKED_TOLERANCE
 
@@ -106,66 +105,6 @@ FRAGILE_MARGIN = 0.05
 MOVED = 0.05
 """Base path length (m) above which a segment's stop counts as its own."""
 _EPS = 1e-9
-
-
-@pure_lru(4, key="a dtype: one shared robot model per dtype")
-def robot_for(dtype: torch.dtype) -> RobotModel:
-    """A shared :class:`RobotModel` computing in ``dtype`` (the default robot for float32)."""
-    return default_robot() if dtype == torch.float32 else RobotModel(dtype=dtype)
-
-
-def gripper_positions(q: torch.Tensor, *, arm_gradient: bool | None = None) -> torch.Tensor:
-    """World gripper positions (..., 3) of configurations ``q: (..., 9)`` (pytorch-kinematics FK).
-
-    Without a gradient through the arm (ranking candidates, or ``arm_gradient=False``:
-    a gradient in the base pose only), the arm chain's FK runs once per *distinct* arm
-    configuration (along a base motion the arm holds still, so a candidate has a dozen
-    distinct arm poses among its T waypoints) and the base transform is applied in torch;
-    with it (default when ``q`` requires grad), the whole chain runs on every configuration.
-    """
-    robot = robot_for(q.dtype)
-    if arm_gradient is None:
-        arm_gradient = q.requires_grad and torch.is_grad_enabled()
-    if arm_gradient:
-        return robot.fk(q).gripper
-    lead = q.shape[:-1]
-    flat = q.reshape(-1, q.shape[-1])
-    arm = flat[:, ARM]
-    _, inverse, = torch.unique(arm.detach(), dim=0, return_inverse=True)[:2]
-    first = torch.zeros(int(inverse.max()) + 1, dtype=torch.long).scatter_(
-        0, inverse.flip(0), torch.arange(len(inverse) - 1, -1, -1))
-    local = _arm_positions(robot, arm[first])[inverse]  # (N, 3) in the base frame
-    c, s = torch.cos(flat[:, 2]), torch.sin(flat[:, 2])
-    x = flat[:, 0] + c * local[:, 0] - s * local[:, 1]
-    y = flat[:, 1] + s * local[:, 0] + c * local[:, 1]
-    return torch.stack([x, y, local[:, 2]], dim=-1).reshape(*lead, 3)
-
-
-_ARM_POSITIONS = OwnedMemo(100_000, name=f"{__name__}._ARM_POSITIONS", key="one arm configuration (content) and the robot")
-"""Base-frame gripper positions by arm configuration: a dragged stop or base waypoint keeps
-the arm's poses, and the stowed and carry poses recur in every segment."""
-
-
-def _arm_positions(robot: RobotModel, arm: torch.Tensor) -> torch.Tensor:
-    """``(N, 3)`` base-frame gripper positions of arm angles ``arm: (N, 5)`` (no gradient).
-
-    Rows come from the memo or from one FK batch of the rows not seen before; a row's FK
-    does not depend on the batch it is computed in (pytorch-kinematics batches row by row).
-    """
-    rows: list[torch.Tensor | None] = []
-    missing: list[int] = []
-    keys = [(id(robot), r.tobytes()) for r in arm.detach().numpy()]
-    for i, key in enumerate(keys):
-        found, row = _ARM_POSITIONS.get(key, robot)
-        rows.append(row)
-        if not found:
-            missing.append(i)
-    if missing:
-        fresh = robot.arm_fk(arm[missing])
-        for j, i in enumerate(missing):
-            rows[i] = fresh[j]
-            _ARM_POSITIONS.put(keys[i], robot, fresh[j])
-    return torch.stack(rows) if rows else robot.arm_fk(arm)
 
 
 def _norm(v: torch.Tensor) -> torch.Tensor:
@@ -482,7 +421,7 @@ def _pieces(trajectory) -> list[tuple[torch.Tensor, torch.Tensor | None]]:
 
 
 def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | None = None) -> torch.Tensor:
-    """Per-segment features (S, F) of a :class:`~.trajectory.Trajectory` (differentiable in ``q``).
+    """Per-segment features (S, F) of a :class:`~coactive_torch.world.trajectory.Trajectory` (differentiable in ``q``).
 
     ``cache`` (a dict the caller keeps for one scene) memoises rows by segment content and
     focus, for callers that score many trajectories differing in one segment (a simulated
@@ -505,56 +444,4 @@ def trajectories_segment_features(trajectories: Sequence, tensors: Callable[[tor
     for ps in pieces:
         out.append(torch.stack(rows[at : at + len(ps)], dim=0))
         at += len(ps)
-    return out
-
-
-def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
-                                 cache: dict | None = None) -> torch.Tensor:
-    """``g: (T, 2)``, ∂(Σ_s weights·ψ_s)/∂(x, y) of the base at the waypoints strictly inside
-    segments (float64): which way a person dragging a waypoint in the top-down view would move it.
-
-    A waypoint inside segment ``s`` enters only ψ_s (the stops' focus points are read
-    without gradient), so each segment's rows come from a backward pass through that
-    segment alone and equal those of one pass through the whole trajectory. Only the base
-    position is differentiated: the arm's forward kinematics is read without a gradient
-    (:func:`gripper_positions`), several times cheaper. Rows of the start and of the
-    stops, which two segments share, are 0. ``cache`` (a dict the caller keeps for one
-    scene and one ``weights``) memoises each segment's rows by its content and focus: a user
-    weighing a trajectory scores mostly segments it has seen.
-
-    Args:
-        trajectory: A :class:`~.trajectory.Trajectory`.
-        st: Scene tensors.
-        weights: (F,) weights of the features.
-        cache: Optional memo, see above.
-    """
-    q = trajectory.q.detach().double()
-    w = weights.detach().double()
-    out = torch.zeros(q.shape[0], 2, dtype=q.dtype)
-    # Segments not in the cache, by (length, focus given): one backward pass per group (the
-    # rows of a batch are independent, so each gets the gradient of its own segment alone).
-    groups: dict[tuple, list[tuple[int, int, torch.Tensor, torch.Tensor | None, tuple]]] = {}
-    for i, f in enumerate(stop_focus(q, trajectory.keyframes)):
-        a, b = trajectory.segment_bounds(i)
-        if b - a < 2:
-            continue
-        seg = q[a : b + 1]
-        key = (tensor_key(seg), tensor_key(f))
-        g = None if cache is None else cache.get(key)
-        if g is not None:
-            out[a + 1 : b] = g[1:-1]
-        else:
-            groups.setdefault((b - a, f is None), []).append((a, b, seg, f, key))
-    for (_, no_focus), members in groups.items():
-        segs = torch.stack([m[2] for m in members])
-        xy = segs[..., 0:2].clone().requires_grad_(True)
-        focus = None if no_focus else torch.stack([m[3].double() for m in members])
-        with torch.enable_grad():
-            x = torch.cat([xy, segs[..., 2:]], dim=-1)
-            psi = segment_features(x, st, focus=focus, arm_gradient=False)
-            (grads,) = torch.autograd.grad((psi.double() * w).sum(), xy)
-        for (a, b, _, _, key), g in zip(members, grads, strict=True):
-            if cache is not None:
-                cache[key] = g
-            out[a + 1 : b] = g[1:-1]
     return out

@@ -16,9 +16,9 @@ import numpy as np
 
 from coactive_torch.memo import BoundedCache, quantized
 from coactive_torch.planning.angles import wrap_angles
-from coactive_torch.planning.collision import exemptions
-from coactive_torch.planning.geometry import SceneGeometry
-from coactive_torch.planning.ik import IK_TOLERANCE, distinct_solutions, solve_ik_batch
+from coactive_torch.planning.goals.ik import IK_TOLERANCE, distinct_solutions, solve_ik_batch
+from coactive_torch.planning.validity.exemptions import exemptions
+from coactive_torch.planning.validity.geometry import SceneGeometry
 from coactive_torch.world.action_sites import approach_poses, footprint_owner, interaction_point
 from coactive_torch.world.domain import Action, SymbolicState
 from coactive_torch.world.robot import FOOTPRINT_RADIUS, GRIPPER_OPEN, RobotModel
@@ -212,7 +212,7 @@ class ReachTable:
     def served(self, action: Action) -> bool:
         """Whether some table solution reaches ``action``'s goal touching only what the action itself may touch.
 
-        "May touch": its exemptions from the scene's initial state (``collision.exemptions``).
+        "May touch": its exemptions from the scene's initial state (``validity.exemptions.exemptions``).
         """
         natural = exemptions(self.geometry.scene, SymbolicState.initial(self.geometry.scene), action)
         return any(s.error <= IK_TOLERANCE and s.contacts <= natural for o in self.options(action) for s in o.solutions)

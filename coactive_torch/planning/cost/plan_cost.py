@@ -13,7 +13,7 @@ from collections.abc import Mapping
 import torch
 from torch import nn
 
-from coactive_torch.planning.features import FEATURE_INDEX, FEATURE_NAMES, NUM_FEATURES
+from coactive_torch.planning.cost.features import FEATURE_INDEX, FEATURE_NAMES, NUM_FEATURES
 
 DEFAULT_WEIGHTS: Mapping[str, float] = {
     "length": 1.0,

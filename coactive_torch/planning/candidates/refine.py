@@ -7,7 +7,7 @@ IJRR 2015 re-rank sampled trajectories, this adds local improvement). Only the
 interior waypoints of the base phase move, only in (x, y); the start, the stop and the
 arm keep their values. A step is taken only if every moved waypoint and every motion
 between consecutive waypoints stays valid on the planner's grid (see
-:class:`~.collision.BaseValidity`); otherwise the step is halved (backtracking).
+:class:`~coactive_torch.planning.validity.base.BaseValidity`); otherwise the step is halved (backtracking).
 """
 
 from __future__ import annotations
@@ -16,10 +16,10 @@ from dataclasses import dataclass
 
 import torch
 
-from coactive_torch.planning.collision import make_base_validity
 from coactive_torch.planning.config import PlannerConfig
-from coactive_torch.planning.cost import PlanCost
-from coactive_torch.planning.features import segment_features
+from coactive_torch.planning.cost.features import segment_features
+from coactive_torch.planning.cost.plan_cost import PlanCost
+from coactive_torch.planning.validity.base import make_base_validity
 from coactive_torch.planning.workspace import PlanningWorkspace
 from coactive_torch.world.stops import GRIPPER_CLOSED_BELOW
 

@@ -29,7 +29,7 @@ what the user showed:
   strays from the corrected one by ``MIN_DISPLACEMENT`` or more, the corrected point
   farthest from it becomes one more via point (at most :data:`MAX_VIAS`), kept only if
   the path gets closer to the corrected one. The path is resampled and its headings set
-  exactly as a candidate's base phase (``candidates._base_motion``).
+  exactly as a candidate's base phase (``phases._base_motion``).
 * **assembly**: the candidate layout (tuck, drive, reach, act) with the chosen candidate's
   tuck phase; its reach and act phases if the end did not move, else a reach planned at
   the new stop as candidates plan theirs. Every waypoint is checked in pybullet with the
@@ -48,26 +48,26 @@ import numpy as np
 import torch
 
 from coactive_torch.planning.angles import heading_to, wrap_angle
-from coactive_torch.planning.candidates import (
-    _assemble,
+from coactive_torch.planning.candidates.generate import _assemble
+from coactive_torch.planning.candidates.phases import (
     _final_arm,
     _routed,
     arm_motion,
     base_waypoints,
 )
-from coactive_torch.planning.collision import make_base_validity
 from coactive_torch.planning.config import PlannerConfig
-from coactive_torch.planning.features import segment_features
-from coactive_torch.planning.goals import (
+from coactive_torch.planning.cost.features import segment_features
+from coactive_torch.planning.goals.reach import BASE_MATCH
+from coactive_torch.planning.goals.resolve import (
     GoalOption,
     SegmentGoal,
     _arm_options,
     _reachable,
     carry_fits,
 )
-from coactive_torch.planning.ompl_common import stable_seed
-from coactive_torch.planning.ompl_mobile_base import plan_base_path
-from coactive_torch.planning.reach import BASE_MATCH
+from coactive_torch.planning.ompl.common import stable_seed
+from coactive_torch.planning.ompl.mobile_base import plan_base_path
+from coactive_torch.planning.validity.base import make_base_validity
 from coactive_torch.planning.workspace import PlanningWorkspace, workspace_for
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import SymbolicState
@@ -166,8 +166,8 @@ def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: 
     """Base waypoints (n_base + 1, 3) start → vias → end, as a candidate's base phase; or None and why.
 
     ``vias`` are full poses (3,), in order. Each leg is one budgeted solve of the feasibility
-    planner, else the grid route (``candidates._routed``). Resampling, headings and the
-    re-check of the resampled waypoints follow ``candidates._base_motion``.
+    planner, else the grid route (``phases._routed``). Resampling, headings and the
+    re-check of the resampled waypoints follow ``phases._base_motion``.
     """
     planner = cfg.base_planners[0]
     carry_exempt = frozenset({goal.held}) if goal.held else frozenset()
@@ -286,8 +286,8 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
     """The segment ``index`` of ``plan`` re-planned through the user's correction (see module doc).
 
     Args:
-        planner: The :class:`~.planner.TrajectoryPlanner` that made ``plan`` (its config is used).
-        plan: The learner's :class:`~.planner.PlanResult`.
+        planner: The :class:`~coactive_torch.planning.planner.TrajectoryPlanner` that made ``plan`` (its config is used).
+        plan: The learner's :class:`~coactive_torch.planning.planner.PlanResult`.
         index: The segment.
         corrected_segment: (T, 9) the user's version of that segment (same start; waypoints
             dragged in base x, y; possibly its stop moved in x, y).

@@ -27,15 +27,15 @@ import numpy as np
 
 from coactive_torch.memo import quantized
 from coactive_torch.planning.angles import heading_to
-from coactive_torch.planning.collision import (
+from coactive_torch.planning.goals.ik import IK_TOLERANCE
+from coactive_torch.planning.goals.reach import ReachOption
+from coactive_torch.planning.validity.arm import (
     GRIPPER_HEIGHT_TOLERANCE,
-    exemptions,
     make_arm_validity,
-    make_base_validity,
     surface_above,
 )
-from coactive_torch.planning.ik import IK_TOLERANCE
-from coactive_torch.planning.reach import ReachOption
+from coactive_torch.planning.validity.base import make_base_validity
+from coactive_torch.planning.validity.exemptions import exemptions
 from coactive_torch.planning.workspace import PlanningWorkspace
 from coactive_torch.world.action_sites import approach_poses, interaction_point
 from coactive_torch.world.domain import MANIPULATION, Action, SymbolicState
@@ -73,7 +73,7 @@ class SegmentGoal:
         options: Goal options, in a θ-independent order.
         focus: (3,) point the final pose serves (NAVIGATE followed by a reach from there), or None.
         target_point: (3,) interaction point (manipulation) or the object's centre (NAVIGATE).
-        exempt: Bodies the robot may touch during this action (see ``collision.exemptions``).
+        exempt: Bodies the robot may touch during this action (see ``validity.exemptions.exemptions``).
         holding: Whether the gripper holds something during the segment's motion.
         held: Id of the held object (or None).
         grip_travel: Gripper opening while moving.

@@ -2,7 +2,7 @@
 
 The base stands still while the arm moves (the robot either drives with its arm tucked
 or reaches from where it stands), so an arm motion is a path in the joint box of the
-URDF's limits. Validity is a caller-supplied ``valid(arm)`` (see :mod:`.collision`:
+URDF's limits. Validity is a caller-supplied ``valid(arm)`` (see :mod:`coactive_torch.planning.validity`:
 ``PhysicsWorld.in_collision`` with the documented exemptions).
 """
 
@@ -14,8 +14,8 @@ import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 
-from coactive_torch.planning.ompl_common import reseed, solve_within_budget
-from coactive_torch.planning.ompl_mobile_base import PathResult
+from coactive_torch.planning.ompl.common import reseed, solve_within_budget
+from coactive_torch.planning.ompl.mobile_base import PathResult
 
 ArmValidity = Callable[[Sequence[float]], bool]
 
@@ -42,7 +42,7 @@ def plan_arm_path(
         limits: (5, 2) joint limits (lower, upper).
         start: (5,) start joint angles; must be valid.
         goal: (5,) goal joint angles; must be valid.
-        planner: A name from :data:`.ompl_common.PLANNERS`.
+        planner: A name from :data:`.common.PLANNERS`.
         seed: OMPL seed.
         iterations: Iteration budget.
         time_cap: Wall-clock safety cap (s).

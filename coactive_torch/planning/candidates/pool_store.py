@@ -3,7 +3,7 @@
 A candidate pool (:class:`~.candidates.CandidateSet`) is a function of its cache key
 (generation settings including the planner seed, action, start rounded to 10 µm / 10 µrad,
 symbolic state, exemptions), the scene and the planning code: every OMPL seed is derived
-from that key (``ompl_common.stable_seed``), never from a process's history. So a pool one
+from that key (``ompl.common.stable_seed``), never from a process's history. So a pool one
 process generated can be read by another instead of being generated again. A sweep's
 parallel workers each plan every seed's default-θ pools (≈ 17 s of CPU per seed and worker
 in the study); with a shared store each is generated once.
@@ -38,13 +38,13 @@ import numpy as np
 import torch
 
 from coactive_torch.atomic_io import atomic_write
-from coactive_torch.planning.candidates import CandidateInfo, CandidateSet
-from coactive_torch.planning.goals import GoalOption, SegmentGoal
+from coactive_torch.planning.candidates.candidate_set import CandidateInfo, CandidateSet
+from coactive_torch.planning.goals.resolve import GoalOption, SegmentGoal
 from coactive_torch.world.domain import Action
 
 STORE_FORMAT = 1
 """Bumped when the file layout changes."""
-_PACKAGE = Path(__file__).resolve().parents[1]
+_PACKAGE = Path(__file__).resolve().parents[2]
 _LIBRARIES = ("torch", "numpy", "ompl", "pybullet", "pytorch-kinematics")
 """Distributions whose versions enter the code digest."""
 

@@ -2,7 +2,7 @@
 
 The base is holonomic (prismatic x, y and a yaw joint), so its configuration space is
 SE(2) with straight-line (geodesic) motions. Validity comes from a caller-supplied
-``valid(x, y, yaw)`` (see :mod:`.collision`: the grid precomputed from pybullet, plus
+``valid(x, y, yaw)`` (see :mod:`coactive_torch.planning.validity`: the grid precomputed from pybullet, plus
 the protruding arm while carrying), checked by OMPL's discrete motion validator every
 ``resolution`` metres.
 """
@@ -18,7 +18,7 @@ from ompl import base as ob
 from ompl import geometric as og
 
 from coactive_torch.planning.angles import wrap_angle
-from coactive_torch.planning.ompl_common import reseed, solve_within_budget
+from coactive_torch.planning.ompl.common import reseed, solve_within_budget
 
 Validity2D = Callable[[float, float, float], bool]
 
@@ -104,8 +104,8 @@ def plan_base_path(
         bounds: (xmin, xmax, ymin, ymax) of the sampled region.
         start: (3,) start pose; must be valid.
         goal: (3,) goal pose; must be valid.
-        planner: A name from :data:`.ompl_common.PLANNERS`.
-        seed: OMPL seed (see :func:`.ompl_common.stable_seed`).
+        planner: A name from :data:`.common.PLANNERS`.
+        seed: OMPL seed (see :func:`.common.stable_seed`).
         iterations: Iteration budget.
         time_cap: Wall-clock safety cap (s).
         resolution: Motion-check step (m).

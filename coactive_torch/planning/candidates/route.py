@@ -24,7 +24,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from coactive_torch.planning.angles import wrap_angle
-from coactive_torch.planning.collision import BaseValidity
+from coactive_torch.planning.validity.base import BaseValidity
 from coactive_torch.world.occupancy import OccupancyGrid
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
 

@@ -1,0 +1,2 @@
+"""Candidate segments: generation (:mod:`.generate`, :mod:`.phases`), their set (:mod:`.candidate_set`),
+grid routes, resampling, gradient refinement, re-planning through an edit, and the on-disk pool store."""

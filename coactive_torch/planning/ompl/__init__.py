@@ -1,0 +1,1 @@
+"""OMPL solves: shared seeding and budgets (:mod:`.common`), the SE(2) base (:mod:`.mobile_base`), the 5-D arm (:mod:`.arm`)."""

@@ -1,0 +1,2 @@
+"""State validity for the planners: exemptions, the base against the grid, the arm against
+pybullet, and the scene geometry they read (:mod:`.geometry`)."""
