@@ -1,0 +1,138 @@
+"""The package's import structure: no import cycle, and the world layer imports nothing above it.
+
+The graph is read from the source with ``ast`` (nothing is imported): an edge ``a -> b``
+for every ``import coactive_torch.b`` / ``from coactive_torch.b import x`` in module ``a``
+(``from coactive_torch.p import m`` with ``m`` a submodule of package ``p`` counts as
+``a -> p.m``). Imports under ``if TYPE_CHECKING:`` count too. Run as a script to print the
+module-level cycles and, separately, the cycles that imports inside functions add.
+"""
+
+from __future__ import annotations
+
+import ast
+import sys
+from pathlib import Path
+
+PACKAGE = "coactive_torch"
+ROOT = Path(__file__).resolve().parents[1] / PACKAGE
+UPPER_LAYERS = ("planning", "language", "feedback", "attribution", "learning", "metrics", "experiments")
+"""What ``coactive_torch.world`` must not import."""
+
+
+def module_names() -> dict[str, Path]:
+    """Every module of the package by dotted name (a package by its own name, for its ``__init__.py``)."""
+    out = {}
+    for f in sorted(ROOT.rglob("*.py")):
+        parts = f.relative_to(ROOT.parent).with_suffix("").parts
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+        out[".".join(parts)] = f
+    return out
+
+
+def _resolve(target: str, names: dict[str, Path]) -> str | None:
+    """The known module ``target`` names, or its nearest known parent package."""
+    while target and target not in names:
+        target = target.rpartition(".")[0]
+    return target or None
+
+
+def import_graph(*, function_level: bool) -> dict[str, set[str]]:
+    """Edges ``module -> imported modules`` of the package.
+
+    Args:
+        function_level: Count only imports inside functions (else only the others).
+    """
+    names = module_names()
+    graph: dict[str, set[str]] = {m: set() for m in names}
+    for mod, path in names.items():
+        tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
+        is_package = path.name == "__init__.py"
+        inside: set[int] = set()
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+                inside.update(id(n) for n in ast.walk(node) if n is not node)
+        for node in ast.walk(tree):
+            if not isinstance(node, (ast.Import, ast.ImportFrom)) or ((id(node) in inside) != function_level):
+                continue
+            targets: list[str] = []
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            else:
+                base = node.module or ""
+                if node.level:
+                    pkg = mod if is_package else mod.rpartition(".")[0]
+                    for _ in range(node.level - 1):
+                        pkg = pkg.rpartition(".")[0]
+                    base = f"{pkg}.{base}" if base else pkg
+                for a in node.names:
+                    sub = f"{base}.{a.name}"
+                    targets.append(sub if sub in names else base)
+            for t in targets:
+                if t == PACKAGE or t.startswith(PACKAGE + "."):
+                    r = _resolve(t, names)
+                    if r is not None and r != mod:
+                        graph[mod].add(r)
+    return graph
+
+
+def find_cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components with more than one module (Tarjan), each sorted."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    out: list[list[str]] = []
+    counter = [0]
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), 10 * len(graph) + 100))
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return sorted(out)
+
+
+def test_no_import_cycle():
+    cycles = find_cycles(import_graph(function_level=False))
+    assert not cycles, f"module-level import cycles: {cycles}"
+
+
+def test_world_imports_nothing_above_it():
+    graph = import_graph(function_level=False)
+    inner = import_graph(function_level=True)
+    bad = sorted(
+        (m, t) for g in (graph, inner) for m, ts in g.items() if m == f"{PACKAGE}.world" or m.startswith(f"{PACKAGE}.world.")
+        for t in ts if any(t == f"{PACKAGE}.{u}" or t.startswith(f"{PACKAGE}.{u}.") for u in UPPER_LAYERS)
+    )
+    assert not bad, f"world imports upper layers: {bad}"
+
+
+if __name__ == "__main__":
+    top = import_graph(function_level=False)
+    print("module-level cycles:", find_cycles(top) or "none")
+    inner = import_graph(function_level=True)
+    both = {m: top[m] | inner[m] for m in top}
+    extra = [c for c in find_cycles(both) if c not in find_cycles(top)]
+    print("cycles that function-level imports add:", extra or "none")
