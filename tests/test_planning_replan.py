@@ -10,10 +10,10 @@ import torch
 
 from coactive_torch.feedback.edits import drag_stop, drag_waypoint
 from coactive_torch.planning import TrajectoryPlanner, segment_features, workspace_for
-from coactive_torch.planning.collision import make_base_validity
-from coactive_torch.planning.features import gripper_positions
-from coactive_torch.planning.ik import IK_TOLERANCE
-from coactive_torch.planning.replan import ReplannedCandidate
+from coactive_torch.planning.candidates.replan import ReplannedCandidate
+from coactive_torch.planning.cost.kinematics import gripper_positions
+from coactive_torch.planning.goals.ik import IK_TOLERANCE
+from coactive_torch.planning.validity.base import make_base_validity
 from coactive_torch.world.action_sites import interaction_point
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
@@ -83,7 +83,7 @@ def _sideways_drag(ctx, chosen: torch.Tensor, index: int, amount: float, carryin
     d = (chosen[index + 1, :2] - chosen[index - 1, :2]).double()
     d = d / d.norm()
     normal = torch.stack([-d[1], d[0]])
-    valid = make_base_validity(workspace_for(ctx), carrying=carrying)
+    valid = make_base_validity(workspace_for(ctx).geometry, carrying=carrying)
     g = workspace_for(ctx).grid
     for sign in (1.0, -1.0):
         tgt = chosen[index, :2].double() + sign * amount * normal
@@ -118,7 +118,7 @@ def test_moved_stop_along_the_face_ends_there(ctx, planner):
     sp = plan.segments[0]
     shelf = ctx.scene.object("bookshelf_1")
     along = torch.as_tensor(shelf.side, dtype=torch.float64)  # the front face runs along the shelf's side axis
-    valid = make_base_validity(workspace_for(ctx), carrying=False)
+    valid = make_base_validity(workspace_for(ctx).geometry, carrying=False)
     end = sp.best[-1, :2].double()
     delta = next((s * 0.3 * along for s in (1.0, -1.0) if valid(*map(float, end + s * 0.3 * along), 0.0)), None)
     assert delta is not None
@@ -219,9 +219,9 @@ def test_malformed_input_raises(ctx, planner):
 def test_a_leg_the_budget_does_not_solve_takes_the_grid_route(ctx, planner, monkeypatch):
     """Where OMPL finds no path for a leg in its budget, the leg comes from the grid route (the
     candidates' fallback, seeded by its own key), and the result is still a valid candidate."""
-    import coactive_torch.planning.replan as replan_module
-    from coactive_torch.planning.candidates import ROUTE_NOTE
-    from coactive_torch.planning.ompl_mobile_base import PathResult
+    import coactive_torch.planning.candidates.replan as replan_module
+    from coactive_torch.planning.candidates.phases import ROUTE_NOTE
+    from coactive_torch.planning.ompl.mobile_base import PathResult
 
     plan = planner.plan(NAV_FAR, ctx)
     chosen = plan.segments[0].best
