@@ -16,7 +16,9 @@ from pathlib import Path
 from typing import IO, Any
 
 
-def atomic_write(path: Path | str, write: Callable[[IO[bytes]], None], *, durable: bool = True) -> None:
+def atomic_write(
+    path: Path | str, write: Callable[[IO[bytes]], None], *, durable: bool = True
+) -> None:
     """Call ``write(f)`` on a temporary binary file next to ``path``, then rename it to ``path``.
 
     Args:
@@ -57,7 +59,9 @@ def atomic_write_bytes(path: Path | str, data: bytes, *, durable: bool = True) -
 
 def atomic_write_json(path: Path | str, obj: Any) -> None:
     """Write ``obj`` as pretty JSON (sorted keys, trailing newline), atomically and durably."""
-    atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n").encode())
+    atomic_write_bytes(
+        path, (json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n").encode()
+    )
 
 
 __all__ = ["atomic_write", "atomic_write_bytes", "atomic_write_json"]

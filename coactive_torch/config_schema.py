@@ -176,7 +176,9 @@ def check_config(cfg: DictConfig, schema: type, *, source: str) -> None:
     try:
         OmegaConf.merge(OmegaConf.structured(schema), plain)
     except OmegaConfBaseException as exc:
-        raise DataError(source, str(getattr(exc, "full_key", "") or "<config>"), str(exc).splitlines()[0]) from None
+        raise DataError(
+            source, str(getattr(exc, "full_key", "") or "<config>"), str(exc).splitlines()[0]
+        ) from None
 
 
 def register_schemas() -> None:

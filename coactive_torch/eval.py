@@ -41,12 +41,16 @@ def evaluate_checkpoint(path: str | Path, split: str = "test", limit: int | None
     try:
         fp = dataset.fingerprint()
         if ck.meta.get("dataset_fingerprint") != fp:
-            raise CheckpointError(f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)")
+            raise CheckpointError(
+                f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
+            )
         run = build(cfg, dataset)
         try:
             run.learner.load_state_dict(ck.state["learner"])
         except (KeyError, RuntimeError) as exc:
-            raise CheckpointError(f"{ck.path}: state does not fit the configured modules ({exc})") from None
+            raise CheckpointError(
+                f"{ck.path}: state does not fit the configured modules ({exc})"
+            ) from None
         items = dataset.split(split)
         if limit is None and split == "test":
             limit = cfg["train"].get("test_limit")
@@ -59,7 +63,14 @@ def evaluate_checkpoint(path: str | Path, split: str = "test", limit: int | None
     finally:
         dataset.close()
     out = {k: metrics[k] for k in METRIC_KEYS}
-    out.update({"checkpoint": str(ck.path), "split": split, "n": int(metrics["n"]), "step": ck.meta.get("step")})
+    out.update(
+        {
+            "checkpoint": str(ck.path),
+            "split": split,
+            "n": int(metrics["n"]),
+            "step": ck.meta.get("step"),
+        }
+    )
     return out
 
 

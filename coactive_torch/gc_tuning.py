@@ -16,8 +16,12 @@ _entries = 0
 
 
 @contextmanager
-def tuned_collector(*, young_threshold: int = YOUNG_THRESHOLD, stay_frozen: bool = False,
-                    full_every: int = FULL_COLLECT_EVERY) -> Iterator[None]:
+def tuned_collector(
+    *,
+    young_threshold: int = YOUNG_THRESHOLD,
+    stay_frozen: bool = False,
+    full_every: int = FULL_COLLECT_EVERY,
+) -> Iterator[None]:
     """Run the block with fewer, cheaper cyclic collections; restore the thresholds afterwards.
 
     A run allocates millions of short-lived objects (chart items, meanings, small tensors)

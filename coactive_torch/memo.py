@@ -39,7 +39,12 @@ and a float64 rendering of one pose (≤ 5e-7 apart) usually share a key (a coor
 rounding boundary does not: a miss, never a wrong value), and what is computed from the
 rounded pose differs from the exact one's by far less than any tolerance of the planner."""
 
-_enabled = os.environ.get("COACTIVE_TORCH_CACHES", "on").strip().lower() not in ("off", "0", "false", "no")
+_enabled = os.environ.get("COACTIVE_TORCH_CACHES", "on").strip().lower() not in (
+    "off",
+    "0",
+    "false",
+    "no",
+)
 
 
 def caching_enabled() -> bool:
@@ -94,7 +99,9 @@ def quantized(x, decimals: int | None = None) -> np.ndarray:
     the first requester's exact pose, its value would depend on which of two nearby poses
     came first (a float32 and a float64 rendering of one stop), i.e. on the process's history.
     """
-    return np.round(np.asarray(x, dtype=float), KEY_DECIMALS if decimals is None else decimals) + 0.0
+    return (
+        np.round(np.asarray(x, dtype=float), KEY_DECIMALS if decimals is None else decimals) + 0.0
+    )
 
 
 def tensor_key(t: torch.Tensor | None) -> tuple | None:
@@ -209,14 +216,18 @@ class BoundedCache:
         return len(self._entries)
 
 
-def pure_lru(maxsize: int, *, key: str = "the arguments") -> Callable[[Callable[..., T]], Callable[..., T]]:
+def pure_lru(
+    maxsize: int, *, key: str = "the arguments"
+) -> Callable[[Callable[..., T]], Callable[..., T]]:
     """``functools.lru_cache(maxsize)`` for a function that reads nothing but its (immutable)
     arguments, registered in :data:`CACHES`. Such a memo cannot change a result, so it stays
     on when caching is off (it sits in the parser's inner loop: no extra call layer)."""
 
     def decorate(fn: Callable[..., T]) -> Callable[..., T]:
         cached = functools.lru_cache(maxsize=maxsize)(fn)
-        register(f"{fn.__module__}.{fn.__qualname__}", owner="process", key=key, clear=cached.cache_clear)
+        register(
+            f"{fn.__module__}.{fn.__qualname__}", owner="process", key=key, clear=cached.cache_clear
+        )
         return cached
 
     return decorate

@@ -78,11 +78,16 @@ def run_hparams(resolved: dict) -> dict[str, object]:
 
 def run_metrics(final: dict, *, corrections: int, regret: float) -> dict[str, float]:
     """The scalars the HParams tab compares runs by: final test metrics, corrections, regret."""
-    return {**{f"final/{k}": float(final[k]) for k in METRIC_KEYS},
-            "final/corrections": float(corrections), "final/regret": float(regret)}
+    return {
+        **{f"final/{k}": float(final[k]) for k in METRIC_KEYS},
+        "final/corrections": float(corrections),
+        "final/regret": float(regret),
+    }
 
 
-def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_data: bool = False) -> dict:
+def run_training(
+    cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_data: bool = False
+) -> dict:
     """Train as configured; returns the result record (also written to ``run_dir/result.json``).
 
     Args:
@@ -106,48 +111,73 @@ def run_training(cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_da
         dataset = load_data(resolved, shared=share_data)
     run = build(resolved, dataset)
     t = resolved["train"]
-    loop_cfg = LoopConfig(passes=int(t["passes"]), eval_every=int(t["eval_every"]),
-                          checkpoint_every=int(t["checkpoint_every"]), image_every=int(t["image_every"]),
-                          train_limit=t["train_limit"], test_limit=t["test_limit"], progress=bool(t["progress"]),
-                          stop_after=t["stop_after"])
+    loop_cfg = LoopConfig(
+        passes=int(t["passes"]),
+        eval_every=int(t["eval_every"]),
+        checkpoint_every=int(t["checkpoint_every"]),
+        image_every=int(t["image_every"]),
+        train_limit=t["train_limit"],
+        test_limit=t["test_limit"],
+        progress=bool(t["progress"]),
+        stop_after=t["stop_after"],
+    )
     ckpt_dir = Path(resolved["checkpoint_dir"])
     resume_from = None
     if resolved.get("resume"):
         if not (ckpt_dir / "latest.json").exists():
-            raise CheckpointError(f"resume=true but {ckpt_dir} holds no checkpoint (no latest.json)")
+            raise CheckpointError(
+                f"resume=true but {ckpt_dir} holds no checkpoint (no latest.json)"
+            )
         resume_from = resolve_checkpoint(ckpt_dir)
     meta = {"config": resolved, "name": resolved["name"]}
     # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed step.
     logger = instantiate(resolved["logger"], log_dir=run_dir / "tb")
     try:
-        trainer = Trainer(learner=run.learner, user=run.user, dataset=dataset, theta_star=run.theta_star,
-                          oracle=run.oracle, config=loop_cfg, seed=int(resolved["seed"]), logger=logger,
-                          checkpoint_dir=ckpt_dir, meta=meta)
+        trainer = Trainer(
+            learner=run.learner,
+            user=run.user,
+            dataset=dataset,
+            theta_star=run.theta_star,
+            oracle=run.oracle,
+            config=loop_cfg,
+            seed=int(resolved["seed"]),
+            logger=logger,
+            checkpoint_dir=ckpt_dir,
+            meta=meta,
+        )
         if resume_from is not None:
             trainer.resume(resume_from)
         final = trainer.run()
         # Only a finished schedule's metrics are final (a stopped run is compared after its resume).
         if trainer.state.step >= len(trainer.order):
-            logger.hparams(run_hparams(resolved),
-                           run_metrics(final, corrections=trainer.state.corrections,
-                                       regret=trainer.state.regret.average),
-                           step=trainer.state.step)
+            logger.hparams(
+                run_hparams(resolved),
+                run_metrics(
+                    final,
+                    corrections=trainer.state.corrections,
+                    regret=trainer.state.regret.average,
+                ),
+                step=trainer.state.step,
+            )
     finally:
         logger.close()
         if owns_dataset:
             dataset.close()
     result = {k: final[k] for k in METRIC_KEYS}
-    result.update({
-        "checkpoint": str(trainer.last_checkpoint),
-        "run_dir": str(run_dir),
-        "name": resolved["name"],
-        "seed": int(resolved["seed"]),
-        "steps": trainer.state.step,
-        "corrections": trainer.state.corrections,
-        "regret": trainer.state.regret.average,
-        "history": trainer.state.history,
-        "wall_s": time.perf_counter() - t0,  # how long the run took (not a result: never compared)
-    })
+    result.update(
+        {
+            "checkpoint": str(trainer.last_checkpoint),
+            "run_dir": str(run_dir),
+            "name": resolved["name"],
+            "seed": int(resolved["seed"]),
+            "steps": trainer.state.step,
+            "corrections": trainer.state.corrections,
+            "regret": trainer.state.regret.average,
+            "history": trainer.state.history,
+            "wall_s": time.perf_counter()
+            - t0,  # how long the run took (not a result: never compared)
+        }
+    )
     atomic_write_json(run_dir / "result.json", result)
     return result
 

@@ -78,7 +78,9 @@ class FieldReader:
             raise self.fail(field, f"expected a mapping, got {type(value).__name__}")
         return value
 
-    def require(self, m: Mapping[str, Any], key: str, field: str, *, allow_none: bool = False) -> Any:
+    def require(
+        self, m: Mapping[str, Any], key: str, field: str, *, allow_none: bool = False
+    ) -> Any:
         """``m[key]``; missing (or ``None`` unless ``allow_none``, or ``m`` not a mapping) is an error."""
         if not isinstance(m, Mapping) or key not in m or (m[key] is None and not allow_none):
             raise self.fail(f"{field}.{key}" if field else key, "missing required field")

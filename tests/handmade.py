@@ -27,8 +27,12 @@ def _lerp(a: torch.Tensor, b: torch.Tensor, n: int) -> torch.Tensor:
     return a[None] + t * (b - a)[None]
 
 
-def handmade_trajectory(ctx: SceneContext, robot: RobotModel, actions: list[Action],
-                        stand: dict[str, tuple[float, float]] | None = None) -> Trajectory:
+def handmade_trajectory(
+    ctx: SceneContext,
+    robot: RobotModel,
+    actions: list[Action],
+    stand: dict[str, tuple[float, float]] | None = None,
+) -> Trajectory:
     """A trajectory performing ``actions`` (tests only; straight lines, no collision checking).
 
     Args:
@@ -48,7 +52,9 @@ def handmade_trajectory(ctx: SceneContext, robot: RobotModel, actions: list[Acti
                 xy = np.array(approach_poses(scene, obj, ctx.grid)[0].xy)
             yaw = math.atan2(obj.xy[1] - xy[1], obj.xy[0] - xy[0])
             base = torch.tensor([xy[0], xy[1], yaw], dtype=dtype)
-            end = (robot.carry(base, GRIPPER_CLOSED) if holding else robot.stow(base, GRIPPER_OPEN)).to(dtype)
+            end = (
+                robot.carry(base, GRIPPER_CLOSED) if holding else robot.stow(base, GRIPPER_OPEN)
+            ).to(dtype)
             segments.append(_lerp(q, end, STEPS))
             q = end
             continue

@@ -30,14 +30,22 @@ def main(spec_path: str) -> None:
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         for run in spec["runs"]:
             out = Path(run["out"])
-            cfg = compose("config", overrides=[*run["overrides"], f"checkpoint_dir={out / 'checkpoints'}",
-                                               "train.progress=false"])
+            cfg = compose(
+                "config",
+                overrides=[
+                    *run["overrides"],
+                    f"checkpoint_dir={out / 'checkpoints'}",
+                    "train.progress=false",
+                ],
+            )
             with tuned_collector(stay_frozen=True):
                 result = run_training(cfg, out / "run", share_data=True)
             pt = Path(result["checkpoint"])
             record = {k: result[k] for k in (*METRIC_KEYS, "regret", "corrections", "steps")}
             record["pt_sha256"] = hashlib.sha256(pt.read_bytes()).hexdigest()
-            learner = torch.load(pt, weights_only=True)["learner"]  # θ and the update state, no history
+            learner = torch.load(pt, weights_only=True)[
+                "learner"
+            ]  # θ and the update state, no history
             buf = io.BytesIO()
             torch.save(canonical_state(learner), buf)
             record["learner_sha256"] = hashlib.sha256(buf.getvalue()).hexdigest()

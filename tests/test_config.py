@@ -34,9 +34,19 @@ def _compose(overrides: list[str], name: str = "config", **kw):
         return compose(name, overrides=overrides, **kw)
 
 
-@pytest.mark.parametrize("override", ["seed=abc", "train.passes=many", "learning.lr_lang=fast",
-                                      "feedback.noise.fraction=lots", "train.progress=maybe",
-                                      "planner.candidates=[1,2]", "train.pasess=2", "learning.rate=1"])
+@pytest.mark.parametrize(
+    "override",
+    [
+        "seed=abc",
+        "train.passes=many",
+        "learning.lr_lang=fast",
+        "feedback.noise.fraction=lots",
+        "train.progress=maybe",
+        "planner.candidates=[1,2]",
+        "train.pasess=2",
+        "learning.rate=1",
+    ],
+)
 def test_a_wrong_type_or_unknown_key_fails_at_compose_time(override):
     with pytest.raises(ConfigCompositionException):
         _compose([override])
@@ -54,15 +64,28 @@ def test_an_added_key_the_schema_does_not_know_is_refused_by_name():
 
 
 def test_the_training_command_rejects_a_typo_with_a_clear_error(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "+train.pasess=2"],
-                         cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    out = subprocess.run(
+        [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "+train.pasess=2"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert out.returncode == 2
     assert "train.pasess" in out.stderr and "Traceback" not in out.stderr
 
 
 def test_every_group_names_the_target_that_builds_its_part():
     cfg = OmegaConf.to_container(_compose([]), resolve=True)
-    for group in ("grounding", "planner", "feedback", "persona", "attribution", "learning", "logger"):
+    for group in (
+        "grounding",
+        "planner",
+        "feedback",
+        "persona",
+        "attribution",
+        "learning",
+        "logger",
+    ):
         assert isinstance(cfg[group].get("_target_"), str), group
     assert cfg["feedback"]["user"]["_target_"].endswith("CoactiveUser")
 
@@ -72,11 +95,16 @@ def test_shared_blocks_are_written_once():
     same noise block; batch learning is online learning with another mode and batch size."""
     base = OmegaConf.to_container(_compose([]), resolve=True)
     for mode in ("heuristic", "learned"):
-        other = OmegaConf.to_container(_compose([f"attribution={mode}"]), resolve=True)["attribution"]
+        other = OmegaConf.to_container(_compose([f"attribution={mode}"]), resolve=True)[
+            "attribution"
+        ]
         assert other == {**base["attribution"], "mode": mode}
         assert (CONF_DIR / "attribution" / f"{mode}.yaml").read_text().count("\n") < 8
     for user in ("boolean", "expert", "none", "random", "coactive"):
-        assert OmegaConf.to_container(_compose([f"feedback={user}"]))["feedback"]["noise"] == base["feedback"]["noise"]
+        assert (
+            OmegaConf.to_container(_compose([f"feedback={user}"]))["feedback"]["noise"]
+            == base["feedback"]["noise"]
+        )
         assert "adversarial" not in (CONF_DIR / "feedback" / f"{user}.yaml").read_text()
     batch = OmegaConf.to_container(_compose(["learning=batch"]), resolve=True)["learning"]
     assert batch == {**base["learning"], "mode": "batch", "batch_size": 10}
@@ -86,8 +114,9 @@ def test_the_planner_group_can_swap_the_class(tmp_path):
     """``planner._target_`` is what builds the planner (not a name the factory ignores)."""
     from coactive_torch.learning.factory import build
 
-    cfg = OmegaConf.to_container(_compose(["+exp=smoke", f"planner._target_={__name__}.other_planner"]),
-                                 resolve=True)
+    cfg = OmegaConf.to_container(
+        _compose(["+exp=smoke", f"planner._target_={__name__}.other_planner"]), resolve=True
+    )
     run = build(cfg)
     assert type(run.learner.planner) is OtherPlanner
     assert run.oracle.planner is run.learner.planner
@@ -95,13 +124,23 @@ def test_the_planner_group_can_swap_the_class(tmp_path):
 
 def test_the_study_composes_with_the_slurm_launcher(tmp_path):
     """The keys slurm.yaml's comment tells the user to set exist, and the study's sweep composes with it."""
-    cmd = sweep_command(variants=["coactive", "boolean"], seeds=[0, 1], out=tmp_path, jobs=1, launcher="slurm")
-    overrides = [a for a in cmd[cmd.index("--multirun") + 1:]
-                 if not a.startswith(("+exp=", "seed="))]  # sweeps are expanded by the launcher, not compose
-    overrides += ["+exp=boolean", "seed=0", "hydra.launcher.partition=cpu", "hydra.launcher.account=mylab"]
+    cmd = sweep_command(
+        variants=["coactive", "boolean"], seeds=[0, 1], out=tmp_path, jobs=1, launcher="slurm"
+    )
+    overrides = [
+        a for a in cmd[cmd.index("--multirun") + 1 :] if not a.startswith(("+exp=", "seed="))
+    ]  # sweeps are expanded by the launcher, not compose
+    overrides += [
+        "+exp=boolean",
+        "seed=0",
+        "hydra.launcher.partition=cpu",
+        "hydra.launcher.account=mylab",
+    ]
     cfg = _compose(overrides, return_hydra_config=True)
     launcher = cfg.hydra.launcher
     assert launcher._target_.endswith("SlurmLauncher")
     assert launcher.partition == "cpu" and launcher.account == "mylab" and launcher.qos is None
     assert launcher.cpus_per_task == 1 and list(launcher.setup) == ["export OMP_NUM_THREADS=1"]
-    assert cfg.name == "boolean" and cfg.planner.pool_store == str(tmp_path.resolve() / "pool_store")
+    assert cfg.name == "boolean" and cfg.planner.pool_store == str(
+        tmp_path.resolve() / "pool_store"
+    )

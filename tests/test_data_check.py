@@ -41,8 +41,19 @@ def data_dir(tmp_path: Path) -> Path:
 def run_check(data_dir: Path, *instruction_files: Path) -> subprocess.CompletedProcess:
     files = [str(f) for f in instruction_files] or [str(data_dir / "instructions" / "train.yaml")]
     return subprocess.run(
-        [sys.executable, "-m", "coactive_torch.data", "check", "--scenes", str(data_dir), "--instructions", *files],
-        capture_output=True, text=True, timeout=300,
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.data",
+            "check",
+            "--scenes",
+            str(data_dir),
+            "--instructions",
+            *files,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
 
 
@@ -82,7 +93,11 @@ def test_unknown_category(data_dir):
 
 
 def test_object_outside_room(data_dir):
-    edit_scene(data_dir, "pose: [5.6, 4.6, 0], extents: [0.4, 0.4, 0.9]", "pose: [6.5, 4.6, 0], extents: [0.4, 0.4, 0.9]")
+    edit_scene(
+        data_dir,
+        "pose: [5.6, 4.6, 0], extents: [0.4, 0.4, 0.9]",
+        "pose: [6.5, 4.6, 0], extents: [0.4, 0.4, 0.9]",
+    )
     err = errors_of(data_dir)[0]
     assert "objects[13].pose" in err and "outside the room bounds" in err
 
@@ -94,28 +109,42 @@ def test_unparsable_file(data_dir):
 
 
 def test_instruction_naming_an_absent_object(data_dir):
-    (data_dir / "instructions" / "train.yaml").write_text(GOOD_INSTRUCTIONS.replace("PICK(mug_1)", "PICK(piano_1)"))
+    (data_dir / "instructions" / "train.yaml").write_text(
+        GOOD_INSTRUCTIONS.replace("PICK(mug_1)", "PICK(piano_1)")
+    )
     res = run_check(data_dir)
     assert res.returncode != 0
-    assert "instructions/train.yaml: instructions[0].gold[1].action: scene 'living_room_01' has no object 'piano_1'" in res.stdout
+    assert (
+        "instructions/train.yaml: instructions[0].gold[1].action: scene 'living_room_01' has no object 'piano_1'"
+        in res.stdout
+    )
 
 
 def test_gold_sequence_violating_a_precondition(data_dir):
     bad = GOOD_INSTRUCTIONS.replace('      - {action: "NAVIGATE(mug_1)", goal: [2.9, 1.48]}\n', "")
     (data_dir / "instructions" / "train.yaml").write_text(bad)
     err = errors_of(data_dir)[0]
-    assert "instructions[0].gold[0].action: PICK(mug_1) violates a precondition: robot is not next to mug_1" in err
+    assert (
+        "instructions[0].gold[0].action: PICK(mug_1) violates a precondition: robot is not next to mug_1"
+        in err
+    )
     assert "insert NAVIGATE(mug_1)" in err
 
 
 def test_unknown_scene_and_bad_goal(data_dir):
-    (data_dir / "instructions" / "train.yaml").write_text(GOOD_INSTRUCTIONS.replace("scene: living_room_01", "scene: attic_9"))
+    (data_dir / "instructions" / "train.yaml").write_text(
+        GOOD_INSTRUCTIONS.replace("scene: living_room_01", "scene: attic_9")
+    )
     err = errors_of(data_dir)[0]
     assert "instructions[0].scene: unknown scene 'attic_9'" in err
-    (data_dir / "instructions" / "train.yaml").write_text(GOOD_INSTRUCTIONS.replace("goal: [3.0, 2.2, 0.505]", "goal: [3.0, 2.2]"))
+    (data_dir / "instructions" / "train.yaml").write_text(
+        GOOD_INSTRUCTIONS.replace("goal: [3.0, 2.2, 0.505]", "goal: [3.0, 2.2]")
+    )
     err = errors_of(data_dir)[0]
     assert "gold[1].goal: PICK needs a (x, y, z) gripper goal" in err
-    (data_dir / "instructions" / "train.yaml").write_text(GOOD_INSTRUCTIONS.replace("goal: [3.0, 2.2, 0.505]", "goal: [5.0, 0.5, 0.5]"))
+    (data_dir / "instructions" / "train.yaml").write_text(
+        GOOD_INSTRUCTIONS.replace("goal: [3.0, 2.2, 0.505]", "goal: [5.0, 0.5, 0.5]")
+    )
     err = errors_of(data_dir)[0]
     assert "gripper goal is" in err and "from mug_1" in err
 
@@ -133,13 +162,20 @@ def test_state_and_support_errors(data_dir, vocab):
     with pytest.raises(DataError, match="room_type: unknown room type 'garage'"):
         load_scene(p, vocab)
     shutil.copy(SCENES_DIR / "living_room_01.yaml", p)
-    edit_scene(data_dir, "{id: plant_1, category: plant,", "{id: plant_1, category: plant, colour: green,")
+    edit_scene(
+        data_dir, "{id: plant_1, category: plant,", "{id: plant_1, category: plant, colour: green,"
+    )
     with pytest.raises(DataError, match=r"objects\[13\]\.colour: unknown field"):
         load_scene(p, vocab)
 
 
 def test_repository_dataset_checks_clean():
-    res = subprocess.run([sys.executable, "-m", "coactive_torch.data", "check"], capture_output=True, text=True, timeout=300)
+    res = subprocess.run(
+        [sys.executable, "-m", "coactive_torch.data", "check"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     summary = json.loads(res.stdout.strip().splitlines()[-1])
     assert res.returncode == 0, res.stdout[-2000:]
     assert summary["errors"] == 0

@@ -41,8 +41,16 @@ def test_test_split_has_unseen_scenes_and_phrasings(dataset):
 
 def test_coverage_of_phenomena(dataset):
     tags = Counter(t for i in dataset.train + dataset.test for t in i.tags)
-    for tag, least in {"navigation": 15, "multi_step": 45, "synonym": 20, "attribute": 10,
-                       "spatial_relation": 8, "missing_step": 10, "sequencing": 8, "chatty": 8}.items():
+    for tag, least in {
+        "navigation": 15,
+        "multi_step": 45,
+        "synonym": 20,
+        "attribute": 10,
+        "spatial_relation": 8,
+        "missing_step": 10,
+        "sequencing": 8,
+        "chatty": 8,
+    }.items():
         assert tags[tag] >= least, (tag, tags[tag])
     for split in (dataset.train, dataset.test):
         kinds = Counter(a.name for i in split for a in i.gold_sequence)
@@ -50,8 +58,11 @@ def test_coverage_of_phenomena(dataset):
         assert any(len(i.gold) == 1 for i in split), "simple navigation in every split"
         assert any(len(i.gold) >= 6 for i in split), "long household tasks in every split"
     # Missing steps are really missing from the text: OPEN appears in the gold without "open" in the words.
-    implicit = [i for i in dataset.train + dataset.test
-                if any(a.name == "OPEN" for a in i.gold_sequence) and "open" not in words(i.task.text)]
+    implicit = [
+        i
+        for i in dataset.train + dataset.test
+        if any(a.name == "OPEN" for a in i.gold_sequence) and "open" not in words(i.task.text)
+    ]
     assert len(implicit) >= 10
 
 
@@ -98,7 +109,13 @@ def test_end_can_measure_planning_preferences(dataset):
             if len(ins.gold) != 1:
                 continue
             ctx = dataset.context(ins.task.scene_id)
-            d_default = end_distance(default.plan(ins.gold_sequence, ctx).trajectory, ins.final_goal, robot)
-            d_star = end_distance(star.plan(ins.gold_sequence, ctx).trajectory, ins.final_goal, robot)
-            n += int(not end_success(d_default, ins.final_goal) and end_success(d_star, ins.final_goal))
+            d_default = end_distance(
+                default.plan(ins.gold_sequence, ctx).trajectory, ins.final_goal, robot
+            )
+            d_star = end_distance(
+                star.plan(ins.gold_sequence, ctx).trajectory, ins.final_goal, robot
+            )
+            n += int(
+                not end_success(d_default, ins.final_goal) and end_success(d_star, ins.final_goal)
+            )
         assert n >= least, (n, least)

@@ -23,8 +23,14 @@ import coactive_torch
 from coactive_torch.memo import CACHES, OwnedMemo
 
 RUNNER = Path(__file__).with_name("run_sequence.py")
-SMALL = ["train.train_limit=6", "train.test_limit=4", "train.passes=2", "train.eval_every=6",
-         "train.checkpoint_every=6", "train.image_every=0"]
+SMALL = [
+    "train.train_limit=6",
+    "train.test_limit=4",
+    "train.passes=2",
+    "train.eval_every=6",
+    "train.checkpoint_every=6",
+    "train.image_every=0",
+]
 """A co-active run small enough for the default suite: 12 interactions, 3 evaluations."""
 TARGET = ["+exp=coactive", "seed=0", *SMALL]
 
@@ -32,8 +38,13 @@ TARGET = ["+exp=coactive", "seed=0", *SMALL]
 def _run(tmp: Path, name: str, runs: list[dict], *, env: dict[str, str]) -> subprocess.Popen:
     spec = tmp / f"{name}.json"
     spec.write_text(json.dumps({"runs": runs}))
-    return subprocess.Popen([sys.executable, str(RUNNER), str(spec)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, env={**os.environ, **env})
+    return subprocess.Popen(
+        [sys.executable, str(RUNNER), str(spec)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, **env},
+    )
 
 
 def _records(proc: subprocess.Popen) -> list[dict]:
@@ -55,29 +66,62 @@ def runs(tmp_path_factory) -> dict[str, dict]:
     """
     tmp = tmp_path_factory.mktemp("determinism")
     store = tmp / "pools"
-    alone = _run(tmp, "alone", [{"overrides": TARGET, "out": str(tmp / "alone")}],
-                 env={"PYTHONHASHSEED": "1", "COACTIVE_TORCH_CACHES": "off"})
+    alone = _run(
+        tmp,
+        "alone",
+        [{"overrides": TARGET, "out": str(tmp / "alone")}],
+        env={"PYTHONHASHSEED": "1", "COACTIVE_TORCH_CACHES": "off"},
+    )
     with_store = [f"planner.pool_store={store}"]
-    others = _run(tmp, "others", [
-        {"overrides": ["+exp=boolean", "seed=1", *SMALL, *with_store], "out": str(tmp / "boolean")},
-        {"overrides": ["+exp=ablation_noplan", "seed=0", *SMALL, *with_store], "out": str(tmp / "noplan")},
-        {"overrides": [*TARGET, *with_store], "out": str(tmp / "after_others")},
-        {"overrides": [*TARGET, "train.stop_after=5"], "out": str(tmp / "resumed")},
-        {"overrides": [*TARGET, "resume=true"], "out": str(tmp / "resumed")},
-        {"overrides": [*TARGET, "train.eval_every=0"], "out": str(tmp / "final_eval_only")},
-    ], env={"PYTHONHASHSEED": "2"})
+    others = _run(
+        tmp,
+        "others",
+        [
+            {
+                "overrides": ["+exp=boolean", "seed=1", *SMALL, *with_store],
+                "out": str(tmp / "boolean"),
+            },
+            {
+                "overrides": ["+exp=ablation_noplan", "seed=0", *SMALL, *with_store],
+                "out": str(tmp / "noplan"),
+            },
+            {"overrides": [*TARGET, *with_store], "out": str(tmp / "after_others")},
+            {"overrides": [*TARGET, "train.stop_after=5"], "out": str(tmp / "resumed")},
+            {"overrides": [*TARGET, "resume=true"], "out": str(tmp / "resumed")},
+            {"overrides": [*TARGET, "train.eval_every=0"], "out": str(tmp / "final_eval_only")},
+        ],
+        env={"PYTHONHASHSEED": "2"},
+    )
     a = _records(alone)
     o = _records(others)
-    from_store = _records(_run(tmp, "store", [{"overrides": [*TARGET, *with_store], "out": str(tmp / "store")}],
-                               env={"PYTHONHASHSEED": "3"}))
+    from_store = _records(
+        _run(
+            tmp,
+            "store",
+            [{"overrides": [*TARGET, *with_store], "out": str(tmp / "store")}],
+            env={"PYTHONHASHSEED": "3"},
+        )
+    )
     assert len(a) == 1 and len(o) == 6 and len(from_store) == 1
     assert o[3]["steps"] == 5  # the interrupted run did stop early
-    return {"alone": a[0], "after_others": o[2], "resumed": o[4], "from_store": from_store[0], "other": o[0],
-            "final_eval_only": o[5]}
+    return {
+        "alone": a[0],
+        "after_others": o[2],
+        "resumed": o[4],
+        "from_store": from_store[0],
+        "other": o[0],
+        "final_eval_only": o[5],
+    }
 
 
-TINY = ["train.train_limit=3", "train.test_limit=2", "train.passes=2", "train.eval_every=3",
-        "train.checkpoint_every=0", "train.image_every=0"]
+TINY = [
+    "train.train_limit=3",
+    "train.test_limit=2",
+    "train.passes=2",
+    "train.eval_every=3",
+    "train.checkpoint_every=0",
+    "train.image_every=0",
+]
 """The fast check's size: 6 interactions, 3 evaluations."""
 
 
@@ -88,17 +132,34 @@ def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path)
     evaluation, regret, corrections, θ and checkpoint bytes."""
     target = ["+exp=coactive", "seed=0", *TINY]
     store = [f"planner.pool_store={tmp_path / 'pools'}"]
-    alone = _run(tmp_path, "alone", [{"overrides": target, "out": str(tmp_path / "alone")}],
-                 env={"PYTHONHASHSEED": "1", "COACTIVE_TORCH_CACHES": "off"})
-    warm = _run(tmp_path, "warm", [
-        {"overrides": ["+exp=boolean", "seed=1", *TINY, *store], "out": str(tmp_path / "boolean")},
-        {"overrides": ["+exp=ablation_noplan", "seed=0", *TINY, *store], "out": str(tmp_path / "noplan")},
-        {"overrides": [*target, *store], "out": str(tmp_path / "warm")},
-    ], env={"PYTHONHASHSEED": "2"})
+    alone = _run(
+        tmp_path,
+        "alone",
+        [{"overrides": target, "out": str(tmp_path / "alone")}],
+        env={"PYTHONHASHSEED": "1", "COACTIVE_TORCH_CACHES": "off"},
+    )
+    warm = _run(
+        tmp_path,
+        "warm",
+        [
+            {
+                "overrides": ["+exp=boolean", "seed=1", *TINY, *store],
+                "out": str(tmp_path / "boolean"),
+            },
+            {
+                "overrides": ["+exp=ablation_noplan", "seed=0", *TINY, *store],
+                "out": str(tmp_path / "noplan"),
+            },
+            {"overrides": [*target, *store], "out": str(tmp_path / "warm")},
+        ],
+        env={"PYTHONHASHSEED": "2"},
+    )
     (a,), w = _records(alone), _records(warm)
     assert len(w) == 3 and a["corrections"] > 0
     assert w[2] == a
-    assert w[0]["pt_sha256"] != a["pt_sha256"]  # the comparison can fail: another variant and seed differ
+    assert (
+        w[0]["pt_sha256"] != a["pt_sha256"]
+    )  # the comparison can fail: another variant and seed differ
 
 
 @pytest.mark.slow  # six runs in three processes; the fast check in this file covers fresh vs warm
@@ -113,8 +174,13 @@ def test_evaluating_less_often_changes_nothing_but_the_curve(runs):
     """Evaluations only read the modules: with test metrics at the start and the end only, the run
     learns the same θ and ends with the same metrics (its checkpoint holds a shorter history)."""
     few, every = runs["final_eval_only"], runs["alone"]
-    assert few["learner_sha256"] == every["learner_sha256"] and few["history"][-1] == every["history"][-1]
-    assert {k: few[k] for k in ("regret", "corrections", "steps")} == {k: every[k] for k in ("regret", "corrections", "steps")}
+    assert (
+        few["learner_sha256"] == every["learner_sha256"]
+        and few["history"][-1] == every["history"][-1]
+    )
+    assert {k: few[k] for k in ("regret", "corrections", "steps")} == {
+        k: every[k] for k in ("regret", "corrections", "steps")
+    }
     assert len(few["history"]) == 2 < len(every["history"])
 
 
@@ -126,8 +192,21 @@ def test_the_other_runs_did_differ(runs):
 
 
 def _study(out: Path, jobs: int, variants: list[str]) -> subprocess.Popen:
-    cmd = [sys.executable, "-m", "coactive_torch.experiments", "study", "--tiny", "--seeds", "2", "--jobs", str(jobs),
-           "--out", str(out), "--variants", *variants]
+    cmd = [
+        sys.executable,
+        "-m",
+        "coactive_torch.experiments",
+        "study",
+        "--tiny",
+        "--seeds",
+        "2",
+        "--jobs",
+        str(jobs),
+        "--out",
+        str(out),
+        "--variants",
+        *variants,
+    ]
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
@@ -162,9 +241,22 @@ def test_a_study_gives_the_same_runs_with_one_or_two_workers_in_any_order(tmp_pa
     from coactive_torch.experiments.__main__ import TINY
 
     row = a[("noise10", "1")]
-    res = subprocess.run([sys.executable, "-m", "coactive_torch.train", "+exp=noise10", "seed=1", *TINY,
-                          "train.progress=false", f"checkpoint_dir={tmp_path / 'by_hand'}",
-                          f"hydra.run.dir={tmp_path / 'by_hand_run'}"], capture_output=True, text=True, timeout=600)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.train",
+            "+exp=noise10",
+            "seed=1",
+            *TINY,
+            "train.progress=false",
+            f"checkpoint_dir={tmp_path / 'by_hand'}",
+            f"hydra.run.dir={tmp_path / 'by_hand_run'}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert res.returncode == 0, res.stderr[-3000:]
     printed = json.loads(res.stdout.strip().splitlines()[-1])
     for k in ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3"):
@@ -177,7 +269,9 @@ def _package_modules():
     for path in sorted(root.rglob("*.py")):
         parts = path.relative_to(root.parent).with_suffix("").parts
         if parts[-1] != "__main__":
-            yield importlib.import_module(".".join(parts[:-1] if parts[-1] == "__init__" else parts))
+            yield importlib.import_module(
+                ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+            )
 
 
 def test_every_cache_that_outlives_a_run_is_registered():
@@ -188,8 +282,11 @@ def test_every_cache_that_outlives_a_run_is_registered():
         for attr, value in vars(module).items():
             if isinstance(value, functools._lru_cache_wrapper):
                 name = f"{value.__module__}.{value.__qualname__}"
-            elif isinstance(value, OwnedMemo | weakref.WeakKeyDictionary | weakref.WeakValueDictionary) or (
-                    type(value) in (dict, set, list) and not value):  # empty at import: filled at run time
+            elif isinstance(
+                value, OwnedMemo | weakref.WeakKeyDictionary | weakref.WeakValueDictionary
+            ) or (
+                type(value) in (dict, set, list) and not value
+            ):  # empty at import: filled at run time
                 name = f"{module.__name__}.{attr}"
             else:
                 continue

@@ -15,16 +15,56 @@ def seq(*texts):
 @pytest.fixture()
 def kitchen(vocab):
     raw = {
-        "id": "k", "room_type": "kitchen", "bounds": {"x": [0, 5], "y": [0, 4]},
+        "id": "k",
+        "room_type": "kitchen",
+        "bounds": {"x": [0, 5], "y": [0, 4]},
         "objects": [
-            {"id": "counter_1", "category": "counter", "pose": [2.5, 0.3, 90], "extents": [0.6, 2.0, 0.9]},
-            {"id": "fridge_1", "category": "fridge", "pose": [0.4, 2.0, 0], "extents": [0.7, 0.8, 1.8], "state": {"open": False}},
-            {"id": "milk_1", "category": "milk", "in": "fridge_1", "pose": [0.4, 2.0], "extents": [0.1, 0.1, 0.25], "elevation": 0.9},
-            {"id": "mug_1", "category": "mug", "on": "counter_1", "pose": [2.2, 0.3], "extents": [0.09, 0.09, 0.1]},
-            {"id": "cup_1", "category": "cup", "on": "counter_1", "pose": [2.8, 0.3], "extents": [0.08, 0.08, 0.09]},
-            {"id": "lamp_1", "category": "lamp", "pose": [4.7, 3.7, 0], "extents": [0.3, 0.3, 1.5], "state": {"on": False}},
+            {
+                "id": "counter_1",
+                "category": "counter",
+                "pose": [2.5, 0.3, 90],
+                "extents": [0.6, 2.0, 0.9],
+            },
+            {
+                "id": "fridge_1",
+                "category": "fridge",
+                "pose": [0.4, 2.0, 0],
+                "extents": [0.7, 0.8, 1.8],
+                "state": {"open": False},
+            },
+            {
+                "id": "milk_1",
+                "category": "milk",
+                "in": "fridge_1",
+                "pose": [0.4, 2.0],
+                "extents": [0.1, 0.1, 0.25],
+                "elevation": 0.9,
+            },
+            {
+                "id": "mug_1",
+                "category": "mug",
+                "on": "counter_1",
+                "pose": [2.2, 0.3],
+                "extents": [0.09, 0.09, 0.1],
+            },
+            {
+                "id": "cup_1",
+                "category": "cup",
+                "on": "counter_1",
+                "pose": [2.8, 0.3],
+                "extents": [0.08, 0.08, 0.09],
+            },
+            {
+                "id": "lamp_1",
+                "category": "lamp",
+                "pose": [4.7, 3.7, 0],
+                "extents": [0.3, 0.3, 1.5],
+                "state": {"on": False},
+            },
         ],
-        "people": [{"id": "p", "pose": [4.0, 2.0, 180], "activity": "cooking", "posture": "standing"}],
+        "people": [
+            {"id": "p", "pose": [4.0, 2.0, 180], "activity": "cooking", "posture": "standing"}
+        ],
         "robot": {"pose": [2.5, 2.0, 0]},
     }
     return parse_scene(raw, "k.yaml", vocab)
@@ -47,7 +87,10 @@ def test_missing_steps_are_inserted(kitchen):
     )
     assert d.is_executable(done)
     back = d.complete(seq("PICK(mug_1)", "PLACE(mug_1,in,fridge_1)"))
-    assert format_sequence(back) == "NAVIGATE(mug_1) PICK(mug_1) NAVIGATE(fridge_1) OPEN(fridge_1) PLACE(mug_1,in,fridge_1)"
+    assert (
+        format_sequence(back)
+        == "NAVIGATE(mug_1) PICK(mug_1) NAVIGATE(fridge_1) OPEN(fridge_1) PLACE(mug_1,in,fridge_1)"
+    )
 
 
 def test_precondition_violations_are_reported(kitchen):
@@ -55,7 +98,9 @@ def test_precondition_violations_are_reported(kitchen):
     v = d.check(seq("NAVIGATE(fridge_1)", "PLACE(mug_1,in,fridge_1)"))
     reasons = " | ".join(x.reason for x in v)
     assert "needs mug_1 in the gripper" in reasons and "fridge_1 is closed" in reasons
-    assert d.check(seq("NAVIGATE(counter_1)", "PICK(counter_1)"))[0].reason.endswith("cannot be picked up")
+    assert d.check(seq("NAVIGATE(counter_1)", "PICK(counter_1)"))[0].reason.endswith(
+        "cannot be picked up"
+    )
     assert "already off" in d.check(seq("NAVIGATE(lamp_1)", "TURN_OFF(lamp_1)"))[0].reason
     assert "no object 'piano_1'" in d.check(seq("NAVIGATE(piano_1)"))[0].reason
     assert d.check(seq("NAVIGATE(mug_1)", "PICK(mug_1)", "NAVIGATE(cup_1)", "POUR(mug_1,lamp_1)"))
@@ -73,7 +118,11 @@ def test_nearness_through_supports(kitchen):
 
 def test_effects_track_holding_and_state(kitchen):
     d = Domain(kitchen)
-    final = d.final_state(d.complete(seq("PICK(milk_1)", "PLACE(milk_1,in,fridge_1)", "CLOSE(fridge_1)", "TURN_ON(lamp_1)")))
+    final = d.final_state(
+        d.complete(
+            seq("PICK(milk_1)", "PLACE(milk_1,in,fridge_1)", "CLOSE(fridge_1)", "TURN_ON(lamp_1)")
+        )
+    )
     assert final.holding is None
     assert final.location["milk_1"] == ("in", "fridge_1")
     assert "fridge_1" not in final.open and "lamp_1" in final.on

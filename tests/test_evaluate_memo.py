@@ -17,7 +17,9 @@ from coactive_torch.world.paths import CONF_DIR
 @pytest.fixture()
 def make_run(dataset):
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        cfg = OmegaConf.to_container(compose(config_name="config", overrides=["+exp=smoke"]), resolve=True)
+        cfg = OmegaConf.to_container(
+            compose(config_name="config", overrides=["+exp=smoke"]), resolve=True
+        )
 
     def make():
         run = build(cfg, dataset)
@@ -36,17 +38,23 @@ def test_unchanged_modules_are_evaluated_once_per_process(make_run, dataset):
     run, calls = make_run()
     first = evaluation.evaluate(run.learner, dataset, test, run.oracle)
     assert len(calls) == len(test)
-    assert evaluation.evaluate(run.learner, dataset, test, run.oracle) == first and len(calls) == len(test)
+    assert evaluation.evaluate(run.learner, dataset, test, run.oracle) == first and len(
+        calls
+    ) == len(test)
     # The next run of a sweep worker, built from the same config, starts from the same modules.
     other, other_calls = make_run()
-    assert evaluation.evaluate(other.learner, dataset, test, other.oracle) == first and not other_calls
+    assert (
+        evaluation.evaluate(other.learner, dataset, test, other.oracle) == first and not other_calls
+    )
     # Other instructions are another evaluation.
     evaluation.evaluate(run.learner, dataset, test[:1], run.oracle)
     assert len(calls) == len(test) + 1
 
 
 @pytest.mark.parametrize("module", ["plan", "lang"])
-def test_a_changed_module_is_evaluated_again_and_equals_a_fresh_evaluation(make_run, dataset, module):
+def test_a_changed_module_is_evaluated_again_and_equals_a_fresh_evaluation(
+    make_run, dataset, module
+):
     test = dataset.test[:2]
     run, calls = make_run()
     before = evaluation.evaluate(run.learner, dataset, test, run.oracle)

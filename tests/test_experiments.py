@@ -30,11 +30,17 @@ def test_sweep_command_is_a_hydra_multirun_on_joblib(tmp_path):
     assert cmd[1:4] == ["-m", "coactive_torch.train", "--multirun"]
     assert "+exp=boolean,coactive" in cmd and "seed=0,1" in cmd  # the longer runs first
     assert "hydra/launcher=joblib" in cmd and "hydra.launcher.n_jobs=2" in cmd
-    assert f"planner.pool_store={tmp_path.resolve() / 'pool_store'}" in cmd  # the workers share pools
-    assert "hydra/launcher=slurm" in sweep_command(variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, launcher="slurm")
+    assert (
+        f"planner.pool_store={tmp_path.resolve() / 'pool_store'}" in cmd
+    )  # the workers share pools
+    assert "hydra/launcher=slurm" in sweep_command(
+        variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, launcher="slurm"
+    )
     # No correction pictures in a study unless asked for, and never the override twice.
     assert "train.image_every=0" in cmd
-    asked = sweep_command(variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, extra=["train.image_every=10"])
+    asked = sweep_command(
+        variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, extra=["train.image_every=10"]
+    )
     assert [o for o in asked if o.startswith("train.image_every=")] == ["train.image_every=10"]
 
 
@@ -45,8 +51,20 @@ def tiny_study(tmp_path_factory):
     stale.mkdir(parents=True)
     (stale / "result.json").write_text(json.dumps({"name": "stale", "seed": 9, "history": []}))
     res = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.experiments", "study", "--tiny", "--seeds", "2", "--out", str(out)],
-        capture_output=True, text=True, timeout=1800,
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.experiments",
+            "study",
+            "--tiny",
+            "--seeds",
+            "2",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=1800,
     )
     assert res.returncode == 0, res.stderr[-3000:] + (out / "sweep.log").read_text()[-3000:]
     return out, json.loads(res.stdout.strip().splitlines()[-1])
@@ -68,10 +86,19 @@ def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
         assert int(r["corrections"]) >= 0
     # The runs shared one pool store, emptied once the study was done (it is not a result).
     for run in (out / "runs").glob("*_seed*"):
-        assert f"pool_store: {(out / 'pool_store').resolve()}" in (run / ".hydra" / "config.yaml").read_text()
+        assert (
+            f"pool_store: {(out / 'pool_store').resolve()}"
+            in (run / ".hydra" / "config.yaml").read_text()
+        )
     assert not (out / "pool_store").exists()
     md = (out / "RESULTS.md").read_text()
-    for heading in ("Table 1 analogue", "Ablations", "Noise robustness", "Attribution", "Quality bars"):
+    for heading in (
+        "Table 1 analogue",
+        "Ablations",
+        "Noise robustness",
+        "Attribution",
+        "Quality bars",
+    ):
         assert heading in md
     assert "±" in md and "paper IED %" in md and "wall time" in md and "commit" in md
     for png in ("ied_curve.png", "end_curve.png"):
@@ -83,16 +110,35 @@ def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
 @pytest.mark.slow  # needs the tiny study
 def test_report_regenerates_from_an_existing_study(tiny_study, tmp_path):
     out, _ = tiny_study
-    res = subprocess.run([sys.executable, "-m", "coactive_torch.experiments", "report", "--out", str(out),
-                          "--results-md", str(tmp_path / "R.md")], capture_output=True, text=True, timeout=300)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.experiments",
+            "report",
+            "--out",
+            str(out),
+            "--results-md",
+            str(tmp_path / "R.md"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert res.returncode == 0, res.stderr
     assert "Table 1 analogue" in (tmp_path / "R.md").read_text()
 
 
 @pytest.mark.slow  # a submitit job (~20 s); the sweep command is unit-tested here
 def test_submitit_local_launcher_runs_a_job(tmp_path):
-    cmd = sweep_command(variants=["smoke"], seeds=[0], out=tmp_path, jobs=1, launcher="submitit_local",
-                        extra=["train.train_limit=1", "train.test_limit=1"])
+    cmd = sweep_command(
+        variants=["smoke"],
+        seeds=[0],
+        out=tmp_path,
+        jobs=1,
+        launcher="submitit_local",
+        extra=["train.train_limit=1", "train.test_limit=1"],
+    )
     res = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
     assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
     results = list((tmp_path / "runs").glob("*/result.json"))
@@ -110,7 +156,14 @@ def test_readme_block_is_rewritten_between_its_markers(tiny_study, tmp_path):
     runs = load_runs(out / "runs")
     readme = tmp_path / "README.md"
     readme.write_text(f"# intro\n\n{README_BEGIN}\nstale table\n{README_END}\n\n## after\n")
-    update_readme(readme, runs, command="study --tiny", commit="abc1234", wall_s=90.0, curve="results/ied_curve.png")
+    update_readme(
+        readme,
+        runs,
+        command="study --tiny",
+        commit="abc1234",
+        wall_s=90.0,
+        curve="results/ied_curve.png",
+    )
     text = readme.read_text()
     assert text.startswith("# intro\n") and text.rstrip().endswith("## after")
     assert "stale table" not in text and "abc1234" in text and "| Co-active feedback |" in text
@@ -136,7 +189,11 @@ def test_sweep_starts_the_long_runs_first():
     order = V.sweep_order(V.ALL)
     assert sorted(order) == sorted(V.ALL)
     assert [V.TYPICAL_S[v] for v in order] == sorted(V.TYPICAL_S.values(), reverse=True)
-    assert V.sweep_order(["expert", "my_new_variant", "boolean"]) == ["my_new_variant", "boolean", "expert"]
+    assert V.sweep_order(["expert", "my_new_variant", "boolean"]) == [
+        "my_new_variant",
+        "boolean",
+        "expert",
+    ]
 
 
 @pytest.mark.slow  # a fresh timed run (~16 s)
@@ -152,9 +209,18 @@ def test_per_run_benchmark_times_a_fresh_run_and_results_print_it(tmp_path, tiny
     assert bench["repeats"] == 1 and 0 < bench["run_s"][0] <= bench["process_s"][0]
     assert bench["median_run_s"] == bench["run_s"][0]
     out, _ = tiny_study
-    md = write_results(tmp_path / "RESULTS.md", load_runs(out / "runs"), command="study", commit="abc", date="d",
-                       wall_s=60.0, figures={"ied": "i.png", "end_m": "e.png"}, csv_path="runs.csv",
-                       machine=machine_description(), bench=bench).read_text()
+    md = write_results(
+        tmp_path / "RESULTS.md",
+        load_runs(out / "runs"),
+        command="study",
+        commit="abc",
+        date="d",
+        wall_s=60.0,
+        figures={"ied": "i.png", "end_m": "e.png"},
+        csv_path="runs.csv",
+        machine=machine_description(),
+        bench=bench,
+    ).read_text()
     assert f"One smoke run alone takes **{bench['median_run_s']:.1f} s**" in md
     assert "CPU cores" in md and "tools/bench_run.py" in md
     with pytest.raises(RuntimeError, match="failed"):

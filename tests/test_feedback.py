@@ -33,7 +33,9 @@ def setup(dataset):
     persona = read_yaml(CONF_DIR / "persona" / "considerate.yaml")
     theta = persona_weights(name=persona["name"], theta=persona["theta"])
     oracle = Oracle(planner=planner, theta_star=theta, robot=robot)
-    ins = next(i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island"))
+    ins = next(
+        i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island")
+    )
     ctx = dataset.context(ins.task.scene_id)
     return robot, planner, theta, oracle, ins, ctx
 
@@ -42,7 +44,14 @@ def make_query(setup, sequence):
     robot, planner, theta, oracle, ins, ctx = setup
     shown = planner.plan(sequence, ctx).trajectory
     u = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
-    return Query(instruction=ins, ctx=ctx, shown=shown, utility=u, optimal=lambda: oracle.optimal(ins, ctx), robot=robot)
+    return Query(
+        instruction=ins,
+        ctx=ctx,
+        shown=shown,
+        utility=u,
+        optimal=lambda: oracle.optimal(ins, ctx),
+        robot=robot,
+    )
 
 
 def wrong_object(ins, scene):
@@ -92,16 +101,22 @@ def test_path_cost_gradient_per_segment_equals_one_backward_pass(setup):
     (full,) = torch.autograd.grad(plain.path_cost(type(shown)(q, shown.keyframes)), q)
     inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
     stops = [0, *shown.keyframes]
-    fast = HiddenUtility(ins, ctx, theta, trajectory_features, robot, gradient=trajectory_cost_gradient)
+    fast = HiddenUtility(
+        ins, ctx, theta, trajectory_features, robot, gradient=trajectory_cost_gradient
+    )
     full = full[:, 0:2]
     assert torch.equal(plain.path_cost_gradient(shown)[inner], full[inner])
     for u in (fast, fast):  # the second from the per-segment memo
         g = u.path_cost_gradient(shown)
-        assert g.shape == (shown.num_waypoints, 2) and g.dtype == torch.float64 and not g[stops].any()
+        assert (
+            g.shape == (shown.num_waypoints, 2) and g.dtype == torch.float64 and not g[stops].any()
+        )
         # Per segment, the arm's kinematics without a gradient: the same base gradient to rounding.
         torch.testing.assert_close(g[inner], full[inner], rtol=1e-9, atol=1e-12)
     assert float(full[inner].abs().max()) > 0  # the check compares something
-    assert len(fast._gradient_cache) == sum(1 for i in range(len(shown.keyframes)) if len(shown.segment(i)) > 2)
+    assert len(fast._gradient_cache) == sum(
+        1 for i in range(len(shown.keyframes)) if len(shown.segment(i)) > 2
+    )
 
 
 def test_pool_utilities_are_remembered_by_content(setup):
@@ -111,11 +126,19 @@ def test_pool_utilities_are_remembered_by_content(setup):
 
     robot, planner, theta, oracle, ins, ctx = setup
     q0 = robot.stow(ctx.scene.robot_start, 0.08).double().numpy()
-    cs = planner.candidates(workspace_for(ctx), ins.gold_sequence[0], SymbolicState.initial(ctx.scene), q0,
-                            ins.gold_sequence[1], frozenset())
+    cs = planner.candidates(
+        workspace_for(ctx),
+        ins.gold_sequence[0],
+        SymbolicState.initial(ctx.scene),
+        q0,
+        ins.gold_sequence[1],
+        frozenset(),
+    )
     step = ins.gold[0]
     u = segment_hidden_utilities(cs.features, cs.q, step, theta, robot)
-    assert segment_hidden_utilities(cs.features.clone(), cs.q.clone(), step, theta, robot) is u  # same content
+    assert (
+        segment_hidden_utilities(cs.features.clone(), cs.q.clone(), step, theta, robot) is u
+    )  # same content
     q = cs.q.clone()
     q[0, -1, 0] += 0.5  # one candidate's stop moved: computed afresh
     moved = segment_hidden_utilities(cs.features, q, step, theta, robot)
@@ -146,7 +169,11 @@ def test_informativeness_scales_the_drag(setup):
     q = make_query(setup, wrong_object(setup[4], setup[5].scene))
 
     def best_drag(alpha):
-        drags = [e for e in CoactiveUser(informativeness=alpha).candidate_edits(q) if e.kind == "drag_stop"]
+        drags = [
+            e
+            for e in CoactiveUser(informativeness=alpha).candidate_edits(q)
+            if e.kind == "drag_stop"
+        ]
         return max(e.gain for e in drags)
 
     # Dragging all the way toward the goal helps more than dragging 30 % of the way.
@@ -166,7 +193,9 @@ def test_boolean_expert_random_and_noisy_users(setup):
     assert isinstance(rnd, Correction) and not torch.equal(rnd.trajectory.q, bad.shown.q)
     adversary = NoisyUser(CoactiveUser(), fraction=1.0, adversarial=1.0)
     worse = adversary.respond(good, rng)
-    assert isinstance(worse, Correction) and good.utility(worse.trajectory) < good.utility(good.shown)
+    assert isinstance(worse, Correction) and good.utility(worse.trajectory) < good.utility(
+        good.shown
+    )
     flipped = NoisyUser(BooleanUser(), fraction=1.0).respond(good, rng)
     assert flipped == Judgement(False)
     honest = NoisyUser(CoactiveUser(), fraction=0.0).respond(bad, np.random.default_rng(1))
@@ -183,7 +212,14 @@ def test_stop_on_the_wrong_side_of_the_bed_is_dropped_where_it_belongs(setup, da
     gold = torch.tensor(ins.final_goal.goal, dtype=shown.q.dtype)
     assert float((shown.q[-1, :2] - gold).norm()) > 0.5
     u = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
-    q = Query(instruction=ins, ctx=ctx, shown=shown, utility=u, optimal=lambda: oracle.optimal(ins, ctx), robot=robot)
+    q = Query(
+        instruction=ins,
+        ctx=ctx,
+        shown=shown,
+        utility=u,
+        optimal=lambda: oracle.optimal(ins, ctx),
+        robot=robot,
+    )
     partial = shown.q[-1, :2] + 0.8 * (gold - shown.q[-1, :2])
     from coactive_torch.world.robot import FOOTPRINT_RADIUS
 
@@ -204,6 +240,8 @@ def test_coactive_answers_are_remembered_only_for_the_same_trajectory_and_utilit
     moved = dataclasses.replace(q, shown=first.trajectory)
     assert user.respond(moved, np.random.default_rng(0)) is not first
     robot, planner, theta, oracle, ins, ctx = setup
-    other = dataclasses.replace(q, utility=HiddenUtility(ins, ctx, theta, trajectory_features, robot))
+    other = dataclasses.replace(
+        q, utility=HiddenUtility(ins, ctx, theta, trajectory_features, robot)
+    )
     again = user.respond(other, np.random.default_rng(0))
     assert again is not first and torch.equal(again.trajectory.q, first.trajectory.q)

@@ -33,7 +33,9 @@ class _Node:
         self.me = self  # a reference cycle: only the cyclic collector frees it
 
 
-def test_stay_frozen_keeps_objects_frozen_and_frees_their_cycles_at_the_next_full_collection(monkeypatch):
+def test_stay_frozen_keeps_objects_frozen_and_frees_their_cycles_at_the_next_full_collection(
+    monkeypatch,
+):
     import weakref
 
     import coactive_torch.gc_tuning as gc_tuning
@@ -43,7 +45,9 @@ def test_stay_frozen_keeps_objects_frozen_and_frees_their_cycles_at_the_next_ful
     try:
         node = _Node()
         alive = weakref.ref(node)
-        with tuned_collector(stay_frozen=True, full_every=3):  # entry 1: full collection, then freeze
+        with tuned_collector(
+            stay_frozen=True, full_every=3
+        ):  # entry 1: full collection, then freeze
             del node  # the cycle was alive (frozen) at the start: not collected now
         assert gc.get_threshold() == before and gc.get_freeze_count() > 0
         gc.collect()

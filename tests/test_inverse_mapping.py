@@ -47,7 +47,9 @@ def test_wrong_object_is_a_target_substitution(kitchen, robot):
     have = gripper_at(shown, robot, 1)
     # The user drags the grasp 80 % of the way to the other mug.
     corrected = drag_stop(shown, 1, torch.as_tensor(0.8 * (want[:2] - have[:2])))
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
     assert inf.sequence is not None
     assert format_sequence(inf.sequence) == "NAVIGATE(mug_2) PICK(mug_2)"
     assert [e.kind for e in inf.edits] == ["substitute"]
@@ -60,7 +62,9 @@ def test_wrong_relation_is_a_relation_change(kitchen, robot):
     near = interaction_point(kitchen.scene, parse_action("PLACE(mug_1,near,sink_1)"))
     have = gripper_at(shown, robot, 3)
     corrected = drag_stop(shown, 3, torch.as_tensor(near[:2] - have[:2]))
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
     assert inf.sequence is not None and str(inf.sequence[-1]) == "PLACE(mug_1,near,sink_1)"
     assert "relation" in [e.kind for e in inf.edits]
 
@@ -76,7 +80,9 @@ def test_missing_step_is_inserted_from_an_added_stop(kitchen, robot):
     pre[8] = 0.0  # still holding the mug on the way over
     cfg = stop_configs(robot, kettle, goal, pre, kitchen.scene.object("kettle_1").xy, holding=True)
     corrected = insert_stop(shown, 1, torch.cat([pre[None], cfg]))
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
     assert inf.sequence is not None
     assert format_sequence(inf.sequence).endswith("TURN_ON(kettle_1)")
     assert "insert" in [e.kind for e in inf.edits]
@@ -86,15 +92,21 @@ def test_extra_step_is_dropped(kitchen, robot):
     seq = acts("NAVIGATE(mug_1)", "PICK(mug_1)", "NAVIGATE(sink_1)")
     shown = handmade_trajectory(kitchen, robot, seq)
     corrected = delete_stop(shown, 2)
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
-    assert inf.sequence is not None and format_sequence(inf.sequence) == "NAVIGATE(mug_1) PICK(mug_1)"
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
+    assert (
+        inf.sequence is not None and format_sequence(inf.sequence) == "NAVIGATE(mug_1) PICK(mug_1)"
+    )
 
 
 def test_pure_path_shape_correction_changes_no_symbol(kitchen, robot):
     seq = acts("NAVIGATE(sink_1)")
     shown = handmade_trajectory(kitchen, robot, seq)
     corrected = drag_waypoint(shown, 4, torch.tensor([0.0, 0.4], dtype=shown.q.dtype))
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
     assert inf.sequence is None and not inf.changes_language
     assert inf.same_target == [True]
 
@@ -103,7 +115,9 @@ def test_moved_stop_near_the_same_object_is_a_planning_matter(kitchen, robot):
     seq = acts("NAVIGATE(kitchen_island_1)")
     shown = handmade_trajectory(kitchen, robot, seq)
     corrected = drag_stop(shown, 0, torch.tensor([0.5, 0.0], dtype=shown.q.dtype))
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
     assert inf.sequence is None
     assert [e.kind for e in inf.edits] == ["move"]
 
@@ -121,7 +135,9 @@ def test_stop_dragged_round_to_the_other_side_keeps_its_target(kitchen, robot):
     shown = handmade_trajectory(kitchen, robot, seq, stand={"kitchen_island_1": a.xy})
     corrected = drag_stop(shown, 0, torch.tensor(np.subtract(b.xy, a.xy), dtype=shown.q.dtype))
     assert np.linalg.norm(np.subtract(b.xy, a.xy)) > 1.0
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
     assert inf.sequence is None
     assert inf.same_target == [True]
     assert [e.kind for e in inf.edits] == ["move"]
@@ -133,8 +149,12 @@ def test_base_stop_dragged_to_another_object_still_retargets(kitchen, robot):
     seq = acts("NAVIGATE(fridge_1)")
     shown = handmade_trajectory(kitchen, robot, seq)
     have = shown.q[-1, :2].numpy()
-    want = np.array(approach_poses(kitchen.scene, kitchen.scene.object("sink_1"), kitchen.grid)[0].xy)
+    want = np.array(
+        approach_poses(kitchen.scene, kitchen.scene.object("sink_1"), kitchen.grid)[0].xy
+    )
     corrected = drag_stop(shown, 0, torch.as_tensor(0.8 * (want - have), dtype=shown.q.dtype))
-    inf = infer_sequence(shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot)
+    inf = infer_sequence(
+        shown_sequence=seq, shown=shown, corrected=corrected, ctx=kitchen, robot=robot
+    )
     assert inf.sequence is not None and inf.same_target == [False]
     assert [e.kind for e in inf.edits] == ["substitute"]

@@ -8,7 +8,10 @@ from coactive_torch.language.__main__ import main
 
 
 def test_ground_command_prints_the_k_best(capsys):
-    assert main(["ground", "--scene", "living_room_01", "-k", "3", "put the mug on the side table"]) == 0
+    assert (
+        main(["ground", "--scene", "living_room_01", "-k", "3", "put the mug on the side table"])
+        == 0
+    )
     out = capsys.readouterr().out.splitlines()
     ranked = [line for line in out if line.strip()[:2].strip().rstrip(".").isdigit()]
     assert len(ranked) == 3
@@ -32,10 +35,14 @@ def test_evaluate_command_last_line_is_json(capsys, monkeypatch, vocab):
         return LabeledInstruction(task(text), tuple(GoldStep(a, ()) for a in seq(gold)), split)
 
     scene = kitchen_scene(vocab)
-    train = [lab("go to the couch", "NAVIGATE(sofa_1)", "train"),
-             lab("grab the blue mug", "NAVIGATE(mug_1) PICK(mug_1)", "train")]
-    test = [lab("grab the red mug", "NAVIGATE(mug_2) PICK(mug_2)", "test"),
-            lab("head to the couch", "NAVIGATE(sofa_1)", "test")]
+    train = [
+        lab("go to the couch", "NAVIGATE(sofa_1)", "train"),
+        lab("grab the blue mug", "NAVIGATE(mug_1) PICK(mug_1)", "train"),
+    ]
+    test = [
+        lab("grab the red mug", "NAVIGATE(mug_2) PICK(mug_2)", "test"),
+        lab("head to the couch", "NAVIGATE(sofa_1)", "test"),
+    ]
     small = dataset_mod.Dataset(scenes={scene.id: scene}, train=train, test=test, vocab=vocab)
     monkeypatch.setattr(dataset_mod, "load_dataset", lambda: small)
     assert main(["evaluate", "--epochs", "3"]) == 0

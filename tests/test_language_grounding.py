@@ -37,7 +37,9 @@ def test_spatial_relation_picks_by_geometry(grounder, kitchen):  # noqa: F811
 
 def test_closed_fridge_gets_open_before_place_and_pick(grounder, kitchen):  # noqa: F811
     got = best(grounder, kitchen, "put the milk in the fridge")
-    assert got == seq("NAVIGATE(milk_1) PICK(milk_1) NAVIGATE(fridge_1) OPEN(fridge_1) PLACE(milk_1,in,fridge_1)")
+    assert got == seq(
+        "NAVIGATE(milk_1) PICK(milk_1) NAVIGATE(fridge_1) OPEN(fridge_1) PLACE(milk_1,in,fridge_1)"
+    )
     assert kitchen.domain.is_executable(got)
     got = best(grounder, kitchen, "take the apple")
     assert got.index(seq("OPEN(fridge_1)")[0]) < got.index(seq("PICK(apple_1)")[0])
@@ -57,16 +59,23 @@ def test_pronouns_and_ellipsis_resolve_to_the_previous_object(grounder, kitchen)
     want = seq("NAVIGATE(mug_2) PICK(mug_2) NAVIGATE(sink_1) PLACE(mug_2,in,sink_1)")
     assert best(grounder, kitchen, "pick up the red mug and put it in the sink") == want
     assert best(grounder, kitchen, "pick up the red mug and put in the sink") == want
-    assert best(grounder, kitchen, "go to the fridge then open it") == seq("NAVIGATE(fridge_1) OPEN(fridge_1)")
+    assert best(grounder, kitchen, "go to the fridge then open it") == seq(
+        "NAVIGATE(fridge_1) OPEN(fridge_1)"
+    )
 
 
 def test_domain_ranks_executable_readings_first(grounder, kitchen):  # noqa: F811
     result = grounder.ground(task("turn on the lamp"), kitchen, k=5)
-    assert result.best.sequence == seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)") and not result.best.violations
+    assert (
+        result.best.sequence == seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)")
+        and not result.best.violations
+    )
     # the lamp is already on in this variant: the only reading left breaks a precondition
     from dataclasses import replace
 
-    objs = tuple(replace(o, state={"on": True}) if o.id == "lamp_1" else o for o in kitchen.scene.objects)
+    objs = tuple(
+        replace(o, state={"on": True}) if o.id == "lamp_1" else o for o in kitchen.scene.objects
+    )
     ctx = SceneContext(replace(kitchen.scene, objects=objs))
     res = grounder.ground(task("turn on the lamp"), ctx, k=5)
     assert res.reason is not None
@@ -84,12 +93,15 @@ def test_result_api(grounder, kitchen):  # noqa: F811
     assert len(one.candidates) == 1 and math.isinf(one.margin)
 
 
-@pytest.mark.parametrize("text, needle", [
-    ("", "empty"),
-    ("  ?! ", "empty"),
-    ("blorp zibble frobnicate", "no known words"),
-    ("bring me the piano", "piano"),
-])
+@pytest.mark.parametrize(
+    "text, needle",
+    [
+        ("", "empty"),
+        ("  ?! ", "empty"),
+        ("blorp zibble frobnicate", "no known words"),
+        ("bring me the piano", "piano"),
+    ],
+)
 def test_bad_input_gives_a_ranked_result_with_a_reason(grounder, kitchen, text, needle):  # noqa: F811
     r = grounder.ground(task(text), kitchen)
     assert r.candidates and r.reason is not None and needle in r.reason

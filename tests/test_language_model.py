@@ -37,7 +37,9 @@ def test_utility_gradient_matches_finite_differences(grounder, kitchen):  # noqa
     y = grounder.ground(t, kitchen).best.sequence
     gen = torch.Generator().manual_seed(0)
     with torch.no_grad():  # a generic point, not the all-zero start
-        grounder.theta.add_(0.05 * torch.randn(grounder.theta.shape, generator=gen, dtype=torch.float64))
+        grounder.theta.add_(
+            0.05 * torch.randn(grounder.theta.shape, generator=gen, dtype=torch.float64)
+        )
     u = grounder.utility(t, kitchen, y)
     (grad,) = torch.autograd.grad(u, grounder.theta)
     support = torch.nonzero(grad).flatten()
@@ -79,7 +81,11 @@ def test_scores_depend_on_theta(grounder, kitchen):  # noqa: F811
 
 
 def test_ground_score_equals_utility_of_its_sequence(grounder, kitchen):  # noqa: F811
-    for text in ("put the milk in the fridge", "pick up the red mug and put it in the sink", "turn on the lamp"):
+    for text in (
+        "put the milk in the fridge",
+        "pick up the red mug and put it in the sink",
+        "turn on the lamp",
+    ):
         r = grounder.ground(task(text), kitchen)
         u = float(grounder.utility(task(text), kitchen, r.best.sequence).detach())
         # forced decoding searches a wider beam: it finds this derivation or a better one
@@ -90,16 +96,24 @@ def test_ground_score_equals_utility_of_its_sequence(grounder, kitchen):  # noqa
 def test_utility_is_defined_for_any_sequence(grounder, kitchen):  # noqa: F811
     t = task("put the milk in the fridge")
     exact = grounder.utility(t, kitchen, grounder.ground(t, kitchen).best.sequence)
-    odd = grounder.utility(t, kitchen, seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)"))  # no derivation yields it
+    odd = grounder.utility(
+        t, kitchen, seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)")
+    )  # no derivation yields it
     empty = grounder.utility(t, kitchen, ())
-    assert float(odd.detach()) < float(exact.detach()) and torch.isfinite(odd) and torch.isfinite(empty)
+    assert (
+        float(odd.detach()) < float(exact.detach())
+        and torch.isfinite(odd)
+        and torch.isfinite(empty)
+    )
     assert not grounder.derivable(t, kitchen, seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)"))
     assert grounder.explain(t, kitchen, seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)"))["fallback"] is True
 
 
 def test_batched_utilities_equal_looped(grounder, kitchen):  # noqa: F811
     t = task("pick up the blue mug and put it in the sink")
-    cands = [g.sequence for g in grounder.ground(t, kitchen, k=5).candidates] + [seq("NAVIGATE(sofa_1)")]
+    cands = [g.sequence for g in grounder.ground(t, kitchen, k=5).candidates] + [
+        seq("NAVIGATE(sofa_1)")
+    ]
     batched = grounder.utilities(t, kitchen, cands)
     looped = torch.stack([grounder.utility(t, kitchen, s) for s in cands])
     assert batched.shape == (len(cands),)
@@ -119,7 +133,9 @@ def test_state_dict_round_trip_is_exact(grounder, kitchen):  # noqa: F811
             assert torch.equal(v, other.state_dict()[k]), k
     t = task("take the cup next to the sink and put it on the table")
     a, b = grounder.ground(t, kitchen), other.ground(t, kitchen)
-    assert [(g.sequence, g.score) for g in a.candidates] == [(g.sequence, g.score) for g in b.candidates]
+    assert [(g.sequence, g.score) for g in a.candidates] == [
+        (g.sequence, g.score) for g in b.candidates
+    ]
     bad = dict(grounder.state_dict())
     bad["_extra_state"] = {"version": 1, "globals": ["x"], "hash_size": 3}
     with pytest.raises(CheckpointError):
@@ -138,7 +154,11 @@ def test_unknown_words_get_neutral_candidate_entries(grounder, kitchen):  # noqa
             assert theta[lx.feats[0]] == 0.0  # neutral start
     # all category senses of an unknown noun tie: the untrained grounder can only guess
     sf = grounder.scene_features(kitchen.scene)
-    w = next(lx.word for lx in grounder._lex("go to the couch").lexical if lx.word.key == "couch" and lx.cat == "N")
+    w = next(
+        lx.word
+        for lx in grounder._lex("go to the couch").lexical
+        if lx.word.key == "couch" and lx.cat == "N"
+    )
     s = grounder.refs.noun(w, sf, grounder._weights_np(), NUMPY_OPS)
     assert np.allclose(s, s[0])
 
@@ -161,7 +181,10 @@ def test_supervised_training_raises_train_ied(grounder, kitchen):  # noqa: F811
         _labelled("go to the couch", seq("NAVIGATE(sofa_1)")),
         _labelled("grab the blue mug", seq("NAVIGATE(mug_1) PICK(mug_1)")),
         _labelled("fetch the red mug", seq("NAVIGATE(mug_2) PICK(mug_2)")),
-        _labelled("put the blue mug beside the sink", seq("NAVIGATE(mug_1) PICK(mug_1) NAVIGATE(sink_1) PLACE(mug_1,near,sink_1)")),
+        _labelled(
+            "put the blue mug beside the sink",
+            seq("NAVIGATE(mug_1) PICK(mug_1) NAVIGATE(sink_1) PLACE(mug_1,near,sink_1)"),
+        ),
     ]
     ds = _OneScene(kitchen)
     before = evaluate_ied(grounder, train, ds.context)
@@ -170,7 +193,9 @@ def test_supervised_training_raises_train_ied(grounder, kitchen):  # noqa: F811
     assert after > before and after == 100.0
     assert log.mistakes[0] > 0
     # what was learned transfers to a new phrasing with the same words
-    assert grounder.ground(task("grab the red mug"), kitchen).best.sequence == seq("NAVIGATE(mug_2) PICK(mug_2)")
+    assert grounder.ground(task("grab the red mug"), kitchen).best.sequence == seq(
+        "NAVIGATE(mug_2) PICK(mug_2)"
+    )
 
 
 def test_ied_definition():
@@ -203,4 +228,8 @@ def test_grounding_memo_is_keyed_by_content_and_shared_by_equal_grounders(kitche
     assert narrow.content_key() != a.content_key()  # the beams are part of the key
     a.clear_memo()
     fresh = a.ground(t, kitchen)
-    assert fresh is not changed and fresh.best.score == changed.best.score and fresh.best.sequence == changed.best.sequence
+    assert (
+        fresh is not changed
+        and fresh.best.score == changed.best.score
+        and fresh.best.sequence == changed.best.sequence
+    )

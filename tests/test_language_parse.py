@@ -71,12 +71,15 @@ def _root(grounder, ctx, text):
     return roots[0], [t.surface for t in parsed.tokens]
 
 
-@pytest.mark.parametrize("text, n_clauses", [
-    ("go to the fridge then open it", 2),
-    ("go to the fridge, open it and take the apple", 3),
-    ("first open the fridge, after that take the apple", 2),
-    ("open the fridge. take the apple.", 2),
-])
+@pytest.mark.parametrize(
+    "text, n_clauses",
+    [
+        ("go to the fridge then open it", 2),
+        ("go to the fridge, open it and take the apple", 3),
+        ("first open the fridge, after that take the apple", 2),
+        ("open the fridge. take the apple.", 2),
+    ],
+)
 def test_chart_parses_multi_clause_instructions(grounder, kitchen, text, n_clauses):  # noqa: F811
     root, toks = _root(grounder, kitchen, text)
     assert isinstance(root.sem, sm.Plan) and len(root.sem.clauses) == n_clauses
@@ -85,8 +88,12 @@ def test_chart_parses_multi_clause_instructions(grounder, kitchen, text, n_claus
 
 
 def test_ordering_words_reorder_clauses(grounder, kitchen):  # noqa: F811
-    before = grounder.ground(task("before you take the apple, open the fridge"), kitchen).best.sequence
-    after = grounder.ground(task("after you open the fridge, take the apple"), kitchen).best.sequence
+    before = grounder.ground(
+        task("before you take the apple, open the fridge"), kitchen
+    ).best.sequence
+    after = grounder.ground(
+        task("after you open the fridge, take the apple"), kitchen
+    ).best.sequence
     want = seq("NAVIGATE(fridge_1) OPEN(fridge_1) PICK(apple_1)")
     assert before == want and after == want
 
@@ -103,17 +110,28 @@ def test_word_order_matters_not_keywords(grounder, kitchen):  # noqa: F811
 
 
 def test_particle_verbs_and_coordinated_objects(grounder, kitchen):  # noqa: F811
-    assert grounder.ground(task("turn the lamp on"), kitchen).best.sequence == seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)")
-    got = grounder.ground(task("take the blue mug and the red mug and put them in the sink"), kitchen).best.sequence
-    assert got == seq("NAVIGATE(mug_1) PICK(mug_1) NAVIGATE(sink_1) PLACE(mug_1,in,sink_1) "
-                      "NAVIGATE(mug_2) PICK(mug_2) NAVIGATE(sink_1) PLACE(mug_2,in,sink_1)")
+    assert grounder.ground(task("turn the lamp on"), kitchen).best.sequence == seq(
+        "NAVIGATE(lamp_1) TURN_ON(lamp_1)"
+    )
+    got = grounder.ground(
+        task("take the blue mug and the red mug and put them in the sink"), kitchen
+    ).best.sequence
+    assert got == seq(
+        "NAVIGATE(mug_1) PICK(mug_1) NAVIGATE(sink_1) PLACE(mug_1,in,sink_1) "
+        "NAVIGATE(mug_2) PICK(mug_2) NAVIGATE(sink_1) PLACE(mug_2,in,sink_1)"
+    )
 
 
 def test_counted_phrases_and_put_back(grounder, kitchen):  # noqa: F811
     two = grounder.ground(task("put the two mugs in the sink"), kitchen).best.sequence
-    assert [a for a in two if a.name == "PLACE"] == list(seq("PLACE(mug_2,in,sink_1) PLACE(mug_1,in,sink_1)")) or \
-        [a for a in two if a.name == "PLACE"] == list(seq("PLACE(mug_1,in,sink_1) PLACE(mug_2,in,sink_1)"))
-    back = grounder.ground(task("pick up the red mug, put it in the sink, then put it back"), kitchen).best.sequence
+    assert [a for a in two if a.name == "PLACE"] == list(
+        seq("PLACE(mug_2,in,sink_1) PLACE(mug_1,in,sink_1)")
+    ) or [a for a in two if a.name == "PLACE"] == list(
+        seq("PLACE(mug_1,in,sink_1) PLACE(mug_2,in,sink_1)")
+    )
+    back = grounder.ground(
+        task("pick up the red mug, put it in the sink, then put it back"), kitchen
+    ).best.sequence
     assert back[-1] == seq("PLACE(mug_2,on,dining_table_1)")[0]
 
 
@@ -141,6 +159,7 @@ def test_the_parsers_meaning_memo_never_changes_a_grounding(dataset):
             a = fresh.ground(ins.task, ctx, k=5)
             fresh.clear_memo()
             b = warm.ground(ins.task, ctx, k=5)
-            assert [(g.sequence, g.score, g.probability, g.derivation) for g in a.candidates] == \
-                   [(g.sequence, g.score, g.probability, g.derivation) for g in b.candidates], ins.id
+            assert [(g.sequence, g.score, g.probability, g.derivation) for g in a.candidates] == [
+                (g.sequence, g.score, g.probability, g.derivation) for g in b.candidates
+            ], ins.id
     assert len(warm.parser._combined) > 1000  # the memo was used

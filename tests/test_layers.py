@@ -15,7 +15,15 @@ from pathlib import Path
 
 PACKAGE = "coactive_torch"
 ROOT = Path(__file__).resolve().parents[1] / PACKAGE
-UPPER_LAYERS = ("planning", "language", "feedback", "attribution", "learning", "metrics", "experiments")
+UPPER_LAYERS = (
+    "planning",
+    "language",
+    "feedback",
+    "attribution",
+    "learning",
+    "metrics",
+    "experiments",
+)
 """What ``coactive_torch.world`` must not import."""
 
 
@@ -53,7 +61,9 @@ def import_graph(*, function_level: bool) -> dict[str, set[str]]:
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
                 inside.update(id(n) for n in ast.walk(node) if n is not node)
         for node in ast.walk(tree):
-            if not isinstance(node, (ast.Import, ast.ImportFrom)) or ((id(node) in inside) != function_level):
+            if not isinstance(node, (ast.Import, ast.ImportFrom)) or (
+                (id(node) in inside) != function_level
+            ):
                 continue
             targets: list[str] = []
             if isinstance(node, ast.Import):
@@ -123,8 +133,12 @@ def test_world_imports_nothing_above_it():
     graph = import_graph(function_level=False)
     inner = import_graph(function_level=True)
     bad = sorted(
-        (m, t) for g in (graph, inner) for m, ts in g.items() if m == f"{PACKAGE}.world" or m.startswith(f"{PACKAGE}.world.")
-        for t in ts if any(t == f"{PACKAGE}.{u}" or t.startswith(f"{PACKAGE}.{u}.") for u in UPPER_LAYERS)
+        (m, t)
+        for g in (graph, inner)
+        for m, ts in g.items()
+        if m == f"{PACKAGE}.world" or m.startswith(f"{PACKAGE}.world.")
+        for t in ts
+        if any(t == f"{PACKAGE}.{u}" or t.startswith(f"{PACKAGE}.{u}.") for u in UPPER_LAYERS)
     )
     assert not bad, f"world imports upper layers: {bad}"
 

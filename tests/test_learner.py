@@ -30,8 +30,14 @@ def corrections(run, dataset, limit=30):
         ctx = dataset.context(ins.task.scene_id)
         inter = learner.act(ins.task, ctx)
         u = HiddenUtility(ins, ctx, run.theta_star, trajectory_features, learner.robot)
-        q = Query(instruction=ins, ctx=ctx, shown=inter.trajectory, utility=u,
-                  optimal=lambda i=ins, c=ctx: run.oracle.optimal(i, c), robot=learner.robot)
+        q = Query(
+            instruction=ins,
+            ctx=ctx,
+            shown=inter.trajectory,
+            utility=u,
+            optimal=lambda i=ins, c=ctx: run.oracle.optimal(i, c),
+            robot=learner.robot,
+        )
         fb = run.user.respond(q, np.random.default_rng(0))
         if isinstance(fb, Correction):
             yield ins, inter, fb
@@ -41,8 +47,14 @@ def first_blaming(run, dataset, module: str):
     """(interaction, correction, decomposition) of the first training correction F blames ``module`` for."""
     learner = run.learner
     for _ins, inter, fb in corrections(run, dataset):
-        dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
-                                           robot=learner.robot, plan_step=0.1, train_network=False)
+        dec = learner.attributor.decompose(
+            interaction=inter,
+            corrected=fb.trajectory,
+            planner=learner.planner,
+            robot=learner.robot,
+            plan_step=0.1,
+            train_network=False,
+        )
         if dec.weights.get(module, 0) > 0:
             return inter, fb, dec
     pytest.fail(f"no correction in the first 30 training interactions implicated {module}")
@@ -53,7 +65,12 @@ def test_language_update_raises_the_corrected_sequence(run, dataset):
     inter, fb, dec = first_blaming(run, dataset, "lang")
     g = learner.grounder
     target = dec.lang_target
-    margin = lambda: float((g.utility(inter.task, inter.ctx, target) - g.utility(inter.task, inter.ctx, inter.sequence)).detach())  # noqa: E731
+    margin = lambda: float(
+        (
+            g.utility(inter.task, inter.ctx, target)
+            - g.utility(inter.task, inter.ctx, inter.sequence)
+        ).detach()
+    )  # noqa: E731
     before = margin()
     report = learner.learn(inter, fb)
     assert report.applied and report.weights["lang"] > 0
@@ -67,7 +84,10 @@ def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
     inter, fb, dec = first_blaming(run, dataset, "plan")
     segs = inter.plan.segments
     worse = sum(segs[t.segment].features[segs[t.segment].chosen] for t in dec.plan_pairs)
-    better = worse + sum(t.feature_difference(segs[t.segment].features[segs[t.segment].chosen]) for t in dec.plan_pairs)
+    better = worse + sum(
+        t.feature_difference(segs[t.segment].features[segs[t.segment].chosen])
+        for t in dec.plan_pairs
+    )
     cost = learner.planner.cost
     gap = lambda: float((cost(better) - cost(worse)).detach())  # noqa: E731
     before = gap()
@@ -92,7 +112,10 @@ def test_edit_scope_splits_stop_and_path_features():
     f = len(FEATURE_NAMES)
     t = PlanTarget(0, 0, torch.zeros(3, 9), torch.arange(f, dtype=torch.float32), "pool", goal)
     diff = t.feature_difference(torch.ones(f))
-    assert torch.equal(diff[goal], torch.arange(f, dtype=torch.float32)[goal] - 1) and (diff[~goal] == 0).all()
+    assert (
+        torch.equal(diff[goal], torch.arange(f, dtype=torch.float32)[goal] - 1)
+        and (diff[~goal] == 0).all()
+    )
 
 
 def test_edit_kind_tells_a_dragged_stop_from_a_dragged_waypoint():
@@ -101,9 +124,11 @@ def test_edit_kind_tells_a_dragged_stop_from_a_dragged_waypoint():
     seg = torch.zeros(21, 9)
     seg[:, 0] = torch.linspace(0.0, 2.0, 21)
     stop = seg.clone()
-    stop[:, 1] += torch.linspace(0.0, 0.5, 21)  # the end dragged 0.5 m sideways, the path carried along
+    stop[:, 1] += torch.linspace(
+        0.0, 0.5, 21
+    )  # the end dragged 0.5 m sideways, the path carried along
     waypoint = seg.clone()
-    waypoint[10, 1] = 0.4                        # one waypoint dragged 0.4 m
+    waypoint[10, 1] = 0.4  # one waypoint dragged 0.4 m
     both = stop.clone()
     both[10, 1] += 0.4
     assert edit_kind(seg, stop) == (True, False)
@@ -119,12 +144,14 @@ def test_planning_update_keeps_cost_weights_non_negative(run):
     planner = run.learner.planner
     theta0 = planner.cost.theta.detach().clone()
     delta = {"cost.theta": torch.zeros_like(theta0)}
-    delta["cost.theta"][FEATURE_INDEX["rotation"]] = -10.0   # would make spinning attractive
+    delta["cost.theta"][FEATURE_INDEX["rotation"]] = -10.0  # would make spinning attractive
     delta["cost.theta"][FEATURE_INDEX["view_crossing"]] = 2.0
     apply_delta(planner, delta, 0.5)
     theta = planner.cost.theta.detach()
     assert theta[FEATURE_INDEX["rotation"]] == 0.0
-    assert theta[FEATURE_INDEX["view_crossing"]] == pytest.approx(float(theta0[FEATURE_INDEX["view_crossing"]]) + 1.0)
+    assert theta[FEATURE_INDEX["view_crossing"]] == pytest.approx(
+        float(theta0[FEATURE_INDEX["view_crossing"]]) + 1.0
+    )
     assert (theta >= 0).all()
 
 
@@ -139,7 +166,9 @@ def test_ablation_switch_freezes_a_module(run, dataset):
 
 def test_boolean_and_expert_feedback_update(run, dataset):
     learner = run.learner
-    ins = next(i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island"))
+    ins = next(
+        i for i in dataset.train if i.task.text.startswith("grab the blue mug off the island")
+    )
     ctx = dataset.context(ins.task.scene_id)
     inter = learner.act(ins.task, ctx)
     theta0 = learner.planner.cost.theta.detach().clone()
@@ -154,7 +183,9 @@ def test_boolean_and_expert_feedback_update(run, dataset):
     assert cache
     with torch.no_grad():
         fresh = learner.planner.segment_features(demo.trajectory, ctx)
-        assert torch.equal(learner.planner.segment_features(demo.trajectory, ctx, cache=cache), fresh)
+        assert torch.equal(
+            learner.planner.segment_features(demo.trajectory, ctx, cache=cache), fresh
+        )
 
 
 def test_batch_mode_applies_after_a_batch(run, dataset):
@@ -178,8 +209,14 @@ def test_responsibility_splits_a_correction_without_shrinking_it(run, dataset, m
     learner.attributor.mode = mode
     seen = 0
     for _ins, inter, fb in corrections(run, dataset, limit=20):
-        dec = learner.attributor.decompose(interaction=inter, corrected=fb.trajectory, planner=learner.planner,
-                                           robot=learner.robot, plan_step=1.0, train_network=False)
+        dec = learner.attributor.decompose(
+            interaction=inter,
+            corrected=fb.trajectory,
+            planner=learner.planner,
+            robot=learner.robot,
+            plan_step=1.0,
+            train_network=False,
+        )
         w = [v for v in dec.weights.values() if v > 0]
         for m, v in dec.weights.items():
             assert (v > 0) == bool(dec.consistent.get(m, False)), (m, dec.weights, dec.consistent)
@@ -195,8 +232,11 @@ def test_batched_segment_distances_equal_one_call_each():
 
     gen = torch.Generator().manual_seed(3)
     pool = torch.randn(7, 33, 9, generator=gen, dtype=torch.float32)
-    for target in (torch.randn(33, 9, generator=gen), torch.randn(21, 9, generator=gen, dtype=torch.float64),
-                   torch.randn(1, 9, generator=gen)):
+    for target in (
+        torch.randn(33, 9, generator=gen),
+        torch.randn(21, 9, generator=gen, dtype=torch.float64),
+        torch.randn(1, 9, generator=gen),
+    ):
         many = segment_distances(pool, target)
         assert many.shape == (7,) and many.dtype == torch.float64
         assert [float(d) for d in many] == [segment_distance(p, target) for p in pool]

@@ -19,7 +19,9 @@ def test_get_or_compute_computes_once_per_key_and_owner():
     compute = lambda: calls.append(1) or len(calls)  # noqa: E731
     assert memo.get_or_compute("k", a, compute) == 1
     assert memo.get_or_compute("k", a, compute) == 1 and len(calls) == 1
-    assert memo.get_or_compute("k", b, compute) == 2  # another owner: computed (and now stored for b)
+    assert (
+        memo.get_or_compute("k", b, compute) == 2
+    )  # another owner: computed (and now stored for b)
     assert memo.get("k", b) == (True, 2)
 
 
@@ -39,7 +41,9 @@ def test_tensor_key_is_equal_only_for_equal_dtype_shape_and_bytes():
     from coactive_torch.memo import tensor_key
 
     a = torch.arange(6, dtype=torch.float32)
-    assert tensor_key(a) == tensor_key(a.clone()) and hash(tensor_key(a)) == hash(tensor_key(a.clone()))
+    assert tensor_key(a) == tensor_key(a.clone()) and hash(tensor_key(a)) == hash(
+        tensor_key(a.clone())
+    )
     assert tensor_key(a) != tensor_key(a.double())  # same values, another dtype
     assert tensor_key(a) != tensor_key(a.reshape(2, 3))  # same bytes, another shape
     b = a.clone()
@@ -50,19 +54,30 @@ def test_tensor_key_is_equal_only_for_equal_dtype_shape_and_bytes():
 def test_the_caching_switch_turns_registered_memos_and_workspace_caches_off():
     from coactive_torch.memo import BoundedCache, caching, caching_enabled
 
-    named, owned, bounded = OwnedMemo(4, name="tests.switch_probe", key="a probe"), OwnedMemo(4), BoundedCache(4)
+    named, owned, bounded = (
+        OwnedMemo(4, name="tests.switch_probe", key="a probe"),
+        OwnedMemo(4),
+        BoundedCache(4),
+    )
     o = object()
     named.put("k", o, 1)
     owned.put("k", o, 1)
     bounded.put("k", 1)
     with caching(False):
         assert not caching_enabled()
-        assert named.get("k", o) == (False, None) and bounded.get("k") is None  # off: every read misses
-        assert owned.get("k", o) == (True, 1)  # a memo owned by one object (one run) is not switched
+        assert (
+            named.get("k", o) == (False, None) and bounded.get("k") is None
+        )  # off: every read misses
+        assert owned.get("k", o) == (
+            True,
+            1,
+        )  # a memo owned by one object (one run) is not switched
         named.put("j", o, 2)
         bounded.put("j", 2)
     assert caching_enabled() and named.get("k", o) == (True, 1) and bounded.get("k") == 1  # kept
-    assert named.get("j", o) == (False, None) and bounded.get("j") is None  # nothing stored while off
+    assert (
+        named.get("j", o) == (False, None) and bounded.get("j") is None
+    )  # nothing stored while off
 
 
 def test_bounded_cache_drops_the_least_recently_used():

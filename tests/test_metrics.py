@@ -28,7 +28,9 @@ def seq(*t):
 def test_ied_and_raw_edit_distance():
     gold = seq("NAVIGATE(mug_1)", "PICK(mug_1)", "NAVIGATE(sink_1)", "PLACE(mug_1,in,sink_1)")
     assert ied(gold, gold) == 100.0 and edit_distance(gold, gold) == 0
-    wrong_object = seq("NAVIGATE(mug_2)", "PICK(mug_2)", "NAVIGATE(sink_1)", "PLACE(mug_2,in,sink_1)")
+    wrong_object = seq(
+        "NAVIGATE(mug_2)", "PICK(mug_2)", "NAVIGATE(sink_1)", "PLACE(mug_2,in,sink_1)"
+    )
     assert edit_distance(wrong_object, gold) == 3
     assert ied(wrong_object, gold) == pytest.approx(25.0)
     missing = gold[:2]
@@ -46,7 +48,10 @@ def test_end_distance_uses_base_for_navigation_and_gripper_otherwise(robot):
     assert end_distance(traj, nav, robot) == pytest.approx(5.0)
     assert not end_success(5.0, nav) and end_success(0.3, nav) and not end_success(0.4, nav)
     grip = robot.fk(q).gripper
-    pick = GoldStep(parse_action("PICK(mug_1)"), tuple((grip + torch.tensor([0.0, 0.1, 0.0], dtype=grip.dtype)).tolist()))
+    pick = GoldStep(
+        parse_action("PICK(mug_1)"),
+        tuple((grip + torch.tensor([0.0, 0.1, 0.0], dtype=grip.dtype)).tolist()),
+    )
     assert end_distance(traj, pick, robot) == pytest.approx(0.1, abs=1e-6)
     assert end_success(0.1, pick) and not end_success(0.2, pick) and not end_success(math.nan, pick)
 
@@ -54,7 +59,9 @@ def test_end_distance_uses_base_for_navigation_and_gripper_otherwise(robot):
 def test_ndcg_hand_computed():
     u = torch.tensor([0.0, 1.0, 2.0])  # relevance after min-max: 0, 0.5, 1 → gains 0, √2−1, 1
     perfect = torch.tensor([1.0, 2.0, 3.0])
-    assert ndcg_at_k(perfect, u, 1) == pytest.approx(1.0) and ndcg_at_k(perfect, u, 3) == pytest.approx(1.0)
+    assert ndcg_at_k(perfect, u, 1) == pytest.approx(1.0) and ndcg_at_k(
+        perfect, u, 3
+    ) == pytest.approx(1.0)
     worst = -perfect
     assert ndcg_at_k(worst, u, 1) == pytest.approx(0.0)
     g1, g2 = math.sqrt(2) - 1, 1.0

@@ -35,7 +35,9 @@ def test_a_correction_is_a_trajectory_and_nothing_else():
     assert [f.name for f in dataclasses.fields(Correction)] == ["trajectory"]
     hints = typing.get_type_hints(Correction)
     assert hints["trajectory"] is Trajectory
-    traj_fields = {f.name: typing.get_type_hints(Trajectory)[f.name] for f in dataclasses.fields(Trajectory)}
+    traj_fields = {
+        f.name: typing.get_type_hints(Trajectory)[f.name] for f in dataclasses.fields(Trajectory)
+    }
     assert traj_fields == {"q": torch.Tensor, "keyframes": tuple[int, ...]}
     # Task, the learner's only view of an instruction, has no gold.
     assert [f.name for f in dataclasses.fields(Task)] == ["id", "scene_id", "text"]
@@ -69,7 +71,9 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
     monkeypatch.setattr(LabeledInstruction, "__getattribute__", tripwire)
     monkeypatch.setattr(CoactiveLearner, "act", spy)
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        cfg = compose(config_name="config", overrides=["+exp=smoke", f"checkpoint_dir={tmp_path / 'ckpt'}"])
+        cfg = compose(
+            config_name="config", overrides=["+exp=smoke", f"checkpoint_dir={tmp_path / 'ckpt'}"]
+        )
     result = run_training(cfg, tmp_path / "run", dataset=dataset)
     assert result["corrections"] >= 1
     assert seen_tasks and all(type(t) is Task for t in seen_tasks)

@@ -29,7 +29,9 @@ def contexts(scenes):
 def _random_poses(scene, n, seed):
     rng = np.random.default_rng(seed)
     x0, x1, y0, y1 = scene.bounds
-    return np.column_stack([rng.uniform(x0, x1, n), rng.uniform(y0, y1, n), rng.uniform(-np.pi, np.pi, n)])
+    return np.column_stack(
+        [rng.uniform(x0, x1, n), rng.uniform(y0, y1, n), rng.uniform(-np.pi, np.pi, n)]
+    )
 
 
 @pytest.mark.parametrize("carrying", [False, True])
@@ -44,7 +46,9 @@ def test_base_validity_is_sound_against_pybullet(contexts, carrying):
             if valid(*pose):
                 accepted += 1
                 q = np.concatenate([pose, arm, [grip]])
-                assert not ctx.physics.in_collision(q), f"{sid}: grid accepts {pose.round(3)} but pybullet reports contact"
+                assert not ctx.physics.in_collision(q), (
+                    f"{sid}: grid accepts {pose.round(3)} but pybullet reports contact"
+                )
         assert accepted > 150, f"{sid}: the grid test accepts almost nothing ({accepted})"
 
 
@@ -76,9 +80,14 @@ def test_motion_check_matches_state_checks(contexts):
             da = float(np.arctan2(np.sin(b[2] - a[2]), np.cos(b[2] - a[2])))
             n = max(1, int(np.ceil(max(d, 0.4 * abs(da)) / 0.03)))
             f = np.arange(1, n + 1) / n
-            expected = all(valid(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * da) for t in f)
+            expected = all(
+                valid(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * da) for t in f
+            )
             assert valid.motion(*a, *b, 0.03) == expected
-            assert valid.many(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * da) == expected
+            assert (
+                valid.many(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * da)
+                == expected
+            )
 
 
 def test_arm_validity_equals_in_collision(contexts):
@@ -89,9 +98,14 @@ def test_arm_validity_equals_in_collision(contexts):
     # Arms reaching forward and down, where the coffee table (and the mug on it) is.
     lo = np.array([-0.8, 0.0, -1.8, -1.8, -2.9])
     hi = np.array([0.8, 1.9, 1.8, 1.8, 2.9])
-    for base, exempt in (((3.72, 2.2, np.pi), frozenset({"mug_1"})), ((3.72, 2.2, np.pi), frozenset()),
-                         ((2.9, 1.48, 1.43), frozenset())):
-        valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_OPEN, exempt=exempt, carrying=False)
+    for base, exempt in (
+        ((3.72, 2.2, np.pi), frozenset({"mug_1"})),
+        ((3.72, 2.2, np.pi), frozenset()),
+        ((2.9, 1.48, 1.43), frozenset()),
+    ):
+        valid = make_arm_validity(
+            ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_OPEN, exempt=exempt, carrying=False
+        )
         hits = 0
         for _ in range(300):
             arm = lo + rng.random(5) * (hi - lo)
@@ -117,9 +131,25 @@ def test_arm_verdicts_do_not_depend_on_what_moved_the_robot_before(scenes):
         ctx = SceneContext(scenes["living_room_01"])
         try:
             ws = workspace_for(ctx)
-            assert "grid" not in ws.geometry.__dict__  # the checker below builds it: ray casts move the robot
-            valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
-            other = make_arm_validity(ws.geometry, ws.fixed_hits, other_base, gripper=GRIPPER_OPEN, exempt=frozenset(), carrying=False)
+            assert (
+                "grid" not in ws.geometry.__dict__
+            )  # the checker below builds it: ray casts move the robot
+            valid = make_arm_validity(
+                ws.geometry,
+                ws.fixed_hits,
+                base,
+                gripper=GRIPPER_CLOSED,
+                exempt=exempt,
+                carrying=True,
+            )
+            other = make_arm_validity(
+                ws.geometry,
+                ws.fixed_hits,
+                other_base,
+                gripper=GRIPPER_OPEN,
+                exempt=frozenset(),
+                carrying=False,
+            )
             out = []
             for i, arm in enumerate(arms):
                 if disturbed and i % 3 == 0:
@@ -158,8 +188,12 @@ def test_only_the_physics_world_moves_the_robot():
     import coactive_torch
 
     root = Path(coactive_torch.__file__).parent
-    offenders = [str(p.relative_to(root)) for p in root.rglob("*.py")
-                 if p.name != "physics.py" and any(w in p.read_text() for w in ("resetJointState", "resetBasePosition"))]
+    offenders = [
+        str(p.relative_to(root))
+        for p in root.rglob("*.py")
+        if p.name != "physics.py"
+        and any(w in p.read_text() for w in ("resetJointState", "resetBasePosition"))
+    ]
     assert offenders == []
 
 
@@ -168,7 +202,9 @@ def test_exemptions_are_the_documented_ones(scenes):
     s0 = SymbolicState.initial(scene)
     assert exemptions(scene, s0, Action("PICK", ("mug_1",))) == {"mug_1"}
     assert exemptions(scene, s0, Action("NAVIGATE", ("sofa_1",))) == frozenset()
-    held = SymbolicState(at="coffee_table_1", holding="mug_1", open=frozenset(), on=frozenset(), location={})
+    held = SymbolicState(
+        at="coffee_table_1", holding="mug_1", open=frozenset(), on=frozenset(), location={}
+    )
     assert exemptions(scene, held, Action("NAVIGATE", ("sofa_1",))) == {"mug_1"}
     assert exemptions(scene, held, Action("PLACE", ("mug_1", "on", "side_table_1"))) == {"mug_1"}
     assert exemptions(scene, s0, Action("TURN_OFF", ("tv_1",))) == {"tv_1"}
@@ -189,7 +225,9 @@ def test_every_returned_waypoint_is_collision_free_in_pybullet(contexts):
                     for w, q in enumerate(sp.candidates[c].double().numpy()):
                         checked += 1
                         contacts = ctx.physics.contacts(q, ignore=exempt)
-                        assert not contacts, f"{sid} {sp.action} candidate {c} waypoint {w}: {contacts[:2]}"
+                        assert not contacts, (
+                            f"{sid} {sp.action} candidate {c} waypoint {w}: {contacts[:2]}"
+                        )
                 prev = sp.goal.exempt
     assert checked > 2000
 

@@ -25,15 +25,40 @@ from coactive_torch.world.domain import parse_action
 from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED, GRIPPER_OPEN, STOW_ARM
 
 PINNED = (
-    "length", "rotation", "smoothness", "arm_motion", "obstacle_proximity", "person_proximity",
-    "view_crossing", "behind_person", "carry_over_person", "carry_over_fragile", "carry_height",
-    "goal_not_front", "goal_reach", "goal_near_person", "goal_blocks_view", "goal_behind_person",
+    "length",
+    "rotation",
+    "smoothness",
+    "arm_motion",
+    "obstacle_proximity",
+    "person_proximity",
+    "view_crossing",
+    "behind_person",
+    "carry_over_person",
+    "carry_over_fragile",
+    "carry_height",
+    "goal_not_front",
+    "goal_reach",
+    "goal_near_person",
+    "goal_blocks_view",
+    "goal_behind_person",
 )
 HUMAN_AWARE = (
-    "person_proximity", "view_crossing", "behind_person", "carry_over_person", "carry_over_fragile",
-    "goal_not_front", "goal_near_person", "goal_blocks_view", "goal_behind_person",
+    "person_proximity",
+    "view_crossing",
+    "behind_person",
+    "carry_over_person",
+    "carry_over_fragile",
+    "goal_not_front",
+    "goal_near_person",
+    "goal_blocks_view",
+    "goal_behind_person",
 )
-SEQ = ["NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(side_table_1)", "PLACE(mug_1,on,side_table_1)"]
+SEQ = [
+    "NAVIGATE(coffee_table_1)",
+    "PICK(mug_1)",
+    "NAVIGATE(side_table_1)",
+    "PLACE(mug_1,on,side_table_1)",
+]
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +69,9 @@ def plan(ctx):
 def _line(a, b, n=20, arm=STOW_ARM, grip=GRIPPER_OPEN, yaw=None, dtype=torch.float64):
     """A straight base segment (n+1, 9) from a to b."""
     t = torch.linspace(0, 1, n + 1, dtype=dtype)[:, None]
-    xy = torch.tensor(a, dtype=dtype) + t * (torch.tensor(b, dtype=dtype) - torch.tensor(a, dtype=dtype))
+    xy = torch.tensor(a, dtype=dtype) + t * (
+        torch.tensor(b, dtype=dtype) - torch.tensor(a, dtype=dtype)
+    )
     heading = math.atan2(b[1] - a[1], b[0] - a[0]) if yaw is None else yaw
     q = torch.zeros(n + 1, 9, dtype=dtype)
     q[:, 0:2] = xy
@@ -82,7 +109,9 @@ def test_cost_from_dict_and_state_dict_round_trip():
 def test_batched_features_equal_per_candidate(ctx, plan):
     st = workspace_for(ctx).tensors()
     for sp in plan.segments:
-        focus = None if sp.goal.focus is None else torch.as_tensor(sp.goal.focus, dtype=torch.float32)
+        focus = (
+            None if sp.goal.focus is None else torch.as_tensor(sp.goal.focus, dtype=torch.float32)
+        )
         batched = segment_features(sp.candidates, st, focus=focus)
         assert batched.shape == (len(sp.candidates), len(FEATURE_NAMES))
         for k in range(len(sp.candidates)):
@@ -102,10 +131,17 @@ def test_a_segments_features_do_not_depend_on_the_batch_around_it(ctx, plan):
         q = segs.to(dt)
         focus = torch.tensor([3.0, 2.2, 0.5], dtype=dt).expand(len(q), 3)
         for f in (None, focus):
-            alone = torch.stack([segment_features(q[i], st, focus=None if f is None else f[i]) for i in range(len(q))])
+            alone = torch.stack(
+                [
+                    segment_features(q[i], st, focus=None if f is None else f[i])
+                    for i in range(len(q))
+                ]
+            )
             for size in (2, 3, 5, 8, len(q)):
                 for at in range(0, len(q) - size + 1, max(1, size - 1)):
-                    part = segment_features(q[at : at + size], st, focus=None if f is None else f[at : at + size])
+                    part = segment_features(
+                        q[at : at + size], st, focus=None if f is None else f[at : at + size]
+                    )
                     assert torch.equal(part, alone[at : at + size]), (dt, size, at)
 
 
@@ -136,11 +172,15 @@ def test_planner_features_are_the_sum_over_segments(ctx, plan):
     assert per.shape == (len(SEQ), len(FEATURE_NAMES))
     assert torch.allclose(planner.features(plan.trajectory, ctx), per.sum(0))
     # The utility of the planner's own output matches the chosen candidates' costs.
-    assert float(planner.utility(plan.trajectory, ctx).detach()) == pytest.approx(-plan.cost, rel=1e-4, abs=1e-4)
+    assert float(planner.utility(plan.trajectory, ctx).detach()) == pytest.approx(
+        -plan.cost, rel=1e-4, abs=1e-4
+    )
 
 
 def test_utility_gradient_wrt_theta_matches_finite_differences(ctx, plan):
-    planner = TrajectoryPlanner(PlanCost.from_dict({n: 0.3 + 0.1 * i for i, n in enumerate(FEATURE_NAMES)}))
+    planner = TrajectoryPlanner(
+        PlanCost.from_dict({n: 0.3 + 0.1 * i for i, n in enumerate(FEATURE_NAMES)})
+    )
     traj = plan.trajectory.detach()
     u = planner.utility(traj, ctx)
     (g,) = torch.autograd.grad(u, planner.cost.theta)
@@ -171,7 +211,10 @@ def test_utility_gradient_wrt_waypoints_matches_finite_differences(ctx, plan):
         qp[t, j] += eps
         qm[t, j] -= eps
         with torch.no_grad():
-            fd = (float(planner.utility(Trajectory(qp, keyframes), ctx)) - float(planner.utility(Trajectory(qm, keyframes), ctx))) / (2 * eps)
+            fd = (
+                float(planner.utility(Trajectory(qp, keyframes), ctx))
+                - float(planner.utility(Trajectory(qm, keyframes), ctx))
+            ) / (2 * eps)
         assert float(g[t, j]) == pytest.approx(fd, rel=1e-3, abs=1e-5), f"waypoint {t}, joint {j}"
         checked += abs(fd) > 1e-6
     assert checked > 10  # the sample covers coordinates the utility depends on
@@ -182,7 +225,9 @@ def test_length_does_not_depend_on_sampling(ctx):
     coarse = segment_features(_line((4.5, 0.6), (4.5, 1.6), n=5), st)
     fine = segment_features(_line((4.5, 0.6), (4.5, 1.6), n=40), st)
     i = FEATURE_INDEX["length"]
-    assert float(coarse[i]) == pytest.approx(1.0, abs=1e-6) and float(fine[i]) == pytest.approx(1.0, abs=1e-6)
+    assert float(coarse[i]) == pytest.approx(1.0, abs=1e-6) and float(fine[i]) == pytest.approx(
+        1.0, abs=1e-6
+    )
     j = FEATURE_INDEX["person_proximity"]
     assert float(fine[j]) == pytest.approx(float(coarse[j]), rel=0.05, abs=1e-3)
 
@@ -209,7 +254,9 @@ def test_goal_front_feature(ctx):
     """The sofa's front is +x: stopping at its front scores 0, at its back ~1."""
     st = workspace_for(ctx).tensors(torch.float64)
     i = FEATURE_INDEX["goal_not_front"]
-    front = segment_features(_line((3.4, 1.0), (2.47, 1.77), yaw=math.atan2(2.5 - 1.77, 1.6 - 2.47)), st)
+    front = segment_features(
+        _line((3.4, 1.0), (2.47, 1.77), yaw=math.atan2(2.5 - 1.77, 1.6 - 2.47)), st
+    )
     back = segment_features(_line((0.9, 1.2), (0.73, 2.5), yaw=0.0), st)
     assert float(front[i]) < 0.05 and float(back[i]) > 0.9
 
@@ -273,6 +320,8 @@ def test_batched_waypoint_gradient_equals_one_backward_pass_per_segment(ctx, pla
         seg = traj.q.double()[a : b + 1]
         xy = seg[:, 0:2].clone().requires_grad_(True)
         x = torch.cat([xy, seg[:, 2:]], dim=-1)
-        (alone,) = torch.autograd.grad((segment_features(x, st, focus=focus[i], arm_gradient=False).double() * w).sum(), xy)
+        (alone,) = torch.autograd.grad(
+            (segment_features(x, st, focus=focus[i], arm_gradient=False).double() * w).sum(), xy
+        )
         assert torch.equal(g[a + 1 : b], alone[1:-1]), i
     assert float(g.abs().max()) > 0

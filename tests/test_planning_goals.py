@@ -32,8 +32,15 @@ def _seq(*names):
 
 
 def test_goals_are_reached_within_tolerance(ctx, robot64):
-    seq = _seq("NAVIGATE(coffee_table_1)", "PICK(mug_1)", "POUR(mug_1,cup_1)", "NAVIGATE(side_table_1)",
-               "PLACE(mug_1,on,side_table_1)", "NAVIGATE(tv_1)", "TURN_OFF(tv_1)")
+    seq = _seq(
+        "NAVIGATE(coffee_table_1)",
+        "PICK(mug_1)",
+        "POUR(mug_1,cup_1)",
+        "NAVIGATE(side_table_1)",
+        "PLACE(mug_1,on,side_table_1)",
+        "NAVIGATE(tv_1)",
+        "TURN_OFF(tv_1)",
+    )
     result = TrajectoryPlanner().plan(seq, ctx)
     assert result.reached and not result.fallback
     for sp in result.segments:
@@ -41,17 +48,28 @@ def test_goals_are_reached_within_tolerance(ctx, robot64):
         if sp.action.name == "NAVIGATE":
             options = np.stack([o.base for o in sp.goal.options])
             d = np.linalg.norm(options[:, :2] - end[:2].numpy(), axis=1).min()
-            assert d <= BASE_TOLERANCE, f"{sp.action}: base {end[:3]} is {d:.4f} m from every goal pose"
+            assert d <= BASE_TOLERANCE, (
+                f"{sp.action}: base {end[:3]} is {d:.4f} m from every goal pose"
+            )
         else:
             grip = robot64.fk(end).gripper.numpy()
             err = np.linalg.norm(grip - interaction_point(ctx.scene, sp.action))
-            assert err <= IK_TOLERANCE + 1e-4, f"{sp.action}: gripper {err:.4f} m from the interaction point"
+            assert err <= IK_TOLERANCE + 1e-4, (
+                f"{sp.action}: gripper {err:.4f} m from the interaction point"
+            )
 
 
 def test_stops_read_as_their_actions(ctx, robot64):
     """The gripper closes at PICK, opens at PLACE, the wrist rolls at POUR, the arm tucks for NAVIGATE."""
-    seq = _seq("NAVIGATE(coffee_table_1)", "PICK(mug_1)", "POUR(mug_1,cup_1)", "NAVIGATE(side_table_1)",
-               "PLACE(mug_1,on,side_table_1)", "NAVIGATE(tv_1)", "TURN_OFF(tv_1)")
+    seq = _seq(
+        "NAVIGATE(coffee_table_1)",
+        "PICK(mug_1)",
+        "POUR(mug_1,cup_1)",
+        "NAVIGATE(side_table_1)",
+        "PLACE(mug_1,on,side_table_1)",
+        "NAVIGATE(tv_1)",
+        "TURN_OFF(tv_1)",
+    )
     traj = TrajectoryPlanner().plan(seq, ctx).trajectory
     stops = read_stops(traj.q.double(), traj.keyframes, robot64)
     assert [s.kind for s in stops] == [ACTION_KIND[a.name] for a in seq]
@@ -76,7 +94,9 @@ def test_manipulation_keeps_the_base_when_it_can_reach(ctx):
     nav, pick = result.segments
     assert pick.goal.stay
     base = nav.best[-1, 0:3]
-    assert torch.allclose(pick.candidates[:, :, 0:3], base.expand_as(pick.candidates[:, :, 0:3]), atol=1e-6)
+    assert torch.allclose(
+        pick.candidates[:, :, 0:3], base.expand_as(pick.candidates[:, :, 0:3]), atol=1e-6
+    )
 
 
 def test_manipulation_moves_the_base_first_when_out_of_reach(ctx, robot64):
@@ -116,7 +136,12 @@ def test_unreachable_goal_falls_back_to_the_nearest_reachable_pose(walled):
 
 def test_unreachable_reach_is_flagged(ctx):
     """PLACE on the top of the 1.9 m bookshelf: no collision-free arm pose reaches it."""
-    seq = _seq("NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(bookshelf_1)", "PLACE(mug_1,on,bookshelf_1)")
+    seq = _seq(
+        "NAVIGATE(coffee_table_1)",
+        "PICK(mug_1)",
+        "NAVIGATE(bookshelf_1)",
+        "PLACE(mug_1,on,bookshelf_1)",
+    )
     result = TrajectoryPlanner().plan(seq, ctx)
     place = result.segments[-1]
     assert place.fallback and not result.reached
@@ -128,8 +153,11 @@ def test_every_solve_is_time_bounded(ctx):
     """A tiny wall-clock cap still returns (with inexact candidates flagged), never hangs."""
     from coactive_torch.planning import PlannerConfig
 
-    planner = TrajectoryPlanner(config=PlannerConfig(time_cap=1e-4, base_iterations=10**7, ao_iterations=10**7,
-                                                     arm_iterations=10**7))
+    planner = TrajectoryPlanner(
+        config=PlannerConfig(
+            time_cap=1e-4, base_iterations=10**7, ao_iterations=10**7, arm_iterations=10**7
+        )
+    )
     t0 = time.perf_counter()
     result = planner.plan(_seq("NAVIGATE(side_table_1)", "PICK(book_1)"), ctx)
     assert time.perf_counter() - t0 < 10.0
@@ -142,8 +170,16 @@ def test_goal_features_can_express_the_datasets_stop_convention(scenes):
     from coactive_torch.planning import PlanCost
     from coactive_torch.planning.bench_sequences import fetch_and_place, single_actions
 
-    convention = PlanCost.from_dict({"goal_not_front": 1.0, "goal_near_person": 1.5, "goal_blocks_view": 2.0,
-                                     "goal_behind_person": 1.0, "goal_reach": 0.5, "length": 0.01})
+    convention = PlanCost.from_dict(
+        {
+            "goal_not_front": 1.0,
+            "goal_near_person": 1.5,
+            "goal_blocks_view": 2.0,
+            "goal_behind_person": 1.0,
+            "goal_reach": 0.5,
+            "length": 0.01,
+        }
+    )
     planner = TrajectoryPlanner(convention)
     hits = total = 0
     for sid in ("living_room_01", "living_room_02", "bedroom_01"):

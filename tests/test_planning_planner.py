@@ -24,7 +24,12 @@ from coactive_torch.planning.__main__ import main as cli
 from coactive_torch.world.domain import parse_action
 from coactive_torch.world.robot import GRIPPER_OPEN, STOW_ARM
 
-SEQ = ["NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(side_table_1)", "PLACE(mug_1,on,side_table_1)"]
+SEQ = [
+    "NAVIGATE(coffee_table_1)",
+    "PICK(mug_1)",
+    "NAVIGATE(side_table_1)",
+    "PLACE(mug_1,on,side_table_1)",
+]
 
 
 def _seq(names=SEQ):
@@ -47,7 +52,11 @@ def test_plan_result_contract(ctx):
         k = len(sp.candidates)
         assert 1 <= k <= planner.config.k
         assert sp.candidates.shape == (k, t_seg, 9)
-        assert sp.features.shape == (k, len(FEATURE_NAMES)) and sp.costs.shape == (k,) and sp.reached.shape == (k,)
+        assert (
+            sp.features.shape == (k, len(FEATURE_NAMES))
+            and sp.costs.shape == (k,)
+            and sp.reached.shape == (k,)
+        )
         assert sp.chosen == 0 and len(sp.info) == k
         reached_costs = sp.costs[sp.reached]
         assert torch.all(reached_costs[1:] >= reached_costs[:-1])  # ranked
@@ -63,7 +72,11 @@ def test_plan_result_contract(ctx):
 def test_empty_sequence_and_custom_start(ctx):
     planner = TrajectoryPlanner()
     empty = planner.plan([], ctx)
-    assert empty.trajectory.num_waypoints == 1 and empty.trajectory.keyframes == (0,) and empty.segments == ()
+    assert (
+        empty.trajectory.num_waypoints == 1
+        and empty.trajectory.keyframes == (0,)
+        and empty.segments == ()
+    )
     start = torch.tensor([4.5, 1.0, 0.3, *STOW_ARM, GRIPPER_OPEN])
     result = planner.plan(_seq(["NAVIGATE(tv_stand_1)"]), ctx, start=start)
     assert torch.allclose(result.trajectory.q[0], start)
@@ -95,7 +108,9 @@ def test_candidates_are_cached_and_reranking_is_cheap(ctx, monkeypatch):
     calls = []
     monkeypatch.setattr(candidates_module, "plan_base_path", lambda *a, **k: calls.append(1))
     monkeypatch.setattr(candidates_module, "plan_arm_path", lambda *a, **k: calls.append(1))
-    people = TrajectoryPlanner(PlanCost.from_dict({"length": 1.0, "goal_blocks_view": 20.0, "person_proximity": 5.0}))
+    people = TrajectoryPlanner(
+        PlanCost.from_dict({"length": 1.0, "goal_blocks_view": 20.0, "person_proximity": 5.0})
+    )
     t0 = time.perf_counter()
     again = people.plan(seq, ctx)
     elapsed = time.perf_counter() - t0
@@ -131,12 +146,22 @@ def test_a_cached_plan_does_not_depend_on_which_nearby_start_came_first(ctx):
     ws = workspace_for(ctx)
     ws.clear_caches()
     stop = planner.plan(_seq(SEQ[:1]), ctx).segments[0].best[-1].double().numpy()
-    arm_out = np.concatenate([np.asarray(ctx.scene.robot_start) + [0.0123456789, -0.0098765432, 0.0011111111],
-                              np.asarray(STOW_ARM) + [0.31234567, 0.0, 0.21234567, 0.0, 0.0], [GRIPPER_OPEN]])
-    cases = [(arm_out, SEQ[:2]), (stop + np.r_[1.23456789e-5, -2.3456789e-5, 1.2345678e-5, np.zeros(6)], SEQ[1:2])]
+    arm_out = np.concatenate(
+        [
+            np.asarray(ctx.scene.robot_start) + [0.0123456789, -0.0098765432, 0.0011111111],
+            np.asarray(STOW_ARM) + [0.31234567, 0.0, 0.21234567, 0.0, 0.0],
+            [GRIPPER_OPEN],
+        ]
+    )
+    cases = [
+        (arm_out, SEQ[:2]),
+        (stop + np.r_[1.23456789e-5, -2.3456789e-5, 1.2345678e-5, np.zeros(6)], SEQ[1:2]),
+    ]
     for start64, names in cases:
         start32 = start64.astype(np.float32).astype(np.float64)
-        assert not np.array_equal(start32, start64) and np.array_equal(quantized(start32), quantized(start64))
+        assert not np.array_equal(start32, start64) and np.array_equal(
+            quantized(start32), quantized(start64)
+        )
 
         def plan(start, names=names):
             r = planner.plan(_seq(names), ctx, start=torch.as_tensor(start))
@@ -196,8 +221,16 @@ def test_utility_is_differentiable_in_theta(ctx):
 
 
 def test_refinement_lowers_the_cost_and_stays_collision_free(ctx):
-    planner = TrajectoryPlanner(PlanCost.from_dict({"length": 1.0, "obstacle_proximity": 2.0, "person_proximity": 3.0,
-                                                    "view_crossing": 2.0}))
+    planner = TrajectoryPlanner(
+        PlanCost.from_dict(
+            {
+                "length": 1.0,
+                "obstacle_proximity": 2.0,
+                "person_proximity": 3.0,
+                "view_crossing": 2.0,
+            }
+        )
+    )
     result = planner.plan(_seq(), ctx)
     refined = planner.refine(result, ctx, iterations=5)
     assert refined.cost <= result.cost + 1e-6
@@ -211,17 +244,43 @@ def test_refinement_lowers_the_cost_and_stays_collision_free(ctx):
 
 def test_cli_plans_prints_and_draws(tmp_path, capsys):
     out = tmp_path / "plan.png"
-    code = cli(["plan", "--scene", "living_room_01", "NAVIGATE(sofa_1)", "PICK(remote_1)", "--out", str(out)])
+    code = cli(
+        [
+            "plan",
+            "--scene",
+            "living_room_01",
+            "NAVIGATE(sofa_1)",
+            "PICK(remote_1)",
+            "--out",
+            str(out),
+        ]
+    )
     assert code == 0
     text = capsys.readouterr().out
-    assert "NAVIGATE(sofa_1)" in text and "cost" in text and out.exists() and out.stat().st_size > 10_000
+    assert (
+        "NAVIGATE(sofa_1)" in text
+        and "cost" in text
+        and out.exists()
+        and out.stat().st_size > 10_000
+    )
     assert cli(["plan", "--scene", "living_room_01", "FLY(sofa_1)"]) == 2
     assert cli(["plan", "--scene", "no_such_scene", "NAVIGATE(sofa_1)"]) == 2
 
 
 def test_bench_tool_prints_json(tmp_path):
-    out = subprocess.run([sys.executable, "tools/bench_planning.py", "--scenes", "living_room_01", "--per-scene", "2"],
-                         capture_output=True, text=True, timeout=300)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "tools/bench_planning.py",
+            "--scenes",
+            "living_room_01",
+            "--per-scene",
+            "2",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stderr[-2000:]
     import json
 

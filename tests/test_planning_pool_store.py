@@ -23,7 +23,12 @@ from coactive_torch.planning.candidates.pool_store import (
 )
 from coactive_torch.world.domain import parse_action
 
-SEQ = ["NAVIGATE(coffee_table_1)", "PICK(mug_1)", "NAVIGATE(side_table_1)", "PLACE(mug_1,on,side_table_1)"]
+SEQ = [
+    "NAVIGATE(coffee_table_1)",
+    "PICK(mug_1)",
+    "NAVIGATE(side_table_1)",
+    "PLACE(mug_1,on,side_table_1)",
+]
 
 
 def _seq():
@@ -84,7 +89,11 @@ def test_stored_pools_read_back_equal_and_plans_match(ctx, fresh_ws, tmp_path, m
     assert reader.hits == len(SEQ) and reader.misses == 0
     for a, b in zip(first.segments, second.segments, strict=True):
         _assert_same_pool(a.pool, b.pool)
-        assert torch.equal(a.candidates, b.candidates) and torch.equal(a.costs, b.costs) and a.chosen == b.chosen
+        assert (
+            torch.equal(a.candidates, b.candidates)
+            and torch.equal(a.costs, b.costs)
+            and a.chosen == b.chosen
+        )
     assert torch.equal(first.trajectory.q, second.trajectory.q)
 
 
@@ -99,7 +108,9 @@ def test_store_keys_separate_seeds_and_scenes(ctx, fresh_ws, tmp_path, living_ro
     assert scene_digest(other) != scene_digest(living_room)
     key = next(iter(fresh_ws.candidates))
     assert store._locate(other, key)[0] != store._locate(living_room, key)[0]
-    assert scene_digest(dataclasses.replace(living_room, source="elsewhere.yaml")) == scene_digest(living_room)
+    assert scene_digest(dataclasses.replace(living_room, source="elsewhere.yaml")) == scene_digest(
+        living_room
+    )
 
 
 def test_unreadable_or_foreign_files_are_misses_and_get_replaced(ctx, fresh_ws, tmp_path, caplog):
@@ -136,8 +147,17 @@ def test_unwritable_store_warns_once_and_planning_goes_on(ctx, fresh_ws, tmp_pat
 
 
 def test_canonical_keys_ignore_set_order_and_keep_floats_exact():
-    a = canonical((frozenset({"sofa_1", "mug_1", "tv_1"}), 0.1, np.float64(0.30000000000000004), (1, True, None)))
-    b = canonical((frozenset({"tv_1", "sofa_1", "mug_1"}), 0.1, 0.30000000000000004, [1, True, None]))
+    a = canonical(
+        (
+            frozenset({"sofa_1", "mug_1", "tv_1"}),
+            0.1,
+            np.float64(0.30000000000000004),
+            (1, True, None),
+        )
+    )
+    b = canonical(
+        (frozenset({"tv_1", "sofa_1", "mug_1"}), 0.1, 0.30000000000000004, [1, True, None])
+    )
     assert a == b
     assert canonical(0.3) != canonical(0.30000000000000004)
     assert json.dumps(canonical(True)) != json.dumps(canonical(1))
@@ -157,13 +177,20 @@ def test_file_names_are_equal_across_processes_with_different_string_hashing(ctx
     )
     names = set()
     for hash_seed in ("1", "2", "3"):
-        out = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True, text=True, check=True,
-                             env={**os.environ, "PYTHONHASHSEED": hash_seed})
+        out = subprocess.run(
+            [sys.executable, "-c", code, str(tmp_path)],
+            capture_output=True,
+            text=True,
+            check=True,
+            env={**os.environ, "PYTHONHASHSEED": hash_seed},
+        )
         names.add(out.stdout.strip().splitlines()[-1])
     assert len(names) == 1
 
 
-def test_a_failing_write_disables_writing_and_planning_goes_on(ctx, fresh_ws, tmp_path, caplog, monkeypatch):
+def test_a_failing_write_disables_writing_and_planning_goes_on(
+    ctx, fresh_ws, tmp_path, caplog, monkeypatch
+):
     def disk_full(*a, **k):  # what torch.save raises when the disk fills mid-file
         raise RuntimeError("[enforce fail at inline_container.cc] unexpected pos")
 
@@ -172,7 +199,9 @@ def test_a_failing_write_disables_writing_and_planning_goes_on(ctx, fresh_ws, tm
     with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.candidates.pool_store"):
         result = _planner(store).plan(_seq(), ctx)
     assert len(result.segments) == len(SEQ) and caplog.text.count("cannot write") == 1
-    assert not [f for f in (tmp_path / "pools").rglob("*") if f.is_file()]  # no temporary file left behind
+    assert not [
+        f for f in (tmp_path / "pools").rglob("*") if f.is_file()
+    ]  # no temporary file left behind
 
 
 PLAN_IN_A_NEW_PROCESS = """
@@ -197,8 +226,17 @@ def test_a_second_process_reads_every_pool_the_first_wrote(tmp_path):
     # The whole sequence: the PICK's tuck check before the second NAVIGATE runs in a process
     # that has generated nothing (no grid yet: the checker's own ray casts move the robot).
     seq = SEQ
-    run = lambda: subprocess.run([sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],  # noqa: E731
-                                 capture_output=True, text=True, check=True).stdout.strip().splitlines()[-1].split()
+    run = lambda: (
+        subprocess.run(
+            [sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],  # noqa: E731
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        .stdout.strip()
+        .splitlines()[-1]
+        .split()
+    )
     first, second = run(), run()
     assert first[:2] == ["0", str(len(seq))] and second[:2] == [str(len(seq)), "0"]
     assert first[2] == second[2]  # the same trajectory, bit for bit

@@ -39,7 +39,9 @@ def test_previously_failing_gold_sequences_reach_their_goals(dataset, planner, r
     ctx = dataset.context(ins.task.scene_id)
     result = planner.plan(ins.gold_sequence, ctx)
     for sp in result.segments:
-        assert not sp.fallback and bool(sp.reached[sp.chosen]), f"{iid} {sp.action}: {sp.goal.reason or sp.info[sp.chosen].note}"
+        assert not sp.fallback and bool(sp.reached[sp.chosen]), (
+            f"{iid} {sp.action}: {sp.goal.reason or sp.info[sp.chosen].note}"
+        )
     d = end_distance(result.trajectory, ins.final_goal, robot)
     assert end_success(d, ins.final_goal), f"{iid}: ends {d:.3f} m from the gold goal"
     # Every returned waypoint is collision-free in pybullet (documented exemptions).
@@ -93,14 +95,20 @@ def test_a_pick_stop_the_arm_cannot_tuck_from_is_avoided(dataset, planner, monke
     """If the tuck after a PICK fails from the best candidate's stop, the next-best one is chosen."""
     import coactive_torch.planning.planner as planner_module
 
-    ins = _instruction(dataset, "tr_014")  # NAVIGATE(book_1), PICK(book_1), NAVIGATE(armchair_1), PLACE(...)
+    ins = _instruction(
+        dataset, "tr_014"
+    )  # NAVIGATE(book_1), PICK(book_1), NAVIGATE(armchair_1), PLACE(...)
     ctx = dataset.context(ins.task.scene_id)
     base = planner.plan(ins.gold_sequence, ctx)
     pick = base.segments[1]
     assert pick.action.name == "PICK" and pick.chosen == 0
     first_end = pick.candidates[0, -1].double().numpy()
-    others = [c for c in range(1, len(pick.candidates))
-              if bool(pick.reached[c]) and not torch.allclose(pick.candidates[c, -1], pick.candidates[0, -1])]
+    others = [
+        c
+        for c in range(1, len(pick.candidates))
+        if bool(pick.reached[c])
+        and not torch.allclose(pick.candidates[c, -1], pick.candidates[0, -1])
+    ]
     assert others, "the PICK needs candidates ending elsewhere"
     real = planner_module.arm_motion
 
@@ -133,7 +141,9 @@ def test_carry_fits_is_the_arm_checkers_verdict(dataset):
         base = np.array([rng.uniform(x0, x1), rng.uniform(y0, y1), rng.uniform(-np.pi, np.pi)])
         if not ws.grid.is_free(float(base[0]), float(base[1]), 0.30):
             continue
-        valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
+        valid = make_arm_validity(
+            ws.geometry, ws.fixed_hits, base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True
+        )
         expected = bool(valid(np.asarray(CARRY_ARM, dtype=float)))
         assert carry_fits(ws, base, exempt) == expected, f"base {base.round(3)}"
         checked += 1

@@ -66,7 +66,9 @@ def _check_like_a_candidate(out: ReplannedCandidate, plan, index: int, ctx: Scen
     prev = plan.segments[index - 1].goal.exempt if index > 0 else frozenset()
     exempt = sp.goal.exempt | prev
     for w, q in enumerate(out.q.double().numpy()):
-        assert not ctx.physics.in_collision(q, ignore=exempt), f"waypoint {w}: {ctx.physics.contacts(q, ignore=exempt)[:2]}"
+        assert not ctx.physics.in_collision(q, ignore=exempt), (
+            f"waypoint {w}: {ctx.physics.contacts(q, ignore=exempt)[:2]}"
+        )
     focus = None if sp.goal.focus is None else torch.as_tensor(sp.goal.focus, dtype=out.q.dtype)
     expected = segment_features(out.q, workspace_for(ctx).tensors(out.q.dtype), focus=focus)
     assert out.features.shape == (len(TrajectoryPlanner.feature_names),)
@@ -75,10 +77,14 @@ def _check_like_a_candidate(out: ReplannedCandidate, plan, index: int, ctx: Scen
     sl = TrajectoryPlanner().config.phase_slices
     travel = torch.as_tensor(sp.goal.travel_arm, dtype=out.q.dtype)
     assert torch.allclose(out.q[sl["base"], 3:8], travel.expand(20, 5), atol=1e-6)
-    assert torch.all(out.q[1:-1, 8] == sp.goal.grip_travel) and float(out.q[-1, 8]) == pytest.approx(sp.goal.grip_final)
+    assert torch.all(out.q[1:-1, 8] == sp.goal.grip_travel) and float(
+        out.q[-1, 8]
+    ) == pytest.approx(sp.goal.grip_final)
 
 
-def _sideways_drag(ctx, chosen: torch.Tensor, index: int, amount: float, carrying: bool) -> torch.Tensor:
+def _sideways_drag(
+    ctx, chosen: torch.Tensor, index: int, amount: float, carrying: bool
+) -> torch.Tensor:
     """(2,) a drag of waypoint ``index`` perpendicular to the path, onto the side where the base fits."""
     d = (chosen[index + 1, :2] - chosen[index - 1, :2]).double()
     d = d / d.norm()
@@ -87,18 +93,25 @@ def _sideways_drag(ctx, chosen: torch.Tensor, index: int, amount: float, carryin
     g = workspace_for(ctx).grid
     for sign in (1.0, -1.0):
         tgt = chosen[index, :2].double() + sign * amount * normal
-        if valid(float(tgt[0]), float(tgt[1]), float(chosen[index, 2])) and g.clearance_at(float(tgt[0]), float(tgt[1])) > 0.45:
+        if (
+            valid(float(tgt[0]), float(tgt[1]), float(chosen[index, 2]))
+            and g.clearance_at(float(tgt[0]), float(tgt[1])) > 0.45
+        ):
             return sign * amount * normal
     pytest.skip("no free side to drag to")
 
 
-@pytest.mark.parametrize(("sequence", "index"), [(NAV_FAR, 0), (FETCH, 2)], ids=["navigate", "navigate-carrying"])
+@pytest.mark.parametrize(
+    ("sequence", "index"), [(NAV_FAR, 0), (FETCH, 2)], ids=["navigate", "navigate-carrying"]
+)
 def test_waypoint_drag_is_replanned_through_the_via_point(ctx, planner, sequence, index):
     plan = planner.plan(sequence, ctx)
     sp = plan.segments[index]
     chosen = sp.best
     a, _b = plan.trajectory.segment_bounds(index)
-    mid = planner.config.phase_slices["base"].start + planner.config.n_base // 2  # a middle base waypoint
+    mid = (
+        planner.config.phase_slices["base"].start + planner.config.n_base // 2
+    )  # a middle base waypoint
     delta = _sideways_drag(ctx, chosen, mid, 0.4, carrying=sp.goal.holding)
     corrected = drag_waypoint(plan.trajectory, a + mid, delta).segment(index)
     out = planner.replan_through(plan, index, corrected, ctx)
@@ -117,10 +130,15 @@ def test_moved_stop_along_the_face_ends_there(ctx, planner):
     plan = planner.plan(SHELF, ctx)
     sp = plan.segments[0]
     shelf = ctx.scene.object("bookshelf_1")
-    along = torch.as_tensor(shelf.side, dtype=torch.float64)  # the front face runs along the shelf's side axis
+    along = torch.as_tensor(
+        shelf.side, dtype=torch.float64
+    )  # the front face runs along the shelf's side axis
     valid = make_base_validity(workspace_for(ctx).geometry, carrying=False)
     end = sp.best[-1, :2].double()
-    delta = next((s * 0.3 * along for s in (1.0, -1.0) if valid(*map(float, end + s * 0.3 * along), 0.0)), None)
+    delta = next(
+        (s * 0.3 * along for s in (1.0, -1.0) if valid(*map(float, end + s * 0.3 * along), 0.0)),
+        None,
+    )
     assert delta is not None
     corrected = drag_stop(plan.trajectory, 0, delta).segment(0)
     out = planner.replan_through(plan, 0, corrected, ctx)
@@ -136,7 +154,9 @@ def test_moved_stop_of_a_manipulation_still_reaches(ctx, planner):
     plan = planner.plan(PICK_FROM_START, ctx)
     sp = plan.segments[0]
     assert not sp.goal.stay
-    corrected = drag_stop(plan.trajectory, 0, torch.tensor([0.15, 0.0])).segment(0)  # along the table's near face
+    corrected = drag_stop(plan.trajectory, 0, torch.tensor([0.15, 0.0])).segment(
+        0
+    )  # along the table's near face
     out = planner.replan_through(plan, 0, corrected, ctx)
     assert out is not None and out.end_moved and out.reached
     assert float((out.q[-1, :2].double() - corrected[-1, :2].double()).norm()) < 0.02
@@ -149,7 +169,9 @@ def test_moved_stop_of_a_manipulation_still_reaches(ctx, planner):
 def test_moved_stop_that_cannot_reach_falls_back_to_the_nearest_goal_option(ctx, planner):
     plan = planner.plan(PICK_FROM_START, ctx)
     sp = plan.segments[0]
-    corrected = drag_stop(plan.trajectory, 0, torch.tensor([0.75, 0.15])).segment(0)  # free floor, out of reach
+    corrected = drag_stop(plan.trajectory, 0, torch.tensor([0.75, 0.15])).segment(
+        0
+    )  # free floor, out of reach
     target = corrected[-1, :2].double().numpy()
     out = planner.replan_through(plan, 0, corrected, ctx)
     assert out is not None
@@ -184,7 +206,9 @@ def test_replanning_is_deterministic(ctx, planner):
     a, _b = plan.trajectory.segment_bounds(2)
     mid = planner.config.phase_slices["base"].start + 7
     delta = _sideways_drag(ctx, chosen, mid, 0.35, carrying=True)
-    corrected = drag_waypoint(drag_stop(plan.trajectory, 2, torch.tensor([0.0, 0.25])), a + mid, delta).segment(2)
+    corrected = drag_waypoint(
+        drag_stop(plan.trajectory, 2, torch.tensor([0.0, 0.25])), a + mid, delta
+    ).segment(2)
     first = planner.replan_through(plan, 2, corrected, ctx)
     workspace_for(ctx).clear_caches()  # arm paths and routes solved again
     second = planner.replan_through(plan, 2, corrected, ctx)
@@ -226,10 +250,15 @@ def test_a_leg_the_budget_does_not_solve_takes_the_grid_route(ctx, planner, monk
     plan = planner.plan(NAV_FAR, ctx)
     chosen = plan.segments[0].best
     mid = planner.config.phase_slices["base"].start + planner.config.n_base // 2
-    corrected = drag_waypoint(plan.trajectory, mid, _sideways_drag(ctx, chosen, mid, 0.4, carrying=False)).segment(0)
+    corrected = drag_waypoint(
+        plan.trajectory, mid, _sideways_drag(ctx, chosen, mid, 0.4, carrying=False)
+    ).segment(0)
     workspace_for(ctx).clear_caches()
-    monkeypatch.setattr(replan_module, "plan_base_path",
-                        lambda valid, bounds, start, goal, **kw: PathResult(np.asarray([start]), False, "none", 0))
+    monkeypatch.setattr(
+        replan_module,
+        "plan_base_path",
+        lambda valid, bounds, start, goal, **kw: PathResult(np.asarray([start]), False, "none", 0),
+    )
     out = planner.replan_through(plan, 0, corrected, ctx)
     assert out is not None and out.reached and ROUTE_NOTE in out.note
     _check_like_a_candidate(out, plan, 0, ctx)

@@ -56,8 +56,12 @@ def test_fk_matches_pybullet_link_states(robot, bullet_robot):
     for i in range(q.shape[0]):
         for name, value in zip(Q_NAMES[:8], q[i, :8].tolist(), strict=True):
             pb.resetJointState(body, joints[name], value, physicsClientId=cid)
-        grip = pb.getLinkState(body, links["gripper_frame"], computeForwardKinematics=True, physicsClientId=cid)
-        base = pb.getLinkState(body, links["base_link"], computeForwardKinematics=True, physicsClientId=cid)
+        grip = pb.getLinkState(
+            body, links["gripper_frame"], computeForwardKinematics=True, physicsClientId=cid
+        )
+        base = pb.getLinkState(
+            body, links["base_link"], computeForwardKinematics=True, physicsClientId=cid
+        )
         np.testing.assert_allclose(fk.gripper[i].numpy(), grip[4], atol=1e-6)
         np.testing.assert_allclose(fk.base_xy[i].numpy(), base[4][:2], atol=1e-6)
         # Orientation too: pybullet's quaternion → matrix against ours.
@@ -85,7 +89,9 @@ def test_jacobian_matches_autograd(robot):
     q = random_configs(4, seed=3)
     jac = robot.gripper_jacobian(q)
     for i in range(4):
-        auto = torch.autograd.functional.jacobian(lambda x: robot.fk(x.unsqueeze(0)).gripper[0], q[i])
+        auto = torch.autograd.functional.jacobian(
+            lambda x: robot.fk(x.unsqueeze(0)).gripper[0], q[i]
+        )
         torch.testing.assert_close(jac[i], auto[:, :8], atol=1e-8, rtol=1e-6)
 
 
@@ -103,7 +109,12 @@ def test_ik_reaches_targets(robot):
     local = torch.tensor([[0.6, 0.1, 0.8], [0.5, -0.2, 0.5], [0.7, 0.0, 1.1]], dtype=torch.float64)
     c, s = torch.cos(base[:, 2]), torch.sin(base[:, 2])
     world = torch.stack(
-        [base[:, 0] + c * local[:, 0] - s * local[:, 1], base[:, 1] + s * local[:, 0] + c * local[:, 1], local[:, 2]], -1
+        [
+            base[:, 0] + c * local[:, 0] - s * local[:, 1],
+            base[:, 1] + s * local[:, 0] + c * local[:, 1],
+            local[:, 2],
+        ],
+        -1,
     )
     sol = robot.solve_arm_ik(base, world)
     assert sol.reached.all()
@@ -123,9 +134,15 @@ def test_ik_reports_unreachable_target(robot):
 def test_stow_and_carry_postures_fit_their_footprint():
     robot = RobotModel(dtype=torch.float64)
     for arm in (STOW_ARM,):
-        pts = robot.link_positions(robot.compose(torch.zeros(3, dtype=torch.float64), torch.tensor(arm, dtype=torch.float64), 0.08))
+        pts = robot.link_positions(
+            robot.compose(
+                torch.zeros(3, dtype=torch.float64), torch.tensor(arm, dtype=torch.float64), 0.08
+            )
+        )
         radial = max(float(v[:2].norm()) for v in pts.values())
         assert radial < FOOTPRINT_RADIUS
-    carry = robot.compose(torch.zeros(3, dtype=torch.float64), torch.tensor(CARRY_ARM, dtype=torch.float64), 0.0)
+    carry = robot.compose(
+        torch.zeros(3, dtype=torch.float64), torch.tensor(CARRY_ARM, dtype=torch.float64), 0.0
+    )
     g = robot.fk(carry).gripper
     assert 0.35 < float(g[0]) < 0.5 and abs(float(g[2]) - 0.9) < 0.02

@@ -125,7 +125,9 @@ def test_render_command_writes_png(tmp_path):
     out = tmp_path / "scene.png"
     res = subprocess.run(
         [sys.executable, "-m", "coactive_torch.world", "render", "kitchen_01", "--out", str(out)],
-        capture_output=True, text=True, timeout=120,
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert res.returncode == 0, res.stderr
     data = out.read_bytes()
@@ -134,8 +136,18 @@ def test_render_command_writes_png(tmp_path):
 
 def test_render_command_unknown_scene_is_a_clear_error(tmp_path):
     res = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.world", "render", "no_such_room", "--out", str(tmp_path / "x.png")],
-        capture_output=True, text=True, timeout=120,
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.world",
+            "render",
+            "no_such_room",
+            "--out",
+            str(tmp_path / "x.png"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert res.returncode == 2
     assert "no scene 'no_such_room'" in res.stderr and "Traceback" not in res.stderr

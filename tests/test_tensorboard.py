@@ -29,11 +29,16 @@ def hparams_records(ev) -> tuple:
     from tensorboard.plugins.hparams import metadata
 
     content = ev.PluginTagToContent(metadata.PLUGIN_NAME)
-    assert set(content) == {metadata.EXPERIMENT_TAG, metadata.SESSION_START_INFO_TAG,
-                            metadata.SESSION_END_INFO_TAG}
-    return (metadata.parse_experiment_plugin_data(content[metadata.EXPERIMENT_TAG]),
-            metadata.parse_session_start_info_plugin_data(content[metadata.SESSION_START_INFO_TAG]),
-            metadata.parse_session_end_info_plugin_data(content[metadata.SESSION_END_INFO_TAG]))
+    assert set(content) == {
+        metadata.EXPERIMENT_TAG,
+        metadata.SESSION_START_INFO_TAG,
+        metadata.SESSION_END_INFO_TAG,
+    }
+    return (
+        metadata.parse_experiment_plugin_data(content[metadata.EXPERIMENT_TAG]),
+        metadata.parse_session_start_info_plugin_data(content[metadata.SESSION_START_INFO_TAG]),
+        metadata.parse_session_end_info_plugin_data(content[metadata.SESSION_END_INFO_TAG]),
+    )
 
 
 def test_hparam_values_become_tensorboard_types():
@@ -47,14 +52,19 @@ def test_tensorboard_logger_writes_hparams_and_metric_scalars(tmp_path):
     from tensorboard.plugins.hparams import api_pb2
 
     log = TensorBoardLogger(tmp_path)
-    log.hparams({"name": "coactive", "seed": 3, "lr": 0.5, "update": True, "limit": None, "k": np.int64(5)},
-                {"final/ied": 12.25, "final/regret": 0.5}, step=7)
+    log.hparams(
+        {"name": "coactive", "seed": 3, "lr": 0.5, "update": True, "limit": None, "k": np.int64(5)},
+        {"final/ied": 12.25, "final/regret": 0.5},
+        step=7,
+    )
     log.close()
     ev = accumulate(tmp_path)
     exp, start, end = hparams_records(ev)
     hp = start.hparams
     assert hp["name"].string_value == "coactive" and hp["limit"].string_value == "None"
-    assert hp["seed"].number_value == 3 and hp["lr"].number_value == 0.5 and hp["k"].number_value == 5
+    assert (
+        hp["seed"].number_value == 3 and hp["lr"].number_value == 0.5 and hp["k"].number_value == 5
+    )
     assert hp["update"].number_value == 1  # torch writes a bool as a number
     assert {i.name for i in exp.hparam_infos} == {"name", "seed", "lr", "update", "limit", "k"}
     assert {m.name.tag for m in exp.metric_infos} == {"final/ied", "final/regret"}
@@ -73,7 +83,9 @@ def test_memory_logger_keeps_hparams_and_metric_scalars():
 
 def make_cfg(tmp: Path, *overrides: str):
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        return compose(config_name="config", overrides=[*overrides, f"checkpoint_dir={tmp / 'ckpt'}"])
+        return compose(
+            config_name="config", overrides=[*overrides, f"checkpoint_dir={tmp / 'ckpt'}"]
+        )
 
 
 def final_theta_plan(result: dict) -> list[float]:
@@ -100,10 +112,17 @@ def test_training_run_logs_hparams_final_metrics_and_theta_plan(tmp_path, datase
     assert hp["learning.lr_plan"].number_value == cfg.learning.lr_plan
     assert hp["train.passes"].number_value == cfg.train.passes
     metric_tags = {m.name.tag for m in exp.metric_infos}
-    assert metric_tags == {*(f"final/{k}" for k in METRIC_KEYS), "final/corrections", "final/regret"}
+    assert metric_tags == {
+        *(f"final/{k}" for k in METRIC_KEYS),
+        "final/corrections",
+        "final/regret",
+    }
 
-    expected = {**{f"final/{k}": result[k] for k in METRIC_KEYS},
-                "final/corrections": result["corrections"], "final/regret": result["regret"]}
+    expected = {
+        **{f"final/{k}": result[k] for k in METRIC_KEYS},
+        "final/corrections": result["corrections"],
+        "final/regret": result["regret"],
+    }
     for tag, value in expected.items():
         (only,) = ev.Scalars(tag)
         assert only.step == result["steps"], tag
@@ -122,9 +141,18 @@ def test_training_run_logs_hparams_final_metrics_and_theta_plan(tmp_path, datase
 
 def test_batch_run_logs_theta_plan_after_the_final_flush(tmp_path, dataset):
     # Two demonstrations, a batch of 10: θ moves only in the flush at the end of the run.
-    cfg = make_cfg(tmp_path, "+exp=batch", "feedback=expert", "train.passes=1", "train.train_limit=2",
-                   "train.test_limit=1", "train.eval_every=0", "train.checkpoint_every=0",
-                   "train.image_every=0", "train.progress=false")
+    cfg = make_cfg(
+        tmp_path,
+        "+exp=batch",
+        "feedback=expert",
+        "train.passes=1",
+        "train.train_limit=2",
+        "train.test_limit=1",
+        "train.eval_every=0",
+        "train.checkpoint_every=0",
+        "train.image_every=0",
+        "train.progress=false",
+    )
     result = run_training(cfg, tmp_path / "run", dataset=dataset)
     ev = accumulate(tmp_path / "run" / "tb")
     theta = final_theta_plan(result)
@@ -137,13 +165,17 @@ def test_batch_run_logs_theta_plan_after_the_final_flush(tmp_path, dataset):
 def test_only_a_finished_schedule_logs_hparams(tmp_path, dataset):
     from tensorboard.plugins.hparams import metadata
 
-    stopped = run_training(make_cfg(tmp_path, "+exp=smoke", "train.stop_after=1"), tmp_path / "run1", dataset=dataset)
+    stopped = run_training(
+        make_cfg(tmp_path, "+exp=smoke", "train.stop_after=1"), tmp_path / "run1", dataset=dataset
+    )
     assert stopped["steps"] == 1
     ev = accumulate(tmp_path / "run1" / "tb")
     assert not any(t.startswith("final/") for t in ev.Tags()["scalars"])
     with pytest.raises(KeyError):  # no summary of the hparams plugin in the file
         ev.PluginTagToContent(metadata.PLUGIN_NAME)
-    resumed = run_training(make_cfg(tmp_path, "+exp=smoke", "resume=true"), tmp_path / "run2", dataset=dataset)
+    resumed = run_training(
+        make_cfg(tmp_path, "+exp=smoke", "resume=true"), tmp_path / "run2", dataset=dataset
+    )
     ev = accumulate(tmp_path / "run2" / "tb")
     _, start, _ = hparams_records(ev)
     assert start.hparams["name"].string_value == "smoke"

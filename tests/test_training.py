@@ -20,13 +20,22 @@ from coactive_torch.world.paths import CONF_DIR
 
 CONF = str(CONF_DIR)
 EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "exp").glob("*.yaml"))
-TINY = ["train.passes=1", "train.train_limit=2", "train.test_limit=2", "train.eval_every=0",
-        "train.checkpoint_every=0", "train.image_every=1", "train.progress=false"]
+TINY = [
+    "train.passes=1",
+    "train.train_limit=2",
+    "train.test_limit=2",
+    "train.eval_every=0",
+    "train.checkpoint_every=0",
+    "train.image_every=1",
+    "train.progress=false",
+]
 
 
 def make_cfg(tmp: Path, *overrides: str):
     with initialize_config_dir(config_dir=CONF, version_base="1.3"):
-        return compose(config_name="config", overrides=[*overrides, f"checkpoint_dir={tmp / 'ckpt'}"])
+        return compose(
+            config_name="config", overrides=[*overrides, f"checkpoint_dir={tmp / 'ckpt'}"]
+        )
 
 
 def theta_of(path) -> dict[str, torch.Tensor]:
@@ -57,7 +66,15 @@ def test_smoke_run_logs_metrics_attribution_and_pictures(tmp_path, dataset):
     ev = EventAccumulator(str(tmp_path / "run" / "tb"), size_guidance={"images": 0})
     ev.Reload()
     tags = set(ev.Tags()["scalars"])
-    for t in ("test/ied", "test/end_m", "test/end_success", "test/ndcg@1", "train/regret", "theta/lang_norm", "theta/plan_norm"):
+    for t in (
+        "test/ied",
+        "test/end_m",
+        "test/end_success",
+        "test/ndcg@1",
+        "train/regret",
+        "theta/lang_norm",
+        "theta/plan_norm",
+    ):
         assert t in tags, t
     assert any(t.startswith("attribution/") for t in tags)
     assert "correction/before_after" in ev.Tags()["images"]
@@ -65,7 +82,9 @@ def test_smoke_run_logs_metrics_attribution_and_pictures(tmp_path, dataset):
 
 @pytest.mark.slow  # two full smoke trainings; tests/test_determinism.py's fast check covers same-seed identity
 def test_same_seed_gives_identical_theta_and_eval_equals_train(tmp_path, dataset):
-    a = run_training(make_cfg(tmp_path / "a", "+exp=smoke"), tmp_path / "a" / "run", dataset=dataset)
+    a = run_training(
+        make_cfg(tmp_path / "a", "+exp=smoke"), tmp_path / "a" / "run", dataset=dataset
+    )
     # The second run loads its own dataset: nothing cached from the first can leak into it.
     b = run_training(make_cfg(tmp_path / "b", "+exp=smoke"), tmp_path / "b" / "run")
     ta, tb = theta_of(a["checkpoint"]), theta_of(b["checkpoint"])
@@ -78,11 +97,17 @@ def test_same_seed_gives_identical_theta_and_eval_equals_train(tmp_path, dataset
 
 
 def test_resume_ends_where_an_uninterrupted_run_ends(tmp_path, dataset):
-    full = run_training(make_cfg(tmp_path / "full", "+exp=smoke"), tmp_path / "full" / "run", dataset=dataset)
+    full = run_training(
+        make_cfg(tmp_path / "full", "+exp=smoke"), tmp_path / "full" / "run", dataset=dataset
+    )
     part = make_cfg(tmp_path / "part", "+exp=smoke", "train.stop_after=2")
     first = run_training(part, tmp_path / "part" / "run1", dataset=dataset)
     assert first["steps"] == 2
-    resumed = run_training(make_cfg(tmp_path / "part", "+exp=smoke", "resume=true"), tmp_path / "part" / "run2", dataset=dataset)
+    resumed = run_training(
+        make_cfg(tmp_path / "part", "+exp=smoke", "resume=true"),
+        tmp_path / "part" / "run2",
+        dataset=dataset,
+    )
     assert resumed["steps"] == full["steps"]
     tf, tr = theta_of(full["checkpoint"]), theta_of(resumed["checkpoint"])
     for m in tf:
@@ -124,20 +149,51 @@ def test_missing_and_corrupt_checkpoints_are_clear_errors(tmp_path, dataset):
     pt.write_bytes(bytes(data[:100]))
     with pytest.raises(CheckpointError):
         evaluate_checkpoint(pt)
-    res = subprocess.run([sys.executable, "-m", "coactive_torch.eval", f"checkpoint={pt}", f"hydra.run.dir={tmp_path / 'ev'}"],
-                         capture_output=True, text=True, timeout=300)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.eval",
+            f"checkpoint={pt}",
+            f"hydra.run.dir={tmp_path / 'ev'}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert res.returncode == 2 and "error:" in res.stderr and "Traceback" not in res.stderr
-    res = subprocess.run([sys.executable, "-m", "coactive_torch.train", "resume=true", f"checkpoint_dir={tmp_path / 'empty'}",
-                          f"hydra.run.dir={tmp_path / 'r'}"], capture_output=True, text=True, timeout=300)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.train",
+            "resume=true",
+            f"checkpoint_dir={tmp_path / 'empty'}",
+            f"hydra.run.dir={tmp_path / 'r'}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert res.returncode == 2 and "no checkpoint" in res.stderr
 
 
 @pytest.mark.slow  # a training subprocess; tests/test_config.py runs the command line
 def test_train_command_prints_json_last_line(tmp_path):
     res = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "train.train_limit=1", "train.test_limit=1",
-         f"checkpoint_dir={tmp_path / 'ckpt'}", f"hydra.run.dir={tmp_path / 'run'}"],
-        capture_output=True, text=True, timeout=600,
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.train",
+            "+exp=smoke",
+            "train.train_limit=1",
+            "train.test_limit=1",
+            f"checkpoint_dir={tmp_path / 'ckpt'}",
+            f"hydra.run.dir={tmp_path / 'run'}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
     )
     assert res.returncode == 0, res.stderr[-2000:]
     last = json.loads(res.stdout.strip().splitlines()[-1])
@@ -157,7 +213,14 @@ def test_checkpoint_bytes_depend_on_the_state_content_alone(tmp_path):
 
     w = torch.arange(6, dtype=torch.float64)
     shared = [1, 2]
-    a = {"step": 3, "blame": {"lang": 1, "plan": 2}, "theta": w, "view": w[:3], "x": shared, "y": shared}
+    a = {
+        "step": 3,
+        "blame": {"lang": 1, "plan": 2},
+        "theta": w,
+        "view": w[:3],
+        "x": shared,
+        "y": shared,
+    }
     loaded = json.loads('{"blame": {"plan": 2, "lang": 1}, "step": 3}')
     b = {"y": [1, 2], "x": [1, 2], "view": w[:3].clone(), "theta": w.clone(), **loaded}
     pa = save_checkpoint(tmp_path / "a", 1, a, {})

@@ -33,7 +33,9 @@ def _flow(seq):
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("draft")
     parser.add_argument("--out", required=True)
     parser.add_argument("--scenes", default=str(SCENES_DIR))
@@ -45,8 +47,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     doc = read_yaml(args.draft)
     contexts: dict[str, SceneContext] = {}
-    lines = [f"# {Path(args.out).name}: gold goals annotated by tools/annotate_goals.py; this file is the source of truth.",
-             f"split: {doc['split']}", "instructions:"]
+    lines = [
+        f"# {Path(args.out).name}: gold goals annotated by tools/annotate_goals.py; this file is the source of truth.",
+        f"split: {doc['split']}",
+        "instructions:",
+    ]
     failed = 0
     for ins, raw in zip(items, doc["instructions"], strict=True):
         sid = ins.task.scene_id
@@ -72,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
             lines.append(f"    note: {json.dumps(str(raw['note']))}")
         lines.append("    gold:")
         for a, g in zip(seq, goals, strict=True):
-            lines.append(f"      - {{action: \"{a}\", goal: {list(g)}}}")
+            lines.append(f'      - {{action: "{a}", goal: {list(g)}}}')
     for c in contexts.values():
         c.close()
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)

@@ -40,9 +40,13 @@ def _stats(ms: list[float]) -> tuple[float, float]:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the benchmark; returns the exit code."""
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--repeats", type=int, default=3, help="timed passes over all instructions")
-    parser.add_argument("--utility", action="store_true", help="also time utility() of the best sequence")
+    parser.add_argument(
+        "--utility", action="store_true", help="also time utility() of the best sequence"
+    )
     args = parser.parse_args(argv)
     torch.set_num_threads(1)
     scenes = load_scenes(SCENES_DIR)
@@ -68,8 +72,14 @@ def main(argv: list[str] | None = None) -> int:
             wall.append((time.perf_counter() - w0) * 1e3)
     med, p95 = _stats(wall)
     cmed, cp95 = _stats(cpu)
-    out = {"median_ms": round(med, 3), "p95_ms": round(p95, 3), "cpu_median_ms": round(cmed, 3),
-           "cpu_p95_ms": round(cp95, 3), "calls": len(wall), "instructions": len(tasks)}
+    out = {
+        "median_ms": round(med, 3),
+        "p95_ms": round(p95, 3),
+        "cpu_median_ms": round(cmed, 3),
+        "cpu_p95_ms": round(cp95, 3),
+        "calls": len(wall),
+        "instructions": len(tasks),
+    }
     print(f"ground(): {len(wall)} calls over {len(tasks)} instructions, one thread")
     print(f"  wall   median {med:7.2f} ms   p95 {p95:7.2f} ms   max {max(wall):7.2f} ms")
     print(f"  cpu    median {cmed:7.2f} ms   p95 {cp95:7.2f} ms")
@@ -83,7 +93,9 @@ def main(argv: list[str] | None = None) -> int:
             torch.autograd.grad(u, grounder.theta)
             ut.append((time.perf_counter() - w0) * 1e3)
         umed, up95 = _stats(ut)
-        out.update({"utility_grad_median_ms": round(umed, 3), "utility_grad_p95_ms": round(up95, 3)})
+        out.update(
+            {"utility_grad_median_ms": round(umed, 3), "utility_grad_p95_ms": round(up95, 3)}
+        )
         print(f"utility()+grad: median {umed:7.2f} ms   p95 {up95:7.2f} ms")
     print(json.dumps(out))
     return 0

@@ -25,11 +25,15 @@ from pathlib import Path
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # runnable from a checkout without install
+sys.path.insert(
+    0, str(Path(__file__).resolve().parents[1])
+)  # runnable from a checkout without install
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--instructions", type=int, default=60)
     parser.add_argument("--passes", type=int, default=3)
     args = parser.parse_args()
@@ -64,8 +68,14 @@ def main() -> None:
         inter = learner.act(ins.task, ctx)
         t_act = time.perf_counter() - t0
         u = HiddenUtility(ins, ctx, run.theta_star, trajectory_features, learner.robot)
-        q = Query(instruction=ins, ctx=ctx, shown=inter.trajectory, utility=u,
-                  optimal=lambda: run.oracle.optimal(ins, ctx), robot=learner.robot)
+        q = Query(
+            instruction=ins,
+            ctx=ctx,
+            shown=inter.trajectory,
+            utility=u,
+            optimal=lambda: run.oracle.optimal(ins, ctx),
+            robot=learner.robot,
+        )
         fb = run.user.respond(q, np.random.default_rng([0, step]))
         t1 = time.perf_counter()
         learner.learn(inter, fb)
@@ -79,13 +89,30 @@ def main() -> None:
             step += 1
 
     def summary(xs: list[float]) -> dict:
-        return {"median_ms": round(statistics.median(xs), 2), "p95_ms": round(float(np.percentile(xs, 95)), 2), "n": len(xs)}
+        return {
+            "median_ms": round(statistics.median(xs), 2),
+            "p95_ms": round(float(np.percentile(xs, 95)), 2),
+            "n": len(xs),
+        }
 
     c, w = summary(cold), summary(warm)
-    print(f"first pass (cold planning): median {c['median_ms']} ms, p95 {c['p95_ms']} ms over {c['n']}")
-    print(f"later passes (cached candidates): median {w['median_ms']} ms, p95 {w['p95_ms']} ms over {w['n']}")
-    print(json.dumps({"median_ms": w["median_ms"], "p95_ms": w["p95_ms"], "n": w["n"],
-                      "cold_median_ms": c["median_ms"], "cold_p95_ms": c["p95_ms"]}))
+    print(
+        f"first pass (cold planning): median {c['median_ms']} ms, p95 {c['p95_ms']} ms over {c['n']}"
+    )
+    print(
+        f"later passes (cached candidates): median {w['median_ms']} ms, p95 {w['p95_ms']} ms over {w['n']}"
+    )
+    print(
+        json.dumps(
+            {
+                "median_ms": w["median_ms"],
+                "p95_ms": w["p95_ms"],
+                "n": w["n"],
+                "cold_median_ms": c["median_ms"],
+                "cold_p95_ms": c["p95_ms"],
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

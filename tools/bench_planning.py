@@ -45,7 +45,9 @@ def _pct(xs: list[float], q: float) -> float:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the benchmark; returns the exit code."""
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--scenes", nargs="*", default=None, help="scene ids (default: all)")
     ap.add_argument("--per-scene", type=int, default=4, help="instructions per scene")
     ap.add_argument("--k", type=int, default=5, help="candidates returned per segment")
@@ -56,7 +58,11 @@ def main(argv: list[str] | None = None) -> int:
     scenes = load_scenes(SCENES_DIR)
     ids = args.scenes or sorted(scenes)
     planner = TrajectoryPlanner(config=PlannerConfig(k=args.k, seed=args.seed))
-    jobs = [(sid, seq) for sid in ids for seq in fetch_and_place(scenes[sid], args.per_scene, seed=args.seed)]
+    jobs = [
+        (sid, seq)
+        for sid in ids
+        for seq in fetch_and_place(scenes[sid], args.per_scene, seed=args.seed)
+    ]
     if not jobs:
         print("no instructions to plan", file=sys.stderr)
         return 2
@@ -95,27 +101,41 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'scene':16s} {'n':>3s} {'median ms':>10s} {'max ms':>8s}")
     for sid, xs in per_scene.items():
         print(f"{sid:16s} {len(xs):3d} {statistics.median(xs):10.1f} {max(xs):8.1f}")
-    print(f"instructions: {len(jobs)} ({len(per_scene)} scenes, 4 actions each); k={args.k}; "
-          f"candidates per segment: mean {np.mean(n_cand):.1f}, min {min(n_cand)}; with a fallback segment: {n_fallback}")
-    print(f"scene cold (precompute + first plan): median {statistics.median(scene_cold):.0f} ms, max {max(scene_cold):.0f} ms")
-    print(f"query cold (caches cleared):          median {statistics.median(query_cold):.1f} ms, p95 {_pct(query_cold, 95):.1f} ms")
-    print(f"query cold, CPU time of this process: median {statistics.median(query_cpu):.1f} ms, p95 {_pct(query_cpu, 95):.1f} ms "
-          "(wall time above includes waiting for a core if other processes run)")
-    print(f"warm (cached candidates, re-rank):    median {statistics.median(warm):.2f} ms, p95 {_pct(warm, 95):.2f} ms")
-    print(json.dumps({
-        "median_ms": round(statistics.median(query_cold), 2),
-        "p95_ms": round(_pct(query_cold, 95), 2),
-        "counted": "TrajectoryPlanner.plan wall time per 4-action instruction (NAVIGATE, PICK, NAVIGATE, PLACE), "
-                   "1 thread, scene context precomputed (pybullet, grid, IK table, scene tensors), "
-                   "candidate and arm-path caches cleared before each instruction",
-        "cpu_median_ms": round(statistics.median(query_cpu), 2),
-        "cpu_p95_ms": round(_pct(query_cpu, 95), 2),
-        "warm_median_ms": round(statistics.median(warm), 3),
-        "warm_p95_ms": round(_pct(warm, 95), 3),
-        "scene_cold_median_ms": round(statistics.median(scene_cold), 1),
-        "instructions": len(jobs),
-        "k": args.k,
-    }))
+    print(
+        f"instructions: {len(jobs)} ({len(per_scene)} scenes, 4 actions each); k={args.k}; "
+        f"candidates per segment: mean {np.mean(n_cand):.1f}, min {min(n_cand)}; with a fallback segment: {n_fallback}"
+    )
+    print(
+        f"scene cold (precompute + first plan): median {statistics.median(scene_cold):.0f} ms, max {max(scene_cold):.0f} ms"
+    )
+    print(
+        f"query cold (caches cleared):          median {statistics.median(query_cold):.1f} ms, p95 {_pct(query_cold, 95):.1f} ms"
+    )
+    print(
+        f"query cold, CPU time of this process: median {statistics.median(query_cpu):.1f} ms, p95 {_pct(query_cpu, 95):.1f} ms "
+        "(wall time above includes waiting for a core if other processes run)"
+    )
+    print(
+        f"warm (cached candidates, re-rank):    median {statistics.median(warm):.2f} ms, p95 {_pct(warm, 95):.2f} ms"
+    )
+    print(
+        json.dumps(
+            {
+                "median_ms": round(statistics.median(query_cold), 2),
+                "p95_ms": round(_pct(query_cold, 95), 2),
+                "counted": "TrajectoryPlanner.plan wall time per 4-action instruction (NAVIGATE, PICK, NAVIGATE, PLACE), "
+                "1 thread, scene context precomputed (pybullet, grid, IK table, scene tensors), "
+                "candidate and arm-path caches cleared before each instruction",
+                "cpu_median_ms": round(statistics.median(query_cpu), 2),
+                "cpu_p95_ms": round(_pct(query_cpu, 95), 2),
+                "warm_median_ms": round(statistics.median(warm), 3),
+                "warm_p95_ms": round(_pct(warm, 95), 3),
+                "scene_cold_median_ms": round(statistics.median(scene_cold), 1),
+                "instructions": len(jobs),
+                "k": args.k,
+            }
+        )
+    )
     return 0
 
 

@@ -16,11 +16,15 @@ import json
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # runnable from a checkout without install
+sys.path.insert(
+    0, str(Path(__file__).resolve().parents[1])
+)  # runnable from a checkout without install
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--variant", default="coactive")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--repeats", type=int, default=3)
@@ -28,8 +32,16 @@ def main() -> None:
     args = parser.parse_args()
     from coactive_torch.experiments.bench import bench_run
 
-    print(json.dumps(bench_run(variant=args.variant, seed=args.seed, repeats=args.repeats,
-                               overrides=tuple(args.overrides))))
+    print(
+        json.dumps(
+            bench_run(
+                variant=args.variant,
+                seed=args.seed,
+                repeats=args.repeats,
+                overrides=tuple(args.overrides),
+            )
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -188,9 +188,18 @@ class Attributor:
             speaks to (stop or path, :func:`edit_scope`); off = the whole ψ difference.
     """
 
-    def __init__(self, *, mode: str = "combined", hidden: int = 16, lr: float = 0.02, seed: int = 0,
-                 lang_margin: float = 0.05, check: bool = True, replan: bool = True,
-                 scope_features: bool = True) -> None:
+    def __init__(
+        self,
+        *,
+        mode: str = "combined",
+        hidden: int = 16,
+        lr: float = 0.02,
+        seed: int = 0,
+        lang_margin: float = 0.05,
+        check: bool = True,
+        replan: bool = True,
+        scope_features: bool = True,
+    ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
         self.mode = mode
@@ -202,31 +211,48 @@ class Attributor:
 
     # ------------------------------------------------------------- features
     @staticmethod
-    def deviation_features(inf: Inference, shown: Trajectory, corrected: Trajectory,
-                           parse_margin: float, plan_margin: float) -> DeviationFeatures:
+    def deviation_features(
+        inf: Inference,
+        shown: Trajectory,
+        corrected: Trajectory,
+        parse_margin: float,
+        plan_margin: float,
+    ) -> DeviationFeatures:
         """Features of the deviation between y_N and ȳ_N (see ``network.FEATURE_NAMES``)."""
         shift = max(inf.moved, default=0.0)
-        symbolic = [e for e in inf.edits if e.kind in ("substitute", "relation", "insert", "delete")]
+        symbolic = [
+            e for e in inf.edits if e.kind in ("substitute", "relation", "insert", "delete")
+        ]
         path = 0.0
         if shown.q.shape == corrected.q.shape:
             inner = [i for i in range(shown.num_waypoints) if i not in shown.keyframes]
             if inner:
                 path = float((shown.q[inner, 0:2] - corrected.q[inner, 0:2]).norm(dim=-1).mean())
         clip = lambda v: float(min(v, 5.0)) if math.isfinite(v) else 5.0  # noqa: E731
-        vals = torch.tensor([
-            min(shift, 5.0),
-            1.0 if symbolic else 0.0,
-            float(len(symbolic)),
-            min(path, 5.0),
-            clip(parse_margin),
-            clip(plan_margin),
-            float(abs(corrected.num_segments - shown.num_segments)),
-        ])
+        vals = torch.tensor(
+            [
+                min(shift, 5.0),
+                1.0 if symbolic else 0.0,
+                float(len(symbolic)),
+                min(path, 5.0),
+                clip(parse_margin),
+                clip(plan_margin),
+                float(abs(corrected.num_segments - shown.num_segments)),
+            ]
+        )
         return DeviationFeatures(vals)
 
     # ----------------------------------------------------------- decompose
-    def decompose(self, *, interaction, corrected: Trajectory, planner, robot, plan_step: float,
-                  train_network: bool = True) -> Decomposition:
+    def decompose(
+        self,
+        *,
+        interaction,
+        corrected: Trajectory,
+        planner,
+        robot,
+        plan_step: float,
+        train_network: bool = True,
+    ) -> Decomposition:
         """Run F on one correction of ``interaction`` (a :class:`~coactive_torch.learning.learner.Interaction`).
 
         Args:
@@ -240,21 +266,40 @@ class Attributor:
         """
         shown: Trajectory = interaction.trajectory
         ctx = interaction.ctx
-        inf = infer_sequence(shown_sequence=interaction.sequence, shown=shown, corrected=corrected, ctx=ctx, robot=robot)
-        pairs = self.plan_targets(inf, interaction, corrected, planner if self.replan else None,
-                                  scoped=self.scope_features)
-        feats = self.deviation_features(inf, shown, corrected, interaction.parse_margin, interaction.plan.margin)
+        inf = infer_sequence(
+            shown_sequence=interaction.sequence,
+            shown=shown,
+            corrected=corrected,
+            ctx=ctx,
+            robot=robot,
+        )
+        pairs = self.plan_targets(
+            inf,
+            interaction,
+            corrected,
+            planner if self.replan else None,
+            scoped=self.scope_features,
+        )
+        feats = self.deviation_features(
+            inf, shown, corrected, interaction.parse_margin, interaction.plan.margin
+        )
         h_lang = 1.0 if inf.sequence is not None else 0.0
         h_plan = (1.0 if pairs else 0.0) * (0.5 if h_lang else 1.0)
         dec = Decomposition(
-            inference=inf, lang_target=inf.sequence, plan_pairs=pairs, features=feats,
-            heuristic={"lang": h_lang, "plan": h_plan}, learned=self.network.predict(feats),
+            inference=inf,
+            lang_target=inf.sequence,
+            plan_pairs=pairs,
+            features=feats,
+            heuristic={"lang": h_lang, "plan": h_plan},
+            learned=self.network.predict(feats),
         )
         dec.distances["behaviour"] = behaviour_distance(shown, corrected, robot)
         if inf.sequence is not None:
             if self.check:
                 corrected_stops = read_stops(corrected.q, corrected.keyframes, robot)
-                edited, removed = edited_stops(read_stops(shown.q, shown.keyframes, robot), corrected_stops)
+                edited, removed = edited_stops(
+                    read_stops(shown.q, shown.keyframes, robot), corrected_stops
+                )
                 before = edit_distance_to(shown, corrected_stops, edited, removed, robot)
                 replanned = planner.plan(inf.sequence, ctx).trajectory
                 after = edit_distance_to(replanned, corrected_stops, edited, removed, robot)
@@ -269,11 +314,16 @@ class Attributor:
             # it will have after normalisation (below), given the language check's outcome.
             rivals = [raw["lang"]] if dec.consistent.get("lang", False) else []
             nominal = raw["plan"] / max([raw["plan"], *rivals]) if raw["plan"] > 0 else 0.0
-            dec.consistent["plan"] = (self._plan_consistent(dec, interaction, corrected, planner, plan_step * nominal)
-                                      if self.check else True)
+            dec.consistent["plan"] = (
+                self._plan_consistent(dec, interaction, corrected, planner, plan_step * nominal)
+                if self.check
+                else True
+            )
         if train_network:
             dec.network_loss = self.network.train_step(feats, dec.consistent)
-        active = {m: raw[m] for m in ("lang", "plan") if dec.consistent.get(m, False) and raw[m] > 0}
+        active = {
+            m: raw[m] for m in ("lang", "plan") if dec.consistent.get(m, False) and raw[m] > 0
+        }
         # Responsibility splits a correction between modules; it does not shrink it: the most
         # responsible module takes the full step (a perceptron's smaller steps only learn slower).
         top = max(active.values(), default=1.0)
@@ -284,11 +334,14 @@ class Attributor:
     def _weight(self, dec: Decomposition, module: str) -> float:
         """Module responsibility before the consistency gate: heuristic, learned or their mean."""
         h, p = dec.heuristic[module], dec.learned[module]
-        return float(h if self.mode == "heuristic" else p if self.mode == "learned" else 0.5 * (h + p))
+        return float(
+            h if self.mode == "heuristic" else p if self.mode == "learned" else 0.5 * (h + p)
+        )
 
     @staticmethod
-    def plan_targets(inf: Inference, interaction, corrected: Trajectory, planner=None, *,
-                     scoped: bool = True) -> list[PlanTarget]:
+    def plan_targets(
+        inf: Inference, interaction, corrected: Trajectory, planner=None, *, scoped: bool = True
+    ) -> list[PlanTarget]:
         """φ_plan: the planner's own version of each same-target segment the user changed.
 
         The corrected segment itself is a person's rough edit (drags leave kinks a planner
@@ -303,7 +356,12 @@ class Attributor:
         segments = interaction.plan.segments
         out: list[PlanTarget] = []
         for i, j in inf.stop_pairs:
-            if i >= len(segments) or i >= len(inf.same_target) or not inf.same_target[i] or j >= corrected.num_segments:
+            if (
+                i >= len(segments)
+                or i >= len(inf.same_target)
+                or not inf.same_target[i]
+                or j >= corrected.num_segments
+            ):
                 continue
             target = corrected.segment(j)
             if segment_distance(shown.segment(i), target) <= 0.02:
@@ -311,7 +369,11 @@ class Attributor:
             seg = segments[i]
             d_chosen = segment_distance(seg.candidates[seg.chosen], target)
             stop_moved, path_moved = edit_kind(shown.segment(i), target)
-            mask = edit_scope(stop_moved=stop_moved, path_moved=path_moved) if scoped else torch.ones(NUM_FEATURES, dtype=torch.bool)
+            mask = (
+                edit_scope(stop_moved=stop_moved, path_moved=path_moved)
+                if scoped
+                else torch.ones(NUM_FEATURES, dtype=torch.bool)
+            )
             best: tuple[float, PlanTarget] | None = None
             pool_q, pool_f, pool_reached = candidate_pool(seg)
             reached = torch.nonzero(pool_reached).flatten()
@@ -332,7 +394,9 @@ class Attributor:
                 out.append(best[1])
         return out
 
-    def _plan_consistent(self, dec: Decomposition, interaction, corrected: Trajectory, planner, step: float) -> bool:
+    def _plan_consistent(
+        self, dec: Decomposition, interaction, corrected: Trajectory, planner, step: float
+    ) -> bool:
         """Does the tentative θ' keep (or bring) the chosen segments at least as close to ȳ's?
 
         Re-ranks each corrected segment's candidates (everything generated, plus the target)
@@ -347,7 +411,9 @@ class Attributor:
             theta_new = planner.cost.theta.detach() + step * delta
             project = getattr(planner.cost, "projected", None)
             if callable(project) and callable(getattr(planner, "project_parameters_", None)):
-                theta_new = project(theta_new)  # as the update will (``learning.update.apply_delta``)
+                theta_new = project(
+                    theta_new
+                )  # as the update will (``learning.update.apply_delta``)
             d_before = d_after = 0.0
             for t in dec.plan_pairs:
                 seg = segments[t.segment]
@@ -371,4 +437,3 @@ class Attributor:
     def load_state_dict(self, state: dict) -> None:
         """Restore from :meth:`state_dict`."""
         self.network.load_state_dict(state["network"])
-

@@ -32,7 +32,9 @@ def stop_distance(a: Stop, b: Stop) -> float:
     return min(d, DIST_CAP) + (0.0 if a.kind == b.kind else KIND_MISMATCH)
 
 
-def align_stops(a: list[Stop], b: list[Stop]) -> tuple[list[tuple[int, int]], list[int], list[int], float]:
+def align_stops(
+    a: list[Stop], b: list[Stop]
+) -> tuple[list[tuple[int, int]], list[int], list[int], float]:
     """Order-preserving alignment: (pairs, unmatched in a, unmatched in b, total cost)."""
     pair = np.zeros((len(a), len(b)))
     for i, sa in enumerate(a):
@@ -84,8 +86,13 @@ def edited_stops(shown: list[Stop], corrected: list[Stop]) -> tuple[list[int], l
     return sorted(edited), [shown[i] for i in only_shown]
 
 
-def edit_distance_to(candidate: Trajectory, corrected: list[Stop], edited: list[int], removed: list[Stop],
-                     robot: RobotModel) -> float:
+def edit_distance_to(
+    candidate: Trajectory,
+    corrected: list[Stop],
+    edited: list[int],
+    removed: list[Stop],
+    robot: RobotModel,
+) -> float:
     """How far ``candidate`` is from doing what the user's edits show.
 
     ``candidate``'s stops are aligned in order with the corrected stops; each edited
@@ -102,6 +109,9 @@ def edit_distance_to(candidate: Trajectory, corrected: list[Stop], edited: list[
     for j in edited:
         total += stop_distance(stops[matched[j]], corrected[j]) if j in matched else GAP
     for d in removed:
-        if any(t.kind == d.kind and float(np.linalg.norm(t.point - d.point)) < DELETED_RADIUS for t in stops):
+        if any(
+            t.kind == d.kind and float(np.linalg.norm(t.point - d.point)) < DELETED_RADIUS
+            for t in stops
+        ):
             total += 1.0
     return total

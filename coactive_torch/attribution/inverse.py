@@ -107,7 +107,11 @@ def _navigate_residual(scene: Scene, obj: SceneObject, xy: np.ndarray) -> float:
 
 
 def _candidates(scene: Scene, affordance: str | None, exclude: set[str]) -> list[SceneObject]:
-    return [o for o in scene.objects if o.id not in exclude and (affordance is None or o.is_(affordance))]
+    return [
+        o
+        for o in scene.objects
+        if o.id not in exclude and (affordance is None or o.is_(affordance))
+    ]
 
 
 KEEP_TARGET_BONUS = 0.1
@@ -115,7 +119,9 @@ KEEP_TARGET_BONUS = 0.1
 base stop dragged to within this of the standing distance of its own target keeps the target."""
 
 
-def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarray) -> tuple[Action, str] | None:
+def _retarget(
+    scene: Scene, action: Action, before: np.ndarray, after: np.ndarray
+) -> tuple[Action, str] | None:
     """The action with the argument the drag points at, or ``None`` if it points at the same target."""
     arg, aff = _RETARGET[action.name]
     current = action.args[arg]
@@ -124,14 +130,22 @@ def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarra
         return None
     if action.name == "PLACE":
         return _retarget_release(scene, action, before, after)
-    if action.name == "NAVIGATE" and scene.has(current) and _navigate_residual(scene, scene.object(current), after) <= KEEP_TARGET_BONUS:
+    if (
+        action.name == "NAVIGATE"
+        and scene.has(current)
+        and _navigate_residual(scene, scene.object(current), after) <= KEEP_TARGET_BONUS
+    ):
         # Dragged to another place to stand at the same target (the other side of the bed,
         # away from someone): which spot is the planner's business, not a new referent.
         return None
     best: tuple[float, Action] | None = None
     current_owner = footprint_owner(scene, scene.object(current)).id if scene.has(current) else None
     for o in _candidates(scene, aff, exclude={a for i, a in enumerate(action.args) if i != arg}):
-        if action.name == "NAVIGATE" and o.id != current and footprint_owner(scene, o).id == current_owner:
+        if (
+            action.name == "NAVIGATE"
+            and o.id != current
+            and footprint_owner(scene, o).id == current_owner
+        ):
             continue  # a base stop cannot tell apart things on the same piece of furniture
         trial = _with_arg(action, arg, o.id)
         if action.name == "PLACE" and not (o.is_("surface") or o.is_("container")):
@@ -154,7 +168,9 @@ def _retarget(scene: Scene, action: Action, before: np.ndarray, after: np.ndarra
     return best[1], f"{current} -> {best[1].args[arg]}"
 
 
-def _retarget_release(scene: Scene, action: Action, before: np.ndarray, after: np.ndarray) -> tuple[Action, str] | None:
+def _retarget_release(
+    scene: Scene, action: Action, before: np.ndarray, after: np.ndarray
+) -> tuple[Action, str] | None:
     """Re-target a release: the (target, relation) whose placing point best explains ``after``.
 
     The current target keeps a small bonus, so a release dragged from "in the sink" to
@@ -219,7 +235,11 @@ def _action_for_new_stop(ctx: SceneContext, stop: Stop, state: SymbolicState) ->
         objs = [o for o in scene.objects if o.is_("pickable")]
         make = lambda o: Action("PICK", (o.id,))  # noqa: E731
     elif stop.kind == "release" and state.holding:
-        objs = [o for o in scene.objects if (o.is_("surface") or o.is_("container")) and o.id != state.holding]
+        objs = [
+            o
+            for o in scene.objects
+            if (o.is_("surface") or o.is_("container")) and o.id != state.holding
+        ]
         make = lambda o: Action("PLACE", (state.holding, "on" if o.is_("surface") else "in", o.id))  # noqa: E731
     elif stop.kind == "pour" and state.holding:
         objs = [o for o in scene.objects if o.is_("receptacle") and o.id != state.holding]
@@ -281,7 +301,11 @@ def infer_sequence(
     converted: dict[int, int] = {}  # stop of y → stop of ȳ that now does something else
     for i, j in pairs:
         before, after = _point(sy[i]), _point(sc[j])
-        moved = float(np.linalg.norm(after - before)) if sy[i].kind == sc[j].kind else float(np.linalg.norm(sy[i].gripper - sc[j].gripper))
+        moved = (
+            float(np.linalg.norm(after - before))
+            if sy[i].kind == sc[j].kind
+            else float(np.linalg.norm(sy[i].gripper - sc[j].gripper))
+        )
         inf.moved.append(moved)
         if sy[i].kind != sc[j].kind:
             converted[i] = j  # the user made this stop do something else: replace its action
@@ -375,9 +399,16 @@ def _dependents(seq: Sequence[Action], i: int) -> list[int]:
     drop = {i}
     a = seq[i]
     if a.name == "NAVIGATE" and i + 1 < len(seq) and seq[i + 1].name != "NAVIGATE":
-        if seq[i + 1].target == a.args[0] or (seq[i + 1].name == "PICK" and seq[i + 1].args[0] == a.args[0]):
+        if seq[i + 1].target == a.args[0] or (
+            seq[i + 1].name == "PICK" and seq[i + 1].args[0] == a.args[0]
+        ):
             drop |= set(_dependents(seq, i + 1))
-    if a.name != "NAVIGATE" and i > 0 and seq[i - 1].name == "NAVIGATE" and seq[i - 1].args[0] in a.objects:
+    if (
+        a.name != "NAVIGATE"
+        and i > 0
+        and seq[i - 1].name == "NAVIGATE"
+        and seq[i - 1].args[0] in a.objects
+    ):
         drop.add(i - 1)
     if a.name == "PICK":
         held = a.args[0]

@@ -51,7 +51,9 @@ class AttributionNetwork(nn.Module):
     def __init__(self, *, hidden: int = 16, lr: float = 0.02, seed: int = 0) -> None:
         super().__init__()
         gen = torch.Generator().manual_seed(seed)
-        self.net = nn.Sequential(nn.Linear(len(FEATURE_NAMES), hidden), nn.Tanh(), nn.Linear(hidden, len(MODULES)))
+        self.net = nn.Sequential(
+            nn.Linear(len(FEATURE_NAMES), hidden), nn.Tanh(), nn.Linear(hidden, len(MODULES))
+        )
         with torch.no_grad():
             for p in self.net.parameters():
                 p.copy_(torch.randn(p.shape, generator=gen) * 0.3)
@@ -86,7 +88,9 @@ class AttributionNetwork(nn.Module):
             return 0.0
         target = torch.tensor([float(outcomes.get(m, False)) for m in MODULES])
         logits = self.net(features.values.float())
-        loss = (nn.functional.binary_cross_entropy_with_logits(logits, target, reduction="none") * mask).sum() / mask.sum()
+        loss = (
+            nn.functional.binary_cross_entropy_with_logits(logits, target, reduction="none") * mask
+        ).sum() / mask.sum()
         self.optimizer.zero_grad()
         loss.backward()
         self.optimizer.step()

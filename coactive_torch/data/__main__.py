@@ -13,13 +13,25 @@ import sys
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(prog="python -m coactive_torch.data", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m coactive_torch.data",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     check = sub.add_parser("check", help="validate scene and instruction files")
-    check.add_argument("--scenes", default=None, help="folder of scene files (default: the shipped coactive_torch/scenes/)")
-    check.add_argument("--instructions", nargs="+", default=None, metavar="FILE",
-                       help="instruction files (default: the shipped scenes/instructions/train.yaml and test.yaml)")
+    check.add_argument(
+        "--scenes",
+        default=None,
+        help="folder of scene files (default: the shipped coactive_torch/scenes/)",
+    )
+    check.add_argument(
+        "--instructions",
+        nargs="+",
+        default=None,
+        metavar="FILE",
+        help="instruction files (default: the shipped scenes/instructions/train.yaml and test.yaml)",
+    )
     args = parser.parse_args(argv)
 
     from coactive_torch.data.dataset import check_dataset

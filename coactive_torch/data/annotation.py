@@ -77,9 +77,15 @@ def preferred_stop(ctx: SceneContext, target: str, focus: np.ndarray | None = No
     # Only stops the robot can drive to from where it starts count.
     labels, _ = ndimage.label(ctx.grid.sdf > FOOTPRINT_RADIUS)
     home = _label_at(ctx.grid, labels, *scene.robot_start[:2])
-    poses = [p for p in approach_poses(scene, obj, ctx.grid, focus=focus) if _label_at(ctx.grid, labels, *p.xy) == home]
+    poses = [
+        p
+        for p in approach_poses(scene, obj, ctx.grid, focus=focus)
+        if _label_at(ctx.grid, labels, *p.xy) == home
+    ]
     if not poses:
-        raise ValueError(f"{scene.id}: no collision-free place to stand near {target} that the robot can drive to")
+        raise ValueError(
+            f"{scene.id}: no collision-free place to stand near {target} that the robot can drive to"
+        )
     owner = footprint_owner(scene, obj)
     return max(poses, key=lambda p: stop_score(scene, owner.category.has_front, p))
 

@@ -98,10 +98,18 @@ def validate_instruction(ins: LabeledInstruction, ctx: SceneContext) -> None:
     for k, step in enumerate(ins.gold):
         for oid in step.action.objects:
             if not scene.has(oid):
-                raise DataError(file, f"{where}.gold[{k}].action", f"scene {scene.id!r} has no object {oid!r} (in {step.action})")
+                raise DataError(
+                    file,
+                    f"{where}.gold[{k}].action",
+                    f"scene {scene.id!r} has no object {oid!r} (in {step.action})",
+                )
     for v in ctx.domain.check(ins.gold_sequence):
         fix = f"; insert {', '.join(map(str, v.missing))} before it" if v.missing else ""
-        raise DataError(file, f"{where}.gold[{v.step}].action", f"{v.action} violates a precondition: {v.reason}{fix}")
+        raise DataError(
+            file,
+            f"{where}.gold[{v.step}].action",
+            f"{v.action} violates a precondition: {v.reason}{fix}",
+        )
     x0, x1, y0, y1 = scene.bounds
     for k, step in enumerate(ins.gold):
         if not step.goal:
@@ -109,19 +117,31 @@ def validate_instruction(ins: LabeledInstruction, ctx: SceneContext) -> None:
         gf = f"{where}.gold[{k}].goal"
         g = np.array(step.goal)
         if not (x0 <= g[0] <= x1 and y0 <= g[1] <= y1):
-            raise DataError(file, gf, f"goal {step.goal} lies outside the room bounds {scene.bounds}")
+            raise DataError(
+                file, gf, f"goal {step.goal} lies outside the room bounds {scene.bounds}"
+            )
         if step.action.name == "NAVIGATE":
             owner = footprint_owner(scene, scene.object(step.action.args[0]))
             d = float(owner.distance_xy(g[:2]))
             if d > NAVIGATION_GOAL_RANGE:
-                raise DataError(file, gf, f"base goal is {d:.2f} m from {owner.id}, more than {NAVIGATION_GOAL_RANGE} m")
+                raise DataError(
+                    file,
+                    gf,
+                    f"base goal is {d:.2f} m from {owner.id}, more than {NAVIGATION_GOAL_RANGE} m",
+                )
             if not ctx.grid.is_free(float(g[0]), float(g[1]), FOOTPRINT_RADIUS):
-                raise DataError(file, gf, f"base goal {step.goal} is not collision-free for the robot")
+                raise DataError(
+                    file, gf, f"base goal {step.goal} is not collision-free for the robot"
+                )
         else:
             oid = step.action.args[2] if step.action.name == "PLACE" else step.action.target
             d = float(scene.object(oid).distance_3d(g))
             if d > MANIPULATION_GOAL_TOLERANCE:
-                raise DataError(file, gf, f"gripper goal is {d:.2f} m from {oid}, more than {MANIPULATION_GOAL_TOLERANCE} m")
+                raise DataError(
+                    file,
+                    gf,
+                    f"gripper goal is {d:.2f} m from {oid}, more than {MANIPULATION_GOAL_TOLERANCE} m",
+                )
 
 
 @dataclass
@@ -194,8 +214,21 @@ def check_dataset(
     robot = default_robot()
     for s in scenes.values():
         if ds.context(s.id).physics.in_collision(robot.stow(s.robot_start)):
-            errors.append(str(DataError(s.source, "robot.pose", "the robot's start configuration collides in pybullet")))
-    files_in = [Path(f) for f in (instruction_files if instruction_files is not None else default_instruction_files())]
+            errors.append(
+                str(
+                    DataError(
+                        s.source,
+                        "robot.pose",
+                        "the robot's start configuration collides in pybullet",
+                    )
+                )
+            )
+    files_in = [
+        Path(f)
+        for f in (
+            instruction_files if instruction_files is not None else default_instruction_files()
+        )
+    ]
     seen_ids: dict[str, str] = {}
     for f in files_in:
         try:
@@ -206,11 +239,25 @@ def check_dataset(
         files.append(f)
         for ins in items:
             if ins.id in seen_ids:
-                errors.append(str(DataError(f, f"{ins.where}.id", f"id {ins.id!r} also used in {seen_ids[ins.id]}")))
+                errors.append(
+                    str(
+                        DataError(
+                            f, f"{ins.where}.id", f"id {ins.id!r} also used in {seen_ids[ins.id]}"
+                        )
+                    )
+                )
                 continue
             seen_ids[ins.id] = str(f)
             if ins.task.scene_id not in scenes:
-                errors.append(str(DataError(f, f"{ins.where}.scene", f"unknown scene {ins.task.scene_id!r} (known: {', '.join(sorted(scenes))})")))
+                errors.append(
+                    str(
+                        DataError(
+                            f,
+                            f"{ins.where}.scene",
+                            f"unknown scene {ins.task.scene_id!r} (known: {', '.join(sorted(scenes))})",
+                        )
+                    )
+                )
                 continue
             try:
                 validate_instruction(ins, ds.context(ins.task.scene_id))
@@ -231,9 +278,15 @@ def load_dataset(
         DataError: the first problem found (run ``python -m coactive_torch.data check``
             to list them all).
     """
-    report = check_dataset(scenes_dir, list(instruction_files) if instruction_files is not None else None)
+    report = check_dataset(
+        scenes_dir, list(instruction_files) if instruction_files is not None else None
+    )
     if report.errors:
-        more = f" (and {len(report.errors) - 1} more; run `python -m coactive_torch.data check`)" if len(report.errors) > 1 else ""
+        more = (
+            f" (and {len(report.errors) - 1} more; run `python -m coactive_torch.data check`)"
+            if len(report.errors) > 1
+            else ""
+        )
         first = report.errors[0]
         file, _, rest = first.partition(": ")
         field_, _, problem = rest.partition(": ")

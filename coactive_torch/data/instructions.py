@@ -96,7 +96,9 @@ class LabeledInstruction:
         return self.gold[-1]
 
 
-def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_goals: bool = True) -> LabeledInstruction:
+def parse_instruction(
+    raw: Any, file: str, field: str, split: str, *, require_goals: bool = True
+) -> LabeledInstruction:
     """Validate one instruction entry (structure only; scene checks come later).
 
     Args:
@@ -109,7 +111,9 @@ def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_go
     r = FieldReader(file)
     raw = r.mapping(raw, field)
     r.no_unknown(raw, INSTRUCTION_FIELDS, field)
-    iid, scene_id, text, gold_raw = (r.require(raw, key, field) for key in ("id", "scene", "text", "gold"))
+    iid, scene_id, text, gold_raw = (
+        r.require(raw, key, field) for key in ("id", "scene", "text", "gold")
+    )
     if not isinstance(iid, str) or not iid.strip():
         raise r.fail(f"{field}.id", f"expected a non-empty string, got {iid!r}")
     if not isinstance(scene_id, str):
@@ -143,10 +147,16 @@ def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_go
                 not isinstance(goal_raw, Sequence)
                 or isinstance(goal_raw, str)
                 or len(goal_raw) != want
-                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in goal_raw)
+                or not all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                    for v in goal_raw
+                )
             ):
                 kind = "(x, y) base goal" if want == 2 else "(x, y, z) gripper goal"
-                raise r.fail(f"{sf}.goal", f"{action.name} needs a {kind} of {want} finite numbers, got {goal_raw!r}")
+                raise r.fail(
+                    f"{sf}.goal",
+                    f"{action.name} needs a {kind} of {want} finite numbers, got {goal_raw!r}",
+                )
             goal = tuple(float(v) for v in goal_raw)
         steps.append(GoldStep(action, goal))
     tags_raw = raw.get("tags") or []
@@ -165,7 +175,9 @@ def parse_instruction(raw: Any, file: str, field: str, split: str, *, require_go
     )
 
 
-def load_instruction_file(path: str | Path, *, require_goals: bool = True) -> list[LabeledInstruction]:
+def load_instruction_file(
+    path: str | Path, *, require_goals: bool = True
+) -> list[LabeledInstruction]:
     """Read one instruction file (``split:`` and ``instructions:``).
 
     Raises:
@@ -186,10 +198,16 @@ def load_instruction_file(path: str | Path, *, require_goals: bool = True) -> li
     items = doc.get("instructions")
     if not isinstance(items, Sequence) or isinstance(items, str) or not items:
         raise r.fail("instructions", "expected a non-empty list")
-    out = [parse_instruction(item, file, f"instructions[{i}]", split, require_goals=require_goals) for i, item in enumerate(items)]
+    out = [
+        parse_instruction(item, file, f"instructions[{i}]", split, require_goals=require_goals)
+        for i, item in enumerate(items)
+    ]
     seen: dict[str, int] = {}
     for i, ins in enumerate(out):
         if ins.id in seen:
-            raise r.fail(f"instructions[{i}].id", f"duplicate id {ins.id!r} (first at instructions[{seen[ins.id]}])")
+            raise r.fail(
+                f"instructions[{i}].id",
+                f"duplicate id {ins.id!r} (first at instructions[{seen[ins.id]}])",
+            )
         seen[ins.id] = i
     return out

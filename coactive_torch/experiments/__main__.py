@@ -30,18 +30,39 @@ from coactive_torch.experiments.report import update_readme, write_results
 from coactive_torch.experiments.sweep import LAUNCHERS, POOL_STORE, run_sweep, sweep_command
 from coactive_torch.world.paths import REPO_ROOT
 
-TINY = ["train.passes=1", "train.train_limit=2", "train.test_limit=2", "train.eval_every=1",
-        "train.checkpoint_every=0", "train.image_every=0"]
+TINY = [
+    "train.passes=1",
+    "train.train_limit=2",
+    "train.test_limit=2",
+    "train.eval_every=1",
+    "train.checkpoint_every=0",
+    "train.image_every=0",
+]
 
 
 def _commit() -> str:
     try:
-        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
+        out = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=REPO_ROOT,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
         # What the study itself writes (results/, RESULTS.md, README's results block) does not
         # make the code that produced it dirty; any other change does.
-        dirty = subprocess.run(["git", "status", "--porcelain", "--", ".", ":!results", ":!RESULTS.md", ":!README.md"],
-                               cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
-        return out.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "") if out.returncode == 0 else "unknown"
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--", ".", ":!results", ":!RESULTS.md", ":!README.md"],
+            cwd=REPO_ROOT,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
+        return (
+            out.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+            if out.returncode == 0
+            else "unknown"
+        )
     except (OSError, subprocess.SubprocessError):
         return "unknown"
 
@@ -63,12 +84,22 @@ def machine_description() -> str:
     except OSError:
         pass
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    return (f"{platform.machine()}, {cores} CPU cores{f' ({model})' if model else ''}, {platform.system()}, "
-            f"Python {platform.python_version()}")
+    return (
+        f"{platform.machine()}, {cores} CPU cores{f' ({model})' if model else ''}, {platform.system()}, "
+        f"Python {platform.python_version()}"
+    )
 
 
-def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: str | None = None,
-           readme: Path | None = None, bench: dict | None = None) -> dict:
+def report(
+    out: Path,
+    *,
+    command: str,
+    wall_s: float,
+    results_md: Path,
+    commit: str | None = None,
+    readme: Path | None = None,
+    bench: dict | None = None,
+) -> dict:
     """Aggregate ``out/runs`` into the CSV, figures and RESULTS.md; returns a small summary.
 
     ``commit`` is the code the runs used, as recorded when the sweep started (never guessed
@@ -87,59 +118,132 @@ def report(out: Path, *, command: str, wall_s: float, results_md: Path, commit: 
     machine = machine_description()
     # A hand-written reading of the numbers (out/notes.md), kept beside the study it describes.
     notes_file = out / "notes.md"
-    notes = ["## Reading the numbers", "", *notes_file.read_text().strip().splitlines()] if notes_file.exists() else []
-    write_results(results_md, runs, command=command, commit=commit, date=dt.date.today().isoformat(),
-                  wall_s=wall_s, figures=figs, csv_path=rel(out / "runs.csv"), machine=machine, notes=notes,
-                  bench=bench)
+    notes = (
+        ["## Reading the numbers", "", *notes_file.read_text().strip().splitlines()]
+        if notes_file.exists()
+        else []
+    )
+    write_results(
+        results_md,
+        runs,
+        command=command,
+        commit=commit,
+        date=dt.date.today().isoformat(),
+        wall_s=wall_s,
+        figures=figs,
+        csv_path=rel(out / "runs.csv"),
+        machine=machine,
+        notes=notes,
+        bench=bench,
+    )
     if readme is not None:
-        update_readme(readme, runs, command=command, commit=commit, wall_s=wall_s,
-                      curve=rel_to(out / "ied_curve.png", readme.parent), machine=machine)
-    info = {"runs": len(runs), "variants": sorted({r.variant for r in runs}), "csv": str(out / "runs.csv"),
-            "results": str(results_md), "wall_s": round(wall_s, 1), "commit": commit, "command": command,
-            "machine": machine, "bench_run": bench}
+        update_readme(
+            readme,
+            runs,
+            command=command,
+            commit=commit,
+            wall_s=wall_s,
+            curve=rel_to(out / "ied_curve.png", readme.parent),
+            machine=machine,
+        )
+    info = {
+        "runs": len(runs),
+        "variants": sorted({r.variant for r in runs}),
+        "csv": str(out / "runs.csv"),
+        "results": str(results_md),
+        "wall_s": round(wall_s, 1),
+        "commit": commit,
+        "command": command,
+        "machine": machine,
+        "bench_run": bench,
+    }
     (out / "study.json").write_text(json.dumps(info, indent=2))
     return info
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(prog="python -m coactive_torch.experiments", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m coactive_torch.experiments",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     st = sub.add_parser("study", help="run the sweep and write the results")
     st.add_argument("--seeds", type=int, default=10, help="seeds per variant (default 10)")
-    st.add_argument("--bench", type=int, default=1, metavar="N",
-                    help="after the sweep, time N co-active runs alone on one core (tools/bench_run.py; 0 = none)")
-    st.add_argument("--jobs", type=int, default=2, help="parallel runs (joblib launcher; default 2)")
-    st.add_argument("--variants", nargs="+", default=list(V.ALL), choices=list(V.ALL), metavar="NAME")
+    st.add_argument(
+        "--bench",
+        type=int,
+        default=1,
+        metavar="N",
+        help="after the sweep, time N co-active runs alone on one core (tools/bench_run.py; 0 = none)",
+    )
+    st.add_argument(
+        "--jobs", type=int, default=2, help="parallel runs (joblib launcher; default 2)"
+    )
+    st.add_argument(
+        "--variants", nargs="+", default=list(V.ALL), choices=list(V.ALL), metavar="NAME"
+    )
     st.add_argument("--launcher", default="joblib", choices=LAUNCHERS)
     st.add_argument("--out", default="results", help="study folder (default results/)")
-    st.add_argument("--results-md", default=None, help="where RESULTS.md goes (default: the repo's RESULTS.md for --out results)")
-    st.add_argument("--tiny", action="store_true", help="a seconds-long check: 2 instructions, 1 pass")
-    st.add_argument("overrides", nargs="*", help="extra Hydra overrides for every run (e.g. train.passes=3)")
+    st.add_argument(
+        "--results-md",
+        default=None,
+        help="where RESULTS.md goes (default: the repo's RESULTS.md for --out results)",
+    )
+    st.add_argument(
+        "--tiny", action="store_true", help="a seconds-long check: 2 instructions, 1 pass"
+    )
+    st.add_argument(
+        "overrides", nargs="*", help="extra Hydra overrides for every run (e.g. train.passes=3)"
+    )
     rp = sub.add_parser("report", help="re-aggregate an existing study folder")
     rp.add_argument("--out", default="results")
     rp.add_argument("--results-md", default=None)
     args = parser.parse_args(argv)
 
     out = Path(args.out)
-    results_md = Path(args.results_md) if args.results_md else (REPO_ROOT / "RESULTS.md" if out.resolve() == (REPO_ROOT / "results").resolve() else out / "RESULTS.md")
+    results_md = (
+        Path(args.results_md)
+        if args.results_md
+        else (
+            REPO_ROOT / "RESULTS.md"
+            if out.resolve() == (REPO_ROOT / "results").resolve()
+            else out / "RESULTS.md"
+        )
+    )
     # The repo's README shows the main study's Table 1; other study folders leave it alone.
     # (Only for the repo's own results/ folder, and never from a --tiny check.)
-    main_study = (out.resolve() == (REPO_ROOT / "results").resolve()
-                  and results_md.resolve() == (REPO_ROOT / "RESULTS.md").resolve())
+    main_study = (
+        out.resolve() == (REPO_ROOT / "results").resolve()
+        and results_md.resolve() == (REPO_ROOT / "RESULTS.md").resolve()
+    )
     readme = REPO_ROOT / "README.md" if main_study and not getattr(args, "tiny", False) else None
     if args.command == "report":
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
-        info = report(out, command=prev.get("command", "python -m coactive_torch.experiments study"),
-                      wall_s=float(prev.get("wall_s", float("nan"))), results_md=results_md,
-                      commit=prev.get("commit"), readme=readme, bench=prev.get("bench_run"))
+        info = report(
+            out,
+            command=prev.get("command", "python -m coactive_torch.experiments study"),
+            wall_s=float(prev.get("wall_s", float("nan"))),
+            results_md=results_md,
+            commit=prev.get("commit"),
+            readme=readme,
+            bench=prev.get("bench_run"),
+        )
         print(json.dumps(info))
         return 0
     extra = (TINY if args.tiny else []) + list(args.overrides)
-    cmd = sweep_command(variants=args.variants, seeds=list(range(args.seeds)), out=out, jobs=args.jobs,
-                        launcher=args.launcher, extra=extra)
-    shown = "python -m coactive_torch.experiments " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
+    cmd = sweep_command(
+        variants=args.variants,
+        seeds=list(range(args.seeds)),
+        out=out,
+        jobs=args.jobs,
+        launcher=args.launcher,
+        extra=extra,
+    )
+    shown = "python -m coactive_torch.experiments " + " ".join(
+        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
+    )
     print(f"sweep: {' '.join(shlex.quote(c) for c in cmd)}", file=sys.stderr)
     commit = _commit()  # the code the runs use, before anything is edited during the sweep
     # The measured wall time is a study from scratch: no pools from an earlier study. Its runs and
@@ -158,8 +262,18 @@ def main(argv: list[str] | None = None) -> int:
         # One run alone, measured after the sweep (not part of its time): seconds per run on one core.
         from coactive_torch.experiments.bench import bench_run
 
-        bench = bench_run(variant="coactive", seed=0, repeats=args.bench, overrides=tuple(args.overrides))
-    info = report(out, command=shown, wall_s=wall, results_md=results_md, commit=commit, readme=readme, bench=bench)
+        bench = bench_run(
+            variant="coactive", seed=0, repeats=args.bench, overrides=tuple(args.overrides)
+        )
+    info = report(
+        out,
+        command=shown,
+        wall_s=wall,
+        results_md=results_md,
+        commit=commit,
+        readme=readme,
+        bench=bench,
+    )
     (out / "study.json").write_text(json.dumps(info, indent=2))
     print(json.dumps(info))
     return 0

@@ -12,10 +12,26 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-CSV_FIELDS = ("variant", "seed", "corrections", "ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
+CSV_FIELDS = (
+    "variant",
+    "seed",
+    "corrections",
+    "ied",
+    "ied_raw",
+    "end_m",
+    "end_success",
+    "ndcg@1",
+    "ndcg@3",
+)
 METRICS = ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
-RANGES = {"ied": (0.0, 100.0), "ied_raw": (0.0, math.inf), "end_m": (0.0, math.inf), "end_success": (0.0, 1.0),
-          "ndcg@1": (0.0, 1.0), "ndcg@3": (0.0, 1.0)}
+RANGES = {
+    "ied": (0.0, 100.0),
+    "ied_raw": (0.0, math.inf),
+    "end_m": (0.0, math.inf),
+    "end_success": (0.0, 1.0),
+    "ndcg@1": (0.0, 1.0),
+    "ndcg@3": (0.0, 1.0),
+}
 
 
 @dataclass(frozen=True)
@@ -42,7 +58,11 @@ def load_runs(runs_dir: Path) -> list[RunResult]:
         r = json.loads(f.read_text())
         final = {k: float(r[k]) for k in METRICS}
         final["corrections"] = int(r["corrections"])
-        out.append(RunResult(variant=r["name"], seed=int(r["seed"]), final=final, history=r.get("history", [])))
+        out.append(
+            RunResult(
+                variant=r["name"], seed=int(r["seed"]), final=final, history=r.get("history", [])
+            )
+        )
     return out
 
 
@@ -53,7 +73,9 @@ def write_csv(runs: Iterable[RunResult], path: Path) -> None:
         w = csv.writer(f)
         w.writerow(CSV_FIELDS)
         for r in sorted(runs, key=lambda r: (r.variant, r.seed)):
-            w.writerow([r.variant, r.seed, r.final["corrections"], *(f"{r.final[m]:.6g}" for m in METRICS)])
+            w.writerow(
+                [r.variant, r.seed, r.final["corrections"], *(f"{r.final[m]:.6g}" for m in METRICS)]
+            )
 
 
 def mean_ci(values: Sequence[float], level: float = 0.95) -> tuple[float, float]:
@@ -80,7 +102,9 @@ def summary(runs: Sequence[RunResult]) -> dict[str, tuple[float, float]]:
     return {m: mean_ci([r.final[m] for r in runs]) for m in (*METRICS, "corrections")}
 
 
-def curve(runs: Sequence[RunResult], metric: str, points: int = 25) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def curve(
+    runs: Sequence[RunResult], metric: str, points: int = 25
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(cumulative corrections grid, mean, CI half-width) of ``metric`` over seeds.
 
     Each seed's evaluations are interpolated onto a common grid of cumulative corrections

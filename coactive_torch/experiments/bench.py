@@ -28,7 +28,9 @@ def _one_core() -> None:
             pass
 
 
-def bench_run(*, variant: str = "coactive", seed: int = 0, repeats: int = 1, overrides: tuple[str, ...] = ()) -> dict:
+def bench_run(
+    *, variant: str = "coactive", seed: int = 0, repeats: int = 1, overrides: tuple[str, ...] = ()
+) -> dict:
     """Time ``repeats`` fresh runs of ``+exp=variant seed=seed``; returns the figures (seconds).
 
     Raises:
@@ -37,15 +39,37 @@ def bench_run(*, variant: str = "coactive", seed: int = 0, repeats: int = 1, ove
     runs, procs = [], []
     for _ in range(max(1, repeats)):
         with tempfile.TemporaryDirectory(prefix="bench_run_") as tmp:
-            cmd = [sys.executable, "-m", "coactive_torch.train", f"+exp={variant}", f"seed={seed}",
-                   "train.progress=false", "train.image_every=0", f"checkpoint_dir={tmp}/checkpoints",
-                   f"hydra.run.dir={tmp}/run", *overrides]
+            cmd = [
+                sys.executable,
+                "-m",
+                "coactive_torch.train",
+                f"+exp={variant}",
+                f"seed={seed}",
+                "train.progress=false",
+                "train.image_every=0",
+                f"checkpoint_dir={tmp}/checkpoints",
+                f"hydra.run.dir={tmp}/run",
+                *overrides,
+            ]
             t0 = time.perf_counter()
-            res = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=_one_core,
-                                 env={**os.environ, "OMP_NUM_THREADS": "1"})
+            res = subprocess.run(
+                cmd,
+                capture_output=True,
+                text=True,
+                preexec_fn=_one_core,
+                env={**os.environ, "OMP_NUM_THREADS": "1"},
+            )
             procs.append(time.perf_counter() - t0)
             if res.returncode != 0:
                 raise RuntimeError(f"{' '.join(cmd)} failed:\n{res.stderr[-2000:]}")
-            runs.append(float(json.loads((Path(tmp) / "run" / "result.json").read_text())["wall_s"]))
-    return {"variant": variant, "seed": seed, "repeats": len(runs), "run_s": [round(r, 2) for r in runs],
-            "process_s": [round(p, 2) for p in procs], "median_run_s": round(statistics.median(runs), 2)}
+            runs.append(
+                float(json.loads((Path(tmp) / "run" / "result.json").read_text())["wall_s"])
+            )
+    return {
+        "variant": variant,
+        "seed": seed,
+        "repeats": len(runs),
+        "run_s": [round(r, 2) for r in runs],
+        "process_s": [round(p, 2) for p in procs],
+        "median_run_s": round(statistics.median(runs), 2),
+    }

@@ -14,13 +14,24 @@ from coactive_torch.experiments.aggregate import RunResult, by_variant, curve  #
 from coactive_torch.experiments.variants import LABELS  # noqa: E402
 from coactive_torch.world.render import save_figure  # noqa: E402
 
-COLOURS = {"coactive": "#2ca02c", "boolean": "#1f77b4", "random": "#7f7f7f", "expert": "#d62728",
-           "baseline": "#000000"}
-YLABEL = {"ied": "test IED (higher is better)", "end_m": "test END, m (lower is better)",
-          "end_success": "test END success rate", "ndcg@1": "test nDCG@1"}
+COLOURS = {
+    "coactive": "#2ca02c",
+    "boolean": "#1f77b4",
+    "random": "#7f7f7f",
+    "expert": "#d62728",
+    "baseline": "#000000",
+}
+YLABEL = {
+    "ied": "test IED (higher is better)",
+    "end_m": "test END, m (lower is better)",
+    "end_success": "test END success rate",
+    "ndcg@1": "test nDCG@1",
+}
 
 
-def learning_curve(runs: Sequence[RunResult], variants: Sequence[str], metric: str, out: Path) -> Path:
+def learning_curve(
+    runs: Sequence[RunResult], variants: Sequence[str], metric: str, out: Path
+) -> Path:
     """Mean over seeds with a 95 % confidence band, one line per variant; writes ``out`` (PNG)."""
     groups = by_variant(runs)
     fig, ax = plt.subplots(figsize=(6.0, 4.0), dpi=130)

@@ -18,9 +18,15 @@ from coactive_torch.experiments.variants import (
 )
 from coactive_torch.metrics.definitions import DEFINITIONS
 
-COLUMNS = (("ied", "IED ↑", 1), ("ied_raw", "edit dist. ↓", 2), ("end_m", "END m ↓", 2),
-           ("end_success", "END success ↑", 2), ("ndcg@1", "nDCG@1 ↑", 3), ("ndcg@3", "nDCG@3 ↑", 3),
-           ("corrections", "feedback", 0))
+COLUMNS = (
+    ("ied", "IED ↑", 1),
+    ("ied_raw", "edit dist. ↓", 2),
+    ("end_m", "END m ↓", 2),
+    ("end_success", "END success ↑", 2),
+    ("ndcg@1", "nDCG@1 ↑", 3),
+    ("ndcg@3", "nDCG@3 ↑", 3),
+    ("corrections", "feedback", 0),
+)
 
 
 def fmt(mean: float, half: float, digits: int) -> str:
@@ -35,8 +41,13 @@ def minutes(seconds: float) -> str:
     return f"{seconds / 60:.1f} min" if math.isfinite(seconds) else "n/a (not recorded)"
 
 
-def table(groups: dict[str, list[RunResult]], variants: Sequence[str], labels: dict[str, str],
-          extra: dict[str, list[str]] | None = None, extra_head: Sequence[str] = ()) -> list[str]:
+def table(
+    groups: dict[str, list[RunResult]],
+    variants: Sequence[str],
+    labels: dict[str, str],
+    extra: dict[str, list[str]] | None = None,
+    extra_head: Sequence[str] = (),
+) -> list[str]:
     """Markdown table rows of mean ± 95 % CI per variant."""
     head = ["variant", "seeds", *(c[1] for c in COLUMNS), *extra_head]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -61,22 +72,46 @@ def quality_bars(groups: dict[str, list[RunResult]]) -> list[tuple[str, bool | N
     for k, name in (("ied", "IED"), ("end_success", "END success"), ("ndcg@1", "nDCG@1")):
         c, e = m("coactive", k), m("expert", k)
         ok = None if not (math.isfinite(c) and math.isfinite(e)) else c >= 0.95 * e
-        out.append((f"co-active ≥ 95 % of expert on {name}", ok, f"{c:.3f} vs 0.95 × {e:.3f} = {0.95 * e:.3f}"))
-    for k, name, sign in (("ied", "IED", 1), ("end_m", "END (m, lower)", -1), ("end_success", "END success", 1),
-                          ("ndcg@1", "nDCG@1", 1)):
+        out.append(
+            (
+                f"co-active ≥ 95 % of expert on {name}",
+                ok,
+                f"{c:.3f} vs 0.95 × {e:.3f} = {0.95 * e:.3f}",
+            )
+        )
+    for k, name, sign in (
+        ("ied", "IED", 1),
+        ("end_m", "END (m, lower)", -1),
+        ("end_success", "END success", 1),
+        ("ndcg@1", "nDCG@1", 1),
+    ):
         c, b, z = m("coactive", k), m("boolean", k), m("baseline", k)
         vals = [c, b, z]
         ok = None if not all(math.isfinite(x) for x in vals) else (sign * c > sign * b > sign * z)
-        out.append((f"co-active > boolean > baseline on {name}", ok, f"{c:.3f} / {b:.3f} / {z:.3f}"))
+        out.append(
+            (f"co-active > boolean > baseline on {name}", ok, f"{c:.3f} / {b:.3f} / {z:.3f}")
+        )
     for k, name in (("ied", "IED"), ("end_success", "END success"), ("ndcg@1", "nDCG@1")):
         c, n = m("coactive", k), m("noise15", k)
         rel = (c - n) / abs(c) if math.isfinite(c) and math.isfinite(n) and c != 0 else float("nan")
         ok = None if not math.isfinite(rel) else rel <= 0.05
-        out.append((f"15 % adversarial costs co-active ≤ 5 % on {name}", ok, f"{c:.3f} → {n:.3f} ({100 * rel:+.1f} % loss)"))
+        out.append(
+            (
+                f"15 % adversarial costs co-active ≤ 5 % on {name}",
+                ok,
+                f"{c:.3f} → {n:.3f} ({100 * rel:+.1f} % loss)",
+            )
+        )
     for k, name in (("ied", "IED"), ("end_success", "END success")):
         h, l_, c = m("heuristic_only", k), m("learned_only", k), m("coactive", k)
         ok = None if not all(math.isfinite(x) for x in (h, l_, c)) else max(l_, c) >= h
-        out.append((f"learned or combined attribution ≥ heuristic on {name}", ok, f"learned {l_:.3f}, combined {c:.3f}, heuristic {h:.3f}"))
+        out.append(
+            (
+                f"learned or combined attribution ≥ heuristic on {name}",
+                ok,
+                f"learned {l_:.3f}, combined {c:.3f}, heuristic {h:.3f}",
+            )
+        )
     return out
 
 
@@ -85,17 +120,33 @@ def bench_sentence(bench: dict | None) -> str:
     if not bench:
         return ""
     runs = ", ".join(f"{r:.1f}" for r in bench.get("run_s", []))
-    return (f" One {bench.get('variant', 'coactive')} run alone takes **{bench['median_run_s']:.1f} s** (median of "
-            f"{bench.get('repeats', 1)}: {runs} s; seed {bench.get('seed', 0)}, a fresh process on one core, cold caches, "
-            "no pool store: `python tools/bench_run.py`, measured after the sweep).")
+    return (
+        f" One {bench.get('variant', 'coactive')} run alone takes **{bench['median_run_s']:.1f} s** (median of "
+        f"{bench.get('repeats', 1)}: {runs} s; seed {bench.get('seed', 0)}, a fresh process on one core, cold caches, "
+        "no pool store: `python tools/bench_run.py`, measured after the sweep)."
+    )
 
 
-def write_results(path: Path, runs: Sequence[RunResult], *, command: str, commit: str, date: str, wall_s: float,
-                  figures: dict[str, str], csv_path: str, machine: str, notes: Sequence[str] = (),
-                  bench: dict | None = None) -> Path:
+def write_results(
+    path: Path,
+    runs: Sequence[RunResult],
+    *,
+    command: str,
+    commit: str,
+    date: str,
+    wall_s: float,
+    figures: dict[str, str],
+    csv_path: str,
+    machine: str,
+    notes: Sequence[str] = (),
+    bench: dict | None = None,
+) -> Path:
     """Write RESULTS.md (figure and CSV paths relative to it; ``bench``: :func:`~.bench.bench_run`'s figures)."""
     groups = by_variant(runs)
-    paper = {v: [f"{p['ied']:.2f}", f"{p['end']:.2f}", f"{p['ndcg']:.2f}"] for v, p in PAPER_TABLE1.items()}
+    paper = {
+        v: [f"{p['ied']:.2f}", f"{p['end']:.2f}", f"{p['ndcg']:.2f}"]
+        for v, p in PAPER_TABLE1.items()
+    }
     seeds = sorted({r.seed for r in runs})
     n_test = sorted({int(r.history[-1].get("n", 0)) for r in runs if r.history})
     n_text = f"{n_test[0]}" if len(n_test) == 1 else "/".join(map(str, n_test))
@@ -153,8 +204,16 @@ README_BEGIN = "<!-- results:begin (written by `python -m coactive_torch.experim
 README_END = "<!-- results:end -->"
 
 
-def update_readme(path: Path, runs: Sequence[RunResult], *, command: str, commit: str, wall_s: float,
-                  curve: str, machine: str = "") -> Path:
+def update_readme(
+    path: Path,
+    runs: Sequence[RunResult],
+    *,
+    command: str,
+    commit: str,
+    wall_s: float,
+    curve: str,
+    machine: str = "",
+) -> Path:
     """Rewrite the README's block between :data:`README_BEGIN` and :data:`README_END`.
 
     The block holds the Table-1 analogue and one learning curve. A README without the

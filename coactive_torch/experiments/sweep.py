@@ -14,8 +14,15 @@ POOL_STORE = "pool_store"
 """The study folder's shared candidate-pool directory (emptied before and after a study)."""
 
 
-def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, jobs: int, launcher: str = "joblib",
-                  extra: Sequence[str] = ()) -> list[str]:
+def sweep_command(
+    *,
+    variants: Sequence[str],
+    seeds: Sequence[int],
+    out: Path,
+    jobs: int,
+    launcher: str = "joblib",
+    extra: Sequence[str] = (),
+) -> list[str]:
     """The ``python -m coactive_torch.train --multirun ...`` command line of a study.
 
     Args:
@@ -32,7 +39,10 @@ def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, j
         raise ValueError(f"launcher must be one of {LAUNCHERS}, got {launcher!r}")
     out = Path(out).resolve()
     cmd = [
-        sys.executable, "-m", "coactive_torch.train", "--multirun",
+        sys.executable,
+        "-m",
+        "coactive_torch.train",
+        "--multirun",
         f"+exp={','.join(sweep_order(variants))}",
         f"seed={','.join(str(s) for s in seeds)}",
         f"hydra.sweep.dir={out / 'runs'}",
@@ -50,7 +60,11 @@ def sweep_command(*, variants: Sequence[str], seeds: Sequence[int], out: Path, j
     if launcher == "joblib":
         cmd += ["hydra/launcher=joblib", f"hydra.launcher.n_jobs={jobs}"]
     elif launcher == "submitit_local":
-        cmd += ["hydra/launcher=submitit_local", "hydra.launcher.tasks_per_node=1", "hydra.launcher.timeout_min=120"]
+        cmd += [
+            "hydra/launcher=submitit_local",
+            "hydra.launcher.tasks_per_node=1",
+            "hydra.launcher.timeout_min=120",
+        ]
     elif launcher == "slurm":
         cmd += ["hydra/launcher=slurm"]
     return cmd + list(extra)

@@ -9,12 +9,32 @@ NOISE = ("coactive", "noise10", "noise15")
 ATTRIBUTION = ("heuristic_only", "learned_only", "coactive")
 CURVES = ("coactive", "boolean", "random", "expert")
 """Variants drawn in the learning-curve figures (the paper's Figures 2-3)."""
-ALL = ("baseline", "boolean", "random", "expert", "coactive", "ablation_nolang", "ablation_noplan",
-       "noise10", "noise15", "heuristic_only", "learned_only")
+ALL = (
+    "baseline",
+    "boolean",
+    "random",
+    "expert",
+    "coactive",
+    "ablation_nolang",
+    "ablation_noplan",
+    "noise10",
+    "noise15",
+    "heuristic_only",
+    "learned_only",
+)
 
 TYPICAL_S = {
-    "boolean": 39, "random": 22, "noise10": 19, "noise15": 19, "coactive": 18, "heuristic_only": 16,
-    "ablation_noplan": 15, "learned_only": 14, "ablation_nolang": 13, "expert": 12, "baseline": 1.5,
+    "boolean": 39,
+    "random": 22,
+    "noise10": 19,
+    "noise15": 19,
+    "coactive": 18,
+    "heuristic_only": 16,
+    "ablation_noplan": 15,
+    "learned_only": 14,
+    "ablation_nolang": 13,
+    "expert": 12,
+    "baseline": 1.5,
 }
 """Typical seconds per run of each variant in a sweep worker (2 cores busy; a worker's later runs reuse
 its scene contexts, and a baseline run replays remembered pools, groundings and evaluations); the
@@ -43,7 +63,11 @@ LABELS = {
     "heuristic_only": "Heuristic attribution",
     "learned_only": "Learned attribution",
 }
-ATTRIBUTION_LABELS = {"heuristic_only": "Heuristic only", "learned_only": "Learned only", "coactive": "Combined (default)"}
+ATTRIBUTION_LABELS = {
+    "heuristic_only": "Heuristic only",
+    "learned_only": "Learned only",
+    "coactive": "Combined (default)",
+}
 
 PAPER_TABLE1 = {
     # The paper's Table 1 (its IED/END columns are improvements in %, not our scores).

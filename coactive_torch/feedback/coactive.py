@@ -73,8 +73,15 @@ def _free_base(goal_xy: torch.Tensor, start_xy: torch.Tensor, free) -> torch.Ten
     return goal_xy - 0.6 * d / max(float(d.norm()), 1e-6)
 
 
-def stop_configs(robot: RobotModel, step_action: Action, goal: tuple[float, ...], prev: torch.Tensor,
-                 scene_object_xy: np.ndarray, holding: bool, free=None) -> torch.Tensor:
+def stop_configs(
+    robot: RobotModel,
+    step_action: Action,
+    goal: tuple[float, ...],
+    prev: torch.Tensor,
+    scene_object_xy: np.ndarray,
+    holding: bool,
+    free=None,
+) -> torch.Tensor:
     """Waypoints (n, 9) that perform a gold step a user adds by hand.
 
     A base stop stands at the goal facing the object with the arm tucked. A reach keeps
@@ -99,19 +106,27 @@ def stop_configs(robot: RobotModel, step_action: Action, goal: tuple[float, ...]
         if free is not None:
             base[:2] = _free_base(g[:2], base[:2], free)
         else:
-            direction = d / max(dist, 1e-6) if dist > 1e-6 else torch.tensor([1.0, 0.0], dtype=dtype)
+            direction = (
+                d / max(dist, 1e-6) if dist > 1e-6 else torch.tensor([1.0, 0.0], dtype=dtype)
+            )
             base[:2] = g[:2] - 0.6 * direction
     base[2] = math.atan2(float(g[1] - base[1]), float(g[0] - base[0]))
     ik = robot.solve_arm_ik(base[None].to(robot.dtype), g[None].to(robot.dtype))
     arm = ik.arm[0].to(dtype)
     if kind == "grasp":
-        return torch.stack([robot.compose(base, arm, GRIPPER_OPEN), robot.compose(base, arm, GRIPPER_CLOSED)]).to(dtype)
+        return torch.stack(
+            [robot.compose(base, arm, GRIPPER_OPEN), robot.compose(base, arm, GRIPPER_CLOSED)]
+        ).to(dtype)
     if kind == "release":
-        return torch.stack([robot.compose(base, arm, GRIPPER_CLOSED), robot.compose(base, arm, GRIPPER_OPEN)]).to(dtype)
+        return torch.stack(
+            [robot.compose(base, arm, GRIPPER_CLOSED), robot.compose(base, arm, GRIPPER_OPEN)]
+        ).to(dtype)
     if kind == "pour":
         poured = arm.clone()
         poured[4] = POUR_ROLL + 0.6
-        return torch.stack([robot.compose(base, arm, GRIPPER_CLOSED), robot.compose(base, poured, GRIPPER_CLOSED)]).to(dtype)
+        return torch.stack(
+            [robot.compose(base, arm, GRIPPER_CLOSED), robot.compose(base, poured, GRIPPER_CLOSED)]
+        ).to(dtype)
     return robot.compose(base, arm, grip).to(dtype)[None]
 
 
@@ -126,7 +141,9 @@ class CoactiveUser(SimulatedUser):
 
     name = "coactive"
 
-    def __init__(self, *, informativeness: float = 0.8, waypoint_step: float = 0.6, min_gain: float = 0.05) -> None:
+    def __init__(
+        self, *, informativeness: float = 0.8, waypoint_step: float = 0.6, min_gain: float = 0.05
+    ) -> None:
         if not 0.0 < informativeness <= 1.0:
             raise ValueError(f"informativeness must lie in (0, 1], got {informativeness}")
         self.informativeness = informativeness
@@ -163,7 +180,17 @@ class CoactiveUser(SimulatedUser):
                 holding = bool(stops[s_idx - 1].holding) if s_idx > 0 else False
                 try:
                     obj_xy = query.ctx.scene.object(step.action.target).xy
-                    cfgs = stop_configs(query.robot, step.action, step.goal, shown.q[shown.keyframes[s_idx]] if ACTION_KIND[step.action.name] != "stop" else prev_q, obj_xy, holding, free)
+                    cfgs = stop_configs(
+                        query.robot,
+                        step.action,
+                        step.goal,
+                        shown.q[shown.keyframes[s_idx]]
+                        if ACTION_KIND[step.action.name] != "stop"
+                        else prev_q,
+                        obj_xy,
+                        holding,
+                        free,
+                    )
                     consider("replace_stop", replace_stop(shown, s_idx, cfgs))
                 except (ValueError, KeyError):
                     pass
@@ -172,7 +199,10 @@ class CoactiveUser(SimulatedUser):
             point = stop.base[:2] if ACTION_KIND[step.action.name] == "stop" else stop.gripper
             tol = STOP_TOLERANCE["stop" if ACTION_KIND[step.action.name] == "stop" else "reach"]
             delta = goal[:2] - point[:2]
-            if float(np.linalg.norm(goal - point[: len(goal)])) <= tol or float(np.linalg.norm(delta)) <= 1e-3:
+            if (
+                float(np.linalg.norm(goal - point[: len(goal)])) <= tol
+                or float(np.linalg.norm(delta)) <= 1e-3
+            ):
                 continue
             if ACTION_KIND[step.action.name] == "stop":
                 # Part of the way; if that drops the robot inside furniture (the wrong side of
@@ -188,12 +218,22 @@ class CoactiveUser(SimulatedUser):
             here = shown.q[shown.keyframes[s_idx]]
             try:
                 obj_xy = query.ctx.scene.object(step.action.target).xy
-                cfgs = stop_configs(query.robot, step.action, tuple(target), here, obj_xy, stop.holding or stop.kind == "grasp", free)
+                cfgs = stop_configs(
+                    query.robot,
+                    step.action,
+                    tuple(target),
+                    here,
+                    obj_xy,
+                    stop.holding or stop.kind == "grasp",
+                    free,
+                )
             except (ValueError, KeyError):
                 continue
             # Keep the kind of stop it was: the hand is moved, what it does stays.
             cfgs = cfgs.clone()
-            cfgs[:, 8] = shown.q[shown.keyframes[s_idx] - len(cfgs) + 1 : shown.keyframes[s_idx] + 1, 8][-len(cfgs):]
+            cfgs[:, 8] = shown.q[
+                shown.keyframes[s_idx] - len(cfgs) + 1 : shown.keyframes[s_idx] + 1, 8
+            ][-len(cfgs) :]
             consider("drag_stop", replace_stop(shown, s_idx, cfgs))
         # 2. Add a stop the robot skipped.
         matched_gold = dict((g, s) for s, g in al.pairs)
@@ -206,7 +246,9 @@ class CoactiveUser(SimulatedUser):
                 holding = False
             try:
                 obj_xy = query.ctx.scene.object(step.action.target).xy
-                cfgs = stop_configs(query.robot, step.action, step.goal, prev_q, obj_xy, holding, free)
+                cfgs = stop_configs(
+                    query.robot, step.action, step.goal, prev_q, obj_xy, holding, free
+                )
                 consider("insert_stop", insert_stop(shown, prev_stop, cfgs))
             except (ValueError, KeyError):
                 continue
@@ -220,7 +262,7 @@ class CoactiveUser(SimulatedUser):
         gains = [v - base_u for v in u.values([t for _, t in considered] + drags)]
         out = [Edit(kind, traj, g) for (kind, traj), g in zip(considered, gains, strict=False)]
         best, best_gain = None, 0.0
-        for traj, gain in zip(drags, gains[len(considered):], strict=True):
+        for traj, gain in zip(drags, gains[len(considered) :], strict=True):
             if gain > best_gain:
                 best, best_gain = traj, gain
         if best is not None:

@@ -42,7 +42,9 @@ def drag_stop(trajectory: Trajectory, stop: int, delta_xy: torch.Tensor) -> Traj
     return trajectory.with_q(q)
 
 
-def drag_waypoint(trajectory: Trajectory, index: int, delta_xy: torch.Tensor, *, width: float = 2.5) -> Trajectory:
+def drag_waypoint(
+    trajectory: Trajectory, index: int, delta_xy: torch.Tensor, *, width: float = 2.5
+) -> Trajectory:
     """Move waypoint ``index`` by ``delta_xy`` (2,); neighbours in its segment follow (Gaussian, ``width`` waypoints).
 
     Stops stay fixed: the displacement fades to zero at the segment's ends. A stop
@@ -63,7 +65,9 @@ def drag_waypoint(trajectory: Trajectory, index: int, delta_xy: torch.Tensor, *,
     return trajectory.with_q(q)
 
 
-def insert_stop(trajectory: Trajectory, after: int, configs: torch.Tensor, *, steps: int = 8) -> Trajectory:
+def insert_stop(
+    trajectory: Trajectory, after: int, configs: torch.Tensor, *, steps: int = 8
+) -> Trajectory:
     """Add a stop after stop ``after`` (-1 = before the first).
 
     Args:
@@ -82,7 +86,9 @@ def insert_stop(trajectory: Trajectory, after: int, configs: torch.Tensor, *, st
         segs = []  # the robot stood still: the new stop is all there is
     start = trajectory.q[trajectory.keyframes[after]] if after >= 0 else trajectory.q[0]
     t = torch.linspace(0, 1, steps + 1, dtype=start.dtype)[1:, None]
-    approach = torch.cat([start[None], start[None] + t * (configs[0] - start)[None], configs[1:]], dim=0)
+    approach = torch.cat(
+        [start[None], start[None] + t * (configs[0] - start)[None], configs[1:]], dim=0
+    )
     new: list[torch.Tensor] = []
     if after < 0:
         # A stop before the first one: the trajectory starts at the old start.
@@ -139,4 +145,3 @@ def delete_stop(trajectory: Trajectory, stop: int) -> Trajectory:
         return Trajectory(trajectory.q[: end + 1].detach().clone(), tuple(kf[:-1]))
     del kf[stop]
     return Trajectory(trajectory.q.detach().clone(), tuple(kf))
-

@@ -35,13 +35,17 @@ def adversarial_edit(query: Query, *, step: float = 0.8) -> Trajectory | None:
             d = o.xy - point
             n = float(np.linalg.norm(d))
             if n > 1e-6:
-                cands.append(drag_stop(shown, i, torch.as_tensor(d / n * min(step, n), dtype=shown.q.dtype)))
+                cands.append(
+                    drag_stop(shown, i, torch.as_tensor(d / n * min(step, n), dtype=shown.q.dtype))
+                )
     inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]
     if inner:
         g_xy = u.path_cost_gradient(shown)
         t = max(inner, key=lambda i: float(g_xy[i].norm()))
         if float(g_xy[t].norm()) > 1e-9:
-            cands.append(drag_waypoint(shown, t, (g_xy[t] / g_xy[t].norm() * step).to(shown.q.dtype)))
+            cands.append(
+                drag_waypoint(shown, t, (g_xy[t] / g_xy[t].norm() * step).to(shown.q.dtype))
+            )
     if not cands:
         return None
     values = u.values(cands)  # scored together (one batch of new segments)
@@ -61,7 +65,9 @@ class NoisyUser(SimulatedUser):
 
     def __init__(self, user: SimulatedUser, *, fraction: float, adversarial: float = 1.0) -> None:
         if not 0.0 <= fraction <= 1.0 or not 0.0 <= adversarial <= 1.0:
-            raise ValueError(f"fraction and adversarial must lie in [0, 1], got {fraction}, {adversarial}")
+            raise ValueError(
+                f"fraction and adversarial must lie in [0, 1], got {fraction}, {adversarial}"
+            )
         self.user = user
         self.fraction = fraction
         self.adversarial = adversarial

@@ -11,7 +11,9 @@ from coactive_torch.feedback.types import Correction, Feedback
 from coactive_torch.world.trajectory import Trajectory
 
 
-def random_edit(trajectory: Trajectory, rng: np.random.Generator, *, scale: float = 0.7) -> Trajectory:
+def random_edit(
+    trajectory: Trajectory, rng: np.random.Generator, *, scale: float = 0.7
+) -> Trajectory:
     """Drag a random stop or waypoint by a Gaussian displacement of ``scale`` metres."""
     delta = torch.as_tensor(rng.normal(0.0, scale, size=2), dtype=trajectory.q.dtype)
     inner = [i for i in range(1, trajectory.num_waypoints) if i not in trajectory.keyframes]

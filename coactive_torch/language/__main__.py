@@ -31,7 +31,9 @@ def _load_grounder(checkpoint: str | None):
             state = torch.load(checkpoint, map_location="cpu", weights_only=True)
             grounder.load_state_dict(state)
         except (OSError, RuntimeError, KeyError, CheckpointError) as exc:
-            raise CheckpointError(f"{checkpoint}: cannot load language grounder state ({exc})") from None
+            raise CheckpointError(
+                f"{checkpoint}: cannot load language grounder state ({exc})"
+            ) from None
     return grounder
 
 
@@ -79,43 +81,76 @@ def _evaluate(args: argparse.Namespace) -> int:
     try:
         grounder = _load_grounder(args.checkpoint)
         t0 = time.perf_counter()
-        untrained = {"ied": evaluate_ied(grounder, ds.test, ds.context),
-                     "train_ied": evaluate_ied(grounder, ds.train, ds.context)}
-        print(f"untrained   test IED {untrained['ied']:6.2f}   train IED {untrained['train_ied']:6.2f}"
-              f"   ({len(ds.test)} / {len(ds.train)} instructions)")
-        log = train_supervised(grounder, ds.train, ds, epochs=args.epochs, lr=args.lr, seed=args.seed)
-        print(f"perceptron  epochs {len(log.mistakes)}  mistakes/epoch {log.mistakes}  updates/epoch {log.updates}")
-        supervised = {"ied": evaluate_ied(grounder, ds.test, ds.context),
-                      "train_ied": evaluate_ied(grounder, ds.train, ds.context)}
-        print(f"supervised  test IED {supervised['ied']:6.2f}   train IED {supervised['train_ied']:6.2f}"
-              f"   ({time.perf_counter() - t0:.1f} s)")
+        untrained = {
+            "ied": evaluate_ied(grounder, ds.test, ds.context),
+            "train_ied": evaluate_ied(grounder, ds.train, ds.context),
+        }
+        print(
+            f"untrained   test IED {untrained['ied']:6.2f}   train IED {untrained['train_ied']:6.2f}"
+            f"   ({len(ds.test)} / {len(ds.train)} instructions)"
+        )
+        log = train_supervised(
+            grounder, ds.train, ds, epochs=args.epochs, lr=args.lr, seed=args.seed
+        )
+        print(
+            f"perceptron  epochs {len(log.mistakes)}  mistakes/epoch {log.mistakes}  updates/epoch {log.updates}"
+        )
+        supervised = {
+            "ied": evaluate_ied(grounder, ds.test, ds.context),
+            "train_ied": evaluate_ied(grounder, ds.train, ds.context),
+        }
+        print(
+            f"supervised  test IED {supervised['ied']:6.2f}   train IED {supervised['train_ied']:6.2f}"
+            f"   ({time.perf_counter() - t0:.1f} s)"
+        )
         if args.save:
             _save(grounder, args.save)
             print(f"saved {args.save}")
     finally:
         ds.close()
-    print(json.dumps({"untrained": {k: round(v, 2) for k, v in untrained.items()},
-                      "supervised": {k: round(v, 2) for k, v in supervised.items()}}))
+    print(
+        json.dumps(
+            {
+                "untrained": {k: round(v, 2) for k, v in untrained.items()},
+                "supervised": {k: round(v, 2) for k, v in supervised.items()},
+            }
+        )
+    )
     return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(prog="python -m coactive_torch.language", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m coactive_torch.language",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     g = sub.add_parser("ground", help="print the k-best groundings of one instruction in one scene")
     g.add_argument("text", help="the instruction")
-    g.add_argument("--scene", required=True, help="scene id (e.g. kitchen_01) or path to a scene .yaml")
-    g.add_argument("--scenes", default=None, help="folder of scene files (default: the shipped coactive_torch/scenes/)")
+    g.add_argument(
+        "--scene", required=True, help="scene id (e.g. kitchen_01) or path to a scene .yaml"
+    )
+    g.add_argument(
+        "--scenes",
+        default=None,
+        help="folder of scene files (default: the shipped coactive_torch/scenes/)",
+    )
     g.add_argument("-k", type=int, default=5, help="how many groundings (default 5)")
     g.add_argument("--checkpoint", default=None, help="a saved LanguageGrounder state_dict")
-    g.add_argument("--explain", action="store_true", help="also print the best grounding's explanation (JSON)")
-    e = sub.add_parser("evaluate", help="test IED untrained vs. after supervised perceptron training")
+    g.add_argument(
+        "--explain", action="store_true", help="also print the best grounding's explanation (JSON)"
+    )
+    e = sub.add_parser(
+        "evaluate", help="test IED untrained vs. after supervised perceptron training"
+    )
     e.add_argument("--epochs", type=int, default=10)
     e.add_argument("--lr", type=float, default=1.0)
     e.add_argument("--seed", type=int, default=0, help="shuffling seed of the perceptron")
-    e.add_argument("--checkpoint", default=None, help="start from this state_dict instead of the seed grammar")
+    e.add_argument(
+        "--checkpoint", default=None, help="start from this state_dict instead of the seed grammar"
+    )
     e.add_argument("--save", default=None, help="write the trained state_dict here (atomically)")
     args = parser.parse_args(argv)
     try:

@@ -63,7 +63,9 @@ class Cat:
     __slots__ = ("atom", "res", "slash", "arg", "conj", "_text")
     _interned: dict[tuple, Cat] = {}
 
-    def __init__(self, atom: str | None, res: Cat | None, slash: str | None, arg: Cat | None, conj: bool) -> None:
+    def __init__(
+        self, atom: str | None, res: Cat | None, slash: str | None, arg: Cat | None, conj: bool
+    ) -> None:
         self.atom, self.res, self.slash, self.arg, self.conj = atom, res, slash, arg, conj
         if atom is not None:
             text = atom
@@ -72,8 +74,14 @@ class Cat:
         self._text = text + ("[conj]" if conj else "")
 
     @classmethod
-    def make(cls, atom: str | None = None, res: Cat | None = None, slash: str | None = None,
-             arg: Cat | None = None, conj: bool = False) -> Cat:
+    def make(
+        cls,
+        atom: str | None = None,
+        res: Cat | None = None,
+        slash: str | None = None,
+        arg: Cat | None = None,
+        conj: bool = False,
+    ) -> Cat:
         """The interned category with these parts."""
         key = (atom, id(res), slash, id(arg), conj)
         c = cls._interned.get(key)
@@ -214,7 +222,12 @@ def _coord(left: object, right: object) -> object | None:
 
 
 SEMANTICS: dict[str, Callable[[object, object], object | None]] = {
-    "fapp": _fapp, "bapp": _bapp, "fcomp": _fcomp, "bcomp": _bcomp, "conj": _conj, "coord": _coord,
+    "fapp": _fapp,
+    "bapp": _bapp,
+    "fcomp": _fcomp,
+    "bcomp": _bcomp,
+    "conj": _conj,
+    "coord": _coord,
 }
 """Binary rule → how it combines the meanings of its left and right children."""
 
@@ -264,12 +277,42 @@ class Item:
         lex: The lexical entry for a ``lex`` item.
     """
 
-    __slots__ = ("cat", "sem", "start", "end", "own", "lin", "bonus", "score", "rule", "kids", "lex")
+    __slots__ = (
+        "cat",
+        "sem",
+        "start",
+        "end",
+        "own",
+        "lin",
+        "bonus",
+        "score",
+        "rule",
+        "kids",
+        "lex",
+    )
 
-    def __init__(self, cat: Cat, sem: object, start: int, end: int, own: tuple[int, ...], lin: float,
-                 bonus: float, rule: str, kids: tuple[Item, ...] = (), lex: LexItem | None = None) -> None:
+    def __init__(
+        self,
+        cat: Cat,
+        sem: object,
+        start: int,
+        end: int,
+        own: tuple[int, ...],
+        lin: float,
+        bonus: float,
+        rule: str,
+        kids: tuple[Item, ...] = (),
+        lex: LexItem | None = None,
+    ) -> None:
         self.cat, self.sem, self.start, self.end = cat, sem, start, end
-        self.own, self.lin, self.bonus, self.rule, self.kids, self.lex = own, lin, bonus, rule, kids, lex
+        self.own, self.lin, self.bonus, self.rule, self.kids, self.lex = (
+            own,
+            lin,
+            bonus,
+            rule,
+            kids,
+            lex,
+        )
         self.score = lin + bonus
         """The pruning score: linear syntactic score plus the grounding bonus."""
 
@@ -299,7 +342,7 @@ class Item:
     def tree(self, tokens: Sequence[str]) -> str:
         """A bracketed rendering of the derivation."""
         if self.lex is not None:
-            return f"[{' '.join(tokens[self.start:self.end])} ⊢ {self.cat}]"
+            return f"[{' '.join(tokens[self.start : self.end])} ⊢ {self.cat}]"
         inner = " ".join(k.tree(tokens) for k in self.kids)
         return f"({self.rule}→{self.cat} {inner})"
 
@@ -410,13 +453,17 @@ class ChartParser:
             lexical_meanings, combined = {}, {}
         miss = _MISS
         for length in range(1, n + 1):
-            for i, j in ((a, a + length) for s0, s1 in segments for a in range(s0, s1 - length + 1)):
+            for i, j in (
+                (a, a + length) for s0, s1 in segments for a in range(s0, s1 - length + 1)
+            ):
                 cell: dict[tuple[Cat, object], Item] = {}
                 for lx in by_span.get((i, j), ()):
                     cat = parse_cat(lx.cat)
                     sem = lexical_meanings.get((lx.cat, lx.word), miss)
                     if sem is miss:
-                        sem = lexical_meanings[(lx.cat, lx.word)] = sm.lexical_semantics(lx.cat, lx.word)
+                        sem = lexical_meanings[(lx.cat, lx.word)] = sm.lexical_semantics(
+                            lx.cat, lx.word
+                        )
                     lin = float(sum(theta[f] for f in lx.feats))
                     bonus = ref_bonus(sem) if isinstance(sem, sm.Ref) else lx.bonus
                     add(cell, Item(cat, sem, i, j, lx.feats, lin, bonus, "lex", (), lx))
@@ -444,22 +491,37 @@ class ChartParser:
                                         if sem is None:
                                             continue
                                         lin = llin + R.lin + rw
-                                        bonus = ref_bonus(sem) if type(sem) is Ref else lbonus + R.bonus
+                                        bonus = (
+                                            ref_bonus(sem) if type(sem) is Ref else lbonus + R.bonus
+                                        )
                                         key = (rcat, sem)
                                         old = cell.get(key)
                                         if old is None or lin + bonus > old.score:
-                                            cell[key] = Item(rcat, sem, i, j, own, lin, bonus, rule, (L, R))
+                                            cell[key] = Item(
+                                                rcat, sem, i, j, own, lin, bonus, rule, (L, R)
+                                            )
                 # X ∅ → X: skip token j-1 after a constituent over (i, j-1).
                 if length > 1:
                     for L in chart.get((i, j - 1), ()):
-                        it = Item(L.cat, L.sem, i, j, skip_feats[j - 1] + (rf["skip"],),
-                                  L.lin + skip_w[j - 1] + rule_w["skip"], L.bonus, "skip", (L,))
+                        it = Item(
+                            L.cat,
+                            L.sem,
+                            i,
+                            j,
+                            skip_feats[j - 1] + (rf["skip"],),
+                            L.lin + skip_w[j - 1] + rule_w["skip"],
+                            L.bonus,
+                            "skip",
+                            (L,),
+                        )
                         add(cell, it)
                 # Unary rules.
                 for it in list(cell.values()):
                     if it.cat == N and isinstance(it.sem, sm.Ref):
                         add(cell, make("bare_np", NP, it.sem, i, j, (it,)))
-                    elif it.cat == ELLIPSIS_FROM and isinstance(it.sem, sm.Verb) and not it.sem.args:
+                    elif (
+                        it.cat == ELLIPSIS_FROM and isinstance(it.sem, sm.Verb) and not it.sem.args
+                    ):
                         sem = it.sem.apply(sm.implicit_pronoun(j))
                         if sem is not None:
                             add(cell, make("ellipsis", ELLIPSIS_TO, sem, i, j, (it,)))
@@ -474,7 +536,9 @@ class ChartParser:
                 for it in kept:
                     grouped.setdefault(it.cat, []).append(it)
                 groups[(i, j)] = grouped
-        per_segment = [self._roots(chart, s0, s1, skip_feats, skip_w, rule_w, cfg) for s0, s1 in segments]
+        per_segment = [
+            self._roots(chart, s0, s1, skip_feats, skip_w, rule_w, cfg) for s0, s1 in segments
+        ]
         return self._discourse(per_segment, segments, n, skip_feats, skip_w, rule_w, cfg)
 
     @staticmethod
@@ -495,8 +559,16 @@ class ChartParser:
                 break
         return out
 
-    def _roots(self, chart: dict, s0: int, s1: int, skip_feats: Sequence[tuple[int, ...]], skip_w: list[float],
-               rule_w: dict[str, float], cfg: ParseConfig) -> list[Item]:
+    def _roots(
+        self,
+        chart: dict,
+        s0: int,
+        s1: int,
+        skip_feats: Sequence[tuple[int, ...]],
+        skip_w: list[float],
+        rule_w: dict[str, float],
+        cfg: ParseConfig,
+    ) -> list[Item]:
         """Distinct S readings of the sentence ``[s0, s1)``, leading words skipped as needed."""
         rf = self.rule_feature
         best: dict[object, Item] = {}
@@ -508,7 +580,17 @@ class ChartParser:
                     continue
                 root = it
                 if lead_feats:
-                    root = Item(root.cat, root.sem, s0, s1, lead_feats, lead_w + root.lin, root.bonus, "skip", (root,))
+                    root = Item(
+                        root.cat,
+                        root.sem,
+                        s0,
+                        s1,
+                        lead_feats,
+                        lead_w + root.lin,
+                        root.bonus,
+                        "skip",
+                        (root,),
+                    )
                 old = best.get(root.sem)
                 if old is None or root.score > old.score:
                     best[root.sem] = root
@@ -517,9 +599,16 @@ class ChartParser:
             lead_w += skip_w[i] + rule_w["skip"]
         return sorted(best.values(), key=lambda it: -it.score)[: cfg.roots]
 
-    def _discourse(self, per_segment: list[list[Item]], segments: list[tuple[int, int]], n: int,
-                   skip_feats: Sequence[tuple[int, ...]], skip_w: list[float], rule_w: dict[str, float],
-                   cfg: ParseConfig) -> list[Item]:
+    def _discourse(
+        self,
+        per_segment: list[list[Item]],
+        segments: list[tuple[int, int]],
+        n: int,
+        skip_feats: Sequence[tuple[int, ...]],
+        skip_w: list[float],
+        rule_w: dict[str, float],
+        cfg: ParseConfig,
+    ) -> list[Item]:
         """Sequence the sentences' readings (a sentence may be skipped whole, at the cost of
         ``skip_sentence``): root items."""
         if len(segments) == 1:

@@ -43,8 +43,15 @@ from coactive_torch.world.domain import Action, Domain, Violation
 
 SenseTables = Callable[[object, str], tuple[np.ndarray, np.ndarray]]
 # Affordance a frame's theme / goal needs (candidate referents are drawn among those first).
-THEME_NEEDS = {"pick": "pickable", "place": "pickable", "pour": "pourable", "open": "openable", "close": "openable",
-               "turn_on": "switchable", "turn_off": "switchable"}
+THEME_NEEDS = {
+    "pick": "pickable",
+    "place": "pickable",
+    "pour": "pourable",
+    "open": "openable",
+    "close": "openable",
+    "turn_on": "switchable",
+    "turn_off": "switchable",
+}
 GOAL_NEEDS = {"place": "receptacle_or_support", "pour": "receptacle"}
 PRONOUN_SLACK = 5.0
 """Allowance for pronoun features (not in the chart's optimistic bound) when skipping roots."""
@@ -86,14 +93,25 @@ class Recipe:
     senses: list[tuple[np.ndarray, np.ndarray, tuple[int, ...]]] = field(default_factory=list)
     refs: list[tuple[Ref, int]] = field(default_factory=list)
 
-    def evaluate(self, theta, sf: SceneFeatures, model: ReferenceModel, ops: Ops = NUMPY_OPS, cache: dict | None = None):
+    def evaluate(
+        self,
+        theta,
+        sf: SceneFeatures,
+        model: ReferenceModel,
+        ops: Ops = NUMPY_OPS,
+        cache: dict | None = None,
+    ):
         """The score under ``theta`` (a float for numpy, a 0-dim tensor for torch)."""
         idx = np.asarray(self.idx, dtype=np.int64)
         val = np.asarray(self.val, dtype=np.float64)
         total = ops.dot_rows(theta, idx, val) if len(idx) else theta[0] * 0.0
         for sidx, sval, ks in self.senses:
             lp = ops.log_softmax(ops.dot_rows(theta, sidx, sval))
-            total = total + ops.logsumexp(ops.gather(lp, np.asarray(ks, dtype=np.int64)), axis=0) + np.log(len(sidx))
+            total = (
+                total
+                + ops.logsumexp(ops.gather(lp, np.asarray(ks, dtype=np.int64)), axis=0)
+                + np.log(len(sidx))
+            )
         for ref, o in self.refs:
             total = total + model.scores(ref, sf, theta, ops, cache)[o]
         return total
@@ -205,14 +223,24 @@ class Decoder:
         config: Beam sizes.
     """
 
-    def __init__(self, refs: ReferenceModel, tables: SenseTables, config: DecodeConfig | None = None) -> None:
+    def __init__(
+        self, refs: ReferenceModel, tables: SenseTables, config: DecodeConfig | None = None
+    ) -> None:
         self.refs = refs
         self.tables = tables
         self.config = config or DecodeConfig()
 
     # ------------------------------------------------------------------ objects
-    def _ref_objects(self, ref: Ref, sf: SceneFeatures, theta: np.ndarray, cache: dict, m: int,
-                     forced: Sequence[int] | None, need: np.ndarray | None = None) -> list[tuple[int, float]]:
+    def _ref_objects(
+        self,
+        ref: Ref,
+        sf: SceneFeatures,
+        theta: np.ndarray,
+        cache: dict,
+        m: int,
+        forced: Sequence[int] | None,
+        need: np.ndarray | None = None,
+    ) -> list[tuple[int, float]]:
         """Candidate referents: the ``m`` best objects the slot's affordance admits (``need``,
         (N,) bool) plus the best object overall; all ``forced`` objects in forced mode."""
         key = ("<objects>", ref, None if need is None else id(need), m)
@@ -232,9 +260,15 @@ class Decoder:
         cache[key] = out
         return out
 
-    def _pronoun_objects(self, mentions: Sequence[int], holding: int | None, used: Sequence[int],
-                         sf: SceneFeatures, theta: np.ndarray, forced: Sequence[int] | None
-                         ) -> list[tuple[int, float, tuple[int, ...]]]:
+    def _pronoun_objects(
+        self,
+        mentions: Sequence[int],
+        holding: int | None,
+        used: Sequence[int],
+        sf: SceneFeatures,
+        theta: np.ndarray,
+        forced: Sequence[int] | None,
+    ) -> list[tuple[int, float, tuple[int, ...]]]:
         feats: dict[int, list[int]] = {}
         distinct: list[int] = []
         for o in reversed(mentions):
@@ -257,8 +291,17 @@ class Decoder:
         return out
 
     # ------------------------------------------------------------------ clauses
-    def _options(self, clause: Clause, st: _State, sf: SceneFeatures, theta: np.ndarray, cache: dict,
-                 forced: Sequence[int] | None, allowed_actions: frozenset[Action] | None, limit: int) -> list[Choice]:
+    def _options(
+        self,
+        clause: Clause,
+        st: _State,
+        sf: SceneFeatures,
+        theta: np.ndarray,
+        cache: dict,
+        forced: Sequence[int] | None,
+        allowed_actions: frozenset[Action] | None,
+        limit: int,
+    ) -> list[Choice]:
         """The ``limit`` best ways to fill ``clause`` in state ``st`` (frames × objects × relations)."""
         syntax = clause.syntax
         fidx, fval = self.tables(clause.verb, syntax)
@@ -277,9 +320,16 @@ class Decoder:
         def objects_for(ref: Ref, used: tuple[int, ...], need: np.ndarray | None) -> list[tuple]:
             """(object, score, pronoun features, is-pronoun, members-or-None) candidates."""
             if ref.pronoun:
-                return [(o, sc, fs, True, None) for o, sc, fs in
-                        self._pronoun_objects(st.mentions, st.holding, used, sf, theta, forced)]
-            return [(o, sc, (), False, None) for o, sc in self._ref_objects(ref, sf, theta, cache, m, forced, need)]
+                return [
+                    (o, sc, fs, True, None)
+                    for o, sc, fs in self._pronoun_objects(
+                        st.mentions, st.holding, used, sf, theta, forced
+                    )
+                ]
+            return [
+                (o, sc, (), False, None)
+                for o, sc in self._ref_objects(ref, sf, theta, cache, m, forced, need)
+            ]
 
         ids = sf.ids
         af = sf.afford
@@ -296,15 +346,32 @@ class Decoder:
             key = THEME_NEEDS.get(frame)
             if key not in theme_cache:
                 need = af[key] if key else None
-                if np_arg.count > 1 and not np_arg.pronoun:  # "the two mugs": the best `count` objects
-                    best = self._ref_objects(np_arg, sf, theta, cache, max(m, np_arg.count), forced, need)
+                if (
+                    np_arg.count > 1 and not np_arg.pronoun
+                ):  # "the two mugs": the best `count` objects
+                    best = self._ref_objects(
+                        np_arg, sf, theta, cache, max(m, np_arg.count), forced, need
+                    )
                     best = sorted(best, key=lambda t: -t[1])[: np_arg.count]
-                    cands = ([(best[0][0], sum(sc for _, sc in best), (), False, tuple(o for o, _ in best))]
-                             if len(best) == np_arg.count else [])
+                    cands = (
+                        [
+                            (
+                                best[0][0],
+                                sum(sc for _, sc in best),
+                                (),
+                                False,
+                                tuple(o for o, _ in best),
+                            )
+                        ]
+                        if len(best) == np_arg.count
+                        else []
+                    )
                 else:
                     cands = objects_for(np_arg, (), need)
                 if group is not None:  # "them" = the whole group; stands for its first member here
-                    cands = [(group[0], group_w, (lex_features.g("pron_group"),), True, group)] + cands
+                    cands = [
+                        (group[0], group_w, (lex_features.g("pron_group"),), True, group)
+                    ] + cands
                 theme_cache[key] = cands
             return theme_cache[key]
 
@@ -333,11 +400,19 @@ class Decoder:
                 if pp_arg is None:
                     if x < 0:
                         continue
-                    act = Action(name, (ids[x],)) if name is not None else None  # "mention": no action
-                    if act is not None and allowed_actions is not None and act not in allowed_actions:
+                    act = (
+                        Action(name, (ids[x],)) if name is not None else None
+                    )  # "mention": no action
+                    if (
+                        act is not None
+                        and allowed_actions is not None
+                        and act not in allowed_actions
+                    ):
                         continue
                     bad = self._afford(frame, x, None, None, af)
-                    combos.append((base + xs + viol_w * bad, fk, x, xf, -1, (), (), act, bad, members))
+                    combos.append(
+                        (base + xs + viol_w * bad, fk, x, xf, -1, (), (), act, bad, members)
+                    )
                     continue
                 if pp_arg.ref.origin:  # "put it back": where the theme stood at the start
                     sup = sf.scene.objects[x].support if x >= 0 else None
@@ -347,13 +422,17 @@ class Decoder:
                     act = Action("PLACE", (ids[x], sup[0], ids[y]))
                     if allowed_actions is None or act in allowed_actions:
                         bad = self._afford(frame, x, y, sup[0], af)
-                        combos.append((base + xs + viol_w * bad, fk, x, xf, y, (), (), act, bad, members))
+                        combos.append(
+                            (base + xs + viol_w * bad, fk, x, xf, y, (), (), act, bad, members)
+                        )
                     continue
                 used = (x,) if x >= 0 else ()
                 gneed = GOAL_NEEDS.get(frame)
                 goals = goal_cache.get((used, gneed))
                 if goals is None:
-                    goals = goal_cache[(used, gneed)] = objects_for(pp_arg.ref, used, af[gneed] if gneed else None)
+                    goals = goal_cache[(used, gneed)] = objects_for(
+                        pp_arg.ref, used, af[gneed] if gneed else None
+                    )
                 for y, ys, yf, _yp, _ym in goals:
                     if y == x:
                         continue
@@ -373,15 +452,40 @@ class Decoder:
                         act = Action("POUR", (ids[x], ids[y]))
                         if allowed_actions is None or act in allowed_actions:
                             bad = self._afford(frame, x, y, None, af)
-                            combos.append((base + xs + ys + into[1] + viol_w * bad, fk, x, xf, y, yf, into[2], act, bad,
-                                           members))
+                            combos.append(
+                                (
+                                    base + xs + ys + into[1] + viol_w * bad,
+                                    fk,
+                                    x,
+                                    xf,
+                                    y,
+                                    yf,
+                                    into[2],
+                                    act,
+                                    bad,
+                                    members,
+                                )
+                            )
                         continue
                     for pr, rs, rk in rel_opts:  # rk: the relation senses behind pr
                         act = Action("PLACE", (ids[x], pr, ids[y]))
                         if allowed_actions is not None and act not in allowed_actions:
                             continue
                         bad = self._afford(frame, x, y, pr, af)
-                        combos.append((base + xs + ys + rs + viol_w * bad, fk, x, xf, y, yf, rk, act, bad, members))
+                        combos.append(
+                            (
+                                base + xs + ys + rs + viol_w * bad,
+                                fk,
+                                x,
+                                xf,
+                                y,
+                                yf,
+                                rk,
+                                act,
+                                bad,
+                                members,
+                            )
+                        )
         combos.sort(key=lambda c: -c[0])
         out: list[Choice] = []
         for score, fk, x, xf, y, yf, rk, act, bad, members in combos[:limit]:
@@ -401,13 +505,27 @@ class Decoder:
             if members is not None and act is not None:  # a group or a counted phrase
                 actions = tuple(act.substitute({ids[x]: ids[mm]}) for mm in members)
                 objects = (*members, y) if y >= 0 else members
-            out.append(Choice(clause, frames[fk], objects, rel, actions, tuple(pron),
-                              (1.0,) * len(pron),
-                              tuple(senses), tuple(refs), score, bad))
+            out.append(
+                Choice(
+                    clause,
+                    frames[fk],
+                    objects,
+                    rel,
+                    actions,
+                    tuple(pron),
+                    (1.0,) * len(pron),
+                    tuple(senses),
+                    tuple(refs),
+                    score,
+                    bad,
+                )
+            )
         return out
 
     @staticmethod
-    def _afford(frame: str, x: int, y: int | None, rel: str | None, af: dict[str, np.ndarray]) -> int:
+    def _afford(
+        frame: str, x: int, y: int | None, rel: str | None, af: dict[str, np.ndarray]
+    ) -> int:
         """Static affordance violations of a choice (a cheap estimate of ``Domain.check``)."""
         bad = 0
         if frame in ("pick", "place", "pour") and not af["pickable"][x]:
@@ -426,9 +544,17 @@ class Decoder:
         return bad
 
     # ------------------------------------------------------------------ decode
-    def decode(self, roots: Sequence[Item], sf: SceneFeatures, domain: Domain, theta: np.ndarray, *,
-               target: Sequence[Action] | None = None, cache: dict | None = None,
-               config: DecodeConfig | None = None) -> list[Candidate]:
+    def decode(
+        self,
+        roots: Sequence[Item],
+        sf: SceneFeatures,
+        domain: Domain,
+        theta: np.ndarray,
+        *,
+        target: Sequence[Action] | None = None,
+        cache: dict | None = None,
+        config: DecodeConfig | None = None,
+    ) -> list[Candidate]:
         """Ranked candidates (best first, one per distinct completed sequence).
 
         Args:
@@ -456,19 +582,26 @@ class Decoder:
         options: dict[object, list[Choice]] = {}
         kth = -np.inf
         for root in roots:
-            if len(finished) >= cfg.beam and root.score + PRONOUN_SLACK * len(root.sem.clauses) < kth:
+            if (
+                len(finished) >= cfg.beam
+                and root.score + PRONOUN_SLACK * len(root.sem.clauses) < kth
+            ):
                 continue  # optimistic bound below the beam's worst: cannot enter the k-best
             beam = [_State(0.0)]
             for clause in root.sem.clauses:
-                has_pron = any(isinstance(a, Ref) and a.pronoun or isinstance(a, PP) and a.ref.pronoun for a in clause.args)
+                has_pron = any(
+                    isinstance(a, Ref) and a.pronoun or isinstance(a, PP) and a.ref.pronoun
+                    for a in clause.args
+                )
                 nxt: list[_State] = []
                 for st in beam:
                     # a clause's options depend on the state only through its pronouns' context
                     key = (clause, _pronoun_context(st)) if has_pron else clause
                     opts = options.get(key)
                     if opts is None:
-                        opts = options[key] = self._options(clause, st, sf, theta, cache, forced,
-                                                            allowed_actions, cfg.options)
+                        opts = options[key] = self._options(
+                            clause, st, sf, theta, cache, forced, allowed_actions, cfg.options
+                        )
                     for ch in opts:
                         new = self._advance(st, ch, sf, target)
                         if new is not None:
@@ -495,7 +628,13 @@ class Decoder:
             inserted = len(seq) - len(st.raw)
             redundant = redundant_steps(seq, domain)
             # replace the static affordance estimate by the domain's verdict
-            score = total - viol_w * st.afford + viol_w * len(viol) + ins_w * inserted + red_w * redundant
+            score = (
+                total
+                - viol_w * st.afford
+                + viol_w * len(viol)
+                + ins_w * inserted
+                + red_w * redundant
+            )
             root_feats = root.feats
             rec = Recipe(root_feats, [1.0] * len(root_feats))
             for ch in st.choices:
@@ -517,7 +656,9 @@ class Decoder:
                 out[seq] = cand
         return sorted(out.values(), key=lambda c: -c.score)
 
-    def _advance(self, st: _State, ch: Choice, sf: SceneFeatures, target: Sequence[Action] | None) -> _State | None:
+    def _advance(
+        self, st: _State, ch: Choice, sf: SceneFeatures, target: Sequence[Action] | None
+    ) -> _State | None:
         holding = st.holding
         for a in ch.actions:
             if a.name in ("PICK", "POUR"):
@@ -565,7 +706,14 @@ def interleave(raw: Sequence[Action]) -> list[Action]:
     while i < len(rest):
         a = rest[i]
         if a.name == "PICK" and held is not None and a.args[0] != held:
-            j = next((k for k in range(i + 1, len(rest)) if rest[k].name == "PLACE" and rest[k].args[0] == held), None)
+            j = next(
+                (
+                    k
+                    for k in range(i + 1, len(rest))
+                    if rest[k].name == "PLACE" and rest[k].args[0] == held
+                ),
+                None,
+            )
             if j is not None:
                 out.append(rest.pop(j))
                 held = None

@@ -40,8 +40,14 @@ GLOBAL_FEATURES: dict[str, tuple[float, str]] = {
     "induced_verb": (0.0, "an induced verb entry (S/NP, S/PP, (S/PP)/NP, particle) is used"),
     "skip": (-1.0, "a word is skipped (treated as semantically empty)"),
     "skip_function": (1.0, "the skipped word is a seed function word (please, you, me)"),
-    "skip_content": (-3.0, "the skipped word has a seed entry (a determiner, preposition, noun, verb, ...)"),
-    "skip_sentence": (-1.5, "a whole sentence is skipped (chatty asides: 'it's getting dark in here.')"),
+    "skip_content": (
+        -3.0,
+        "the skipped word has a seed entry (a determiner, preposition, noun, verb, ...)",
+    ),
+    "skip_sentence": (
+        -1.5,
+        "a whole sentence is skipped (chatty asides: 'it's getting dark in here.')",
+    ),
     # --- rules -----------------------------------------------------------------
     "rule_fapp": (0.0, "forward application"),
     "rule_bapp": (0.0, "backward application"),
@@ -59,13 +65,19 @@ GLOBAL_FEATURES: dict[str, tuple[float, str]] = {
     "seed_sense": (3.0, "the seed sense of a seed entry"),
     "sense_mismatch": (-4.0, "a sense of a seed entry other than its seed sense"),
     "fuzzy_sense": (3.0, "× character similarity of an induced word to the sense's name"),
-    "head_sense": (1.0, "induced noun = head word of a multi-word category name (table → coffee table)"),
+    "head_sense": (
+        1.0,
+        "induced noun = head word of a multi-word category name (table → coffee table)",
+    ),
     # --- grounding ---------------------------------------------------------------
     "attr_match": (2.0, "the object has the adjective's attribute value"),
     "attr_conflict": (-2.0, "the object has another value of that attribute"),
     "lateral": (1.5, "× how far left/right the object is, seen from the robot (left/right)"),
     "rel_weight": (1.0, "× log P(relation holds between object and landmark)"),
-    "sal_near_robot": (0.5, "× closeness of the object to the robot's start (0..1): salience, breaks ties"),
+    "sal_near_robot": (
+        0.5,
+        "× closeness of the object to the robot's start (0..1): salience, breaks ties",
+    ),
     "sal_item": (0.0, "the object is a small item (not furniture/appliance)"),
     "pron_recent": (2.0, "pronoun resolved to the most recently mentioned object"),
     "pron_second": (1.0, "pronoun resolved to the second most recently mentioned object"),
@@ -83,8 +95,22 @@ GLOBAL_FEATURES: dict[str, tuple[float, str]] = {
 GLOBAL_NAMES: tuple[str, ...] = tuple(GLOBAL_FEATURES)
 G = len(GLOBAL_NAMES)
 _GIDX = {n: i for i, n in enumerate(GLOBAL_NAMES)}
-RULE_FEATURE = {r: _GIDX[f"rule_{r}"] for r in
-                ("fapp", "bapp", "fcomp", "bcomp", "conj", "coord", "bare_np", "ellipsis", "topic", "verbless", "skip")}
+RULE_FEATURE = {
+    r: _GIDX[f"rule_{r}"]
+    for r in (
+        "fapp",
+        "bapp",
+        "fcomp",
+        "bcomp",
+        "conj",
+        "coord",
+        "bare_np",
+        "ellipsis",
+        "topic",
+        "verbless",
+        "skip",
+    )
+}
 RULE_FEATURE["discourse"] = _GIDX["rule_discourse"]
 RULE_FEATURE["skip_sentence"] = _GIDX["skip_sentence"]
 
@@ -149,9 +175,15 @@ def skip_features(key: str, function_word: bool, content_word: bool) -> tuple[in
     return tuple(fs)
 
 
-def sense_table(key: str, cls: str, senses: Iterable[str], seed: tuple[str, ...],
-                names: dict[str, str] | None = None, heads: dict[str, str] | None = None,
-                template: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+def sense_table(
+    key: str,
+    cls: str,
+    senses: Iterable[str],
+    seed: tuple[str, ...],
+    names: dict[str, str] | None = None,
+    heads: dict[str, str] | None = None,
+    template: str | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """Sense feature arrays of one entry: ``idx (K, 4)`` int64, ``val (K, 4)`` float64.
 
     Row k scores sense k: its hashed weight ``S|key|cls|sense``, plus the seed prior
@@ -177,7 +209,9 @@ def sense_table(key: str, cls: str, senses: Iterable[str], seed: tuple[str, ...]
     for k, s in enumerate(senses):
         idx[k, 0], val[k, 0] = h(f"S|{key}|{cls}|{s}"), 1.0
         if seed:
-            idx[k, 1], val[k, 1] = (g("seed_sense"), 1.0) if s in seed else (g("sense_mismatch"), 1.0)
+            idx[k, 1], val[k, 1] = (
+                (g("seed_sense"), 1.0) if s in seed else (g("sense_mismatch"), 1.0)
+            )
         else:
             if names and s in names:
                 sim = fuzzy(word, names[s])

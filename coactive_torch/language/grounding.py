@@ -42,7 +42,15 @@ from coactive_torch.language.spatial import (
 )
 from coactive_torch.world.scene import Scene
 
-AFFORDANCES = ("pickable", "surface", "container", "openable", "switchable", "pourable", "receptacle")
+AFFORDANCES = (
+    "pickable",
+    "surface",
+    "container",
+    "openable",
+    "switchable",
+    "pourable",
+    "receptacle",
+)
 LOG_EPS = 1e-3
 """ε in log(ε + P(relation)); a relation that does not hold costs about log ε ≈ −6.9."""
 
@@ -99,9 +107,16 @@ class SceneFeatures:
         x, y, _ = scene.robot_start
         w, d = scene.size
         diag = max(float(np.hypot(w, d)), 1e-6)
-        near = np.array([1.0 - min(float(np.hypot(o.xy[0] - x, o.xy[1] - y)) / diag, 1.0) for o in objs])
+        near = np.array(
+            [1.0 - min(float(np.hypot(o.xy[0] - x, o.xy[1] - y)) / diag, 1.0) for o in objs]
+        )
         item = np.array([1.0 if o.category.kind == "item" else 0.0 for o in objs])
-        self.salience_idx = np.tile(np.array([lex_features.g("sal_near_robot"), lex_features.g("sal_item")], dtype=np.int64), (self.n, 1))
+        self.salience_idx = np.tile(
+            np.array(
+                [lex_features.g("sal_near_robot"), lex_features.g("sal_item")], dtype=np.int64
+            ),
+            (self.n, 1),
+        )
         self.salience_val = np.stack([near, item], axis=1) if self.n else np.zeros((0, 2))
         self._torch: dict[str, torch.Tensor] = {}
 
@@ -202,7 +217,9 @@ class ReferenceModel:
     def __init__(self, tables: Callable[[Word, str], SenseTable]) -> None:
         self.tables = tables
 
-    def scores(self, ref: Ref, sf: SceneFeatures, theta, ops: Ops = NUMPY_OPS, cache: dict | None = None):
+    def scores(
+        self, ref: Ref, sf: SceneFeatures, theta, ops: Ops = NUMPY_OPS, cache: dict | None = None
+    ):
         """``s: (N,)`` log-potentials of each object being the referent of ``ref``.
 
         Args:
@@ -219,12 +236,18 @@ class ReferenceModel:
             return s
         s = cache.get("<salience>")
         if s is None:
-            s = cache["<salience>"] = ops.dot_rows(theta, sf.salience_idx, sf.salience_val) if sf.n else ops.zeros(0)
+            s = cache["<salience>"] = (
+                ops.dot_rows(theta, sf.salience_idx, sf.salience_val) if sf.n else ops.zeros(0)
+            )
         if not ref.pronoun:
             for w in ref.nouns:
-                s = s + self._word_term(("N", w.key, w.cls, w.seed), self.noun, w, sf, theta, ops, cache)
+                s = s + self._word_term(
+                    ("N", w.key, w.cls, w.seed), self.noun, w, sf, theta, ops, cache
+                )
             for w in ref.adjs:
-                s = s + self._word_term(("A", w.key, w.cls, w.seed), self.adjective, w, sf, theta, ops, cache)
+                s = s + self._word_term(
+                    ("A", w.key, w.cls, w.seed), self.adjective, w, sf, theta, ops, cache
+                )
             for m in ref.mods:
                 land = self.scores(m.landmark, sf, theta, ops, cache)
                 s = s + self.modifier(m.rel, land, sf, theta, ops)
@@ -259,7 +282,8 @@ class ReferenceModel:
         log_p = ops.log_softmax(ops.dot_rows(theta, idx, val))  # (A,)
         ev = (
             theta[lex_features.g("attr_match")] * ops.const(sf.attr_match, "attr_match", sf)
-            + theta[lex_features.g("attr_conflict")] * ops.const(sf.attr_conflict, "attr_conflict", sf)
+            + theta[lex_features.g("attr_conflict")]
+            * ops.const(sf.attr_conflict, "attr_conflict", sf)
             + theta[lex_features.g("lateral")] * ops.const(sf.lateral, "lateral", sf)
         )  # (N, A)
         return ops.logsumexp(ev + log_p, axis=1)
@@ -274,22 +298,40 @@ class ReferenceModel:
         evidence = ops.max(landmark, axis=0)  # the landmark phrase's own best match
         return theta[lex_features.g("rel_weight")] * ops.log(prob + LOG_EPS) + evidence
 
-    def explain(self, ref: Ref, sf: SceneFeatures, theta: np.ndarray, obj: int, cache: dict | None = None) -> dict:
+    def explain(
+        self, ref: Ref, sf: SceneFeatures, theta: np.ndarray, obj: int, cache: dict | None = None
+    ) -> dict:
         """Which sense of each word in ``ref`` the object ``obj`` was matched with."""
         out: dict = {"nouns": [], "adjectives": [], "modifiers": []}
         scene = sf.scene
         for w in ref.nouns:
             lp = self.noun(w, sf, theta, NUMPY_OPS)
-            out["nouns"].append({"word": w.key, "sense": scene.objects[obj].category.key,
-                                 "p_sense": float(np.exp(lp[obj]) / len(self.tables(w, "N")[0])), "seed": bool(w.seed)})
+            out["nouns"].append(
+                {
+                    "word": w.key,
+                    "sense": scene.objects[obj].category.key,
+                    "p_sense": float(np.exp(lp[obj]) / len(self.tables(w, "N")[0])),
+                    "seed": bool(w.seed),
+                }
+            )
         for w in ref.adjs:
             idx, val = self.tables(w, "N/N")
             log_p = NUMPY_OPS.log_softmax((theta[idx] * val).sum(-1))
-            ev = (theta[lex_features.g("attr_match")] * sf.attr_match[obj] + theta[lex_features.g("attr_conflict")] * sf.attr_conflict[obj]
-                  + theta[lex_features.g("lateral")] * sf.lateral[obj])
+            ev = (
+                theta[lex_features.g("attr_match")] * sf.attr_match[obj]
+                + theta[lex_features.g("attr_conflict")] * sf.attr_conflict[obj]
+                + theta[lex_features.g("lateral")] * sf.lateral[obj]
+            )
             a = int(np.argmax(log_p + ev))
-            out["adjectives"].append({"word": w.key, "sense": sf.adj_senses[a], "p_sense": float(np.exp(log_p[a])),
-                                      "evidence": float(ev[a]), "seed": bool(w.seed)})
+            out["adjectives"].append(
+                {
+                    "word": w.key,
+                    "sense": sf.adj_senses[a],
+                    "p_sense": float(np.exp(log_p[a])),
+                    "evidence": float(ev[a]),
+                    "seed": bool(w.seed),
+                }
+            )
         for m in ref.mods:
             land = self.scores(m.landmark, sf, theta, NUMPY_OPS, cache)
             idx, val = self.tables(m.rel, "(N\\N)/NP")
@@ -298,7 +340,14 @@ class ReferenceModel:
             per_r = sf.relations[:, obj, :] @ p_l  # (R,)
             r = int(np.argmax(p_r * per_r))
             best_l = int(np.argmax(p_l))
-            out["modifiers"].append({"word": m.rel.key, "sense": RELATIONS[r], "p_sense": float(p_r[r]),
-                                     "landmark": sf.ids[best_l], "p_landmark": float(p_l[best_l]),
-                                     "p_relation": float(per_r[r])})
+            out["modifiers"].append(
+                {
+                    "word": m.rel.key,
+                    "sense": RELATIONS[r],
+                    "p_sense": float(p_r[r]),
+                    "landmark": sf.ids[best_l],
+                    "p_landmark": float(p_l[best_l]),
+                    "p_relation": float(per_r[r]),
+                }
+            )
         return out

@@ -39,19 +39,37 @@ def inducible(token: Token) -> bool:
 
 # What the first word of an argument of each category must be able to begin.
 _ARGUMENT_START = {
-    "N": "N", "N/N": "N", "PP/NP": "NP", "(N\\N)/NP": "NP", "S/NP": "NP", "S/PP": "PP",
-    "(S/PP)/NP": "NP", "(S/PRT)/NP": "NP", "(S/NP)/PRT": "PRT",
+    "N": "N",
+    "N/N": "N",
+    "PP/NP": "NP",
+    "(N\\N)/NP": "NP",
+    "S/NP": "NP",
+    "S/PP": "PP",
+    "(S/PP)/NP": "NP",
+    "(S/PRT)/NP": "NP",
+    "(S/NP)/PRT": "PRT",
 }
 # What a word of each entry class can begin (an unknown word can begin anything).
 CLASS_STARTS = {
-    "det": {"NP"}, "adj": {"N", "NP"}, "num": {"N", "NP"}, "noun": {"N", "NP"}, "any": {"N", "NP"}, "pron": {"NP"},
-    "rel": {"PP"}, "prt": {"PRT"}, "verb": {"S"}, "seq": {"S"}, "order": {"S"}, "conj": set(),
+    "det": {"NP"},
+    "adj": {"N", "NP"},
+    "num": {"N", "NP"},
+    "noun": {"N", "NP"},
+    "any": {"N", "NP"},
+    "pron": {"NP"},
+    "rel": {"PP"},
+    "prt": {"PRT"},
+    "verb": {"S"},
+    "seq": {"S"},
+    "order": {"S"},
+    "conj": set(),
 }
 ANYTHING = frozenset({"N", "NP", "PP", "PRT", "S"})
 
 
-def candidate_categories(token: Token, next_starts: frozenset[str] = ANYTHING,
-                         particle_later: bool = True) -> tuple[tuple[str, str], ...]:
+def candidate_categories(
+    token: Token, next_starts: frozenset[str] = ANYTHING, particle_later: bool = True
+) -> tuple[tuple[str, str], ...]:
     """The (category, class) pairs of the candidate entries of an unknown ``token``.
 
     A candidate whose argument (on its right) could not begin with the next meaningful

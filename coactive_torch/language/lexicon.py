@@ -109,10 +109,17 @@ FUNCTION_WORDS: dict[str, list[tuple[str, str, tuple[str, ...]]]] = {
     "pick": [("(S/PRT)/NP", "verb", ("pick",)), ("(S/NP)/PRT", "verb", ("pick",))],
     "open": [("S/NP", "verb", ("open",))],
     "close": [("S/NP", "verb", ("close",))],
-    "turn": [("(S/PRT)/NP", "verb", ("turn_on", "turn_off")), ("(S/NP)/PRT", "verb", ("turn_on", "turn_off"))],
+    "turn": [
+        ("(S/PRT)/NP", "verb", ("turn_on", "turn_off")),
+        ("(S/NP)/PRT", "verb", ("turn_on", "turn_off")),
+    ],
     "pour": [("(S/PP)/NP", "verb", ("pour",))],
-    "take": [("S/NP", "verb", ("pick",)), ("(S/PP)/NP", "verb", ("place",)),
-             ("(S/PRT)/NP", "verb", ("pick",)), ("(S/NP)/PRT", "verb", ("pick",))],
+    "take": [
+        ("S/NP", "verb", ("pick",)),
+        ("(S/PP)/NP", "verb", ("place",)),
+        ("(S/PRT)/NP", "verb", ("pick",)),
+        ("(S/NP)/PRT", "verb", ("pick",)),
+    ],
     # sequencing
     "and": [("CONJ", "conj", ("and",))],
     ",": [("CONJ", "conj", ("and",))],
@@ -135,8 +142,14 @@ EMPTY_WORDS: frozenset[str] = frozenset(
 )
 # Verbs whose frames the fuzzy prior compares induced verbs with.
 FRAME_NAMES: dict[str, str] = {
-    "nav": "go", "pick": "pick", "open": "open", "close": "close", "turn_on": "turn", "turn_off": "turn",
-    "place": "put", "pour": "pour",
+    "nav": "go",
+    "pick": "pick",
+    "open": "open",
+    "close": "close",
+    "turn_on": "turn",
+    "turn_off": "turn",
+    "place": "put",
+    "pour": "pour",
 }
 
 
@@ -158,15 +171,21 @@ class Lexicon:
             if len(words) > 1:
                 self.category_heads[key] = words[-1]
             self._add(LexEntry(words, "N", "noun", (key,)))
-        self.attribute_values: tuple[str, ...] = tuple(v for vals in vocab.attributes.values() for v in vals)
-        self.attribute_of: dict[str, str] = {v: a for a, vals in vocab.attributes.items() for v in vals}
+        self.attribute_values: tuple[str, ...] = tuple(
+            v for vals in vocab.attributes.values() for v in vals
+        )
+        self.attribute_of: dict[str, str] = {
+            v: a for a, vals in vocab.attributes.items() for v in vals
+        }
         for v in self.attribute_values:
             self._add(LexEntry(lemma_phrase(v), "N/N", "adj", (v,)))
         for phrase, specs in FUNCTION_WORDS.items():
             words = tuple(phrase.split()) if phrase in ",;." else lemma_phrase(phrase) or (phrase,)
             for cat, cls, seed in specs:
                 self._add(LexEntry(words, cat, cls, seed))
-        self.known_words: frozenset[str] = frozenset(w for ws in self.entries for w in ws) | EMPTY_WORDS
+        self.known_words: frozenset[str] = (
+            frozenset(w for ws in self.entries for w in ws) | EMPTY_WORDS
+        )
 
     def _add(self, entry: LexEntry) -> None:
         lst = self.entries.setdefault(entry.words, [])

@@ -58,14 +58,33 @@ SENTENCE_END = frozenset({".", "?", "!", ";"})
 MAX_SENTENCE = 24
 """Longer sentences are cut at coordinators (``,``/``and``/``then``) so CKY stays cheap."""
 SPLITTERS = frozenset({",", "and", "then"})
-CLAUSE_BOUNDARY = frozenset({",", ";", ".", "!", "?", "and", "then", "first", "next", "finally", "also", "afterwards", "that"})
+CLAUSE_BOUNDARY = frozenset(
+    {
+        ",",
+        ";",
+        ".",
+        "!",
+        "?",
+        "and",
+        "then",
+        "first",
+        "next",
+        "finally",
+        "also",
+        "afterwards",
+        "that",
+    }
+)
 """Tokens after which a new clause may begin (for the topic / verbless rules)."""
 FALLBACK_PENALTY = 10.0
 """Score offset per edit of the fallback (best partial match) utility."""
 MEMO_SIZE = 2048
 """Groundings remembered per process (cleared when full)."""
-_GROUNDINGS = OwnedMemo(MEMO_SIZE, name=f"{__name__}._GROUNDINGS",
-                         key="text, scene, k and the grounder's content digest (θ_lang, priors, vocabulary, beams)")
+_GROUNDINGS = OwnedMemo(
+    MEMO_SIZE,
+    name=f"{__name__}._GROUNDINGS",
+    key="text, scene, k and the grounder's content digest (θ_lang, priors, vocabulary, beams)",
+)
 """Groundings by text, scene and the grounder's content (weights, vocabulary, beams), shared by
 every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
 never change it, and a run that repeats another's updates repeats its groundings."""
@@ -134,7 +153,11 @@ def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
     start = 0
     for end in [*ends, len(tokens)]:
         while end - start > MAX_SENTENCE:
-            window = [t.index for t in tokens[start + 1:start + MAX_SENTENCE + 1] if t.lemma in SPLITTERS]
+            window = [
+                t.index
+                for t in tokens[start + 1 : start + MAX_SENTENCE + 1]
+                if t.lemma in SPLITTERS
+            ]
             cut = window[-1] if window else start + MAX_SENTENCE
             out.append(cut)
             start = cut + 1
@@ -171,15 +194,26 @@ class LanguageGrounder(nn.Module):
             update cannot wreck the seed grammar); lexical entries are ``θ[G:]`` directly.
     """
 
-    def __init__(self, vocab: Vocabulary | None = None, *, parse: ParseConfig | None = None,
-                 decode: DecodeConfig | None = None) -> None:
+    def __init__(
+        self,
+        vocab: Vocabulary | None = None,
+        *,
+        parse: ParseConfig | None = None,
+        decode: DecodeConfig | None = None,
+    ) -> None:
         super().__init__()
         self.vocab = vocab or load_vocabulary()
         self.lexicon = Lexicon(self.vocab)
         # θ_lang: deviations from the seed grammar's priors, all starting at 0.
-        self.theta = nn.Parameter(torch.zeros(lex_features.G + lex_features.HASH_SIZE, dtype=torch.float64))
-        self.register_buffer("prior", torch.from_numpy(lex_features.initial_theta()[: lex_features.G].copy()))
-        self.register_buffer("scale", torch.from_numpy(lex_features.theta_scale()[: lex_features.G].copy()))
+        self.theta = nn.Parameter(
+            torch.zeros(lex_features.G + lex_features.HASH_SIZE, dtype=torch.float64)
+        )
+        self.register_buffer(
+            "prior", torch.from_numpy(lex_features.initial_theta()[: lex_features.G].copy())
+        )
+        self.register_buffer(
+            "scale", torch.from_numpy(lex_features.theta_scale()[: lex_features.G].copy())
+        )
         self._wbuf: tuple[tuple, np.ndarray] | None = None  # (stamp, effective weights)
         self._content: tuple[tuple, bytes] | None = None  # (stamp, digest)
         self.parser = ChartParser(lex_features.RULE_FEATURE, parse or ParseConfig())
@@ -193,7 +227,11 @@ class LanguageGrounder(nn.Module):
     # ------------------------------------------------------------ persistence
     def get_extra_state(self) -> dict:
         """Layout of θ (plain JSON-able data) so a mismatched checkpoint fails clearly."""
-        return {"version": STATE_VERSION, "globals": list(lex_features.GLOBAL_NAMES), "hash_size": lex_features.HASH_SIZE}
+        return {
+            "version": STATE_VERSION,
+            "globals": list(lex_features.GLOBAL_NAMES),
+            "hash_size": lex_features.HASH_SIZE,
+        }
 
     def set_extra_state(self, state: dict) -> None:
         """Check that a loaded θ has this module's layout.
@@ -201,9 +239,15 @@ class LanguageGrounder(nn.Module):
         Raises:
             CheckpointError: if the feature layout differs.
         """
-        if not isinstance(state, dict) or state.get("hash_size") != lex_features.HASH_SIZE or list(state.get("globals", [])) != list(lex_features.GLOBAL_NAMES):
-            raise CheckpointError("language grounder checkpoint has a different θ layout "
-                                  f"(expected {len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed slots)")
+        if (
+            not isinstance(state, dict)
+            or state.get("hash_size") != lex_features.HASH_SIZE
+            or list(state.get("globals", [])) != list(lex_features.GLOBAL_NAMES)
+        ):
+            raise CheckpointError(
+                "language grounder checkpoint has a different θ layout "
+                f"(expected {len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed slots)"
+            )
 
     def weights(self) -> torch.Tensor:
         """Effective weights ``w``: (P,), differentiable in θ_lang — the G globals are
@@ -243,7 +287,15 @@ class LanguageGrounder(nn.Module):
     # ------------------------------------------------------------ tables
     def sense_table(self, word: Word, cat: str) -> SenseTable:
         """Sense features ``idx, val: (K, 4)`` of ``word`` used as ``cat`` (cached)."""
-        kind = "N" if cat == "N" else "ADJ" if cat in ("N/N", "N\\N") else "REL" if cat in ("PP/NP", "(N\\N)/NP") else cat
+        kind = (
+            "N"
+            if cat == "N"
+            else "ADJ"
+            if cat in ("N/N", "N\\N")
+            else "REL"
+            if cat in ("PP/NP", "(N\\N)/NP")
+            else cat
+        )
         key = (word.key, word.cls, kind, word.seed)
         t = self._tables.get(key)
         if t is not None:
@@ -254,15 +306,31 @@ class LanguageGrounder(nn.Module):
                 c = len(self._categories)
                 t = (np.zeros((c, 4), dtype=np.int64), np.zeros((c, 4)))
             else:
-                t = lex_features.sense_table(word.key, "noun", self._categories, word.seed, lx.category_names, lx.category_heads,
-                                  template="noun")
+                t = lex_features.sense_table(
+                    word.key,
+                    "noun",
+                    self._categories,
+                    word.seed,
+                    lx.category_names,
+                    lx.category_heads,
+                    template="noun",
+                )
         elif kind == "ADJ":
             senses = list(lx.attribute_values) + list(LATERAL_SENSES)
-            t = lex_features.sense_table(word.key, "adj", senses, word.seed, {v: v for v in lx.attribute_values}, template="adj")
+            t = lex_features.sense_table(
+                word.key,
+                "adj",
+                senses,
+                word.seed,
+                {v: v for v in lx.attribute_values},
+                template="adj",
+            )
         elif kind == "REL":
             t = lex_features.sense_table(word.key, "rel", RELATIONS, word.seed, template="rel")
         elif kind in FRAMES:
-            t = lex_features.sense_table(word.key, "verb", FRAMES[kind], word.seed, FRAME_NAMES, template=kind)
+            t = lex_features.sense_table(
+                word.key, "verb", FRAMES[kind], word.seed, FRAME_NAMES, template=kind
+            )
         else:
             raise ValueError(f"no senses for category {cat!r}")
         self._tables[key] = t
@@ -293,7 +361,9 @@ class LanguageGrounder(nn.Module):
             if e.cls in ("noun", "verb", "adj"):
                 content.update(range(i, j))
             w = Word(e.key, e.cls, (i, j), e.seed)
-            items.append(LexItem(i, j, e.cat, w, lex_features.lexical_features(e.key, e.cat, e.cls, True)))
+            items.append(
+                LexItem(i, j, e.cat, w, lex_features.lexical_features(e.key, e.cat, e.cls, True))
+            )
         known = bool(covered) or any(t.lemma in EMPTY_WORDS for t in tokens)
         starts: list[frozenset[str]] = []
         for t in tokens:
@@ -312,9 +382,17 @@ class LanguageGrounder(nn.Module):
             while nxt < len(tokens) and tokens[nxt].lemma in EMPTY_WORDS and not starts[nxt]:
                 nxt += 1
             next_starts = starts[nxt] if nxt < len(tokens) else frozenset()
-            for cat, cls in candidate_categories(t, next_starts, any(prt_at[t.index + 1:])):
+            for cat, cls in candidate_categories(t, next_starts, any(prt_at[t.index + 1 :])):
                 w = Word(t.lemma, cls, (t.index, t.index + 1))
-                items.append(LexItem(t.index, t.index + 1, cat, w, lex_features.lexical_features(t.lemma, cat, cls, False)))
+                items.append(
+                    LexItem(
+                        t.index,
+                        t.index + 1,
+                        cat,
+                        w,
+                        lex_features.lexical_features(t.lemma, cat, cls, False),
+                    )
+                )
         # Induced two-word nouns over unknown words ("bedside table", "breakfast bar").
         for a, b in zip(tokens, tokens[1:], strict=False):
             if a.is_punct or b.is_punct or a.lemma in EMPTY_WORDS or b.lemma in EMPTY_WORDS:
@@ -324,12 +402,24 @@ class LanguageGrounder(nn.Module):
             if any(unknown) and all(open_class) and a.lemma.isalpha() and b.lemma.isalpha():
                 key = f"{a.lemma}_{b.lemma}"
                 w = Word(key, "noun", (a.index, b.index + 1))
-                items.append(LexItem(a.index, b.index + 1, "N", w, lex_features.lexical_features(key, "N", "noun", False)))
+                items.append(
+                    LexItem(
+                        a.index,
+                        b.index + 1,
+                        "N",
+                        w,
+                        lex_features.lexical_features(key, "N", "noun", False),
+                    )
+                )
         # Skipping a word the seed lexicon gives a meaning (a determiner, preposition, noun,
         # verb ...) is expensive; only semantically empty words and unknown words skip cheaply.
         function = [t.lemma in EMPTY_WORDS or t.is_punct for t in tokens]
-        skips = [lex_features.skip_features(t.lemma, function[t.index], t.index in covered and not function[t.index])
-                 for t in tokens]
+        skips = [
+            lex_features.skip_features(
+                t.lemma, function[t.index], t.index in covered and not function[t.index]
+            )
+            for t in tokens
+        ]
         # A clause may begin at the start, after a clause boundary, or after a run of
         # function words from such a place ("could you ..., then please ...").
         clause_starts: set[int] = set()
@@ -357,8 +447,14 @@ class LanguageGrounder(nn.Module):
         return out
 
     # ------------------------------------------------------------ core
-    def _parse(self, parsed: _Parsed, sf: SceneFeatures, theta: np.ndarray, cache: dict,
-               config: ParseConfig | None = None) -> list[Item]:
+    def _parse(
+        self,
+        parsed: _Parsed,
+        sf: SceneFeatures,
+        theta: np.ndarray,
+        cache: dict,
+        config: ParseConfig | None = None,
+    ) -> list[Item]:
         if not parsed.tokens:
             return []
 
@@ -367,25 +463,40 @@ class LanguageGrounder(nn.Module):
         def bonus(ref: Ref) -> float:
             v = bonuses.get(ref)
             if v is None:
-                v = 0.0 if ref.pronoun or sf.n == 0 else float(self.refs.scores(ref, sf, theta, NUMPY_OPS, cache).max())
+                v = (
+                    0.0
+                    if ref.pronoun or sf.n == 0
+                    else float(self.refs.scores(ref, sf, theta, NUMPY_OPS, cache).max())
+                )
                 bonuses[ref] = v
             return v
 
-        return self.parser.parse(len(parsed.tokens), self._with_bonus(parsed.lexical, theta), parsed.skips, theta,
-                                 bonus, clause_starts=parsed.clause_starts, sentence_ends=parsed.sentence_ends,
-                                 config=config)
+        return self.parser.parse(
+            len(parsed.tokens),
+            self._with_bonus(parsed.lexical, theta),
+            parsed.skips,
+            theta,
+            bonus,
+            clause_starts=parsed.clause_starts,
+            sentence_ends=parsed.sentence_ends,
+            config=config,
+        )
 
     def _empty(self, theta: np.ndarray) -> Candidate:
         rec = Recipe([lex_features.g("empty_plan")], [1.0])
         return Candidate((), (), float(theta[lex_features.g("empty_plan")]), None, (), [], 0, rec)
 
-    def _candidates(self, task: Task, ctx: SceneContext) -> tuple[_Parsed, SceneFeatures, list[Candidate]]:
+    def _candidates(
+        self, task: Task, ctx: SceneContext
+    ) -> tuple[_Parsed, SceneFeatures, list[Candidate]]:
         theta = self._weights_np()
         parsed = self._lex(task.text)
         sf = self.scene_features(ctx.scene)
         cache: dict = {}
         roots = self._parse(parsed, sf, theta, cache)
-        cands = self.decoder.decode(roots, sf, ctx.domain, theta, cache=cache) if roots and sf.n else []
+        cands = (
+            self.decoder.decode(roots, sf, ctx.domain, theta, cache=cache) if roots and sf.n else []
+        )
         cands.append(self._empty(theta))
         cands.sort(key=lambda c: -c.score)
         return parsed, sf, cands
@@ -430,8 +541,14 @@ class LanguageGrounder(nn.Module):
         probs = np.exp(scores - scores.max())
         probs /= probs.sum()
         out = tuple(
-            Grounding(c.sequence, float(c.score), float(p), tuple(v.reason for v in c.violations),
-                      c.root.tree([t.surface for t in parsed.tokens]) if c.root is not None else "", c)
+            Grounding(
+                c.sequence,
+                float(c.score),
+                float(p),
+                tuple(v.reason for v in c.violations),
+                c.root.tree([t.surface for t in parsed.tokens]) if c.root is not None else "",
+                c,
+            )
             for c, p in zip(top, probs, strict=True)
         )
         return GroundingResult(out, self._reason(parsed, sf, top[0]), lemmas)
@@ -455,11 +572,14 @@ class LanguageGrounder(nn.Module):
                     name = w.key.replace("_", " ")
                     return f"no object in scene {sf.scene.id!r} is known to match {name!r} (guessed {sf.ids[o]})"
         if best.violations:
-            return "best sequence violates preconditions: " + "; ".join(v.reason for v in best.violations)
+            return "best sequence violates preconditions: " + "; ".join(
+                v.reason for v in best.violations
+            )
         return None
 
-    def _forced_many(self, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
-                     ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
+    def _forced_many(
+        self, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
+    ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
         """Per target: the best candidate yielding it and 0, or the best partial match and
         its (constant) penalty. One widened parse is shared by all targets."""
         with torch.no_grad():
@@ -476,20 +596,38 @@ class LanguageGrounder(nn.Module):
                     continue
                 exact = []
                 if roots and sf.n:
-                    exact = [c for c in self.decoder.decode(roots, sf, ctx.domain, theta, target=target, cache=cache,
-                                                            config=FORCED_DECODE) if c.sequence == target]
+                    exact = [
+                        c
+                        for c in self.decoder.decode(
+                            roots,
+                            sf,
+                            ctx.domain,
+                            theta,
+                            target=target,
+                            cache=cache,
+                            config=FORCED_DECODE,
+                        )
+                        if c.sequence == target
+                    ]
                 if exact:
                     out.append((exact[0], 0.0))
                     continue
                 if free is None:
-                    free = (self.decoder.decode(roots, sf, ctx.domain, theta, cache=cache, config=FORCED_DECODE)
-                            if roots and sf.n else [])
+                    free = (
+                        self.decoder.decode(
+                            roots, sf, ctx.domain, theta, cache=cache, config=FORCED_DECODE
+                        )
+                        if roots and sf.n
+                        else []
+                    )
                     free.append(self._empty(theta))
                 best = min(free, key=lambda c: (edit_distance(c.sequence, target), -c.score))
                 out.append((best, -FALLBACK_PENALTY * edit_distance(best.sequence, target)))
         return out, sf
 
-    def _forced(self, task: Task, ctx: SceneContext, target: tuple[Action, ...]) -> tuple[Candidate, float, SceneFeatures]:
+    def _forced(
+        self, task: Task, ctx: SceneContext, target: tuple[Action, ...]
+    ) -> tuple[Candidate, float, SceneFeatures]:
         """The best candidate yielding ``target`` (or the best partial match) and its offset."""
         (res,), sf = self._forced_many(task, ctx, [target])
         return res[0], res[1], sf
@@ -509,8 +647,14 @@ class LanguageGrounder(nn.Module):
         """
         return self.utilities(task, ctx, [sequence])[0]
 
-    def utilities(self, task: Task, ctx: SceneContext, sequences: Sequence[Sequence[Action]], *,
-                  details: bool = False):
+    def utilities(
+        self,
+        task: Task,
+        ctx: SceneContext,
+        sequences: Sequence[Sequence[Action]],
+        *,
+        details: bool = False,
+    ):
         """U_lang of several sequences of one instruction: ``(B,)`` tensor (one parse shared).
 
         Args:
@@ -519,13 +663,18 @@ class LanguageGrounder(nn.Module):
         results, sf = self._forced_many(task, ctx, [tuple(s) for s in sequences])
         w = self.weights()
         cache_t: dict = {}
-        out = [cand.recipe.evaluate(w, sf, self.refs, TORCH_OPS, cache_t) + offset for cand, offset in results]
+        out = [
+            cand.recipe.evaluate(w, sf, self.refs, TORCH_OPS, cache_t) + offset
+            for cand, offset in results
+        ]
         u = torch.stack(out) if out else torch.zeros(0, dtype=torch.float64)
         if details:
             return u, [offset == 0.0 for _, offset in results]
         return u
 
-    def explain(self, task: Task, ctx: SceneContext, sequence: Sequence[Action] | None = None) -> dict:
+    def explain(
+        self, task: Task, ctx: SceneContext, sequence: Sequence[Action] | None = None
+    ) -> dict:
         """What produced the best grounding (or ``sequence``): entries, rules, referents.
 
         Returns:
@@ -548,26 +697,43 @@ class LanguageGrounder(nn.Module):
         entries = []
         if cand.root is not None:
             for lx in cand.root.lexical():
-                entries.append({
-                    "words": " ".join(surfaces[lx.start:lx.end]), "category": lx.cat, "class": lx.word.cls,
-                    "seed": not lx.word.induced, "weight": float(sum(theta[f] for f in lx.feats)),
-                })
+                entries.append(
+                    {
+                        "words": " ".join(surfaces[lx.start : lx.end]),
+                        "category": lx.cat,
+                        "class": lx.word.cls,
+                        "seed": not lx.word.induced,
+                        "weight": float(sum(theta[f] for f in lx.feats)),
+                    }
+                )
         clauses = []
         for ch in cand.choices:
-            clauses.append({"verb": ch.clause.verb.key, "syntax": ch.clause.syntax, "frame": ch.frame,
-                            "objects": [sf.ids[o] for o in ch.objects], "relation": ch.rel,
-                            "actions": [str(a) for a in ch.actions], "score": ch.score})
+            clauses.append(
+                {
+                    "verb": ch.clause.verb.key,
+                    "syntax": ch.clause.syntax,
+                    "frame": ch.frame,
+                    "objects": [sf.ids[o] for o in ch.objects],
+                    "relation": ch.rel,
+                    "actions": [str(a) for a in ch.actions],
+                    "score": ch.score,
+                }
+            )
         groundings = []
         for ref, o in cand.recipe.refs:
             s = self.refs.scores(ref, sf, theta, NUMPY_OPS, cache)
             p = np.exp(s - s.max())
             p /= p.sum()
             order = np.argsort(-p, kind="stable")[:3]
-            groundings.append({
-                "phrase": " ".join(surfaces[ref.span[0]:ref.span[1]]), "object": sf.ids[o], "p": float(p[o]),
-                "alternatives": [{"object": sf.ids[int(a)], "p": float(p[a])} for a in order],
-                "senses": self.refs.explain(ref, sf, theta, o, cache),
-            })
+            groundings.append(
+                {
+                    "phrase": " ".join(surfaces[ref.span[0] : ref.span[1]]),
+                    "object": sf.ids[o],
+                    "p": float(p[o]),
+                    "alternatives": [{"object": sf.ids[int(a)], "p": float(p[a])} for a in order],
+                    "senses": self.refs.explain(ref, sf, theta, o, cache),
+                }
+            )
         return {
             "text": task.text,
             "scene": ctx.scene.id,

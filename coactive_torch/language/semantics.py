@@ -32,8 +32,16 @@ from dataclasses import dataclass, field, fields
 # Spatial relation senses a relation word can take (see spatial.py for the geometry).
 RELATIONS: tuple[str, ...] = ("on", "in", "near", "left", "right", "front", "behind", "with")
 # The PLACE relation a spatial sense turns into when it is a verb's goal.
-PLACE_RELATION = {"on": "on", "in": "in", "near": "near", "left": "near", "right": "near", "front": "near",
-                  "behind": "near", "with": "near"}
+PLACE_RELATION = {
+    "on": "on",
+    "in": "in",
+    "near": "near",
+    "left": "near",
+    "right": "near",
+    "front": "near",
+    "behind": "near",
+    "with": "near",
+}
 # Verb frames per syntactic category of the verb. The frame is the verb's sense.
 FRAMES: dict[str, tuple[str, ...]] = {
     "S/NP": ("nav", "pick", "open", "close", "turn_on", "turn_off"),
@@ -77,7 +85,9 @@ def meaning(cls):
     cls = dataclass(frozen=True)(cls)
     names = [f.name for f in fields(cls) if f.compare]
     getter = operator.attrgetter(*names) if names else (lambda self: ())
-    cls._compared = staticmethod(getter if len(names) != 1 else (lambda self, _g=getter: (_g(self),)))
+    cls._compared = staticmethod(
+        getter if len(names) != 1 else (lambda self, _g=getter: (_g(self),))
+    )
     cls.__hash__ = _cached_hash
     return cls
 
@@ -216,8 +226,17 @@ class Det(Fn):
 
     def apply(self, arg: object) -> object | None:
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
-            return Ref(arg.nouns, arg.adjs, arg.mods, self.word.key, False, arg.plural, arg.count, False,
-                       (self.word.span[0], arg.span[1]))
+            return Ref(
+                arg.nouns,
+                arg.adjs,
+                arg.mods,
+                self.word.key,
+                False,
+                arg.plural,
+                arg.count,
+                False,
+                (self.word.span[0], arg.span[1]),
+            )
         return None
 
 
@@ -230,10 +249,28 @@ class Adj(Fn):
     def apply(self, arg: object) -> object | None:
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             if self.word.cls == "num":  # "two": a count, not an attribute
-                return Ref(arg.nouns, arg.adjs, arg.mods, None, False, True, int(self.word.seed[0]), False,
-                           (self.word.span[0], arg.span[1]))
-            return Ref(arg.nouns, (self.word, *arg.adjs), arg.mods, None, False, arg.plural, arg.count, False,
-                       (self.word.span[0], arg.span[1]))
+                return Ref(
+                    arg.nouns,
+                    arg.adjs,
+                    arg.mods,
+                    None,
+                    False,
+                    True,
+                    int(self.word.seed[0]),
+                    False,
+                    (self.word.span[0], arg.span[1]),
+                )
+            return Ref(
+                arg.nouns,
+                (self.word, *arg.adjs),
+                arg.mods,
+                None,
+                False,
+                arg.plural,
+                arg.count,
+                False,
+                (self.word.span[0], arg.span[1]),
+            )
         return None
 
 
@@ -245,8 +282,17 @@ class PostAdj(Fn):
 
     def apply(self, arg: object) -> object | None:
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
-            return Ref(arg.nouns, (*arg.adjs, self.word), arg.mods, None, False, arg.plural, arg.count, False,
-                       (arg.span[0], self.word.span[1]))
+            return Ref(
+                arg.nouns,
+                (*arg.adjs, self.word),
+                arg.mods,
+                None,
+                False,
+                arg.plural,
+                arg.count,
+                False,
+                (arg.span[0], self.word.span[1]),
+            )
         return None
 
 
@@ -258,8 +304,17 @@ class PostMod(Fn):
 
     def apply(self, arg: object) -> object | None:
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
-            return Ref(arg.nouns, arg.adjs, (*arg.mods, self.mod), None, False, arg.plural, arg.count, False,
-                       (arg.span[0], self.mod.landmark.span[1]))
+            return Ref(
+                arg.nouns,
+                arg.adjs,
+                (*arg.mods, self.mod),
+                None,
+                False,
+                arg.plural,
+                arg.count,
+                False,
+                (arg.span[0], self.mod.landmark.span[1]),
+            )
         return None
 
 
@@ -420,12 +475,24 @@ VERBLESS_VERB = "<put>"
 
 def topic(ref: Ref) -> Plan:
     """A noun phrase read as a clause (rule NP → S): go to it, or just mention it."""
-    return Plan((Clause(Word(TOPIC_VERB, "verb", (ref.span[0], ref.span[0]), ("nav", "mention")), "TOPIC", (ref,)),))
+    return Plan(
+        (
+            Clause(
+                Word(TOPIC_VERB, "verb", (ref.span[0], ref.span[0]), ("nav", "mention")),
+                "TOPIC",
+                (ref,),
+            ),
+        )
+    )
 
 
 def verbless(ref: Ref) -> Verb:
     """A noun phrase awaiting a goal (rule NP → S/PP): ``blanket onto the bed``."""
-    return Verb(Word(VERBLESS_VERB, "verb", (ref.span[0], ref.span[0]), ("place", "pour")), "(S/PP)/NP", (ref,))
+    return Verb(
+        Word(VERBLESS_VERB, "verb", (ref.span[0], ref.span[0]), ("place", "pour")),
+        "(S/PP)/NP",
+        (ref,),
+    )
 
 
 def implicit_pronoun(at: int) -> Ref:

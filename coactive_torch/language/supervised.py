@@ -44,13 +44,21 @@ class TrainLog:
     train_ied: list[float] = field(default_factory=list)
 
 
-def evaluate_ied(grounder: LanguageGrounder, instructions: Sequence[LabeledInstruction],
-                 context: Callable[[str], SceneContext]) -> float:
+def evaluate_ied(
+    grounder: LanguageGrounder,
+    instructions: Sequence[LabeledInstruction],
+    context: Callable[[str], SceneContext],
+) -> float:
     """Mean IED of the grounder's best sequences against gold (0 for an empty set)."""
     if not instructions:
         return 0.0
-    scores = [ied(grounder.ground(ins.task, context(ins.task.scene_id), k=1).best.sequence, ins.gold_sequence)
-              for ins in instructions]
+    scores = [
+        ied(
+            grounder.ground(ins.task, context(ins.task.scene_id), k=1).best.sequence,
+            ins.gold_sequence,
+        )
+        for ins in instructions
+    ]
     return float(np.mean(scores))
 
 
@@ -102,7 +110,9 @@ def train_supervised(
             rival = pred
             if pred == gold:
                 # margin: also learn from the best wrong reading while it is within `margin`
-                rival = next((c.sequence for c in result.candidates[1:] if tuple(c.sequence) != gold), None)
+                rival = next(
+                    (c.sequence for c in result.candidates[1:] if tuple(c.sequence) != gold), None
+                )
                 if rival is None or result.margin >= margin:
                     rival = None
             else:

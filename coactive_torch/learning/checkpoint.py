@@ -65,8 +65,10 @@ def canonical_state(obj: Any) -> Any:
         items = sorted(obj.items(), key=lambda kv: (type(kv[0]).__name__, str(kv[0])))
         return {canonical_state(k): canonical_state(v) for k, v in items}
     if isinstance(obj, set | frozenset):
-        raise TypeError(f"checkpoint state holds a {type(obj).__name__} ({sorted(map(repr, obj))[:3]}...): "
-                        "sets have no canonical order; store a sorted list")
+        raise TypeError(
+            f"checkpoint state holds a {type(obj).__name__} ({sorted(map(repr, obj))[:3]}...): "
+            "sets have no canonical order; store a sorted list"
+        )
     if isinstance(obj, tuple) and hasattr(obj, "_fields"):  # a named tuple
         return type(obj)(*(canonical_state(v) for v in obj))
     if isinstance(obj, list | tuple):
@@ -78,7 +80,9 @@ def canonical_state(obj: Any) -> Any:
     return obj
 
 
-def save_checkpoint(directory: str | Path, step: int, state: dict[str, Any], meta: dict[str, Any]) -> Path:
+def save_checkpoint(
+    directory: str | Path, step: int, state: dict[str, Any], meta: dict[str, Any]
+) -> Path:
     """Save a checkpoint atomically and point ``latest.json`` at it; returns the ``.pt`` path.
 
     The ``.pt`` bytes are a function of the state's content (:func:`canonical_state`).
@@ -90,7 +94,13 @@ def save_checkpoint(directory: str | Path, step: int, state: dict[str, Any], met
     name = f"step_{step:06d}"
     pt = directory / f"{name}.pt"
     atomic_write_bytes(pt, data)
-    full_meta = {**meta, "step": step, "format_version": FORMAT_VERSION, "sha256": hashlib.sha256(data).hexdigest(), "file": pt.name}
+    full_meta = {
+        **meta,
+        "step": step,
+        "format_version": FORMAT_VERSION,
+        "sha256": hashlib.sha256(data).hexdigest(),
+        "file": pt.name,
+    }
     atomic_write_json(directory / f"{name}.json", full_meta)
     atomic_write_json(directory / "latest.json", {"checkpoint": pt.name, "step": step})
     return pt
@@ -102,7 +112,9 @@ def resolve_checkpoint(path: str | Path) -> Path:
     if path.is_dir():
         latest = path / "latest.json"
         if not latest.exists():
-            raise CheckpointError(f"{path}: no latest.json - not a checkpoint directory, or nothing saved yet")
+            raise CheckpointError(
+                f"{path}: no latest.json - not a checkpoint directory, or nothing saved yet"
+            )
         try:
             name = json.loads(latest.read_text())["checkpoint"]
         except (json.JSONDecodeError, KeyError, TypeError) as exc:
@@ -125,7 +137,9 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
     if not pt.exists():
         raise CheckpointError(f"{pt}: checkpoint file not found")
     if not meta_path.exists():
-        raise CheckpointError(f"{meta_path}: checkpoint metadata not found (expected beside {pt.name})")
+        raise CheckpointError(
+            f"{meta_path}: checkpoint metadata not found (expected beside {pt.name})"
+        )
     try:
         meta = json.loads(meta_path.read_text())
     except json.JSONDecodeError as exc:
@@ -133,9 +147,13 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
     data = pt.read_bytes()
     digest = hashlib.sha256(data).hexdigest()
     if meta.get("sha256") != digest:
-        raise CheckpointError(f"{pt}: corrupt checkpoint (checksum {digest[:12]}… does not match {str(meta.get('sha256'))[:12]}…)")
+        raise CheckpointError(
+            f"{pt}: corrupt checkpoint (checksum {digest[:12]}… does not match {str(meta.get('sha256'))[:12]}…)"
+        )
     if meta.get("format_version") != FORMAT_VERSION:
-        raise CheckpointError(f"{meta_path}: format version {meta.get('format_version')} (this code reads {FORMAT_VERSION})")
+        raise CheckpointError(
+            f"{meta_path}: format version {meta.get('format_version')} (this code reads {FORMAT_VERSION})"
+        )
     try:
         state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
     except Exception as exc:  # noqa: BLE001 - torch raises many types for bad files

@@ -20,8 +20,11 @@ METRIC_KEYS = ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
 EVAL_MEMO_SIZE = 512
 """Evaluations remembered per process."""
 
-_EVALUATIONS = OwnedMemo(EVAL_MEMO_SIZE, name=f"{__name__}._EVALUATIONS",
-                         key="the content of θ_lang, θ_plan and θ*, the settings and the instructions")
+_EVALUATIONS = OwnedMemo(
+    EVAL_MEMO_SIZE,
+    name=f"{__name__}._EVALUATIONS",
+    key="the content of θ_lang, θ_plan and θ*, the settings and the instructions",
+)
 """Metrics by everything an evaluation reads (see ``_memo_key``), per dataset: in a sweep worker
 every run's step-0 evaluation of a seed is the same, and so is every evaluation of a run
 whose modules do not change (the baseline)."""
@@ -34,9 +37,18 @@ def _memo_key(learner, instructions: Sequence[LabeledInstruction], oracle: Oracl
     if content is None or not hasattr(planner, "config"):
         return None
     return (
-        type(learner), type(learner.grounder), content(), learner.k,
-        type(planner), planner.config, tuple((n, tensor_key(t)) for n, t in planner.state_dict().items()),
-        type(learner.robot), learner.robot.dtype, type(oracle.robot), oracle.robot.dtype, tensor_key(oracle.theta_star),
+        type(learner),
+        type(learner.grounder),
+        content(),
+        learner.k,
+        type(planner),
+        planner.config,
+        tuple((n, tensor_key(t)) for n, t in planner.state_dict().items()),
+        type(learner.robot),
+        learner.robot.dtype,
+        type(oracle.robot),
+        oracle.robot.dtype,
+        tensor_key(oracle.theta_star),
         tuple(id(ins) for ins in instructions),  # safe: the entry keeps the instructions alive
     )
 
@@ -46,7 +58,9 @@ def clear_memo() -> None:
     _EVALUATIONS.clear()
 
 
-def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstruction], oracle: Oracle) -> dict[str, float]:
+def evaluate(
+    learner, dataset: Dataset, instructions: Sequence[LabeledInstruction], oracle: Oracle
+) -> dict[str, float]:
     """Mean metrics of ``learner`` over ``instructions`` (definitions in ``metrics.DEFINITIONS``).
 
     nDCG is measured on the planner's candidates (every one it generated) for the *gold*
@@ -67,7 +81,9 @@ def evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstructio
     return metrics
 
 
-def _evaluate(learner, dataset: Dataset, instructions: Sequence[LabeledInstruction], oracle: Oracle) -> dict[str, float]:
+def _evaluate(
+    learner, dataset: Dataset, instructions: Sequence[LabeledInstruction], oracle: Oracle
+) -> dict[str, float]:
     ieds, raws, ends, succ = [], [], [], []
     nd1, nd3 = [], []
     for ins in instructions:

@@ -34,15 +34,30 @@ from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.robot import RobotModel
 
 
-def make_planner(*, k: int = 5, candidates: int = 8, arm_candidates: int = 5,
-                 base_planners: Sequence[str] = ("RRTConnect", "BITstar"),
-                 arm_planners: Sequence[str] = ("RRTConnect", "BITstar"), seed: int = 0,
-                 initial_weights: Mapping[str, float] | None = None, pool_store: str | None = None) -> TrajectoryPlanner:
+def make_planner(
+    *,
+    k: int = 5,
+    candidates: int = 8,
+    arm_candidates: int = 5,
+    base_planners: Sequence[str] = ("RRTConnect", "BITstar"),
+    arm_planners: Sequence[str] = ("RRTConnect", "BITstar"),
+    seed: int = 0,
+    initial_weights: Mapping[str, float] | None = None,
+    pool_store: str | None = None,
+) -> TrajectoryPlanner:
     """A :class:`TrajectoryPlanner` from plain config values (``pool_store``: a directory, or ``None``)."""
     cost = PlanCost.from_dict(dict(initial_weights)) if initial_weights else PlanCost()
-    config = PlannerConfig(k=int(k), candidates=int(candidates), arm_candidates=int(arm_candidates),
-                           base_planners=tuple(base_planners), arm_planners=tuple(arm_planners), seed=int(seed))
-    return TrajectoryPlanner(cost, config=config, pool_store=PoolStore(pool_store) if pool_store else None)
+    config = PlannerConfig(
+        k=int(k),
+        candidates=int(candidates),
+        arm_candidates=int(arm_candidates),
+        base_planners=tuple(base_planners),
+        arm_planners=tuple(arm_planners),
+        seed=int(seed),
+    )
+    return TrajectoryPlanner(
+        cost, config=config, pool_store=PoolStore(pool_store) if pool_store else None
+    )
 
 
 @dataclass
@@ -67,9 +82,12 @@ class Run:
 
 
 _SHARED: dict[tuple, Dataset] = {}
-register(f"{__name__}._SHARED", owner="process",
-         key="the scenes folder, the instruction files and the bytes of every file a load could read",
-         clear=_SHARED.clear)
+register(
+    f"{__name__}._SHARED",
+    owner="process",
+    key="the scenes folder, the instruction files and the bytes of every file a load could read",
+    clear=_SHARED.clear,
+)
 
 
 def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> Dataset:
@@ -92,7 +110,11 @@ def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> D
     # skips loading and validating (seconds: every scene's pybullet world) and a change misses.
     candidates = sorted(scenes.glob("*.yaml")) + list(files or default_instruction_files())
     try:
-        key = (str(scenes.resolve()), tuple(str(Path(f).resolve()) for f in files or ()), files_fingerprint(candidates))
+        key = (
+            str(scenes.resolve()),
+            tuple(str(Path(f).resolve()) for f in files or ()),
+            files_fingerprint(candidates),
+        )
     except OSError:
         return load_dataset(scenes, files)  # raises the DataError naming the missing file
     if not caching_enabled():
@@ -117,12 +139,23 @@ def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -
     planner = instantiate(cfg["planner"])
     attributor = instantiate(cfg["attribution"])
     if not isinstance(attributor, Attributor):
-        raise TypeError(f"attribution._target_ must build an Attributor, got {type(attributor).__name__}")
-    learner = instantiate(cfg["learning"], grounder=grounder, planner=planner, attributor=attributor, robot=robot)
+        raise TypeError(
+            f"attribution._target_ must build an Attributor, got {type(attributor).__name__}"
+        )
+    learner = instantiate(
+        cfg["learning"], grounder=grounder, planner=planner, attributor=attributor, robot=robot
+    )
     user = instantiate(cfg["feedback"])
     if not isinstance(user, SimulatedUser):
         raise TypeError(f"feedback._target_ must build a SimulatedUser, got {type(user).__name__}")
     theta_star = instantiate(cfg["persona"])
     # The oracle ranks with the same candidate generator the learner's planner uses.
     oracle = Oracle(planner=planner, theta_star=theta_star, robot=robot)
-    return Run(dataset=dataset, learner=learner, user=user, theta_star=theta_star, oracle=oracle, robot=robot)
+    return Run(
+        dataset=dataset,
+        learner=learner,
+        user=user,
+        theta_star=theta_star,
+        oracle=oracle,
+        robot=robot,
+    )

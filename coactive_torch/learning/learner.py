@@ -98,9 +98,23 @@ class CoactiveLearner:
             (:meth:`evaluation`); interactions during training always use the current θ.
     """
 
-    def __init__(self, *, grounder, planner, attributor: Attributor, robot: RobotModel, lr_lang: float = 1.0,
-                 lr_plan: float = 1.0, update_lang: bool = True, update_plan: bool = True, mode: str = "online",
-                 batch_size: int = 10, boolean_weight: float = 0.3, k: int = 5, average: bool = False) -> None:
+    def __init__(
+        self,
+        *,
+        grounder,
+        planner,
+        attributor: Attributor,
+        robot: RobotModel,
+        lr_lang: float = 1.0,
+        lr_plan: float = 1.0,
+        update_lang: bool = True,
+        update_plan: bool = True,
+        mode: str = "online",
+        batch_size: int = 10,
+        boolean_weight: float = 0.3,
+        k: int = 5,
+        average: bool = False,
+    ) -> None:
         if mode not in ("online", "batch"):
             raise ValueError(f"learning mode must be 'online' or 'batch', got {mode!r}")
         self.grounder = grounder
@@ -119,7 +133,9 @@ class CoactiveLearner:
         self._avg: dict[str, torch.Tensor] = {}
         self._avg_count = 0
         # Per scene, segment feature rows by content (no-grad scoring of demonstrations).
-        self._segment_rows: weakref.WeakKeyDictionary[SceneContext, dict] = weakref.WeakKeyDictionary()
+        self._segment_rows: weakref.WeakKeyDictionary[SceneContext, dict] = (
+            weakref.WeakKeyDictionary()
+        )
 
     @property
     def modules(self) -> dict[str, torch.nn.Module]:
@@ -128,7 +144,12 @@ class CoactiveLearner:
 
     # ------------------------------------------------------------- averaging
     def _params(self) -> dict[str, torch.nn.Parameter]:
-        return {f"{m}.{n}": p for m, mod in self.modules.items() for n, p in mod.named_parameters() if p.requires_grad}
+        return {
+            f"{m}.{n}": p
+            for m, mod in self.modules.items()
+            for n, p in mod.named_parameters()
+            if p.requires_grad
+        }
 
     def _update_average(self) -> None:
         if not self.average:
@@ -168,7 +189,9 @@ class CoactiveLearner:
         return Interaction(task=task, ctx=ctx, grounding=grounding, plan=plan)
 
     # ---------------------------------------------------------- utilities
-    def _lang_delta(self, interaction: Interaction, better: tuple[Action, ...], worse: tuple[Action, ...]) -> Delta:
+    def _lang_delta(
+        self, interaction: Interaction, better: tuple[Action, ...], worse: tuple[Action, ...]
+    ) -> Delta:
         g, task, ctx = self.grounder, interaction.task, interaction.ctx
         if hasattr(g, "utilities"):
             # One shared parse for both sequences (cheaper than two utility calls).
@@ -180,12 +203,16 @@ class CoactiveLearner:
                 return both["u"]
 
             return coactive_delta(g, lambda: pair()[0], lambda: pair()[1])
-        return coactive_delta(g, lambda: g.utility(task, ctx, better), lambda: g.utility(task, ctx, worse))
+        return coactive_delta(
+            g, lambda: g.utility(task, ctx, better), lambda: g.utility(task, ctx, worse)
+        )
 
     def _plan_delta(self, psi_better: torch.Tensor, psi_worse: torch.Tensor) -> Delta:
         """Δθ_plan for feature sums ψ(ȳ) (F,) and ψ(y) (F,): autograd through U = −C(ψ; θ)."""
         cost = self.planner.cost
-        return coactive_delta(self.planner, lambda: -cost(psi_better.detach()), lambda: -cost(psi_worse.detach()))
+        return coactive_delta(
+            self.planner, lambda: -cost(psi_better.detach()), lambda: -cost(psi_worse.detach())
+        )
 
     def _stage(self, module: str, delta: Delta, weight: float, report: UpdateReport) -> None:
         report.weights[module] = report.weights.get(module, 0.0) + weight
@@ -193,7 +220,9 @@ class CoactiveLearner:
             return
         step = self.lr[module] * weight
         if self.mode == "online":
-            report.step_norms[module] = report.step_norms.get(module, 0.0) + apply_delta(self.modules[module], delta, step)
+            report.step_norms[module] = report.step_norms.get(module, 0.0) + apply_delta(
+                self.modules[module], delta, step
+            )
             report.applied = True
         else:
             self._pending[module] = add_deltas(self._pending[module], delta, step)
@@ -237,19 +266,29 @@ class CoactiveLearner:
     def _learn_correction(self, interaction: Interaction, corrected: Trajectory) -> UpdateReport:
         report = UpdateReport("correction")
         dec = self.attributor.decompose(
-            interaction=interaction, corrected=corrected, planner=self.planner, robot=self.robot,
+            interaction=interaction,
+            corrected=corrected,
+            planner=self.planner,
+            robot=self.robot,
             plan_step=self.lr["plan"],
         )
         report.decomposition = dec
         if dec.lang_target is not None and dec.weights.get("lang", 0.0) > 0:
-            self._stage("lang", self._lang_delta(interaction, dec.lang_target, interaction.sequence), dec.weights["lang"], report)
+            self._stage(
+                "lang",
+                self._lang_delta(interaction, dec.lang_target, interaction.sequence),
+                dec.weights["lang"],
+                report,
+            )
         else:
             report.weights["lang"] = 0.0
         if dec.plan_pairs and dec.weights.get("plan", 0.0) > 0:
             segs = interaction.plan.segments
             worse = sum(segs[t.segment].features[segs[t.segment].chosen] for t in dec.plan_pairs)
-            better = worse + sum(t.feature_difference(segs[t.segment].features[segs[t.segment].chosen])
-                                 for t in dec.plan_pairs)
+            better = worse + sum(
+                t.feature_difference(segs[t.segment].features[segs[t.segment].chosen])
+                for t in dec.plan_pairs
+            )
             self._stage("plan", self._plan_delta(better, worse), dec.weights["plan"], report)
         else:
             report.weights["plan"] = 0.0
@@ -278,14 +317,18 @@ class CoactiveLearner:
         report = UpdateReport("demonstration")
         gold = tuple(demo.sequence)
         if gold != interaction.sequence:
-            self._stage("lang", self._lang_delta(interaction, gold, interaction.sequence), 1.0, report)
+            self._stage(
+                "lang", self._lang_delta(interaction, gold, interaction.sequence), 1.0, report
+            )
         # The planner is judged on the gold sequence (its own input), not on y_lang.
         own = self.planner.plan(gold, interaction.ctx).trajectory
         # y* comes back on every pass and the own plan often does: score each segment once.
         cache = self._segment_rows.setdefault(interaction.ctx, {})
         with torch.no_grad():
             psi_own = self.planner.segment_features(own, interaction.ctx, cache=cache).sum(0)
-            psi_opt = self.planner.segment_features(demo.trajectory, interaction.ctx, cache=cache).sum(0)
+            psi_opt = self.planner.segment_features(
+                demo.trajectory, interaction.ctx, cache=cache
+            ).sum(0)
         self._stage("plan", self._plan_delta(psi_opt, psi_own), 1.0, report)
         return report
 

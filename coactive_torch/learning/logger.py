@@ -44,8 +44,13 @@ class Logger(ABC):
     def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         """Record text (optional)."""
 
-    def hparams(self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *,  # noqa: B027 - optional hook
-                step: int = 0) -> None:
+    def hparams(
+        self,
+        hparams: Mapping[str, Any],
+        metrics: Mapping[str, float],
+        *,  # noqa: B027 - optional hook
+        step: int = 0,
+    ) -> None:
         """Record a run's hyperparameters and the metrics to compare runs by (optional).
 
         Args:
@@ -87,8 +92,13 @@ class TensorBoardLogger(Logger):
         self._records = RecordWriter(self._file)
         self._write(event_pb2.Event(wall_time=time.time(), file_version="brain.Event:2"))
         if purge_step is not None:
-            self._write(event_pb2.Event(wall_time=time.time(), step=int(purge_step),
-                                        session_log=event_pb2.SessionLog(status=event_pb2.SessionLog.START)))
+            self._write(
+                event_pb2.Event(
+                    wall_time=time.time(),
+                    step=int(purge_step),
+                    session_log=event_pb2.SessionLog(status=event_pb2.SessionLog.START),
+                )
+            )
 
     def _write(self, event) -> None:
         self._records.write(event.SerializeToString())
@@ -111,7 +121,9 @@ class TensorBoardLogger(Logger):
 
         self._summary(summary.text(tag, text), step)
 
-    def hparams(self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0) -> None:
+    def hparams(
+        self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0
+    ) -> None:
         """Write the HParams plugin's experiment, session-start and session-end summaries.
 
         The HParams tab reads a metric's value from the scalar series of the same tag in the
@@ -144,7 +156,9 @@ class MemoryLogger(Logger):
         self.scalars: dict[str, list[tuple[int, float]]] = {}
         self.images: dict[str, list[tuple[int, tuple[int, ...]]]] = {}
         self.texts: dict[str, list[tuple[int, str]]] = {}
-        self.hparam_sets: list[tuple[int, dict[str, str | float | int | bool], dict[str, float]]] = []
+        self.hparam_sets: list[
+            tuple[int, dict[str, str | float | int | bool], dict[str, float]]
+        ] = []
 
     def scalar(self, tag: str, value: float, step: int) -> None:
         self.scalars.setdefault(tag, []).append((step, float(value)))
@@ -155,8 +169,12 @@ class MemoryLogger(Logger):
     def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         self.texts.setdefault(tag, []).append((step, text))
 
-    def hparams(self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0) -> None:
+    def hparams(
+        self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0
+    ) -> None:
         scores = {str(k): float(v) for k, v in metrics.items()}
-        self.hparam_sets.append((step, {str(k): hparam_value(v) for k, v in hparams.items()}, scores))
+        self.hparam_sets.append(
+            (step, {str(k): hparam_value(v) for k, v in hparams.items()}, scores)
+        )
         for tag, v in scores.items():  # as TensorBoardLogger: the metrics are scalars too
             self.scalar(tag, v, step)

@@ -83,8 +83,14 @@ class LoopState:
     agreement: list[int] = field(default_factory=lambda: [0, 0])
 
     def state_dict(self) -> dict:
-        return {"step": self.step, "corrections": self.corrections, "history": json.dumps(self.history),
-                "regret": self.regret.state_dict(), "blame": dict(self.blame), "agreement": list(self.agreement)}
+        return {
+            "step": self.step,
+            "corrections": self.corrections,
+            "history": json.dumps(self.history),
+            "regret": self.regret.state_dict(),
+            "blame": dict(self.blame),
+            "agreement": list(self.agreement),
+        }
 
     def load_state_dict(self, s: dict) -> None:
         self.step = int(s["step"])
@@ -109,7 +115,10 @@ def correction_image(ctx, shown, corrected) -> np.ndarray:
 
     fig, ax = figure_for(ctx.scene, width=5.0)
     draw_scene(ax, ctx.scene, labels=True, robot_start=True)
-    for traj, colour, label in ((shown, "#d62728", "shown y_N"), (corrected, "#2ca02c", "corrected ȳ_N")):
+    for traj, colour, label in (
+        (shown, "#d62728", "shown y_N"),
+        (corrected, "#2ca02c", "corrected ȳ_N"),
+    ):
         xy = traj.q[:, 0:2].detach().numpy()
         draw_path(ax, xy, color=colour, label=label, markers=xy[list(traj.keyframes)])
     ax.legend(loc="upper right", fontsize=6)
@@ -137,9 +146,21 @@ class Trainer:
         on_eval: Called with each evaluation record (for progress reporting).
     """
 
-    def __init__(self, *, learner: CoactiveLearner, user: SimulatedUser, dataset: Dataset, theta_star: torch.Tensor,
-                 oracle: Oracle, config: LoopConfig, seed: int, logger: Logger, checkpoint_dir: str | Path,
-                 meta: dict | None = None, on_eval: Callable[[dict], None] | None = None) -> None:
+    def __init__(
+        self,
+        *,
+        learner: CoactiveLearner,
+        user: SimulatedUser,
+        dataset: Dataset,
+        theta_star: torch.Tensor,
+        oracle: Oracle,
+        config: LoopConfig,
+        seed: int,
+        logger: Logger,
+        checkpoint_dir: str | Path,
+        meta: dict | None = None,
+        on_eval: Callable[[dict], None] | None = None,
+    ) -> None:
         self.learner = learner
         self.user = user
         self.dataset = dataset
@@ -152,10 +173,14 @@ class Trainer:
         self.meta = meta or {}
         self.on_eval = on_eval
         self.state = LoopState()
-        self.train = dataset.train[: config.train_limit] if config.train_limit else list(dataset.train)
+        self.train = (
+            dataset.train[: config.train_limit] if config.train_limit else list(dataset.train)
+        )
         self.test = dataset.test[: config.test_limit] if config.test_limit else list(dataset.test)
         if not self.train:
-            raise ValueError("no training instructions (check data.train_limit and the instruction files)")
+            raise ValueError(
+                "no training instructions (check data.train_limit and the instruction files)"
+            )
         self.order = schedule(len(self.train), config.passes, seed)
         self.last_checkpoint: Path | None = None
         self._utilities: dict[tuple[str, int], HiddenUtility] = {}
@@ -166,8 +191,15 @@ class Trainer:
         # every later pass (the optimum and unchanged segments are scored once).
         key = (ins.id, id(ctx))
         if key not in self._utilities:
-            self._utilities[key] = HiddenUtility(ins, ctx, self.theta_star, trajectory_features, self.learner.robot,
-                                                 gradient=trajectory_cost_gradient, features_many=trajectories_features)
+            self._utilities[key] = HiddenUtility(
+                ins,
+                ctx,
+                self.theta_star,
+                trajectory_features,
+                self.learner.robot,
+                gradient=trajectory_cost_gradient,
+                features_many=trajectories_features,
+            )
         return self._utilities[key]
 
     def evaluate(self) -> dict:
@@ -185,9 +217,13 @@ class Trainer:
 
     def checkpoint(self, metrics: dict | None = None) -> Path:
         state = {"learner": self.learner.state_dict(), "loop": self.state.state_dict()}
-        meta = {**self.meta, "dataset_fingerprint": self.dataset.fingerprint(), "seed": self.seed,
-                "metrics": metrics or (self.state.history[-1] if self.state.history else {}),
-                "saved_at": time.strftime("%Y-%m-%dT%H:%M:%S")}
+        meta = {
+            **self.meta,
+            "dataset_fingerprint": self.dataset.fingerprint(),
+            "seed": self.seed,
+            "metrics": metrics or (self.state.history[-1] if self.state.history else {}),
+            "saved_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
+        }
         self.last_checkpoint = save_checkpoint(self.checkpoint_dir, self.state.step, state, meta)
         self.logger.flush()  # the curves reach at least as far as the checkpoint a resume starts from
         return self.last_checkpoint
@@ -199,7 +235,9 @@ class Trainer:
         ck = load_checkpoint(path)
         fp = self.dataset.fingerprint()
         if ck.meta.get("dataset_fingerprint") != fp:
-            raise CheckpointError(f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)")
+            raise CheckpointError(
+                f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
+            )
         self.learner.load_state_dict(ck.state["learner"])
         self.state.load_state_dict(ck.state["loop"])
         self.last_checkpoint = ck.path
@@ -221,7 +259,11 @@ class Trainer:
             self.logger.scalar("attribution/blame_lang_rate", self.state.blame["lang"] / n, s)
             self.logger.scalar("attribution/blame_plan_rate", self.state.blame["plan"] / n, s)
             if self.state.agreement[1]:
-                self.logger.scalar("attribution/network_agreement", self.state.agreement[0] / self.state.agreement[1], s)
+                self.logger.scalar(
+                    "attribution/network_agreement",
+                    self.state.agreement[0] / self.state.agreement[1],
+                    s,
+                )
             self.logger.scalar("attribution/network_loss", dec.network_loss, s)
             for k, v in dec.learned.items():
                 self.logger.scalar(f"attribution/learned_{k}", v, s)
@@ -248,7 +290,13 @@ class Trainer:
         if cfg.progress:
             from tqdm import tqdm
 
-            bar = tqdm(total=total, initial=self.state.step, desc="interactions", unit="it", dynamic_ncols=True)
+            bar = tqdm(
+                total=total,
+                initial=self.state.step,
+                desc="interactions",
+                unit="it",
+                dynamic_ncols=True,
+            )
         try:
             while self.state.step < total:
                 if cfg.stop_after is not None and self.state.step >= cfg.stop_after:
@@ -259,10 +307,22 @@ class Trainer:
                     bar.update(1)
                     if self.state.history:
                         h = self.state.history[-1]
-                        bar.set_postfix(ied=f"{h['ied']:.1f}", end=f"{h['end_m']:.2f}", corr=self.state.corrections)
-                if cfg.eval_every and self.state.step % cfg.eval_every == 0 and self.state.step < total:
+                        bar.set_postfix(
+                            ied=f"{h['ied']:.1f}",
+                            end=f"{h['end_m']:.2f}",
+                            corr=self.state.corrections,
+                        )
+                if (
+                    cfg.eval_every
+                    and self.state.step % cfg.eval_every == 0
+                    and self.state.step < total
+                ):
                     self.evaluate()
-                if cfg.checkpoint_every and self.state.step % cfg.checkpoint_every == 0 and self.state.step < total:
+                if (
+                    cfg.checkpoint_every
+                    and self.state.step % cfg.checkpoint_every == 0
+                    and self.state.step < total
+                ):
                     self.checkpoint()
         finally:
             if bar is not None:
@@ -270,7 +330,9 @@ class Trainer:
         if self.state.step >= total:
             if self.learner.mode == "batch":
                 self.learner.flush()
-                self._log_theta(self.state.step)  # the last partial batch moved θ after the last update's log
+                self._log_theta(
+                    self.state.step
+                )  # the last partial batch moved θ after the last update's log
             if not self.state.history or self.state.history[-1]["step"] != self.state.step:
                 self.evaluate()
         final = self.state.history[-1]
@@ -286,8 +348,14 @@ class Trainer:
         r = self.state.regret.add(utility(optimal), utility(inter.trajectory))
         self.logger.scalar("train/regret", self.state.regret.average, self.state.step)
         self.logger.scalar("train/instant_regret", r, self.state.step)
-        query = Query(instruction=ins, ctx=ctx, shown=inter.trajectory, utility=utility,
-                      optimal=lambda: optimal, robot=self.learner.robot)
+        query = Query(
+            instruction=ins,
+            ctx=ctx,
+            shown=inter.trajectory,
+            utility=utility,
+            optimal=lambda: optimal,
+            robot=self.learner.robot,
+        )
         rng = np.random.default_rng([self.seed, self.state.step, 104729])
         feedback = self.user.respond(query, rng)
         if feedback is None:
@@ -297,4 +365,8 @@ class Trainer:
         self._log_update(report)
         every = self.config.image_every
         if isinstance(feedback, Correction) and every and (self.state.corrections - 1) % every == 0:
-            self.logger.image("correction/before_after", correction_image(ctx, inter.trajectory, feedback.trajectory), self.state.step)
+            self.logger.image(
+                "correction/before_after",
+                correction_image(ctx, inter.trajectory, feedback.trajectory),
+                self.state.step,
+            )

@@ -26,9 +26,12 @@ from coactive_torch.world.stops import Stop, classify_stop
 from coactive_torch.world.trajectory import Trajectory
 
 _OPTIMA: weakref.WeakKeyDictionary[SceneContext, dict] = weakref.WeakKeyDictionary()
-register(f"{__name__}._OPTIMA", owner="scene context",
-         key="θ*, the planner's generation settings (seed included), the beam and the gold steps",
-         clear=lambda: [d.clear() for d in list(_OPTIMA.values())])
+register(
+    f"{__name__}._OPTIMA",
+    owner="scene context",
+    key="θ*, the planner's generation settings (seed included), the beam and the gold steps",
+    clear=lambda: [d.clear() for d in list(_OPTIMA.values())],
+)
 
 
 def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:
@@ -38,25 +41,50 @@ def candidate_stops(candidates: torch.Tensor, robot: RobotModel) -> list[Stop]:
     grip = robot.fk(ends.to(robot.dtype)).gripper.double().numpy()
     out = []
     for k in range(candidates.shape[0]):
-        out.append(Stop(index=candidates.shape[1] - 1, kind=classify_stop(before[k], ends[k]),
-                        base=ends[k, 0:3].double().numpy(), gripper=grip[k], holding=float(ends[k, 8]) < 0.02))
+        out.append(
+            Stop(
+                index=candidates.shape[1] - 1,
+                kind=classify_stop(before[k], ends[k]),
+                base=ends[k, 0:3].double().numpy(),
+                gripper=grip[k],
+                holding=float(ends[k, 8]) < 0.02,
+            )
+        )
     return out
 
 
-_UTILITIES = OwnedMemo(8192, name=f"{__name__}._UTILITIES", key="the gold step, candidate and feature tensors, θ*")
+_UTILITIES = OwnedMemo(
+    8192, name=f"{__name__}._UTILITIES", key="the gold step, candidate and feature tensors, θ*"
+)
 """U*_seg of candidate pools by content: y* and every evaluation's nDCG score the same pools."""
 
 
-def segment_hidden_utilities(features: torch.Tensor, candidates: torch.Tensor, step: GoldStep,
-                             theta_star: torch.Tensor, robot: RobotModel) -> torch.Tensor:
+def segment_hidden_utilities(
+    features: torch.Tensor,
+    candidates: torch.Tensor,
+    step: GoldStep,
+    theta_star: torch.Tensor,
+    robot: RobotModel,
+) -> torch.Tensor:
     """U*_seg (K,) of candidate segments for gold ``step`` (remembered by content; do not modify)."""
-    key = (tuple(step.goal), step.action.name, tensor_key(candidates), tensor_key(features),
-           tensor_key(theta_star), id(robot))
+    key = (
+        tuple(step.goal),
+        step.action.name,
+        tensor_key(candidates),
+        tensor_key(features),
+        tensor_key(theta_star),
+        id(robot),
+    )
 
     def compute() -> torch.Tensor:
         path = (features.double() * theta_star.double()).sum(-1)
-        task = torch.tensor([match_cost(s, step.goal, step.action.name) for s in candidate_stops(candidates, robot)],
-                            dtype=torch.float64)
+        task = torch.tensor(
+            [
+                match_cost(s, step.goal, step.action.name)
+                for s in candidate_stops(candidates, robot)
+            ],
+            dtype=torch.float64,
+        )
         return -W_TASK * task - path
 
     return _UTILITIES.get_or_compute(key, robot, compute)
@@ -79,7 +107,11 @@ class Oracle:
     beam: int = 8
 
     def __post_init__(self) -> None:
-        key = (self.theta_star.double().numpy().tobytes(), getattr(getattr(self.planner, "config", None), "generation_key", lambda: None)(), self.beam)
+        key = (
+            self.theta_star.double().numpy().tobytes(),
+            getattr(getattr(self.planner, "config", None), "generation_key", lambda: None)(),
+            self.beam,
+        )
         self._key = key
 
     def _store(self, ctx: SceneContext) -> dict:
@@ -95,14 +127,18 @@ class Oracle:
         candidate ends where the next action cannot be planned from.
         """
         cache = self._store(ctx)
-        key = instruction.gold  # y* is a function of the gold steps (and the scene, the user, the generator)
+        key = (
+            instruction.gold
+        )  # y* is a function of the gold steps (and the scene, the user, the generator)
         if caching_enabled() and key in cache:
             return cache[key]
         ws = workspace_for(ctx)
         seq = instruction.gold_sequence
         q0 = default_robot().stow(ctx.scene.robot_start, GRIPPER_OPEN).double().numpy()
         # Partial trajectories: (total U*, segments, end configuration, exemptions).
-        beam: list[tuple[float, list[torch.Tensor], np.ndarray, frozenset[str]]] = [(0.0, [], q0, frozenset())]
+        beam: list[tuple[float, list[torch.Tensor], np.ndarray, frozenset[str]]] = [
+            (0.0, [], q0, frozenset())
+        ]
         state = SymbolicState.initial(ctx.scene)
         for i, (action, step) in enumerate(zip(seq, instruction.gold, strict=True)):
             nxt = seq[i + 1] if i + 1 < len(seq) else None
@@ -110,9 +146,18 @@ class Oracle:
             for total, segs, q, exempt in beam:
                 cs = self.planner.candidates(ws, action, state, q, nxt, exempt)
                 u = segment_hidden_utilities(cs.features, cs.q, step, self.theta_star, self.robot)
-                for c in torch.argsort(u, descending=True)[:3].tolist():  # branch on each partial's 3 best
+                for c in torch.argsort(u, descending=True)[
+                    :3
+                ].tolist():  # branch on each partial's 3 best
                     seg = cs.started_at(c, q)
-                    grown.append((total + float(u[c]), [*segs, seg], seg[-1].double().numpy(), cs.goal.exempt))
+                    grown.append(
+                        (
+                            total + float(u[c]),
+                            [*segs, seg],
+                            seg[-1].double().numpy(),
+                            cs.goal.exempt,
+                        )
+                    )
             beam = sorted(grown, key=lambda b: -b[0])[: self.beam]
             state = ctx.domain.apply(state, action)
         traj = Trajectory.from_segments(beam[0][1])
@@ -120,8 +165,9 @@ class Oracle:
             cache[key] = traj
         return traj
 
-    def ranking_quality(self, plan_result, instruction: LabeledInstruction, cost=None,
-                        ks: Sequence[int] = (1, 3)) -> dict[int, list[float]]:
+    def ranking_quality(
+        self, plan_result, instruction: LabeledInstruction, cost=None, ks: Sequence[int] = (1, 3)
+    ) -> dict[int, list[float]]:
         """nDCG@k per segment of a plan of the *gold* sequence (segments with ≥ 2 candidates).
 
         The ranked list is every candidate the planner generated for the segment, ordered
@@ -137,7 +183,12 @@ class Oracle:
                 with torch.no_grad():
                     costs = cost(feats).double()
             else:
-                q, feats, reached, costs = seg.candidates, seg.features, seg.reached, seg.costs.double()
+                q, feats, reached, costs = (
+                    seg.candidates,
+                    seg.features,
+                    seg.reached,
+                    seg.costs.double(),
+                )
             if q.shape[0] < 2:
                 continue
             u = segment_hidden_utilities(feats, q, step, self.theta_star, self.robot)
@@ -145,6 +196,7 @@ class Oracle:
             for k in ks:
                 out[k].append(ndcg_at_k(scores, u, k))
         return out
+
 
 def mean(xs: Sequence[float]) -> float:
     """Mean, NaN for no values."""

@@ -16,7 +16,9 @@ from torch import nn
 Delta = dict[str, torch.Tensor]
 
 
-def coactive_delta(module: nn.Module, better: Callable[[], torch.Tensor], worse: Callable[[], torch.Tensor]) -> Delta:
+def coactive_delta(
+    module: nn.Module, better: Callable[[], torch.Tensor], worse: Callable[[], torch.Tensor]
+) -> Delta:
     """Δθ = ∇U(ȳ) − ∇U(y) for every trainable parameter of ``module`` (zeros where unused).
 
     Args:
@@ -31,7 +33,10 @@ def coactive_delta(module: nn.Module, better: Callable[[], torch.Tensor], worse:
     if not diff.requires_grad:
         return {n: torch.zeros_like(p) for n, p in named}
     grads = torch.autograd.grad(diff, [p for _, p in named], allow_unused=True)
-    return {n: (g.detach().clone() if g is not None else torch.zeros_like(p)) for (n, p), g in zip(named, grads, strict=True)}
+    return {
+        n: (g.detach().clone() if g is not None else torch.zeros_like(p))
+        for (n, p), g in zip(named, grads, strict=True)
+    }
 
 
 def apply_delta(module: nn.Module, delta: Delta, step: float) -> float:
@@ -62,4 +67,6 @@ def add_deltas(acc: Delta, delta: Delta, weight: float = 1.0) -> Delta:
 
 def parameter_norm(module: nn.Module) -> float:
     """‖θ‖₂ over every trainable parameter."""
-    return float(sum(float(p.detach().pow(2).sum()) for p in module.parameters() if p.requires_grad) ** 0.5)
+    return float(
+        sum(float(p.detach().pow(2).sum()) for p in module.parameters() if p.requires_grad) ** 0.5
+    )

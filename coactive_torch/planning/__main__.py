@@ -30,19 +30,38 @@ def _weights(text: str | None) -> dict[str, float] | None:
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
-    parser = argparse.ArgumentParser(prog="python -m coactive_torch.planning", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m coactive_torch.planning",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("plan", help="plan actions in a scene, print the ranking, draw the top-k")
     p.add_argument("actions", nargs="*", help='actions such as "NAVIGATE(sofa_1)" "PICK(remote_1)"')
-    p.add_argument("--scene", required=True, help="scene id (e.g. living_room_01) or a scene .yaml path")
-    p.add_argument("--scenes", default=None, help="folder of scene files (default: the shipped coactive_torch/scenes/)")
+    p.add_argument(
+        "--scene", required=True, help="scene id (e.g. living_room_01) or a scene .yaml path"
+    )
+    p.add_argument(
+        "--scenes",
+        default=None,
+        help="folder of scene files (default: the shipped coactive_torch/scenes/)",
+    )
     p.add_argument("--out", default=None, help="PNG to draw the plan into")
-    p.add_argument("--k", type=int, default=None, help="candidates per segment (default: the planner's)")
+    p.add_argument(
+        "--k", type=int, default=None, help="candidates per segment (default: the planner's)"
+    )
     p.add_argument("--seed", type=int, default=0, help="planner seed")
-    p.add_argument("--weights", default=None, help='θ_plan as JSON or "name=w,..." (default: the engineering default)')
-    p.add_argument("--as-is", action="store_true", help="do not insert the steps the domain requires")
-    p.add_argument("--refine", type=int, default=0, help="gradient refinement steps for the chosen candidates")
+    p.add_argument(
+        "--weights",
+        default=None,
+        help='θ_plan as JSON or "name=w,..." (default: the engineering default)',
+    )
+    p.add_argument(
+        "--as-is", action="store_true", help="do not insert the steps the domain requires"
+    )
+    p.add_argument(
+        "--refine", type=int, default=0, help="gradient refinement steps for the chosen candidates"
+    )
     args = parser.parse_args(argv)
 
     from coactive_torch.planning.config import PlannerConfig
@@ -74,7 +93,9 @@ def main(argv: list[str] | None = None) -> int:
     problems = ctx.domain.check(actions)
     for v in problems:
         print(f"warning: step {v.step + 1} {v.action}: {v.reason}", file=sys.stderr)
-    planner = TrajectoryPlanner(cost, config=PlannerConfig(seed=args.seed, **({"k": args.k} if args.k else {})))
+    planner = TrajectoryPlanner(
+        cost, config=PlannerConfig(seed=args.seed, **({"k": args.k} if args.k else {}))
+    )
     try:
         result = planner.plan(actions, ctx)
     except ValueError as exc:
@@ -89,16 +110,25 @@ def main(argv: list[str] | None = None) -> int:
         for r in range(len(sp.candidates)):
             info = sp.info[r]
             theta = planner.cost.theta.detach()
-            top = sorted(((float(theta[j]) * float(sp.features[r, j]), n) for j, n in enumerate(FEATURE_NAMES)),
-                         reverse=True)[:3]
+            top = sorted(
+                (
+                    (float(theta[j]) * float(sp.features[r, j]), n)
+                    for j, n in enumerate(FEATURE_NAMES)
+                ),
+                reverse=True,
+            )[:3]
             terms = ", ".join(f"{n} {v:.2f}" for v, n in top if v > 0)
             mark = "*" if r == sp.chosen else " "
             reached = "" if bool(sp.reached[r]) else " not reached"
             how = " + ".join(x for x in (info.base_planner, info.arm_planner) if x) or "stay"
-            print(f"  {mark}{r + 1}. cost {float(sp.costs[r]):7.3f}  {info.face:8s} {how}{reached}  ({terms})")
+            print(
+                f"  {mark}{r + 1}. cost {float(sp.costs[r]):7.3f}  {info.face:8s} {how}{reached}  ({terms})"
+            )
     t = result.trajectory
-    print(f"\ntrajectory: {t.num_waypoints} waypoints, stops at {list(t.keyframes)}; "
-          f"reached: {result.reached}; utility {float(planner.utility(t, ctx).detach()):.3f}")
+    print(
+        f"\ntrajectory: {t.num_waypoints} waypoints, stops at {list(t.keyframes)}; "
+        f"reached: {result.reached}; utility {float(planner.utility(t, ctx).detach()):.3f}"
+    )
     if args.out:
         from coactive_torch.planning.draw import draw_plan
 

@@ -16,14 +16,20 @@ from coactive_torch.world.scene import Scene
 def fetch_and_place(scene: Scene, n: int, *, seed: int = 0) -> list[tuple[Action, ...]]:
     """Up to ``n`` distinct completed "put item on surface" sequences of ``scene``."""
     domain = Domain(scene)
-    items = [o for o in scene.objects if o.is_("pickable") and o.support is not None and o.support[0] == "on"]
+    items = [
+        o
+        for o in scene.objects
+        if o.is_("pickable") and o.support is not None and o.support[0] == "on"
+    ]
     surfaces = [o for o in scene.objects if o.is_("surface") and o.category.kind != "item"]
     pairs = [(i, s) for i in items for s in surfaces if s.id != i.support[1]]
     rng = np.random.default_rng(seed)
     rng.shuffle(pairs)
     out: list[tuple[Action, ...]] = []
     for item, surface in pairs[:n]:
-        seq = domain.complete([Action("PICK", (item.id,)), Action("PLACE", (item.id, "on", surface.id))])
+        seq = domain.complete(
+            [Action("PICK", (item.id,)), Action("PLACE", (item.id, "on", surface.id))]
+        )
         if domain.is_executable(seq):
             out.append(seq)
     return out

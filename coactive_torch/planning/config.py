@@ -66,7 +66,9 @@ class PlannerConfig:
         if self.k < 1 or self.candidates < 1 or self.arm_candidates < 1:
             raise ValueError("k, candidates and arm_candidates must be positive")
         if len(self.base_planners) != 2:
-            raise ValueError("base_planners must name a feasibility and an asymptotically optimal planner")
+            raise ValueError(
+                "base_planners must name a feasibility and an asymptotically optimal planner"
+            )
         if min(self.n_retract, self.n_base, self.n_reach) < 1:
             raise ValueError("every phase needs at least one step")
 
@@ -82,7 +84,12 @@ class PlannerConfig:
         b = a + self.n_retract
         c = b + self.n_base
         d = c + self.n_reach
-        return {"retract": slice(a, b), "base": slice(b, c), "reach": slice(c, d), "act": slice(d, d + 1)}
+        return {
+            "retract": slice(a, b),
+            "base": slice(b, c),
+            "reach": slice(c, d),
+            "act": slice(d, d + 1),
+        }
 
     def generation_key(self) -> tuple:
         """The settings candidate generation depends on (cache key part; ``k`` excluded)."""
@@ -90,6 +97,8 @@ class PlannerConfig:
         if key is None:  # the config is frozen: build the key once (every candidate lookup asks)
             d = asdict(self)
             d.pop("k")
-            key = tuple(sorted((k, v if not isinstance(v, list) else tuple(v)) for k, v in d.items()))
+            key = tuple(
+                sorted((k, v if not isinstance(v, list) else tuple(v)) for k, v in d.items())
+            )
             object.__setattr__(self, "_generation_key", key)
         return key

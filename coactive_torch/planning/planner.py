@@ -150,8 +150,13 @@ class TrajectoryPlanner(nn.Module):
         pool_store: Where pools are shared with other processes (see :mod:`.pool_store`); ``None``: memory only.
     """
 
-    def __init__(self, cost: PlanCost | None = None, *, config: PlannerConfig | None = None,
-                 pool_store: PoolStore | None = None) -> None:
+    def __init__(
+        self,
+        cost: PlanCost | None = None,
+        *,
+        config: PlannerConfig | None = None,
+        pool_store: PoolStore | None = None,
+    ) -> None:
         super().__init__()
         self.cost = cost if cost is not None else PlanCost()
         self.config = config or PlannerConfig()
@@ -161,8 +166,13 @@ class TrajectoryPlanner(nn.Module):
 
     # ------------------------------------------------------------ candidates
     def candidates(
-        self, ws: PlanningWorkspace, action: Action, state: SymbolicState, start: np.ndarray,
-        next_action: Action | None, prev_exempt: frozenset[str],
+        self,
+        ws: PlanningWorkspace,
+        action: Action,
+        state: SymbolicState,
+        start: np.ndarray,
+        next_action: Action | None,
+        prev_exempt: frozenset[str],
     ) -> CandidateSet:
         """Candidate set (with features) of one action; cached per (action, start, symbolic state).
 
@@ -174,8 +184,12 @@ class TrajectoryPlanner(nn.Module):
         cfg = self.config
         start = quantized(start)
         key = (
-            cfg.generation_key(), str(action), str(next_action) if action.name == "NAVIGATE" else None,
-            tuple(start.tolist()), _state_key(state), prev_exempt,
+            cfg.generation_key(),
+            str(action),
+            str(next_action) if action.name == "NAVIGATE" else None,
+            tuple(start.tolist()),
+            _state_key(state),
+            prev_exempt,
         )
         hit = ws.candidates.get(key)
         if hit is not None:
@@ -186,7 +200,9 @@ class TrajectoryPlanner(nn.Module):
             goal = resolve_goal(ws, action, state, start, next_action=next_action)
             cs = generate_candidates(ws, goal, start, prev_exempt=prev_exempt, cfg=cfg)
             with torch.no_grad():
-                focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=cs.q.dtype)
+                focus = (
+                    None if goal.focus is None else torch.as_tensor(goal.focus, dtype=cs.q.dtype)
+                )
                 cs.features = segment_features(cs.q, ws.tensors(cs.q.dtype), focus=focus)
             if store is not None:
                 store.put(ws.scene, key, cs)
@@ -202,8 +218,14 @@ class TrajectoryPlanner(nn.Module):
         return order[:k], costs
 
     # ------------------------------------------------------------------ plan
-    def plan(self, sequence: Sequence[Action], ctx: SceneContext, *, start: torch.Tensor | None = None,
-             k: int | None = None) -> PlanResult:
+    def plan(
+        self,
+        sequence: Sequence[Action],
+        ctx: SceneContext,
+        *,
+        start: torch.Tensor | None = None,
+        k: int | None = None,
+    ) -> PlanResult:
         """Plan a trajectory for ``sequence`` in ``ctx``'s scene.
 
         Args:
@@ -219,11 +241,15 @@ class TrajectoryPlanner(nn.Module):
         ws = workspace_for(ctx)
         k = int(k or self.config.k)
         if start is None:
-            q0 = torch.tensor([*ctx.scene.robot_start, *STOW_ARM, GRIPPER_OPEN], dtype=torch.float64)
+            q0 = torch.tensor(
+                [*ctx.scene.robot_start, *STOW_ARM, GRIPPER_OPEN], dtype=torch.float64
+            )
         else:
             q0 = torch.as_tensor(start, dtype=torch.float64).reshape(-1)
             if q0.shape != (N_DOF,) or not torch.isfinite(q0).all():
-                raise ValueError(f"start must be a finite ({N_DOF},) configuration, got {tuple(q0.shape)}")
+                raise ValueError(
+                    f"start must be a finite ({N_DOF},) configuration, got {tuple(q0.shape)}"
+                )
         sequence = tuple(sequence)
         if not sequence:
             traj = Trajectory(q0[None].float(), (0,))
@@ -240,19 +266,38 @@ class TrajectoryPlanner(nn.Module):
             reached = cs.reached[top]
             after = ctx.domain.apply(state, action)
             chosen = self._first_that_tucks(ws, cand, reached, cs.goal, after, nxt)
-            plans.append(SegmentPlan(
-                action=action, candidates=cand, features=cs.features[top], costs=costs[top], chosen=chosen,
-                reached=reached, fallback=not bool(cs.reached.any()), info=tuple(cs.info[int(j)] for j in top),
-                goal=cs.goal, generated=len(cs), pool=cs,
-            ))
+            plans.append(
+                SegmentPlan(
+                    action=action,
+                    candidates=cand,
+                    features=cs.features[top],
+                    costs=costs[top],
+                    chosen=chosen,
+                    reached=reached,
+                    fallback=not bool(cs.reached.any()),
+                    info=tuple(cs.info[int(j)] for j in top),
+                    goal=cs.goal,
+                    generated=len(cs),
+                    pool=cs,
+                )
+            )
             q = cand[chosen, -1].double().numpy()
             state = after
             prev_exempt = cs.goal.exempt
         traj = Trajectory.from_segments([p.best for p in plans])
-        return PlanResult(sequence, tuple(plans), traj, q0.float(), (time.perf_counter() - t0) * 1e3)
+        return PlanResult(
+            sequence, tuple(plans), traj, q0.float(), (time.perf_counter() - t0) * 1e3
+        )
 
-    def _first_that_tucks(self, ws: PlanningWorkspace, cand: torch.Tensor, reached: torch.Tensor, goal: SegmentGoal,
-                          after: SymbolicState, nxt: Action | None) -> int:
+    def _first_that_tucks(
+        self,
+        ws: PlanningWorkspace,
+        cand: torch.Tensor,
+        reached: torch.Tensor,
+        goal: SegmentGoal,
+        after: SymbolicState,
+        nxt: Action | None,
+    ) -> int:
         """Index of the best reached candidate from whose stop the arm can tuck for the next NAVIGATE (else 0).
 
         A manipulation ends with the arm out; the next NAVIGATE first tucks it into the
@@ -260,7 +305,12 @@ class TrajectoryPlanner(nn.Module):
         segment will plan it (and cached, so the check is free when it passes): a stop
         from which it fails would leave the rest of the instruction stuck at the stop.
         """
-        if nxt is None or nxt.name != "NAVIGATE" or goal.action.name == "NAVIGATE" or not bool(reached[0]):
+        if (
+            nxt is None
+            or nxt.name != "NAVIGATE"
+            or goal.action.name == "NAVIGATE"
+            or not bool(reached[0])
+        ):
             return 0
         cfg = self.config
         holding = after.holding is not None
@@ -270,14 +320,25 @@ class TrajectoryPlanner(nn.Module):
             if not bool(reached[c]):
                 break
             end = cand[c, -1].double().numpy()
-            _, exact, _, _ = arm_motion(ws, end[BASE], end[ARM], travel, grip=GRIPPER_CLOSED if holding else GRIPPER_OPEN,
-                                        exempt=exempt, carrying=holding, planner=cfg.arm_planners[0], cfg=cfg,
-                                        steps=cfg.n_retract)
+            _, exact, _, _ = arm_motion(
+                ws,
+                end[BASE],
+                end[ARM],
+                travel,
+                grip=GRIPPER_CLOSED if holding else GRIPPER_OPEN,
+                exempt=exempt,
+                carrying=holding,
+                planner=cfg.arm_planners[0],
+                cfg=cfg,
+                steps=cfg.n_retract,
+            )
             if exact:
                 return c
         return 0
 
-    def refine(self, result: PlanResult, ctx: SceneContext, *, iterations: int = 10, step: float = 0.05) -> PlanResult:
+    def refine(
+        self, result: PlanResult, ctx: SceneContext, *, iterations: int = 10, step: float = 0.05
+    ) -> PlanResult:
         """``result`` with each chosen segment polished by gradient steps on the cost (see :mod:`.refine`).
 
         Only base-phase waypoints move; every step keeps them collision-free on the grid.
@@ -289,21 +350,35 @@ class TrajectoryPlanner(nn.Module):
         segments = []
         for sp in result.segments:
             focus = None if sp.goal.focus is None else torch.as_tensor(sp.goal.focus)
-            out = refine_segment(ws, sp.best, self.cost, self.config, held=state.holding, focus=focus,
-                                 iterations=iterations, step=step)
+            out = refine_segment(
+                ws,
+                sp.best,
+                self.cost,
+                self.config,
+                held=state.holding,
+                focus=focus,
+                iterations=iterations,
+                step=step,
+            )
             cand = sp.candidates.clone()
             cand[sp.chosen] = out.q.to(cand.dtype)
             feats = sp.features.clone()
             with torch.no_grad():
                 f = None if focus is None else focus.to(cand.dtype)
-                feats[sp.chosen] = segment_features(cand[sp.chosen], ws.tensors(cand.dtype), focus=f)
+                feats[sp.chosen] = segment_features(
+                    cand[sp.chosen], ws.tensors(cand.dtype), focus=f
+                )
                 costs = self.cost(feats)
             segments.append(replace(sp, candidates=cand, features=feats, costs=costs))
             state = ctx.domain.apply(state, sp.action)
-        traj = Trajectory.from_segments([p.best for p in segments]) if segments else result.trajectory
+        traj = (
+            Trajectory.from_segments([p.best for p in segments]) if segments else result.trajectory
+        )
         return replace(result, segments=tuple(segments), trajectory=traj)
 
-    def replan_through(self, plan: PlanResult, index: int, corrected_segment: torch.Tensor, ctx: SceneContext):
+    def replan_through(
+        self, plan: PlanResult, index: int, corrected_segment: torch.Tensor, ctx: SceneContext
+    ):
         """Segment ``index`` of ``plan`` re-planned with OMPL through the user's correction (see :mod:`.replan`).
 
         ``corrected_segment`` (T, 9) is the user's version of the segment (a waypoint dragged, its stop
@@ -321,7 +396,9 @@ class TrajectoryPlanner(nn.Module):
         self.cost.project_()
 
     # ---------------------------------------------------------------- utility
-    def segment_features(self, trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None) -> torch.Tensor:
+    def segment_features(
+        self, trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None
+    ) -> torch.Tensor:
         """(S, F) features of each segment of any trajectory (differentiable in its ``q``;
         ``cache``: see :func:`trajectory_features`)."""
         return trajectory_features(trajectory, ctx, cache=cache)
@@ -335,7 +412,9 @@ class TrajectoryPlanner(nn.Module):
         return -self.cost(self.features(trajectory, ctx))
 
 
-def trajectory_features(trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None) -> torch.Tensor:
+def trajectory_features(
+    trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None
+) -> torch.Tensor:
     """(S, F) per-segment features of ``trajectory`` in ``ctx``'s scene (shared with simulated users).
 
     ``cache``: see :func:`~.cost.features.trajectory_segment_features` (no-grad callers only).
@@ -344,8 +423,9 @@ def trajectory_features(trajectory: Trajectory, ctx: SceneContext, *, cache: dic
     return trajectory_segment_features(trajectory, ws.tensors(trajectory.q.dtype), cache=cache)
 
 
-def trajectories_features(trajectories: Sequence[Trajectory], ctx: SceneContext, *, cache: dict | None = None
-                          ) -> list[torch.Tensor]:
+def trajectories_features(
+    trajectories: Sequence[Trajectory], ctx: SceneContext, *, cache: dict | None = None
+) -> list[torch.Tensor]:
     """:func:`trajectory_features` of many trajectories at once (no gradient; their new segments
     are computed in a few batches, see :func:`~.cost.features.trajectories_segment_features`)."""
     if not trajectories:
@@ -353,8 +433,9 @@ def trajectories_features(trajectories: Sequence[Trajectory], ctx: SceneContext,
     return trajectories_segment_features(trajectories, workspace_for(ctx).tensors, cache=cache)
 
 
-def trajectory_cost_gradient(trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *,
-                             cache: dict | None = None) -> torch.Tensor:
+def trajectory_cost_gradient(
+    trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *, cache: dict | None = None
+) -> torch.Tensor:
     """(T, 2) gradient of ``weights·ψ(τ)`` in the base position at the waypoints inside segments
     (see :func:`~.cost.gradient.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
     ws = workspace_for(ctx)

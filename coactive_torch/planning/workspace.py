@@ -85,7 +85,9 @@ class PlanningWorkspace:
             return int(self.components[i, j])
         return 0
 
-    def nearest_in_component(self, label: int, xy: np.ndarray, accept=None, tries: int = 400) -> np.ndarray | None:
+    def nearest_in_component(
+        self, label: int, xy: np.ndarray, accept=None, tries: int = 400
+    ) -> np.ndarray | None:
         """The free cell centre (2,) of component ``label`` nearest to ``xy``, well inside free space.
 
         Cells with a little more clearance than the footprint are preferred so the
@@ -98,7 +100,12 @@ class PlanningWorkspace:
         for extra in (0.05, 0.0):
             cells = np.argwhere(mask & (g.sdf > FOOTPRINT_RADIUS + extra))
             if len(cells):
-                pts = np.column_stack([g.origin[0] + cells[:, 1] * g.resolution, g.origin[1] + cells[:, 0] * g.resolution])
+                pts = np.column_stack(
+                    [
+                        g.origin[0] + cells[:, 1] * g.resolution,
+                        g.origin[1] + cells[:, 0] * g.resolution,
+                    ]
+                )
                 order = np.argsort(np.linalg.norm(pts - np.asarray(xy)[:2], axis=1), kind="stable")
                 if accept is not None:
                     for i in order[:tries]:
@@ -113,7 +120,12 @@ class PlanningWorkspace:
         for extra in (0.05, 0.0):
             cells = np.argwhere((self.components > 0) & (g.sdf > FOOTPRINT_RADIUS + extra))
             if len(cells):
-                pts = np.column_stack([g.origin[0] + cells[:, 1] * g.resolution, g.origin[1] + cells[:, 0] * g.resolution])
+                pts = np.column_stack(
+                    [
+                        g.origin[0] + cells[:, 1] * g.resolution,
+                        g.origin[1] + cells[:, 0] * g.resolution,
+                    ]
+                )
                 return pts[int(np.argmin(np.linalg.norm(pts - np.asarray(xy)[:2], axis=1)))]
         return None
 
@@ -152,7 +164,14 @@ class PlanningWorkspace:
 
     def clear_caches(self) -> None:
         """Drop cached candidates, arm paths, routes and verdicts (the precomputed tables stay)."""
-        for cache in (self.arm_paths, self.fixed_hits, self.routes, self.carry_fit, self.candidates, self.reach.here):
+        for cache in (
+            self.arm_paths,
+            self.fixed_hits,
+            self.routes,
+            self.carry_fit,
+            self.candidates,
+            self.reach.here,
+        ):
             cache.clear()
 
 
@@ -181,10 +200,15 @@ def scene_manipulations(scene) -> list[Action]:
     return out
 
 
-_WORKSPACES: weakref.WeakKeyDictionary[SceneContext, PlanningWorkspace] = weakref.WeakKeyDictionary()
-register(f"{__name__}._WORKSPACES", owner="scene context",
-         key="the scene context; its query caches are keyed by rounded poses, settings and seeds",
-         clear=lambda: [ws.clear_caches() for ws in list(_WORKSPACES.values())])
+_WORKSPACES: weakref.WeakKeyDictionary[SceneContext, PlanningWorkspace] = (
+    weakref.WeakKeyDictionary()
+)
+register(
+    f"{__name__}._WORKSPACES",
+    owner="scene context",
+    key="the scene context; its query caches are keyed by rounded poses, settings and seeds",
+    clear=lambda: [ws.clear_caches() for ws in list(_WORKSPACES.values())],
+)
 
 
 def workspace_for(ctx: SceneContext) -> PlanningWorkspace:

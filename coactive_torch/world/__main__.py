@@ -16,7 +16,11 @@ def main(argv: list[str] | None = None) -> int:
     render = sub.add_parser("render", help="write a labelled top-down PNG of a scene")
     render.add_argument("scene", help="scene id (e.g. kitchen_01) or path to a scene .yaml file")
     render.add_argument("--out", default=None, help="output PNG (default: SCENE.png)")
-    render.add_argument("--scenes", default=None, help="folder of scene files (default: the shipped coactive_torch/scenes/)")
+    render.add_argument(
+        "--scenes",
+        default=None,
+        help="folder of scene files (default: the shipped coactive_torch/scenes/)",
+    )
     args = parser.parse_args(argv)
 
     from coactive_torch.world.categories import load_vocabulary

@@ -32,8 +32,15 @@ def _front_point(obj: SceneObject, inset: float) -> np.ndarray:
     return obj.xy + obj.front * along
 
 
-def free_spot_on(scene: Scene, surface: SceneObject, *, exclude: tuple[str, ...] = (), inset: float = 0.35,
-                 margin: float = 0.06, step: float = 0.05) -> np.ndarray:
+def free_spot_on(
+    scene: Scene,
+    surface: SceneObject,
+    *,
+    exclude: tuple[str, ...] = (),
+    inset: float = 0.35,
+    margin: float = 0.06,
+    step: float = 0.05,
+) -> np.ndarray:
     """(2,) a spot on ``surface``'s top where nothing already stands, as far front as possible.
 
     Candidate spots lie on a ``step`` grid over the top (kept ``margin`` inside its edges);
@@ -180,7 +187,11 @@ def approach_poses(
     far: list[ApproachPose] = []
     for face, (normal, tangent, h_normal, h_tangent) in faces.items():
         n_along = max(1, int(math.floor(2 * h_tangent / spacing)) + 1)
-        offsets = np.linspace(-h_tangent, h_tangent, n_along + 2)[1:-1] if n_along > 1 else np.array([0.0])
+        offsets = (
+            np.linspace(-h_tangent, h_tangent, n_along + 2)[1:-1]
+            if n_along > 1
+            else np.array([0.0])
+        )
         # Prefer the point of the face nearest the focus, so small items on a big table get a pose in front of them.
         proj = float(np.dot(focus_xy - owner.xy, tangent))
         offsets = np.unique(np.concatenate([offsets, [np.clip(proj, -h_tangent, h_tangent)]]))
@@ -203,4 +214,3 @@ def _dedupe(poses: list[ApproachPose], tol: float = 0.15) -> list[ApproachPose]:
         if all(math.dist(p.xy, q.xy) > tol for q in out):
             out.append(p)
     return out
-

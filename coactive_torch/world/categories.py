@@ -103,7 +103,9 @@ def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
         affs = spec.get("affordances", [])
         unknown = set(affs) - AFFORDANCES
         if unknown:
-            raise r.fail(f"{field}.affordances", f"unknown {sorted(unknown)}; known {sorted(AFFORDANCES)}")
+            raise r.fail(
+                f"{field}.affordances", f"unknown {sorted(unknown)}; known {sorted(AFFORDANCES)}"
+            )
         categories[str(key)] = Category(
             key=str(key),
             kind=kind,

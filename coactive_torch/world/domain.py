@@ -48,7 +48,9 @@ class Action:
         if self.name not in ARITY:
             raise ValueError(f"unknown action {self.name!r} (known: {', '.join(ACTIONS)})")
         if len(self.args) != ARITY[self.name]:
-            raise ValueError(f"{self.name} takes {ARITY[self.name]} argument(s), got {len(self.args)}")
+            raise ValueError(
+                f"{self.name} takes {ARITY[self.name]} argument(s), got {len(self.args)}"
+            )
         if self.name == "PLACE" and self.args[1] not in RELATIONS:
             raise ValueError(f"PLACE relation must be one of {RELATIONS}, got {self.args[1]!r}")
 
@@ -73,7 +75,10 @@ class Action:
 
     def substitute(self, mapping: Mapping[str, str]) -> Action:
         """A copy with object ids replaced by ``mapping`` (relations untouched)."""
-        args = tuple(a if (self.name == "PLACE" and i == 1) else mapping.get(a, a) for i, a in enumerate(self.args))
+        args = tuple(
+            a if (self.name == "PLACE" and i == 1) else mapping.get(a, a)
+            for i, a in enumerate(self.args)
+        )
         return Action(self.name, args)
 
 
@@ -184,12 +189,19 @@ class Domain:
     def container_of(self, state: SymbolicState, oid: str) -> str | None:
         """The closed-able container ``oid`` is directly inside, if any."""
         loc = state.location.get(oid)
-        if loc and loc[0] == "in" and self.scene.has(loc[1]) and self.scene.object(loc[1]).is_("openable"):
+        if (
+            loc
+            and loc[0] == "in"
+            and self.scene.has(loc[1])
+            and self.scene.object(loc[1]).is_("openable")
+        ):
             return loc[1]
         return None
 
     # ------------------------------------------------------------- checking
-    def violations(self, state: SymbolicState, action: Action) -> list[tuple[str, tuple[Action, ...]]]:
+    def violations(
+        self, state: SymbolicState, action: Action
+    ) -> list[tuple[str, tuple[Action, ...]]]:
         """Preconditions ``action`` breaks in ``state``: (reason, fixing actions) pairs."""
         out: list[tuple[str, tuple[Action, ...]]] = []
         for oid in action.objects:
@@ -204,7 +216,9 @@ class Domain:
         target = self.scene.object(action.target)
         if n != "PLACE" or action.args[1] != "near":
             if not self.near(state, target.id):
-                out.append((f"robot is not next to {target.id}", (Action("NAVIGATE", (target.id,)),)))
+                out.append(
+                    (f"robot is not next to {target.id}", (Action("NAVIGATE", (target.id,)),))
+                )
         if n == "PICK":
             if not obj.is_("pickable"):
                 out.append((f"{obj.id} ({obj.category.key}) cannot be picked up", ()))
@@ -220,7 +234,9 @@ class Domain:
             if target.id == obj.id:
                 out.append(("an object cannot be placed relative to itself", ()))
             if rel == "near" and not self.near(state, target.id):
-                out.append((f"robot is not next to {target.id}", (Action("NAVIGATE", (target.id,)),)))
+                out.append(
+                    (f"robot is not next to {target.id}", (Action("NAVIGATE", (target.id,)),))
+                )
             if rel == "on" and not target.is_("surface"):
                 out.append((f"{target.id} ({target.category.key}) has no surface to place on", ()))
             if rel == "in":
@@ -274,7 +290,9 @@ class Domain:
             return replace(state, on=state.on - {a[0]})
         return state  # POUR changes nothing the domain tracks
 
-    def check(self, sequence: Sequence[Action], state: SymbolicState | None = None) -> list[Violation]:
+    def check(
+        self, sequence: Sequence[Action], state: SymbolicState | None = None
+    ) -> list[Violation]:
         """Every precondition violation along ``sequence`` (empty = executable)."""
         state = state or SymbolicState.initial(self.scene)
         out: list[Violation] = []
@@ -290,7 +308,9 @@ class Domain:
         """Whether ``sequence`` breaks no precondition."""
         return not self.check(sequence)
 
-    def complete(self, sequence: Sequence[Action], state: SymbolicState | None = None) -> tuple[Action, ...]:
+    def complete(
+        self, sequence: Sequence[Action], state: SymbolicState | None = None
+    ) -> tuple[Action, ...]:
         """Insert the steps a person leaves out (NAVIGATE before acting, OPEN before PLACE in).
 
         Fixable violations are repaired by inserting their ``missing`` actions (themselves
@@ -303,7 +323,9 @@ class Domain:
             state = self._complete_one(action, state, out, depth=0)
         return tuple(out)
 
-    def _complete_one(self, action: Action, state: SymbolicState, out: list[Action], depth: int) -> SymbolicState:
+    def _complete_one(
+        self, action: Action, state: SymbolicState, out: list[Action], depth: int
+    ) -> SymbolicState:
         if depth < 4:  # a fix may need fixes of its own (NAVIGATE before OPEN), never more
             for _reason, missing in self.violations(state, action):
                 for fix in missing:

@@ -40,7 +40,9 @@ class OccupancyGrid:
     body: np.ndarray
 
     @classmethod
-    def from_world(cls, world: PhysicsWorld, *, resolution: float = 0.05, pad: float = 0.3) -> OccupancyGrid:
+    def from_world(
+        cls, world: PhysicsWorld, *, resolution: float = 0.05, pad: float = 0.3
+    ) -> OccupancyGrid:
         """Cast one vertical ray per cell into ``world`` and derive the fields."""
         x0, x1, y0, y1 = world.scene.bounds
         xs = np.arange(x0 - pad, x1 + pad + 1e-9, resolution)

@@ -30,4 +30,6 @@ def resolve_scene_path(scene: str, folder: str | Path | None = None) -> Path:
     if candidate.exists():
         return candidate
     known = sorted(p.stem for p in folder.glob("*.yaml") if p.name != "categories.yaml")
-    raise DataError(candidate, "<file>", f"no scene {scene!r} (known: {', '.join(known) or 'none'})")
+    raise DataError(
+        candidate, "<file>", f"no scene {scene!r} (known: {', '.join(known) or 'none'})"
+    )

@@ -65,7 +65,10 @@ class PhysicsWorld:
         self.body_ids: dict[str, int] = {}
         self._build_scene()
         self.robot = pb.loadURDF(
-            str(URDF_PATH), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.client
+            str(URDF_PATH),
+            useFixedBase=True,
+            flags=pb.URDF_USE_INERTIA_FROM_FILE,
+            physicsClientId=self.client,
         )
         self._joint_index: dict[str, int] = {}
         self.link_names: dict[int, str] = {-1: "world"}
@@ -84,7 +87,9 @@ class PhysicsWorld:
     # ----------------------------------------------------------------- building
     def _add_box(self, name: str, center, half, yaw: float, rgba) -> int:
         col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
-        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=self.client)
+        vis = pb.createVisualShape(
+            pb.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=self.client
+        )
         return self._register(name, col, vis, center, yaw)
 
     def _register(self, name: str, col: int, vis: int, center, yaw: float) -> int:
@@ -103,7 +108,9 @@ class PhysicsWorld:
     def _build_scene(self) -> None:
         for i, w in enumerate(self.scene.all_walls()):
             half = [w.length / 2, w.thickness / 2, w.height / 2]
-            self._add_box(f"wall_{i}", [*w.center, w.height / 2], half, w.yaw, _KIND_COLOURS["wall"])
+            self._add_box(
+                f"wall_{i}", [*w.center, w.height / 2], half, w.yaw, _KIND_COLOURS["wall"]
+            )
         for o in self.scene.objects:
             if not o.category.collides:
                 continue
@@ -114,7 +121,10 @@ class PhysicsWorld:
                 pb.GEOM_CYLINDER, radius=p.radius, height=p.height, physicsClientId=self.client
             )
             vis = pb.createVisualShape(
-                pb.GEOM_CYLINDER, radius=p.radius, length=p.height, rgbaColor=_KIND_COLOURS["person"],
+                pb.GEOM_CYLINDER,
+                radius=p.radius,
+                length=p.height,
+                rgbaColor=_KIND_COLOURS["person"],
                 physicsClientId=self.client,
             )
             self._register(p.id, col, vis, [*p.xy, p.elevation + p.height / 2], p.yaw)
@@ -140,7 +150,12 @@ class PhysicsWorld:
         self.move_joints(self._reset_joints, values)
 
     def contacts(
-        self, q, *, margin: float = 0.0, ignore: Iterable[str] = (), links: Iterable[str] | None = None
+        self,
+        q,
+        *,
+        margin: float = 0.0,
+        ignore: Iterable[str] = (),
+        links: Iterable[str] | None = None,
     ) -> list[Contact]:
         """Scene bodies within ``margin`` of the robot at configuration ``q``.
 
@@ -191,7 +206,9 @@ class PhysicsWorld:
         return best
 
     # ------------------------------------------------------------------- rays
-    def ray_down(self, xy: np.ndarray, *, z_top: float = 2.6, z_bottom: float = 0.005) -> tuple[np.ndarray, np.ndarray]:
+    def ray_down(
+        self, xy: np.ndarray, *, z_top: float = 2.6, z_bottom: float = 0.005
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Cast vertical rays at (N, 2) points from ``z_top`` down to ``z_bottom``.
 
         The robot is moved out of the way first so it never shadows the scene.
@@ -234,4 +251,3 @@ class PhysicsWorld:
             self.close()
         except Exception:  # noqa: BLE001 - interpreter shutdown
             pass
-

@@ -93,7 +93,9 @@ def world_to_base(base: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """World points ``target`` (B, 3) in the frames of base poses ``base`` (B, 3) (x, y, yaw)."""
     c, s = torch.cos(base[:, 2]), torch.sin(base[:, 2])
     d = target[:, :2] - base[:, :2]
-    return torch.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], target[:, 2]], dim=-1)
+    return torch.stack(
+        [c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], target[:, 2]], dim=-1
+    )
 
 
 class RobotModel:
@@ -106,21 +108,27 @@ class RobotModel:
     def __init__(self, dtype: torch.dtype = torch.float32) -> None:
         self.dtype = dtype
         self.chain = pk.build_serial_chain_from_urdf(urdf_bytes(), "gripper_frame").to(dtype=dtype)
-        self.arm_chain = pk.build_serial_chain_from_urdf(urdf_bytes(), "gripper_frame", "base_link").to(
-            dtype=dtype
-        )
+        self.arm_chain = pk.build_serial_chain_from_urdf(
+            urdf_bytes(), "gripper_frame", "base_link"
+        ).to(dtype=dtype)
         names = tuple(self.chain.get_joint_parameter_names())
         if names != Q_NAMES[:CHAIN_DOF]:
-            raise RuntimeError(f"URDF joint order {names} differs from Q_NAMES {Q_NAMES[:CHAIN_DOF]}")
+            raise RuntimeError(
+                f"URDF joint order {names} differs from Q_NAMES {Q_NAMES[:CHAIN_DOF]}"
+            )
         lo, hi = self.arm_chain.get_joint_limits()
         self.arm_limits = torch.tensor([lo, hi], dtype=dtype).T  # (5, 2)
 
     # ------------------------------------------------------------------ layout
-    def stow(self, base: torch.Tensor | tuple[float, float, float], gripper: float = GRIPPER_OPEN) -> torch.Tensor:
+    def stow(
+        self, base: torch.Tensor | tuple[float, float, float], gripper: float = GRIPPER_OPEN
+    ) -> torch.Tensor:
         """A whole configuration (9,) with the arm stowed at ``base`` = (x, y, yaw)."""
         return self.compose(base, torch.tensor(STOW_ARM, dtype=self.dtype), gripper)
 
-    def carry(self, base: torch.Tensor | tuple[float, float, float], gripper: float = GRIPPER_CLOSED) -> torch.Tensor:
+    def carry(
+        self, base: torch.Tensor | tuple[float, float, float], gripper: float = GRIPPER_CLOSED
+    ) -> torch.Tensor:
         """A whole configuration (9,) holding the carry posture at ``base``."""
         return self.compose(base, torch.tensor(CARRY_ARM, dtype=self.dtype), gripper)
 
@@ -130,7 +138,9 @@ class RobotModel:
         arm = torch.as_tensor(arm, dtype=self.dtype)
         g = torch.as_tensor(gripper, dtype=self.dtype)
         # numpy's shape broadcasting: torch.broadcast_shapes imports sympy on first use (~0.5 s).
-        lead = tuple(np.broadcast_shapes(tuple(base.shape[:-1]), tuple(arm.shape[:-1]), tuple(g.shape)))
+        lead = tuple(
+            np.broadcast_shapes(tuple(base.shape[:-1]), tuple(arm.shape[:-1]), tuple(g.shape))
+        )
         return torch.cat(
             [base.expand(*lead, 3), arm.expand(*lead, 5), g.expand(lead).unsqueeze(-1)], dim=-1
         )

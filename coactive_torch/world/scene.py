@@ -73,7 +73,9 @@ class SceneObject:
         """(4, 2) corners of the footprint, counter-clockwise."""
         hx, hy = self.extents[0] / 2, self.extents[1] / 2
         local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-        rot = np.array([[math.cos(self.yaw), -math.sin(self.yaw)], [math.sin(self.yaw), math.cos(self.yaw)]])
+        rot = np.array(
+            [[math.cos(self.yaw), -math.sin(self.yaw)], [math.sin(self.yaw), math.cos(self.yaw)]]
+        )
         return local @ rot.T + self.xy
 
     def to_local_xy(self, points: np.ndarray) -> np.ndarray:

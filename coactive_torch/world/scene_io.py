@@ -18,7 +18,18 @@ from coactive_torch.world.scene import Person, Scene, SceneObject, Wall
 from coactive_torch.yaml_io import FieldReader, read_yaml
 
 SCENE_FIELDS = {"id", "room_type", "description", "bounds", "walls", "objects", "people", "robot"}
-OBJECT_FIELDS = {"id", "category", "attributes", "pose", "extents", "state", "on", "in", "elevation", "fragile"}
+OBJECT_FIELDS = {
+    "id",
+    "category",
+    "attributes",
+    "pose",
+    "extents",
+    "state",
+    "on",
+    "in",
+    "elevation",
+    "fragile",
+}
 PERSON_FIELDS = {"id", "pose", "activity", "posture", "attends_to"}
 # A thin fixture (window, door) may sit in the wall, this far outside the interior.
 WALL_FIXTURE_TOLERANCE = 0.25
@@ -44,7 +55,9 @@ def _shrunk(obj: SceneObject, by: float) -> np.ndarray:
     hx, hy = obj.extents[0] / 2, obj.extents[1] / 2
     scale = np.array([max(hx - by, 1e-3) / hx, max(hy - by, 1e-3) / hy])
     loc = obj.to_local_xy(c) * scale
-    rot = np.array([[math.cos(obj.yaw), -math.sin(obj.yaw)], [math.sin(obj.yaw), math.cos(obj.yaw)]])
+    rot = np.array(
+        [[math.cos(obj.yaw), -math.sin(obj.yaw)], [math.sin(obj.yaw), math.cos(obj.yaw)]]
+    )
     return loc @ rot.T + centre
 
 
@@ -66,7 +79,9 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
     scene_id = r.ident(r.require(doc, "id", ""), "id")
     if expected_id is not None and scene_id != expected_id:
         raise r.fail("id", f"{scene_id!r} does not match the file name {expected_id!r}")
-    room_type = r.choice(r.require(doc, "room_type", ""), vocab.room_types, "room_type", "room type")
+    room_type = r.choice(
+        r.require(doc, "room_type", ""), vocab.room_types, "room_type", "room type"
+    )
 
     b = r.mapping(r.require(doc, "bounds", ""), "bounds")
     r.no_unknown(b, {"x", "y"}, "bounds")
@@ -74,7 +89,9 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
     by = r.numbers(r.require(b, "y", "bounds"), "bounds.y", [2])
     for name, (lo, hi) in (("x", bx), ("y", by)):
         if not 2.0 <= hi - lo <= 30.0:
-            raise r.fail(f"bounds.{name}", f"room extent {hi - lo:.2f} m must be between 2 and 30 m")
+            raise r.fail(
+                f"bounds.{name}", f"room extent {hi - lo:.2f} m must be between 2 and 30 m"
+            )
     bounds = (bx[0], bx[1], by[0], by[1])
 
     def inside_room(points: np.ndarray, slack: float) -> bool:
@@ -116,7 +133,9 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
         r.no_unknown(o, OBJECT_FIELDS, f)
         oid = r.ident(r.require(o, "id", f), f"{f}.id")
         if oid in specs:
-            raise r.fail(f"{f}.id", f"duplicate object id {oid!r} (first at objects[{specs[oid][0]}])")
+            raise r.fail(
+                f"{f}.id", f"duplicate object id {oid!r} (first at objects[{specs[oid][0]}])"
+            )
         specs[oid] = (i, o)
 
     built: dict[str, SceneObject] = {}
@@ -142,7 +161,10 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
         attributes: dict[str, str] = {}
         for k, v in attrs_raw.items():
             if k not in vocab.attributes:
-                raise r.fail(f"{f}.attributes.{k}", f"unknown attribute (known: {', '.join(vocab.attributes)})")
+                raise r.fail(
+                    f"{f}.attributes.{k}",
+                    f"unknown attribute (known: {', '.join(vocab.attributes)})",
+                )
             attributes[k] = r.choice(v, vocab.attributes[k], f"{f}.attributes.{k}", k)
         ext = r.numbers(r.require(o, "extents", f), f"{f}.extents", [3])
         if any(e <= 0 or e > 6.0 for e in ext):
@@ -154,7 +176,9 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
         for rel in ("on", "in"):
             if rel in o:
                 if support is not None:
-                    raise r.fail(f"{f}.{rel}", "an object can be either 'on' or 'in' a support, not both")
+                    raise r.fail(
+                        f"{f}.{rel}", "an object can be either 'on' or 'in' a support, not both"
+                    )
                 sid = r.ident(o[rel], f"{f}.{rel}")
                 if sid not in specs:
                     raise r.fail(f"{f}.{rel}", f"support {sid!r} is not an object of this scene")
@@ -174,16 +198,25 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
             if not sup.is_(need):
                 raise r.fail(f"{f}.{rel}", f"{sid!r} ({sup.category.key}) is not a {need}")
             if not sup.contains_xy(np.array(pose[:2]), margin=EPS)[()]:
-                raise r.fail(f"{f}.pose", f"({pose[0]}, {pose[1]}) is not over the footprint of its support {sid!r}")
+                raise r.fail(
+                    f"{f}.pose",
+                    f"({pose[0]}, {pose[1]}) is not over the footprint of its support {sid!r}",
+                )
             if rel == "on":
                 z = sup.top_z + ext[2] / 2
                 if "elevation" in o:
-                    raise r.fail(f"{f}.elevation", "an object 'on' a support stands on its top; drop 'elevation'")
+                    raise r.fail(
+                        f"{f}.elevation",
+                        "an object 'on' a support stands on its top; drop 'elevation'",
+                    )
             else:
                 default_bottom = sup.center[2] - ext[2] / 2
                 bottom = r.number(o.get("elevation", default_bottom), f"{f}.elevation")
                 if bottom < sup.bottom_z - EPS or bottom + ext[2] > sup.top_z + EPS:
-                    raise r.fail(f"{f}.elevation", f"{oid!r} does not fit inside {sid!r} at elevation {bottom:.2f}")
+                    raise r.fail(
+                        f"{f}.elevation",
+                        f"{oid!r} does not fit inside {sid!r} at elevation {bottom:.2f}",
+                    )
                 z = bottom + ext[2] / 2
 
         state_raw = r.mapping(o.get("state") or {}, f"{f}.state")
@@ -195,7 +228,11 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
             allowed_state.add("on")
         for k, v in state_raw.items():
             if k not in allowed_state:
-                why = "its category is neither openable nor switchable" if not allowed_state else f"allowed: {', '.join(sorted(allowed_state))}"
+                why = (
+                    "its category is neither openable nor switchable"
+                    if not allowed_state
+                    else f"allowed: {', '.join(sorted(allowed_state))}"
+                )
                 raise r.fail(f"{f}.state.{k}", f"{cat_key} has no state {k!r} ({why})")
             if not isinstance(v, bool):
                 raise r.fail(f"{f}.state.{k}", f"expected true or false, got {v!r}")
@@ -221,7 +258,9 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
         if not inside_room(obj.footprint(), slack):
             raise r.fail(f"{f}.pose", f"{oid!r} lies (partly) outside the room bounds {bounds}")
         if obj.top_z > 2.4 + EPS:
-            raise r.fail(f"{f}.extents", f"{oid!r} reaches {obj.top_z:.2f} m, above the 2.4 m ceiling")
+            raise r.fail(
+                f"{f}.extents", f"{oid!r} reaches {obj.top_z:.2f} m, above the 2.4 m ceiling"
+            )
         visiting.discard(oid)
         built[oid] = obj
         return obj
@@ -235,7 +274,10 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
         sup = built[o.support[1]]
         i = specs[o.id][0]
         if not bool(np.all(sup.contains_xy(o.footprint(), margin=EPS))):
-            raise r.fail(f"objects[{i}].pose", f"{o.id!r} does not fit on/in its support {sup.id!r} (its footprint sticks out)")
+            raise r.fail(
+                f"objects[{i}].pose",
+                f"{o.id!r} does not fit on/in its support {sup.id!r} (its footprint sticks out)",
+            )
     supported = [o for o in objects if o.support is not None]
     for a_i, a in enumerate(supported):
         for b in supported[a_i + 1 :]:
@@ -244,7 +286,9 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
             overlap_z = a.bottom_z < b.top_z and b.bottom_z < a.top_z
             if overlap_z and _polygon_overlap(_shrunk(a, 0.002), _shrunk(b, 0.002)):
                 i = specs[b.id][0]
-                raise r.fail(f"objects[{i}].pose", f"{b.id!r} overlaps {a.id!r} on {a.support[1]!r}")
+                raise r.fail(
+                    f"objects[{i}].pose", f"{b.id!r} overlaps {a.id!r} on {a.support[1]!r}"
+                )
 
     # Free-standing bodies may not interpenetrate (1 cm slack): the planner would
     # have no consistent picture of the room.
@@ -267,7 +311,9 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
             raise r.fail(f"{f}.id", f"duplicate id {pid!r}")
         seen_people.add(pid)
         pose = r.numbers(r.require(pr, "pose", f), f"{f}.pose", [3])
-        activity = r.choice(r.require(pr, "activity", f), vocab.activities, f"{f}.activity", "activity")
+        activity = r.choice(
+            r.require(pr, "activity", f), vocab.activities, f"{f}.activity", "activity"
+        )
         posture = r.choice(r.require(pr, "posture", f), vocab.postures, f"{f}.posture", "posture")
         attends = pr.get("attends_to")
         if attends is not None and attends not in specs:
@@ -276,17 +322,33 @@ def parse_scene(raw: Any, file: str, vocab: Vocabulary, expected_id: str | None 
             raise r.fail(f"{f}.pose", f"({pose[0]}, {pose[1]}) is outside the room bounds {bounds}")
         elevation = 0.0
         if posture == "lying":
-            beds = [o for o in objects if o.contains_xy(np.array(pose[:2]))[()] and o.is_("surface")]
+            beds = [
+                o for o in objects if o.contains_xy(np.array(pose[:2]))[()] and o.is_("surface")
+            ]
             elevation = max((o.top_z for o in beds), default=0.0)
-        people.append(Person(pid, (pose[0], pose[1]), math.radians(pose[2]), activity, posture, attends, elevation))
+        people.append(
+            Person(
+                pid,
+                (pose[0], pose[1]),
+                math.radians(pose[2]),
+                activity,
+                posture,
+                attends,
+                elevation,
+            )
+        )
     if not people:
-        raise r.fail("people", "a scene needs at least one person (planning preferences depend on people)")
+        raise r.fail(
+            "people", "a scene needs at least one person (planning preferences depend on people)"
+        )
 
     robot = r.mapping(r.require(doc, "robot", ""), "robot")
     r.no_unknown(robot, {"pose"}, "robot")
     rp = r.numbers(r.require(robot, "pose", "robot"), "robot.pose", [3])
     if not inside_room(np.array([rp[:2]]), -0.25):
-        raise r.fail("robot.pose", f"({rp[0]}, {rp[1]}) must lie at least 0.25 m inside the room bounds")
+        raise r.fail(
+            "robot.pose", f"({rp[0]}, {rp[1]}) must lie at least 0.25 m inside the room bounds"
+        )
     for o in objects:
         if o.category.collides and o.contains_xy(np.array(rp[:2]), margin=0.2)[()]:
             raise r.fail("robot.pose", f"the robot starts inside (or within 0.2 m of) {o.id!r}")

@@ -70,8 +70,9 @@ class Stop:
         return self.base[:2] if self.kind == "stop" else self.gripper
 
 
-def align_in_order(pair_cost: np.ndarray, gap_a: float, gap_b: float
-                   ) -> tuple[list[tuple[int, int]], list[int], list[int], float, list[float]]:
+def align_in_order(
+    pair_cost: np.ndarray, gap_a: float, gap_b: float
+) -> tuple[list[tuple[int, int]], list[int], list[int], float, list[float]]:
     """Order-preserving alignment of two sequences (Needleman–Wunsch with fixed gaps).
 
     Args:
@@ -93,7 +94,11 @@ def align_in_order(pair_cost: np.ndarray, gap_a: float, gap_b: float
     back[0, 1:] = 2
     for i in range(1, n + 1):
         for j in range(1, m + 1):
-            opts = (cost[i - 1, j - 1] + pair_cost[i - 1, j - 1], cost[i - 1, j] + gap_a, cost[i, j - 1] + gap_b)
+            opts = (
+                cost[i - 1, j - 1] + pair_cost[i - 1, j - 1],
+                cost[i - 1, j] + gap_a,
+                cost[i, j - 1] + gap_b,
+            )
             k = int(np.argmin(opts))
             cost[i, j], back[i, j] = opts[k], k
     pairs, only_a, only_b, pcs = [], [], [], []
@@ -110,7 +115,13 @@ def align_in_order(pair_cost: np.ndarray, gap_a: float, gap_b: float
         else:
             only_b.append(j - 1)
             j -= 1
-    return list(reversed(pairs)), list(reversed(only_a)), list(reversed(only_b)), float(cost[n, m]), list(reversed(pcs))
+    return (
+        list(reversed(pairs)),
+        list(reversed(only_a)),
+        list(reversed(only_b)),
+        float(cost[n, m]),
+        list(reversed(pcs)),
+    )
 
 
 _TUCKED_POSES = np.array([STOW_ARM, CARRY_ARM], dtype=np.float64)
@@ -146,23 +157,35 @@ def read_stops(q: torch.Tensor, keyframes: tuple[int, ...], robot: RobotModel) -
     q = q.detach()
     idx = list(keyframes)
     grip = _stop_grippers(q[idx].to(robot.dtype), robot)
-    wanted = sorted({*idx, *(max(k - 1, 0) for k in idx)})  # the keyframes and the waypoints before them
+    wanted = sorted(
+        {*idx, *(max(k - 1, 0) for k in idx)}
+    )  # the keyframes and the waypoints before them
     at_row = dict(zip(wanted, q[wanted].double().numpy(), strict=True))
     stops = []
     for n, k in enumerate(idx):
         at = at_row[k]
-        stops.append(Stop(index=k, kind=_classify(at_row[max(k - 1, 0)], at), base=at[0:3].copy(), gripper=grip[n],
-                          holding=float(at[GRIPPER]) < GRIPPER_CLOSED_BELOW))
+        stops.append(
+            Stop(
+                index=k,
+                kind=_classify(at_row[max(k - 1, 0)], at),
+                base=at[0:3].copy(),
+                gripper=grip[n],
+                holding=float(at[GRIPPER]) < GRIPPER_CLOSED_BELOW,
+            )
+        )
     return stops
 
 
-_GRIPPERS = OwnedMemo(8192, name=f"{__name__}._GRIPPERS", key="the stop configurations (content) and the robot")
+_GRIPPERS = OwnedMemo(
+    8192, name=f"{__name__}._GRIPPERS", key="the stop configurations (content) and the robot"
+)
 """Gripper positions of stop configurations by content: users, the decomposition and the
 regret read the stops of the same trajectories (and of edits that keep them) many times."""
 
 
 def _stop_grippers(q_stops: torch.Tensor, robot: RobotModel) -> np.ndarray:
     """(K, 3) read-only gripper positions (FK) of ``q_stops: (K, 9)``, remembered by content."""
+
     def compute() -> np.ndarray:
         grip = robot.fk(q_stops).gripper.double().numpy()
         grip.flags.writeable = False  # shared by every caller with the same stops

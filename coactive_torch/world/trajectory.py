@@ -36,12 +36,20 @@ class Trajectory:
             raise ValueError(f"Trajectory.q must be (T, {N_DOF}), got {tuple(self.q.shape)}")
         if not torch.isfinite(self.q).all():
             bad = torch.nonzero(~torch.isfinite(self.q))[0].tolist()
-            raise ValueError(f"Trajectory.q has a non-finite value at waypoint {bad[0]}, joint {bad[1]}")
+            raise ValueError(
+                f"Trajectory.q has a non-finite value at waypoint {bad[0]}, joint {bad[1]}"
+            )
         kf = tuple(int(k) for k in self.keyframes)
         if not kf:
             raise ValueError("Trajectory needs at least one keyframe")
-        if any(b <= a for a, b in zip(kf, kf[1:], strict=False)) or kf[0] < 0 or kf[-1] != self.q.shape[0] - 1:
-            raise ValueError(f"keyframes {kf} must increase strictly and end at T-1={self.q.shape[0] - 1}")
+        if (
+            any(b <= a for a, b in zip(kf, kf[1:], strict=False))
+            or kf[0] < 0
+            or kf[-1] != self.q.shape[0] - 1
+        ):
+            raise ValueError(
+                f"keyframes {kf} must increase strictly and end at T-1={self.q.shape[0] - 1}"
+            )
         object.__setattr__(self, "keyframes", kf)
 
     @classmethod
@@ -101,6 +109,10 @@ class Trajectory:
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Trajectory):
             return NotImplemented
-        return self.keyframes == other.keyframes and self.q.shape == other.q.shape and bool(torch.equal(self.q, other.q))
+        return (
+            self.keyframes == other.keyframes
+            and self.q.shape == other.q.shape
+            and bool(torch.equal(self.q, other.q))
+        )
 
     __hash__ = None  # type: ignore[assignment]

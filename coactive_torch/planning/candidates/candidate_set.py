@@ -72,7 +72,9 @@ class CandidateSet:
             self.__dict__["_held"] = held
         index = index.numpy() if isinstance(index, torch.Tensor) else index
         cand = self.q.numpy()[index].copy()
-        exact = np.asarray(start.detach() if isinstance(start, torch.Tensor) else start, dtype=cand.dtype)
+        exact = np.asarray(
+            start.detach() if isinstance(start, torch.Tensor) else start, dtype=cand.dtype
+        )
         cand[held[0][index], 0:3] = exact[BASE]
         cand[held[1][index], 3:8] = exact[ARM]
         cand[..., 0, :] = exact

@@ -43,15 +43,26 @@ def _fit(path: np.ndarray, steps: int) -> np.ndarray:
     return path if len(path) == steps + 1 else resample_path(path, steps)
 
 
-def _assemble(cfg: PlannerConfig, start: np.ndarray, goal: SegmentGoal, retract: np.ndarray | None,
-              base_path: np.ndarray | None, reach: np.ndarray | None, final_arm: np.ndarray) -> np.ndarray:
+def _assemble(
+    cfg: PlannerConfig,
+    start: np.ndarray,
+    goal: SegmentGoal,
+    retract: np.ndarray | None,
+    base_path: np.ndarray | None,
+    reach: np.ndarray | None,
+    final_arm: np.ndarray,
+) -> np.ndarray:
     """One candidate (T_seg, 9) in the phase layout."""
     t = cfg.waypoints
     wp = np.empty((t, 9))
     wp[0] = start
     base0, arm0 = start[BASE], start[ARM]
     sl = cfg.phase_slices
-    arm_r = _fit(retract, cfg.n_retract) if retract is not None else np.repeat(arm0[None], cfg.n_retract + 1, 0)
+    arm_r = (
+        _fit(retract, cfg.n_retract)
+        if retract is not None
+        else np.repeat(arm0[None], cfg.n_retract + 1, 0)
+    )
     wp[sl["retract"], BASE] = base0
     wp[sl["retract"], ARM] = arm_r[1:]
     arm_travel = arm_r[-1]
@@ -59,7 +70,11 @@ def _assemble(cfg: PlannerConfig, start: np.ndarray, goal: SegmentGoal, retract:
     wp[sl["base"], BASE] = bp[1:]
     wp[sl["base"], ARM] = arm_travel
     base_end = bp[-1]
-    arm_x = _fit(reach, cfg.n_reach) if reach is not None else np.repeat(arm_travel[None], cfg.n_reach + 1, 0)
+    arm_x = (
+        _fit(reach, cfg.n_reach)
+        if reach is not None
+        else np.repeat(arm_travel[None], cfg.n_reach + 1, 0)
+    )
     wp[sl["reach"], BASE] = base_end
     wp[sl["reach"], ARM] = arm_x[1:]
     wp[1 : t - 1, 8] = goal.grip_travel
@@ -84,7 +99,12 @@ def _base_variant(cfg: PlannerConfig, option: int, rep: int) -> str:
     plain, ao = cfg.base_planners
     first, other = (ao, plain) if option == 1 else (plain, ao)
     kind = BASE_GENERATORS[rep]
-    return {"plain": first, "optimal": other, "detour": f"{plain}+detour", "clearance": f"{plain}+clearance"}[kind]
+    return {
+        "plain": first,
+        "optimal": other,
+        "detour": f"{plain}+detour",
+        "clearance": f"{plain}+clearance",
+    }[kind]
 
 
 def _stay_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cfg: PlannerConfig):
@@ -98,8 +118,11 @@ def _stay_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cfg:
     opt = goal.options[0]
     exempt = goal.exempt | prev_exempt
     sampler = "RRTConnect" if "RRTConnect" in cfg.arm_planners else cfg.arm_planners[-1]
-    gens = [(cfg.arm_planners[0], True, 0), *((p, True, 0) for p in cfg.arm_planners[1:]),
-            *((sampler, False, salt) for salt in range(1, cfg.arm_candidates))]
+    gens = [
+        (cfg.arm_planners[0], True, 0),
+        *((p, True, 0) for p in cfg.arm_planners[1:]),
+        *((sampler, False, salt) for salt in range(1, cfg.arm_candidates)),
+    ]
     rows, infos = [], []
     direct: set[int] = set()
     for planner, simplify, salt in gens:
@@ -108,16 +131,41 @@ def _stay_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cfg:
                 return rows, infos
             if ai in direct and simplify:
                 continue
-            path, exact, note, straight = arm_motion(ws, base0, arm0, arm_goal, grip=goal.grip_travel, exempt=exempt,
-                                                     carrying=goal.holding, planner=planner, cfg=cfg,
-                                                     steps=cfg.n_reach, salt=salt, simplify=simplify)
+            path, exact, note, straight = arm_motion(
+                ws,
+                base0,
+                arm0,
+                arm_goal,
+                grip=goal.grip_travel,
+                exempt=exempt,
+                carrying=goal.holding,
+                planner=planner,
+                cfg=cfg,
+                steps=cfg.n_reach,
+                salt=salt,
+                simplify=simplify,
+            )
             if exact and straight:
                 direct.add(ai)
             final, act_note = _final_arm(ws, base0, arm_goal, goal)
-            rows.append(_assemble(cfg, start, goal, None, None, path if exact else None, final if exact else arm0))
+            rows.append(
+                _assemble(
+                    cfg, start, goal, None, None, path if exact else None, final if exact else arm0
+                )
+            )
             label = planner + ("" if simplify else "-raw")
             note = "; ".join(x for x in (note, act_note) if x)
-            infos.append(CandidateInfo(0, opt.face, None, label, salt, bool(exact and opt.reached and not act_note), note))
+            infos.append(
+                CandidateInfo(
+                    0,
+                    opt.face,
+                    None,
+                    label,
+                    salt,
+                    bool(exact and opt.reached and not act_note),
+                    note,
+                )
+            )
     return rows, infos
 
 
@@ -136,9 +184,18 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
     retract, r_exact, r_note = None, True, ""
     needs_tuck = float(np.abs(arm0 - travel).max()) > 1e-3
     if needs_tuck:
-        retract, r_exact, r_note, _ = arm_motion(ws, base0, arm0, travel, grip=goal.grip_travel,
-                                                 exempt=goal.exempt | prev_exempt, carrying=goal.holding,
-                                                 planner=cfg.arm_planners[0], cfg=cfg, steps=cfg.n_retract)
+        retract, r_exact, r_note, _ = arm_motion(
+            ws,
+            base0,
+            arm0,
+            travel,
+            grip=goal.grip_travel,
+            exempt=goal.exempt | prev_exempt,
+            carrying=goal.holding,
+            planner=cfg.arm_planners[0],
+            cfg=cfg,
+            steps=cfg.n_retract,
+        )
         if not r_exact:  # the arm cannot tuck: driving with it out would be unsafe, so stay put
             wp = _assemble(cfg, start, goal, None, None, None, arm0)
             return [wp], [CandidateInfo(-1, "none", None, cfg.arm_planners[0], 0, False, r_note)]
@@ -158,13 +215,19 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
             if oi in straight and kind in ("optimal", "clearance"):
                 if kind == "optimal":
                     continue
-                wide = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
-                                          anchors=(base0[:2], opt.base[:2]))
+                wide = make_base_validity(
+                    ws.geometry,
+                    carrying=goal.holding,
+                    exempt=carry_exempt,
+                    inflate=cfg.clearance,
+                    anchors=(base0[:2], opt.base[:2]),
+                )
                 if all(wide(*map(float, p)) for p in straight[oi]):
                     continue
             seed = stable_seed(cfg.seed, ws.scene.id, action, "base", oi, kind, rep)
-            base_path, b_exact, note, is_straight = _base_motion(ws, goal, base0, opt.base, variant=variant,
-                                                                 seed=seed, cfg=cfg)
+            base_path, b_exact, note, is_straight = _base_motion(
+                ws, goal, base0, opt.base, variant=variant, seed=seed, cfg=cfg
+            )
             if not b_exact or ROUTE_NOTE in note:
                 # Unreachable, or through a passage only the grid route found (every other generator would
                 # fail the same way and fall back to the same route): no more candidates for this option.
@@ -176,9 +239,18 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
             if opt.arms and b_exact:
                 # One reach per (option, arm pose): the base paths carry this segment's diversity.
                 arm_planner = cfg.arm_planners[0]
-                reach, a_exact, a_note, _ = arm_motion(ws, opt.base, travel, opt.arms[ai], grip=goal.grip_travel,
-                                                       exempt=goal.exempt, carrying=goal.holding, planner=arm_planner,
-                                                       cfg=cfg, steps=cfg.n_reach)
+                reach, a_exact, a_note, _ = arm_motion(
+                    ws,
+                    opt.base,
+                    travel,
+                    opt.arms[ai],
+                    grip=goal.grip_travel,
+                    exempt=goal.exempt,
+                    carrying=goal.holding,
+                    planner=arm_planner,
+                    cfg=cfg,
+                    steps=cfg.n_reach,
+                )
                 final, act_note = _final_arm(ws, opt.base, opt.arms[ai], goal)
                 if not a_exact:
                     reach, final, act_note = None, travel, ""
@@ -186,13 +258,23 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
                 note = "; ".join(x for x in (note, a_note, act_note) if x)
             note = "; ".join(x for x in (r_note, note) if x)
             rows.append(_assemble(cfg, start, goal, retract, base_path, reach, final))
-            ok = bool(opt.reached and b_exact and a_exact and r_exact and (bool(opt.arms) or goal.action.name == "NAVIGATE"))
+            ok = bool(
+                opt.reached
+                and b_exact
+                and a_exact
+                and r_exact
+                and (bool(opt.arms) or goal.action.name == "NAVIGATE")
+            )
             infos.append(CandidateInfo(oi, opt.face, variant, arm_planner, seed, ok, note))
     return rows, infos
 
 
 def generate_candidates(
-    ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, *, prev_exempt: frozenset[str] = frozenset(),
+    ws: PlanningWorkspace,
+    goal: SegmentGoal,
+    start: np.ndarray,
+    *,
+    prev_exempt: frozenset[str] = frozenset(),
     cfg: PlannerConfig,
 ) -> CandidateSet:
     """Candidate segments for ``goal`` starting at configuration ``start`` (9,).
@@ -223,7 +305,9 @@ def generate_candidates(
     return CandidateSet(goal, q, tuple(infos), reached, (time.perf_counter() - t0) * 1e3)
 
 
-def _dedupe(rows: list[np.ndarray], infos: list[CandidateInfo]) -> tuple[list[np.ndarray], list[CandidateInfo]]:
+def _dedupe(
+    rows: list[np.ndarray], infos: list[CandidateInfo]
+) -> tuple[list[np.ndarray], list[CandidateInfo]]:
     """Drop candidates identical (within 1e-4) to an earlier one."""
     keep_r, keep_i = [], []
     for r, i in zip(rows, infos, strict=True):
@@ -231,4 +315,3 @@ def _dedupe(rows: list[np.ndarray], infos: list[CandidateInfo]) -> tuple[list[np
             keep_r.append(r)
             keep_i.append(i)
     return keep_r, keep_i
-

@@ -29,7 +29,11 @@ BASE_YAW_WEIGHT = 0.3
 """Weight of heading (per rad) against distance (per m) when sharing waypoints along a base path."""
 
 
-ARM_ATTEMPTS: tuple[tuple[float, float, int], ...] = ((ARM_MARGIN, 1.0, 1), (3 * ARM_MARGIN, 1.0, 1), (ARM_MARGIN, 0.25, 4))
+ARM_ATTEMPTS: tuple[tuple[float, float, int], ...] = (
+    (ARM_MARGIN, 1.0, 1),
+    (3 * ARM_MARGIN, 1.0, 1),
+    (ARM_MARGIN, 0.25, 4),
+)
 """Retry ladder of an arm motion: (clearance margin, check-step factor, iteration factor).
 
 The first attempt is the fast one (it succeeds for almost every motion); the second
@@ -41,8 +45,18 @@ grasp next to a table edge)."""
 
 
 def arm_motion(
-    ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarray, arm_to: np.ndarray, *, grip: float,
-    exempt: frozenset[str], carrying: bool, planner: str, cfg: PlannerConfig, steps: int, salt: int = 0,
+    ws: PlanningWorkspace,
+    base: np.ndarray,
+    arm_from: np.ndarray,
+    arm_to: np.ndarray,
+    *,
+    grip: float,
+    exempt: frozenset[str],
+    carrying: bool,
+    planner: str,
+    cfg: PlannerConfig,
+    steps: int,
+    salt: int = 0,
     simplify: bool = True,
 ) -> tuple[np.ndarray, bool, str, bool]:
     """An arm motion at a fixed base, resampled to ``steps + 1`` waypoints (cached); exact; note; straight.
@@ -60,12 +74,39 @@ def arm_motion(
     # end poses: the answer is a function of the request alone.
     base, rounded_from, rounded_to = quantized(base), quantized(arm_from), quantized(arm_to)
     key = (
-        tuple(base.tolist()), tuple(rounded_from.tolist()), tuple(rounded_to.tolist()), grip > 0.04, exempt,
-        carrying, planner, cfg.seed, cfg.arm_iterations, cfg.arm_resolution, cfg.time_cap, salt, simplify, steps,
+        tuple(base.tolist()),
+        tuple(rounded_from.tolist()),
+        tuple(rounded_to.tolist()),
+        grip > 0.04,
+        exempt,
+        carrying,
+        planner,
+        cfg.seed,
+        cfg.arm_iterations,
+        cfg.arm_resolution,
+        cfg.time_cap,
+        salt,
+        simplify,
+        steps,
     )
-    hit = ws.arm_paths.get_or_compute(key, lambda: _plan_arm_motion(
-        ws, base, rounded_from, rounded_to, grip=grip, exempt=exempt, carrying=carrying, planner=planner, cfg=cfg,
-        steps=steps, salt=salt, simplify=simplify, key=key))
+    hit = ws.arm_paths.get_or_compute(
+        key,
+        lambda: _plan_arm_motion(
+            ws,
+            base,
+            rounded_from,
+            rounded_to,
+            grip=grip,
+            exempt=exempt,
+            carrying=carrying,
+            planner=planner,
+            cfg=cfg,
+            steps=steps,
+            salt=salt,
+            simplify=simplify,
+            key=key,
+        ),
+    )
     path, exact, note, straight = hit
     path = path.copy()
     path[0] = arm_from
@@ -76,27 +117,72 @@ def arm_motion(
     return path, exact, note, straight
 
 
-def _plan_arm_motion(ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarray, arm_to: np.ndarray, *,
-                     grip: float, exempt: frozenset[str], carrying: bool, planner: str, cfg: PlannerConfig,
-                     steps: int, salt: int, simplify: bool, key: tuple) -> tuple[np.ndarray, bool, str, bool]:
+def _plan_arm_motion(
+    ws: PlanningWorkspace,
+    base: np.ndarray,
+    arm_from: np.ndarray,
+    arm_to: np.ndarray,
+    *,
+    grip: float,
+    exempt: frozenset[str],
+    carrying: bool,
+    planner: str,
+    cfg: PlannerConfig,
+    steps: int,
+    salt: int,
+    simplify: bool,
+    key: tuple,
+) -> tuple[np.ndarray, bool, str, bool]:
     """:func:`arm_motion` between the poses of its cache ``key`` (uncached)."""
     out = None
     seed = stable_seed(cfg.seed, ws.scene.id, "arm", *key[:3], planner, salt)
     limits = ws.arm_limits
     for margin, step_factor, budget_factor in ARM_ATTEMPTS:
-        valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=grip, exempt=exempt, carrying=carrying, margin=margin,
-                                  anchors=(arm_from, arm_to))
+        valid = make_arm_validity(
+            ws.geometry,
+            ws.fixed_hits,
+            base,
+            gripper=grip,
+            exempt=exempt,
+            carrying=carrying,
+            margin=margin,
+            anchors=(arm_from, arm_to),
+        )
         if not valid(arm_from):
-            out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm start in collision", False)
+            out = (
+                np.repeat(arm_from[None], steps + 1, axis=0),
+                False,
+                "arm start in collision",
+                False,
+            )
             break
         if not valid(arm_to):
-            out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm goal in collision", False)
+            out = (
+                np.repeat(arm_from[None], steps + 1, axis=0),
+                False,
+                "arm goal in collision",
+                False,
+            )
             break
-        res = plan_arm_path(valid, limits, arm_from, arm_to, planner=planner, seed=seed,
-                            iterations=cfg.arm_iterations * budget_factor, time_cap=cfg.time_cap,
-                            resolution=cfg.arm_resolution * step_factor, simplify=simplify)
+        res = plan_arm_path(
+            valid,
+            limits,
+            arm_from,
+            arm_to,
+            planner=planner,
+            seed=seed,
+            iterations=cfg.arm_iterations * budget_factor,
+            time_cap=cfg.time_cap,
+            resolution=cfg.arm_resolution * step_factor,
+            simplify=simplify,
+        )
         if not res.exact:
-            out = (np.repeat(arm_from[None], steps + 1, axis=0), False, "arm path not found in the budget", False)
+            out = (
+                np.repeat(arm_from[None], steps + 1, axis=0),
+                False,
+                "arm path not found in the budget",
+                False,
+            )
             continue
         path = resample_path(res.states, steps)
         out = (path, True, "", len(res.states) <= 2)
@@ -107,8 +193,9 @@ def _plan_arm_motion(ws: PlanningWorkspace, base: np.ndarray, arm_from: np.ndarr
     return out
 
 
-def _detour_via(ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndarray, seed: int,
-                stretch: float) -> np.ndarray | None:
+def _detour_via(
+    ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndarray, seed: int, stretch: float
+) -> np.ndarray | None:
     """A free via point (2,) in the ellipse of detours at most ``stretch`` times the straight line.
 
     Sampled with a seeded generator (θ-independent); points in another free-space
@@ -129,14 +216,23 @@ def _detour_via(ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndar
         # Off the straight line, so the detour is a genuinely different path.
         if np.linalg.norm(p - c) < 0.3 * minor:
             continue
-        if valid(float(p[0]), float(p[1]), 0.0) and ws.component_at(float(p[0]), float(p[1])) == label:
+        if (
+            valid(float(p[0]), float(p[1]), 0.0)
+            and ws.component_at(float(p[0]), float(p[1])) == label
+        ):
             return p
     return None
 
 
 def _base_motion(
-    ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, target: np.ndarray, *, variant: str,
-    seed: int, cfg: PlannerConfig,
+    ws: PlanningWorkspace,
+    goal: SegmentGoal,
+    start: np.ndarray,
+    target: np.ndarray,
+    *,
+    variant: str,
+    seed: int,
+    cfg: PlannerConfig,
 ) -> tuple[np.ndarray, bool, str, bool]:
     """Resampled base waypoints (n_base + 1, 3), exact flag, a note, and whether the path is straight.
 
@@ -153,7 +249,12 @@ def _base_motion(
     if not valid(*map(float, s)):
         esc = ws.nearest_in_component_any(s[:2])
         if esc is None:
-            return np.repeat(s[None], cfg.n_base + 1, axis=0), False, "start blocked, no free space", False
+            return (
+                np.repeat(s[None], cfg.n_base + 1, axis=0),
+                False,
+                "start blocked, no free space",
+                False,
+            )
         prefix = [s]
         s = np.array([esc[0], esc[1], s[2]])
         note = "escaped a blocked start"
@@ -161,13 +262,27 @@ def _base_motion(
     its = cfg.ao_iterations if planner in ASYMPTOTICALLY_OPTIMAL else cfg.base_iterations
 
     def solve(check, frm, to, sd) -> PathResult:
-        return plan_base_path(check, b, frm, to, planner=planner, seed=sd, iterations=its,
-                              time_cap=cfg.time_cap, resolution=cfg.resolution)
+        return plan_base_path(
+            check,
+            b,
+            frm,
+            to,
+            planner=planner,
+            seed=sd,
+            iterations=its,
+            time_cap=cfg.time_cap,
+            resolution=cfg.resolution,
+        )
 
     res = None
     if mode == "clearance":
-        wide = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt, inflate=cfg.clearance,
-                                  anchors=(s[:2], target[:2]))
+        wide = make_base_validity(
+            ws.geometry,
+            carrying=goal.holding,
+            exempt=carry_exempt,
+            inflate=cfg.clearance,
+            anchors=(s[:2], target[:2]),
+        )
         res = solve(wide, s, target, seed)
     elif mode == "detour":
         via = _detour_via(ws, valid, s, target, seed, cfg.detour)
@@ -177,14 +292,20 @@ def _base_motion(
             first = solve(valid, s, v, seed)
             second = solve(valid, v, target, seed + 1) if first.exact else first
             if first.exact and second.exact:
-                res = PathResult(np.concatenate([first.states, second.states[1:]]), True, planner, seed)
+                res = PathResult(
+                    np.concatenate([first.states, second.states[1:]]), True, planner, seed
+                )
     if res is None or not res.exact:  # the variant does not fit here: the plain planner
         res = solve(valid, s, target, seed)
-    if not res.exact:  # a narrow passage the budget did not find: the grid's route (cached per motion)
+    if (
+        not res.exact
+    ):  # a narrow passage the budget did not find: the grid's route (cached per motion)
         res = _routed(ws, goal, valid, s, target, cfg)
         if res.exact:
             note = (note + "; " if note else "") + res.planner
-    states = np.concatenate([np.asarray(prefix).reshape(-1, 3), res.states]) if prefix else res.states
+    states = (
+        np.concatenate([np.asarray(prefix).reshape(-1, 3), res.states]) if prefix else res.states
+    )
     path, problem = base_waypoints(states, goal, valid, cfg, snap=res.exact and not prefix)
     exact = res.exact and problem is None
     if problem is not None:
@@ -194,8 +315,9 @@ def _base_motion(
     return path, exact, note, bool(exact and len(states) == 2)
 
 
-def base_waypoints(states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerConfig, *,
-                   snap: bool) -> tuple[np.ndarray, str | None]:
+def base_waypoints(
+    states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerConfig, *, snap: bool
+) -> tuple[np.ndarray, str | None]:
     """A planned base path ``states`` (N, 3) as the segment's base waypoints (``cfg.n_base`` + 1, 3).
 
     Resampled by arc length; the heading turns steadily from start to goal (the disc does
@@ -208,7 +330,9 @@ def base_waypoints(states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerCon
     Returns:
         (waypoints, problem): ``problem`` is None, or why a waypoint could not be made valid.
     """
-    path = resample_path(states, cfg.n_base, angles=(2,), weights=np.array([1.0, 1.0, BASE_YAW_WEIGHT]))
+    path = resample_path(
+        states, cfg.n_base, angles=(2,), weights=np.array([1.0, 1.0, BASE_YAW_WEIGHT])
+    )
     yaw = interpolate_yaw(path[:, :2], float(path[0, 2]), float(path[-1, 2]))
     steady = np.column_stack([path[:, :2], yaw])
     checked = False  # every waypoint known valid
@@ -221,15 +345,18 @@ def base_waypoints(states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerCon
     if snap and not checked:
         bad = [i for i in range(1, len(path)) if not valid(*map(float, path[i]))]
         if bad:
-            snapped = _snap_to_checked(states, path, bad, valid, cfg.resolution, keep_yaw=not goal.holding)
+            snapped = _snap_to_checked(
+                states, path, bad, valid, cfg.resolution, keep_yaw=not goal.holding
+            )
             if snapped is None:
                 return path, "a resampled base waypoint is not valid"
             path = snapped
     return path, None
 
 
-def _snap_to_checked(states: np.ndarray, path: np.ndarray, bad: list[int], valid, step: float, *,
-                     keep_yaw: bool) -> np.ndarray | None:
+def _snap_to_checked(
+    states: np.ndarray, path: np.ndarray, bad: list[int], valid, step: float, *, keep_yaw: bool
+) -> np.ndarray | None:
     """``path`` (T, 3) with its waypoints ``bad`` moved to the nearest state OMPL's motion check tested.
 
     Those are the states ``BaseValidity.motion`` tests along each edge of ``states`` (every
@@ -247,7 +374,11 @@ def _snap_to_checked(states: np.ndarray, path: np.ndarray, bad: list[int], valid
     out = path.copy()
     for i in bad:
         dyaw = np.abs(wrap_angles(pts[:, 2] - out[i, 2]))
-        j = int(np.argmin(np.hypot(pts[:, 0] - out[i, 0], pts[:, 1] - out[i, 1]) + BASE_YAW_WEIGHT * dyaw))
+        j = int(
+            np.argmin(
+                np.hypot(pts[:, 0] - out[i, 0], pts[:, 1] - out[i, 1]) + BASE_YAW_WEIGHT * dyaw
+            )
+        )
         yaw = float(out[i, 2]) if keep_yaw else wrap_angle(pts[j, 2])
         if not valid(float(pts[j, 0]), float(pts[j, 1]), yaw):
             return None
@@ -261,8 +392,14 @@ ROUTE_BUDGET_FACTOR = 20
 """Iteration budget (x ``base_iterations``) of the last-resort RRTConnect solve when the grid route fails."""
 
 
-def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, target: np.ndarray,
-            cfg: PlannerConfig) -> PathResult:
+def _routed(
+    ws: PlanningWorkspace,
+    goal: SegmentGoal,
+    valid,
+    start: np.ndarray,
+    target: np.ndarray,
+    cfg: PlannerConfig,
+) -> PathResult:
     """A path where the budgeted solve found none: the grid route, else a long RRTConnect solve.
 
     Both are deterministic (the long solve is seeded by the cache key, not by the generator
@@ -270,12 +407,24 @@ def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, 
     that falls back here gets the same path (and duplicates are dropped).
     """
     exact_start, exact_target = np.asarray(start, dtype=float), np.asarray(target, dtype=float)
-    start, target = quantized(start), quantized(target)  # routed between the key's poses (see arm_motion)
-    key = (tuple(start.tolist()), tuple(target.tolist()), goal.holding, goal.held, cfg.resolution,
-           cfg.seed, cfg.base_iterations, cfg.time_cap)
+    start, target = (
+        quantized(start),
+        quantized(target),
+    )  # routed between the key's poses (see arm_motion)
+    key = (
+        tuple(start.tolist()),
+        tuple(target.tolist()),
+        goal.holding,
+        goal.held,
+        cfg.resolution,
+        cfg.seed,
+        cfg.base_iterations,
+        cfg.time_cap,
+    )
     # Seeded by the key, not by the asking generator: every generator of the segment gets one path.
-    hit = ws.routes.get_or_compute(key, lambda: _route(ws, valid, start, target, stable_seed(ws.scene.id, "route", *key),
-                                                       cfg))
+    hit = ws.routes.get_or_compute(
+        key, lambda: _route(ws, valid, start, target, stable_seed(ws.scene.id, "route", *key), cfg)
+    )
     states = hit.states.copy()
     states[0] = exact_start
     if hit.exact:
@@ -283,21 +432,39 @@ def _routed(ws: PlanningWorkspace, goal: SegmentGoal, valid, start: np.ndarray, 
     return dataclasses.replace(hit, states=states)
 
 
-def _route(ws: PlanningWorkspace, valid, start: np.ndarray, target: np.ndarray, seed: int,
-           cfg: PlannerConfig) -> PathResult:
+def _route(
+    ws: PlanningWorkspace,
+    valid,
+    start: np.ndarray,
+    target: np.ndarray,
+    seed: int,
+    cfg: PlannerConfig,
+) -> PathResult:
     """:func:`_routed` between two given poses (uncached)."""
     states = grid_route(ws.route_graph, valid, start, target, cfg.resolution)
     if states is not None:
         res = PathResult(states, True, ROUTE_NOTE, seed)
     else:
-        long = plan_base_path(valid, ws.scene.bounds, start, target, planner=cfg.base_planners[0],
-                              seed=seed, iterations=ROUTE_BUDGET_FACTOR * cfg.base_iterations,
-                              time_cap=cfg.time_cap, resolution=cfg.resolution)
-        res = PathResult(long.states, long.exact, "long RRTConnect solve (no path in the budget)", long.seed)
+        long = plan_base_path(
+            valid,
+            ws.scene.bounds,
+            start,
+            target,
+            planner=cfg.base_planners[0],
+            seed=seed,
+            iterations=ROUTE_BUDGET_FACTOR * cfg.base_iterations,
+            time_cap=cfg.time_cap,
+            resolution=cfg.resolution,
+        )
+        res = PathResult(
+            long.states, long.exact, "long RRTConnect solve (no path in the budget)", long.seed
+        )
     return res
 
 
-def _final_arm(ws: PlanningWorkspace, base: np.ndarray, arm: np.ndarray, goal: SegmentGoal) -> tuple[np.ndarray, str]:
+def _final_arm(
+    ws: PlanningWorkspace, base: np.ndarray, arm: np.ndarray, goal: SegmentGoal
+) -> tuple[np.ndarray, str]:
     """The arm at the stop, and a note if it cannot act there.
 
     For POUR the wrist rolls over (the side that stays collision-free); if neither side
@@ -306,7 +473,14 @@ def _final_arm(ws: PlanningWorkspace, base: np.ndarray, arm: np.ndarray, goal: S
     """
     if not goal.pour:
         return arm, ""
-    valid = make_arm_validity(ws.geometry, ws.fixed_hits, base, gripper=goal.grip_final, exempt=goal.exempt, carrying=False)
+    valid = make_arm_validity(
+        ws.geometry,
+        ws.fixed_hits,
+        base,
+        gripper=goal.grip_final,
+        exempt=goal.exempt,
+        carrying=False,
+    )
     first = 1.0 if arm[4] >= 0 else -1.0
     for sign in (first, -first):
         rolled = arm.copy()

@@ -59,18 +59,28 @@ def canonical(value: Any) -> Any:
     """
     if isinstance(value, (frozenset, set)):
         # Sorted by their JSON text: str hashing (set order) differs between processes.
-        return {"set": sorted((canonical(v) for v in value), key=lambda v: json.dumps(v, sort_keys=True))}
+        return {
+            "set": sorted(
+                (canonical(v) for v in value), key=lambda v: json.dumps(v, sort_keys=True)
+            )
+        }
     if isinstance(value, (tuple, list)):
         return [canonical(v) for v in value]
     if isinstance(value, dict):
-        return {"dict": sorted(([canonical(k), canonical(v)] for k, v in value.items()),
-                               key=lambda kv: json.dumps(kv, sort_keys=True))}
+        return {
+            "dict": sorted(
+                ([canonical(k), canonical(v)] for k, v in value.items()),
+                key=lambda kv: json.dumps(kv, sort_keys=True),
+            )
+        }
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
     if isinstance(value, (int, np.integer)):
         return int(value)
     if isinstance(value, (float, np.floating)):
-        return {"f": (float(value) + 0.0).hex()}  # + 0.0: -0.0 and 0.0 are one dict key, so one file
+        return {
+            "f": (float(value) + 0.0).hex()
+        }  # + 0.0: -0.0 and 0.0 are one dict key, so one file
     if value is None or isinstance(value, str):
         return value
     if isinstance(value, Action):
@@ -125,24 +135,49 @@ def _array(a: np.ndarray) -> torch.Tensor:
 
 def _encode_goal(goal: SegmentGoal) -> dict:
     return {
-        "action": [goal.action.name, list(goal.action.args)], "stay": bool(goal.stay),
-        "options": [{"base": _array(o.base), "face": o.face, "arms": [_array(a) for a in o.arms], "reached": bool(o.reached)}
-                    for o in goal.options],
-        "focus": None if goal.focus is None else _array(goal.focus), "target_point": _array(goal.target_point),
-        "exempt": sorted(goal.exempt), "holding": bool(goal.holding), "held": goal.held,
-        "grip_travel": float(goal.grip_travel), "grip_final": float(goal.grip_final), "pour": bool(goal.pour),
-        "fallback": bool(goal.fallback), "reason": goal.reason,
+        "action": [goal.action.name, list(goal.action.args)],
+        "stay": bool(goal.stay),
+        "options": [
+            {
+                "base": _array(o.base),
+                "face": o.face,
+                "arms": [_array(a) for a in o.arms],
+                "reached": bool(o.reached),
+            }
+            for o in goal.options
+        ],
+        "focus": None if goal.focus is None else _array(goal.focus),
+        "target_point": _array(goal.target_point),
+        "exempt": sorted(goal.exempt),
+        "holding": bool(goal.holding),
+        "held": goal.held,
+        "grip_travel": float(goal.grip_travel),
+        "grip_final": float(goal.grip_final),
+        "pour": bool(goal.pour),
+        "fallback": bool(goal.fallback),
+        "reason": goal.reason,
     }
 
 
 def _decode_goal(d: dict) -> SegmentGoal:
-    options = tuple(GoalOption(o["base"].numpy(), o["face"], tuple(a.numpy() for a in o["arms"]), o["reached"])
-                    for o in d["options"])
+    options = tuple(
+        GoalOption(o["base"].numpy(), o["face"], tuple(a.numpy() for a in o["arms"]), o["reached"])
+        for o in d["options"]
+    )
     return SegmentGoal(
-        action=Action(d["action"][0], tuple(d["action"][1])), stay=d["stay"], options=options,
-        focus=None if d["focus"] is None else d["focus"].numpy(), target_point=d["target_point"].numpy(),
-        exempt=frozenset(d["exempt"]), holding=d["holding"], held=d["held"], grip_travel=d["grip_travel"],
-        grip_final=d["grip_final"], pour=d["pour"], fallback=d["fallback"], reason=d["reason"],
+        action=Action(d["action"][0], tuple(d["action"][1])),
+        stay=d["stay"],
+        options=options,
+        focus=None if d["focus"] is None else d["focus"].numpy(),
+        target_point=d["target_point"].numpy(),
+        exempt=frozenset(d["exempt"]),
+        holding=d["holding"],
+        held=d["held"],
+        grip_travel=d["grip_travel"],
+        grip_final=d["grip_final"],
+        pour=d["pour"],
+        fallback=d["fallback"],
+        reason=d["reason"],
     )
 
 
@@ -173,7 +208,8 @@ class PoolStore:
     def _locate(self, scene, key: tuple) -> tuple[Path, str]:
         text = json.dumps(canonical(key), sort_keys=True)
         name = hashlib.sha256(
-            f"{STORE_FORMAT}\n{code_digest()}\n{self._scene_digest(scene)}\n{text}".encode()).hexdigest()
+            f"{STORE_FORMAT}\n{code_digest()}\n{self._scene_digest(scene)}\n{text}".encode()
+        ).hexdigest()
         return self.root / scene.id / name[:2] / f"{name}.pt", text
 
     def get(self, scene, key: tuple) -> CandidateSet | None:
@@ -185,7 +221,9 @@ class PoolStore:
             self.misses += 1
             return None
         except Exception as exc:  # noqa: BLE001 - any unreadable file is a miss, regenerated
-            log.warning("pool store: ignoring unreadable %s (%s: %s)", path, type(exc).__name__, exc)
+            log.warning(
+                "pool store: ignoring unreadable %s (%s: %s)", path, type(exc).__name__, exc
+            )
             self.misses += 1
             return None
         if not isinstance(d, dict) or d.get("format") != STORE_FORMAT or d.get("key") != text:
@@ -194,8 +232,14 @@ class PoolStore:
             return None
         self.hits += 1
         info = tuple(CandidateInfo(*row) for row in d["info"])
-        return CandidateSet(_decode_goal(d["goal"]), d["q"], info, d["reached"], d["generation_ms"],
-                            features=d["features"])
+        return CandidateSet(
+            _decode_goal(d["goal"]),
+            d["q"],
+            info,
+            d["reached"],
+            d["generation_ms"],
+            features=d["features"],
+        )
 
     def put(self, scene, key: tuple, pool: CandidateSet) -> None:
         """Store ``pool`` under ``key`` (atomically); a failing write disables writing, with a warning.
@@ -206,16 +250,35 @@ class PoolStore:
             return
         path, text = self._locate(scene, key)
         record = {
-            "format": STORE_FORMAT, "key": text, "goal": _encode_goal(pool.goal), "q": pool.q, "reached": pool.reached,
-            "features": pool.features, "generation_ms": float(pool.generation_ms),
-            "info": [[int(i.option), i.face, i.base_planner, i.arm_planner, int(i.seed), bool(i.reached), i.note]
-                     for i in pool.info],
+            "format": STORE_FORMAT,
+            "key": text,
+            "goal": _encode_goal(pool.goal),
+            "q": pool.q,
+            "reached": pool.reached,
+            "features": pool.features,
+            "generation_ms": float(pool.generation_ms),
+            "info": [
+                [
+                    int(i.option),
+                    i.face,
+                    i.base_planner,
+                    i.arm_planner,
+                    int(i.seed),
+                    bool(i.reached),
+                    i.note,
+                ]
+                for i in pool.info
+            ],
         }
         try:
             atomic_write(path, lambda f: torch.save(record, f), durable=False)
         except Exception as exc:  # noqa: BLE001 - a cache write must never end a run
             self._write_failed = True
-            log.warning("pool store: cannot write under %s (%s); planning goes on without storing pools", self.root, exc)
+            log.warning(
+                "pool store: cannot write under %s (%s); planning goes on without storing pools",
+                self.root,
+                exc,
+            )
 
 
 __all__ = ["PoolStore", "STORE_FORMAT", "canonical", "code_digest", "scene_digest"]

@@ -69,7 +69,9 @@ def refine_segment(
     movable = torch.zeros(q.shape[0], dtype=torch.bool)
     movable[sl.start : sl.stop - 1] = True  # the last base waypoint is where the robot stops
     carrying = bool((q[sl, 8] < GRIPPER_CLOSED_BELOW).any())
-    valid = make_base_validity(ws.geometry, carrying=carrying, exempt=frozenset({held}) if held else frozenset())
+    valid = make_base_validity(
+        ws.geometry, carrying=carrying, exempt=frozenset({held}) if held else frozenset()
+    )
     st = ws.tensors(torch.float64)
     f = None if focus is None else torch.as_tensor(focus, dtype=torch.float64)
 
@@ -106,4 +108,6 @@ def refine_segment(
 def _path_valid(valid, pts: torch.Tensor, resolution: float) -> bool:
     """Every waypoint of ``pts: (N, 9)`` and every straight motion between them is valid."""
     p = pts[:, 0:3].tolist()
-    return all(valid(*a) for a in p) and all(valid.motion(*a, *b, resolution) for a, b in zip(p, p[1:], strict=False))
+    return all(valid(*a) for a in p) and all(
+        valid.motion(*a, *b, resolution) for a, b in zip(p, p[1:], strict=False)
+    )

@@ -138,14 +138,18 @@ def distance_to_polyline(pts: np.ndarray, line: np.ndarray) -> np.ndarray:
     return np.linalg.norm(pts[:, None, :] - proj, axis=-1).min(axis=1)
 
 
-def mean_path_distance(a: np.ndarray | torch.Tensor, b: np.ndarray | torch.Tensor, n: int = RESAMPLE) -> float:
+def mean_path_distance(
+    a: np.ndarray | torch.Tensor, b: np.ndarray | torch.Tensor, n: int = RESAMPLE
+) -> float:
     """Mean distance (m) between two base paths (T, ≥2) resampled by arc length to ``n`` points each."""
     ra = arc_resample(np.asarray(torch.as_tensor(a).detach().double()[:, :2]), n)
     rb = arc_resample(np.asarray(torch.as_tensor(b).detach().double()[:, :2]), n)
     return float(np.linalg.norm(ra - rb, axis=1).mean())
 
 
-def farthest_deviation(corrected_xy: np.ndarray, reference_xy: np.ndarray) -> tuple[np.ndarray, float]:
+def farthest_deviation(
+    corrected_xy: np.ndarray, reference_xy: np.ndarray
+) -> tuple[np.ndarray, float]:
     """The point of the corrected path (arc-length resampled) farthest from ``reference_xy``, and that distance."""
     pts = arc_resample(corrected_xy)
     d = distance_to_polyline(pts, reference_xy)
@@ -153,7 +157,9 @@ def farthest_deviation(corrected_xy: np.ndarray, reference_xy: np.ndarray) -> tu
     return pts[i], float(d[i])
 
 
-def carried_reference(chosen_xy: np.ndarray, start_shift: np.ndarray, end_shift: np.ndarray) -> np.ndarray:
+def carried_reference(
+    chosen_xy: np.ndarray, start_shift: np.ndarray, end_shift: np.ndarray
+) -> np.ndarray:
     """The chosen base path (arc-length resampled) carried along to moved ends, linearly in arc length."""
     ref = arc_resample(chosen_xy)
     f = np.linspace(0.0, 1.0, len(ref))[:, None]
@@ -161,8 +167,15 @@ def carried_reference(chosen_xy: np.ndarray, start_shift: np.ndarray, end_shift:
 
 
 # -------------------------------------------------------------------- motion
-def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: list[np.ndarray], end: np.ndarray,
-             seed: int, cfg: PlannerConfig) -> tuple[np.ndarray | None, str]:
+def _through(
+    ws: PlanningWorkspace,
+    goal: SegmentGoal,
+    start: np.ndarray,
+    vias: list[np.ndarray],
+    end: np.ndarray,
+    seed: int,
+    cfg: PlannerConfig,
+) -> tuple[np.ndarray | None, str]:
     """Base waypoints (n_base + 1, 3) start → vias → end, as a candidate's base phase; or None and why.
 
     ``vias`` are full poses (3,), in order. Each leg is one budgeted solve of the feasibility
@@ -186,15 +199,28 @@ def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: 
     parts: list[np.ndarray] = []
     for k, (frm, to) in enumerate(zip(stops[:-1], stops[1:], strict=True)):
         sd = stable_seed(seed, "leg", k)
-        res = plan_base_path(valid, ws.scene.bounds, frm, to, planner=planner, seed=sd, iterations=cfg.base_iterations,
-                             time_cap=cfg.time_cap, resolution=cfg.resolution)
+        res = plan_base_path(
+            valid,
+            ws.scene.bounds,
+            frm,
+            to,
+            planner=planner,
+            seed=sd,
+            iterations=cfg.base_iterations,
+            time_cap=cfg.time_cap,
+            resolution=cfg.resolution,
+        )
         if not res.exact:
             res = _routed(ws, goal, valid, frm, to, cfg)
             if not res.exact:
                 return None, f"no base path for leg {k}"
             note = "; ".join(x for x in (note, res.planner) if x)
         parts.append(res.states if k == 0 else res.states[1:])
-    states = np.concatenate([np.asarray(prefix).reshape(-1, 3), *parts]) if prefix else np.concatenate(parts)
+    states = (
+        np.concatenate([np.asarray(prefix).reshape(-1, 3), *parts])
+        if prefix
+        else np.concatenate(parts)
+    )
     path, problem = base_waypoints(states, goal, valid, cfg, snap=not prefix)
     if problem is not None:
         return None, problem
@@ -202,8 +228,15 @@ def _through(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, vias: 
     return path, note
 
 
-def _via_pose(ws: PlanningWorkspace, goal: SegmentGoal, start: np.ndarray, via_xy: np.ndarray, end: np.ndarray,
-              label: int, tangent: float) -> np.ndarray | None:
+def _via_pose(
+    ws: PlanningWorkspace,
+    goal: SegmentGoal,
+    start: np.ndarray,
+    via_xy: np.ndarray,
+    end: np.ndarray,
+    label: int,
+    tangent: float,
+) -> np.ndarray | None:
     """A valid base pose (3,) at (or, if the base does not fit there, nearest to) ``via_xy``."""
     carry_exempt = frozenset({goal.held}) if goal.held else frozenset()
     valid = make_base_validity(ws.geometry, carrying=goal.holding, exempt=carry_exempt)
@@ -248,8 +281,14 @@ def _state_before(ctx: SceneContext, plan, index: int) -> SymbolicState:
     return state
 
 
-def _moved_end(ws: PlanningWorkspace, ctx: SceneContext, goal: SegmentGoal, state: SymbolicState, start: np.ndarray,
-               xy: np.ndarray) -> _End | None:
+def _moved_end(
+    ws: PlanningWorkspace,
+    ctx: SceneContext,
+    goal: SegmentGoal,
+    state: SymbolicState,
+    start: np.ndarray,
+    xy: np.ndarray,
+) -> _End | None:
     """The stop at the dragged position ``xy`` (2,), or None if the base pose there is not valid.
 
     A goal option within ``BASE_MATCH`` is taken as is. A manipulation that cannot reach
@@ -257,7 +296,13 @@ def _moved_end(ws: PlanningWorkspace, ctx: SceneContext, goal: SegmentGoal, stat
     """
     for o in goal.options:
         if float(np.hypot(*(o.base[:2] - xy))) <= BASE_MATCH[0]:
-            return _End(np.asarray(o.base, dtype=float), tuple(o.arms), bool(o.reached), True, "dragged onto a goal option")
+            return _End(
+                np.asarray(o.base, dtype=float),
+                tuple(o.arms),
+                bool(o.reached),
+                True,
+                "dragged onto a goal option",
+            )
     manip = goal.action.name != "NAVIGATE"
     point = goal.target_point if manip or goal.focus is None else goal.focus
     base = np.array([float(xy[0]), float(xy[1]), heading_to(xy, point)])
@@ -277,12 +322,19 @@ def _moved_end(ws: PlanningWorkspace, ctx: SceneContext, goal: SegmentGoal, stat
     if not goal.options:
         return None
     near = min(goal.options, key=lambda o: float(np.hypot(*(o.base[:2] - xy))))
-    return _End(np.asarray(near.base, dtype=float), tuple(near.arms), bool(near.reached), True,
-                "dragged stop cannot reach: nearest goal option")
+    return _End(
+        np.asarray(near.base, dtype=float),
+        tuple(near.arms),
+        bool(near.reached),
+        True,
+        "dragged stop cannot reach: nearest goal option",
+    )
 
 
 # ---------------------------------------------------------------------- main
-def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, ctx: SceneContext) -> ReplannedCandidate | None:
+def replan_through(
+    planner, plan, index: int, corrected_segment: torch.Tensor, ctx: SceneContext
+) -> ReplannedCandidate | None:
     """The segment ``index`` of ``plan`` re-planned through the user's correction (see module doc).
 
     Args:
@@ -304,8 +356,15 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
     if not 0 <= index < len(plan.segments):
         raise IndexError(f"segment {index} out of range ({len(plan.segments)} segments)")
     corr = torch.as_tensor(corrected_segment).detach().double()
-    if corr.ndim != 2 or corr.shape[1] != N_DOF or corr.shape[0] < 1 or not bool(torch.isfinite(corr).all()):
-        raise ValueError(f"corrected_segment must be a finite (T, {N_DOF}) tensor, got {tuple(corr.shape)}")
+    if (
+        corr.ndim != 2
+        or corr.shape[1] != N_DOF
+        or corr.shape[0] < 1
+        or not bool(torch.isfinite(corr).all())
+    ):
+        raise ValueError(
+            f"corrected_segment must be a finite (T, {N_DOF}) tensor, got {tuple(corr.shape)}"
+        )
     cfg: PlannerConfig = planner.config
     sp = plan.segments[index]
     goal: SegmentGoal = sp.goal
@@ -352,8 +411,15 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
     if label == 0:
         esc = ws.nearest_in_component_any(start[:2])
         label = ws.component_at(float(esc[0]), float(esc[1])) if esc is not None else 0
-    seed = stable_seed(cfg.seed, ws.scene.id, str(goal.action), "replan", tuple(np.round(start, 3)),
-                       tuple(np.round(corr_np[:, :2], 3).ravel()), tuple(np.round(base_end, 3)))
+    seed = stable_seed(
+        cfg.seed,
+        ws.scene.id,
+        str(goal.action),
+        "replan",
+        tuple(np.round(start, 3)),
+        tuple(np.round(corr_np[:, :2], 3).ravel()),
+        tuple(np.round(base_end, 3)),
+    )
 
     def via_at(xy: np.ndarray, ref: np.ndarray) -> np.ndarray | None:
         seg = arc_resample(corr_xy)
@@ -386,8 +452,12 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
             seg = arc_resample(corr_xy)
             pos = [int(np.argmin(np.linalg.norm(seg - v[:2], axis=1))) for v in (*vias, via2)]
             more = [v for _, v in sorted(zip(pos, (*vias, via2), strict=True), key=lambda t: t[0])]
-            path2, why2 = _through(ws, goal, start[BASE], more, base_end, stable_seed(seed, "more"), cfg)
-            if path2 is not None and mean_path_distance(path2, corr_np) < mean_path_distance(base_path, corr_np):
+            path2, why2 = _through(
+                ws, goal, start[BASE], more, base_end, stable_seed(seed, "more"), cfg
+            )
+            if path2 is not None and mean_path_distance(path2, corr_np) < mean_path_distance(
+                base_path, corr_np
+            ):
                 base_path, why, vias = path2, why2, more
                 via = via if via is not None else via2
                 notes.append(f"{len(vias)} via points")
@@ -406,9 +476,18 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
         reach, final = None, travel
         a_exact = False
         for arm_goal in end.arms:
-            path, exact, a_note, _ = arm_motion(ws, base_end, travel, arm_goal, grip=goal.grip_travel,
-                                                exempt=goal.exempt, carrying=goal.holding, planner=cfg.arm_planners[0],
-                                                cfg=cfg, steps=cfg.n_reach)
+            path, exact, a_note, _ = arm_motion(
+                ws,
+                base_end,
+                travel,
+                arm_goal,
+                grip=goal.grip_travel,
+                exempt=goal.exempt,
+                carrying=goal.holding,
+                planner=cfg.arm_planners[0],
+                cfg=cfg,
+                steps=cfg.n_reach,
+            )
             if not exact:
                 continue
             fin, act_note = _final_arm(ws, base_end, arm_goal, goal)
@@ -430,7 +509,9 @@ def replan_through(planner, plan, index: int, corrected_segment: torch.Tensor, c
     with torch.no_grad():
         focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=q.dtype)
         feats = segment_features(q, ws.tensors(q.dtype), focus=focus)
-    reached = bool(end.reached and a_exact and (reach is not None or goal.action.name == "NAVIGATE"))
+    reached = bool(
+        end.reached and a_exact and (reach is not None or goal.action.name == "NAVIGATE")
+    )
     via_t = None if via is None else torch.tensor(via[:2], dtype=torch.float64)
     moved_end = bool(float(np.abs(q[-1, :2].double().numpy() - chosen[-1, :2]).max()) > 1e-6)
     return ReplannedCandidate(q, feats, reached, via_t, moved_end, "; ".join(n for n in notes if n))

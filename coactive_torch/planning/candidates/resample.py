@@ -43,7 +43,9 @@ def resample_path(
         return np.repeat(states, steps + 1, axis=0)
     d = _diff(states, angles)
     # Unit weights leave d unchanged (d * 1.0 == d), so skip the product.
-    seg = np.sqrt(((d if weights is None else d * np.asarray(weights, dtype=float)) ** 2).sum(axis=1))
+    seg = np.sqrt(
+        ((d if weights is None else d * np.asarray(weights, dtype=float)) ** 2).sum(axis=1)
+    )
     n_edges = len(seg)
     total = float(seg.sum())
     if total <= 1e-12:
@@ -53,7 +55,10 @@ def resample_path(
         # and ints (the same values and first-maximum ties as numpy's argmax): these
         # arrays are a few elements long, where numpy's per-call overhead dominates.
         share = (seg / total * steps).tolist()
-        alloc = [max(math.floor(sh), 1 if g > 1e-12 else 0) for sh, g in zip(share, seg.tolist(), strict=True)]
+        alloc = [
+            max(math.floor(sh), 1 if g > 1e-12 else 0)
+            for sh, g in zip(share, seg.tolist(), strict=True)
+        ]
         edges = range(n_edges)
         while sum(alloc) > steps:
             i = max(edges, key=lambda e: alloc[e] - share[e] if alloc[e] > 1 else -math.inf)

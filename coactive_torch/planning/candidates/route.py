@@ -48,7 +48,9 @@ class RouteGraph:
         self.index = np.full(free.shape, -1, dtype=np.int64)
         cells = np.argwhere(free)
         self.index[free] = np.arange(len(cells))
-        self.xy = np.column_stack([g.origin[0] + cells[:, 1] * g.resolution, g.origin[1] + cells[:, 0] * g.resolution])
+        self.xy = np.column_stack(
+            [g.origin[0] + cells[:, 1] * g.resolution, g.origin[1] + cells[:, 0] * g.resolution]
+        )
         clear = np.clip((g.sdf - FOOTPRINT_RADIUS) / CLEARANCE_SCALE, 0.0, 1.0)
         cost = g.resolution * (1.0 + CLEARANCE_PREFERENCE * (1.0 - clear))
         rows, cols, w = [], [], []
@@ -59,7 +61,9 @@ class RouteGraph:
             cols.append(self.index[ia + di, ja + dj])
             w.append(0.5 * (cost[ia, ja] + cost[ia + di, ja + dj]))
         n = len(cells)
-        self.matrix = coo_matrix((np.concatenate(w), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)).tocsr()
+        self.matrix = coo_matrix(
+            (np.concatenate(w), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
+        ).tocsr()
         self.origin = g.origin
         self.resolution = g.resolution
 
@@ -90,8 +94,9 @@ def _heading(a: np.ndarray, b: np.ndarray, default: float) -> float:
     return math.atan2(float(d[1]), float(d[0])) if float(np.hypot(*d)) > 1e-9 else default
 
 
-def grid_route(graph: RouteGraph, valid: BaseValidity, start: np.ndarray, goal: np.ndarray,
-               step: float) -> np.ndarray | None:
+def grid_route(
+    graph: RouteGraph, valid: BaseValidity, start: np.ndarray, goal: np.ndarray, step: float
+) -> np.ndarray | None:
     """A valid SE(2) path (N, 3) from ``start`` to ``goal`` along the grid, or None.
 
     Args:
@@ -104,7 +109,9 @@ def grid_route(graph: RouteGraph, valid: BaseValidity, start: np.ndarray, goal: 
     cells = graph.cells_between(start[:2], goal[:2])
     if cells is None:
         return None
-    pts = np.concatenate([np.asarray(start[:2], dtype=float)[None], cells, np.asarray(goal[:2], dtype=float)[None]])
+    pts = np.concatenate(
+        [np.asarray(start[:2], dtype=float)[None], cells, np.asarray(goal[:2], dtype=float)[None]]
+    )
     carrying = valid.height_rows is not None
     last = len(pts) - 1
     goal_yaw = float(goal[2])
@@ -124,8 +131,11 @@ def grid_route(graph: RouteGraph, valid: BaseValidity, start: np.ndarray, goal: 
         if k == last:
             headings = (goal_yaw, *headings)
         for h in headings:
-            if (valid.motion(a[0], a[1], yaw_in, a[0], a[1], h, step) and valid.motion(a[0], a[1], h, b[0], b[1], h, step)
-                    and (k < last or valid.motion(b[0], b[1], h, b[0], b[1], goal_yaw, step))):
+            if (
+                valid.motion(a[0], a[1], yaw_in, a[0], a[1], h, step)
+                and valid.motion(a[0], a[1], h, b[0], b[1], h, step)
+                and (k < last or valid.motion(b[0], b[1], h, b[0], b[1], goal_yaw, step))
+            ):
                 return h
         return None
 

@@ -96,6 +96,7 @@ def feature_mask(names) -> torch.Tensor:
         mask[FEATURE_INDEX[n]] = True
     return mask
 
+
 CLEARANCE_RANGE = 0.4
 """Footprint clearance (m) below which ``obstacle_proximity`` grows."""
 VIEW_WIDTH = 0.3
@@ -169,8 +170,9 @@ def _tucked(arm: torch.Tensor) -> torch.Tensor:
     return d < TUCKED_TOLERANCE
 
 
-def infer_targets(q_final: torch.Tensor, gripper_final: torch.Tensor, st: SceneTensors,
-                  focus: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def infer_targets(
+    q_final: torch.Tensor, gripper_final: torch.Tensor, st: SceneTensors, focus: torch.Tensor | None
+) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """What each final pose serves (no gradient).
 
     Args:
@@ -186,9 +188,17 @@ def infer_targets(q_final: torch.Tensor, gripper_final: torch.Tensor, st: SceneT
         k = q_final.shape[0]
         n = st.obj_center.shape[0]
         if n == 0:
-            return torch.zeros(k, 3, dtype=q_final.dtype), torch.full((k,), -1), torch.zeros(k, dtype=torch.bool)
+            return (
+                torch.zeros(k, 3, dtype=q_final.dtype),
+                torch.full((k,), -1),
+                torch.zeros(k, dtype=torch.bool),
+            )
         reaching = ~_tucked(q_final[:, ARM])
-        pt = focus if focus is not None else torch.where(reaching[:, None], gripper_final, torch.zeros_like(gripper_final))
+        pt = (
+            focus
+            if focus is not None
+            else torch.where(reaching[:, None], gripper_final, torch.zeros_like(gripper_final))
+        )
         # Nearest box to the point (for given or gripper focus).
         loc = pt[:, None, :2] - st.obj_center[:, :2]
         c, s = st.obj_cs[:, 0], st.obj_cs[:, 1]
@@ -212,8 +222,13 @@ def infer_targets(q_final: torch.Tensor, gripper_final: torch.Tensor, st: SceneT
         return fpt, torch.where(has, idx, torch.full_like(idx, -1)), has
 
 
-def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor | None = None,
-                     arm_gradient: bool | None = None) -> torch.Tensor:
+def segment_features(
+    q: torch.Tensor,
+    st: SceneTensors,
+    *,
+    focus: torch.Tensor | None = None,
+    arm_gradient: bool | None = None,
+) -> torch.Tensor:
     """ψ of trajectory segments.
 
     Args:
@@ -254,17 +269,25 @@ def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor |
 
     # --- clearance (grid SDF, bilinear, differentiable in xy)
     clear = st.grid.clearance(mid) - FOOTPRINT_RADIUS
-    feats["obstacle_proximity"] = ((torch.relu(CLEARANCE_RANGE - clear) / CLEARANCE_RANGE) ** 2 * ds).sum(-1)
+    feats["obstacle_proximity"] = (
+        (torch.relu(CLEARANCE_RANGE - clear) / CLEARANCE_RANGE) ** 2 * ds
+    ).sum(-1)
 
     # --- people along the path
     if st.num_people:
         dp = _norm(mid[..., None, :] - pxy)  # (K, T-1, P)
         sigma = personal / 2
-        feats["person_proximity"] = ((sens * torch.exp(-(dp**2) / (2 * sigma**2))).sum(-1) * ds).sum(-1)
+        feats["person_proximity"] = (
+            (sens * torch.exp(-(dp**2) / (2 * sigma**2))).sum(-1) * ds
+        ).sum(-1)
         e = _segment_distance(mid[..., None, :], pxy, st.attend_xy.to(dt))
-        feats["view_crossing"] = ((attends * torch.exp(-(e**2) / (2 * VIEW_WIDTH**2))).sum(-1) * ds).sum(-1)
+        feats["view_crossing"] = (
+            (attends * torch.exp(-(e**2) / (2 * VIEW_WIDTH**2))).sum(-1) * ds
+        ).sum(-1)
         db, back = _behind(mid, _cast(st, dt))
-        feats["behind_person"] = ((torch.exp(-(db**2) / (2 * BEHIND_RANGE**2)) * back).sum(-1) * ds).sum(-1)
+        feats["behind_person"] = (
+            (torch.exp(-(db**2) / (2 * BEHIND_RANGE**2)) * back).sum(-1) * ds
+        ).sum(-1)
     else:
         for n in ("person_proximity", "view_crossing", "behind_person"):
             feats[n] = torch.zeros(k, dtype=dt)
@@ -278,7 +301,9 @@ def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor |
         gm = 0.5 * (g[:, 1:] + g[:, :-1])
         if st.num_people:
             dgp = _norm(gm[..., None, :2] - pxy)
-            over = torch.exp(-(torch.relu(dgp - st.person_radius.to(dt)) ** 2) / (2 * CARRY_PERSON_RANGE**2))
+            over = torch.exp(
+                -(torch.relu(dgp - st.person_radius.to(dt)) ** 2) / (2 * CARRY_PERSON_RANGE**2)
+            )
             feats["carry_over_person"] = (over.sum(-1) * dg).sum(-1)
         else:
             feats["carry_over_person"] = torch.zeros(k, dtype=dt)
@@ -290,7 +315,11 @@ def segment_features(q: torch.Tensor, st: SceneTensors, *, focus: torch.Tensor |
             feats[n] = torch.zeros(k, dtype=dt)
         # The stop's gripper matters only where the arm reaches out (see infer_targets).
         reaching = ~_tucked(q[:, -1, ARM].detach())
-        g_final = gripper_positions(q[:, -1], arm_gradient=arm_gradient) if bool(reaching.any()) else torch.zeros(k, 3, dtype=dt)
+        g_final = (
+            gripper_positions(q[:, -1], arm_gradient=arm_gradient)
+            if bool(reaching.any())
+            else torch.zeros(k, 3, dtype=dt)
+        )
 
     # --- the stop
     qf = q[:, -1]
@@ -348,7 +377,9 @@ def _over_fragile(pts: torch.Tensor, st: SceneTensors, dt: torch.dtype) -> torch
     return (_sigmoid((half[:, 0] - ax) / 0.03) * _sigmoid((half[:, 1] - ay) / 0.03)).sum(-1)
 
 
-def _not_front(xf: torch.Tensor, idx: torch.Tensor, st: SceneTensors, dt: torch.dtype) -> torch.Tensor:
+def _not_front(
+    xf: torch.Tensor, idx: torch.Tensor, st: SceneTensors, dt: torch.dtype
+) -> torch.Tensor:
     """(K,) smooth indicator that xf (K, 2) is not in front of its target's footprint owner."""
     valid = idx >= 0
     owner = st.owner[idx.clamp_min(0)]
@@ -383,8 +414,11 @@ def stop_focus(trajectory_q: torch.Tensor, keyframes: tuple[int, ...]) -> list[t
     return out
 
 
-def _segment_rows(pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]],
-                  tensors: Callable[[torch.dtype], SceneTensors], cache: dict | None) -> list[torch.Tensor]:
+def _segment_rows(
+    pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]],
+    tensors: Callable[[torch.dtype], SceneTensors],
+    cache: dict | None,
+) -> list[torch.Tensor]:
     """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient; each
     computed against ``tensors(segment dtype)`` (as a call on that segment alone would be).
 
@@ -402,7 +436,9 @@ def _segment_rows(pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]],
         if row is not None:
             rows[i] = row
         else:
-            groups.setdefault((seg.shape[0], seg.dtype, f is None), {}).setdefault(key, []).append(i)
+            groups.setdefault((seg.shape[0], seg.dtype, f is None), {}).setdefault(key, []).append(
+                i
+            )
     for (_, dtype, no_focus), members in groups.items():
         first = [idx[0] for idx in members.values()]
         q = torch.stack([pieces[i][0] for i in first])
@@ -417,10 +453,14 @@ def _segment_rows(pieces: Sequence[tuple[torch.Tensor, torch.Tensor | None]],
 
 
 def _pieces(trajectory) -> list[tuple[torch.Tensor, torch.Tensor | None]]:
-    return list(zip(trajectory.segments(), stop_focus(trajectory.q, trajectory.keyframes), strict=True))
+    return list(
+        zip(trajectory.segments(), stop_focus(trajectory.q, trajectory.keyframes), strict=True)
+    )
 
 
-def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | None = None) -> torch.Tensor:
+def trajectory_segment_features(
+    trajectory, st: SceneTensors, *, cache: dict | None = None
+) -> torch.Tensor:
     """Per-segment features (S, F) of a :class:`~coactive_torch.world.trajectory.Trajectory` (differentiable in ``q``).
 
     ``cache`` (a dict the caller keeps for one scene) memoises rows by segment content and
@@ -429,12 +469,18 @@ def trajectory_segment_features(trajectory, st: SceneTensors, *, cache: dict | N
     under ``torch.no_grad()``.
     """
     if cache is None:
-        return torch.stack([segment_features(seg, st, focus=f) for seg, f in _pieces(trajectory)], dim=0)
+        return torch.stack(
+            [segment_features(seg, st, focus=f) for seg, f in _pieces(trajectory)], dim=0
+        )
     return torch.stack(_segment_rows(_pieces(trajectory), lambda _: st, cache), dim=0)
 
 
-def trajectories_segment_features(trajectories: Sequence, tensors: Callable[[torch.dtype], SceneTensors], *,
-                                  cache: dict | None = None) -> list[torch.Tensor]:
+def trajectories_segment_features(
+    trajectories: Sequence,
+    tensors: Callable[[torch.dtype], SceneTensors],
+    *,
+    cache: dict | None = None,
+) -> list[torch.Tensor]:
     """:func:`trajectory_segment_features` of many trajectories at once (no gradient; ``tensors(dtype)``:
     the scene's tensors for each trajectory's dtype): the segments none of them shares with ``cache``
     are computed in a few batches."""

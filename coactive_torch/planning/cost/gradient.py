@@ -9,8 +9,9 @@ from coactive_torch.planning.cost.features import segment_features, stop_focus
 from coactive_torch.planning.cost.scene_tensors import SceneTensors
 
 
-def inner_waypoint_cost_gradient(trajectory, st: SceneTensors, weights: torch.Tensor, *,
-                                 cache: dict | None = None) -> torch.Tensor:
+def inner_waypoint_cost_gradient(
+    trajectory, st: SceneTensors, weights: torch.Tensor, *, cache: dict | None = None
+) -> torch.Tensor:
     """``g: (T, 2)``, ∂(Σ_s weights·ψ_s)/∂(x, y) of the base at the waypoints strictly inside
     segments (float64): which way a person dragging a waypoint in the top-down view would move it.
 

@@ -31,9 +31,13 @@ def gripper_positions(q: torch.Tensor, *, arm_gradient: bool | None = None) -> t
     lead = q.shape[:-1]
     flat = q.reshape(-1, q.shape[-1])
     arm = flat[:, ARM]
-    _, inverse, = torch.unique(arm.detach(), dim=0, return_inverse=True)[:2]
+    (
+        _,
+        inverse,
+    ) = torch.unique(arm.detach(), dim=0, return_inverse=True)[:2]
     first = torch.zeros(int(inverse.max()) + 1, dtype=torch.long).scatter_(
-        0, inverse.flip(0), torch.arange(len(inverse) - 1, -1, -1))
+        0, inverse.flip(0), torch.arange(len(inverse) - 1, -1, -1)
+    )
     local = _arm_positions(robot, arm[first])[inverse]  # (N, 3) in the base frame
     c, s = torch.cos(flat[:, 2]), torch.sin(flat[:, 2])
     x = flat[:, 0] + c * local[:, 0] - s * local[:, 1]
@@ -41,7 +45,9 @@ def gripper_positions(q: torch.Tensor, *, arm_gradient: bool | None = None) -> t
     return torch.stack([x, y, local[:, 2]], dim=-1).reshape(*lead, 3)
 
 
-_ARM_POSITIONS = OwnedMemo(100_000, name=f"{__name__}._ARM_POSITIONS", key="one arm configuration (content) and the robot")
+_ARM_POSITIONS = OwnedMemo(
+    100_000, name=f"{__name__}._ARM_POSITIONS", key="one arm configuration (content) and the robot"
+)
 """Base-frame gripper positions by arm configuration: a dragged stop or base waypoint keeps
 the arm's poses, and the stowed and carry poses recur in every segment."""
 

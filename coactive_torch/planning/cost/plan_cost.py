@@ -38,7 +38,9 @@ class PlanCost(nn.Module):
             theta = weights_to_tensor(DEFAULT_WEIGHTS)
         theta = torch.as_tensor(theta, dtype=torch.float32).detach().clone().reshape(-1)
         if theta.shape != (NUM_FEATURES,):
-            raise ValueError(f"theta must have {NUM_FEATURES} entries ({', '.join(FEATURE_NAMES)}), got {tuple(theta.shape)}")
+            raise ValueError(
+                f"theta must have {NUM_FEATURES} entries ({', '.join(FEATURE_NAMES)}), got {tuple(theta.shape)}"
+            )
         if not torch.isfinite(theta).all():
             raise ValueError("theta has a non-finite entry")
         self.theta = nn.Parameter(theta)

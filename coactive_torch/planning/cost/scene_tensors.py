@@ -76,7 +76,9 @@ class SceneTensors:
     has_front: torch.Tensor
 
     @classmethod
-    def from_scene(cls, scene: Scene, grid: OccupancyGrid, dtype: torch.dtype = torch.float32) -> SceneTensors:
+    def from_scene(
+        cls, scene: Scene, grid: OccupancyGrid, dtype: torch.dtype = torch.float32
+    ) -> SceneTensors:
         """Collect the tensors of ``scene``."""
 
         def t(x, dt=dtype) -> torch.Tensor:
@@ -98,7 +100,9 @@ class SceneTensors:
             person_facing=t([tuple(p.facing) for p in people]).reshape(-1, 2),
             person_radius=t([p.radius for p in people]),
             person_sensitivity=t([ACTIVITY_SENSITIVITY.get(p.activity, 1.0) for p in people]),
-            person_personal=t([PERSONAL_RADIUS.get(p.activity, DEFAULT_PERSONAL_RADIUS) for p in people]),
+            person_personal=t(
+                [PERSONAL_RADIUS.get(p.activity, DEFAULT_PERSONAL_RADIUS) for p in people]
+            ),
             attends=t([a for a, _ in attend], torch.bool),
             attend_xy=t([xy for _, xy in attend]).reshape(-1, 2),
             fragile_xy=t([tuple(o.xy) for o in fragile]).reshape(-1, 2),

@@ -77,7 +77,9 @@ def solve_ik_batch(
     return IKBatch(arm.double().numpy(), err.detach().double().numpy())
 
 
-def distinct_solutions(arm: np.ndarray, error: np.ndarray, *, keep: int = 4) -> list[tuple[np.ndarray, float]]:
+def distinct_solutions(
+    arm: np.ndarray, error: np.ndarray, *, keep: int = 4
+) -> list[tuple[np.ndarray, float]]:
     """Up to ``keep`` mutually distinct retries, most accurate first.
 
     Converged retries (error within :data:`IK_TOLERANCE`) come first; if none converged,

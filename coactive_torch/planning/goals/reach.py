@@ -73,7 +73,9 @@ class ReachOption:
         """Smallest gripper error (m) from this base (inf without any solution)."""
         return min((s.error for s in self.solutions), default=float("inf"))
 
-    def arms(self, exempt: frozenset[str], *, prefer: np.ndarray, tolerance: float) -> list[ReachSolution]:
+    def arms(
+        self, exempt: frozenset[str], *, prefer: np.ndarray, tolerance: float
+    ) -> list[ReachSolution]:
         """Collision-free solutions within ``tolerance``, nearest to ``prefer`` (5,) first."""
         ok = [s for s in self.solutions if s.error <= tolerance and s.contacts <= exempt]
         return sorted(ok, key=lambda s: float(np.linalg.norm(s.arm - prefer)))
@@ -96,7 +98,9 @@ class ReachTable:
         keep: Distinct solutions kept per (pose, point).
     """
 
-    def __init__(self, geometry: SceneGeometry, robot: RobotModel, *, retries: int = 16, keep: int = 8) -> None:
+    def __init__(
+        self, geometry: SceneGeometry, robot: RobotModel, *, retries: int = 16, keep: int = 8
+    ) -> None:
         self.geometry = geometry
         self.robot = robot
         self.retries = retries
@@ -113,10 +117,23 @@ class ReachTable:
         poses = approach_poses(scene, scene.object(action.target), self.geometry.grid, focus=ip)
         return goal_key(scene, action), poses, ip
 
-    def _solve(self, bases: np.ndarray, targets: np.ndarray, *, retries: int | None = None,
-               iterations: int = 60, keep: int | None = None) -> list[tuple[ReachSolution, ...]]:
-        batch = solve_ik_batch(self.robot, bases, targets, retries=retries or self.retries, seed=0,
-                               max_iterations=iterations)
+    def _solve(
+        self,
+        bases: np.ndarray,
+        targets: np.ndarray,
+        *,
+        retries: int | None = None,
+        iterations: int = 60,
+        keep: int | None = None,
+    ) -> list[tuple[ReachSolution, ...]]:
+        batch = solve_ik_batch(
+            self.robot,
+            bases,
+            targets,
+            retries=retries or self.retries,
+            seed=0,
+            max_iterations=iterations,
+        )
         keep = keep or self.keep
         ph = self.geometry.physics
         out = []
@@ -150,8 +167,12 @@ class ReachTable:
         # asked for with it (batched float arithmetic may round differently at other sizes).
         for key, (poses, ip) in todo.items():
             bases = np.asarray([p.pose for p in poses], dtype=float).reshape(-1, 3)
-            sols = self._solve(bases, np.repeat(np.asarray(ip, dtype=float)[None], len(bases), axis=0))
-            self._options[key] = [ReachOption(b, p.face, s) for p, b, s in zip(poses, bases, sols, strict=True)]
+            sols = self._solve(
+                bases, np.repeat(np.asarray(ip, dtype=float)[None], len(bases), axis=0)
+            )
+            self._options[key] = [
+                ReachOption(b, p.face, s) for p, b, s in zip(poses, bases, sols, strict=True)
+            ]
 
     # -------------------------------------------------------------- queries
     def options(self, action: Action) -> list[ReachOption]:
@@ -198,24 +219,40 @@ class ReachTable:
                 continue  # out of reach by more than standing closer can make up
             for d in CLOSE_IN:
                 xy = opt.base[:2] + d * np.array([np.cos(opt.base[2]), np.sin(opt.base[2])])
-                if grid.clearance_at(float(xy[0]), float(xy[1])) > FOOTPRINT_RADIUS + CLOSE_IN_CLEARANCE:
+                if (
+                    grid.clearance_at(float(xy[0]), float(xy[1]))
+                    > FOOTPRINT_RADIUS + CLOSE_IN_CLEARANCE
+                ):
                     yaw = float(np.arctan2(ip[1] - xy[1], ip[0] - xy[0]))
                     bases.append(np.array([xy[0], xy[1], yaw]))
                     faces.append(f"{opt.face} close")
         if not bases:
             return []
         b = np.asarray(bases)
-        sols = self._solve(b, np.repeat(np.asarray(ip, dtype=float)[None], len(b), axis=0), retries=DEEP_RETRIES,
-                           iterations=60, keep=DEEP_KEEP)
-        return [ReachOption(base, face, sol) for base, face, sol in zip(b, faces, sols, strict=True)]
+        sols = self._solve(
+            b,
+            np.repeat(np.asarray(ip, dtype=float)[None], len(b), axis=0),
+            retries=DEEP_RETRIES,
+            iterations=60,
+            keep=DEEP_KEEP,
+        )
+        return [
+            ReachOption(base, face, sol) for base, face, sol in zip(b, faces, sols, strict=True)
+        ]
 
     def served(self, action: Action) -> bool:
         """Whether some table solution reaches ``action``'s goal touching only what the action itself may touch.
 
         "May touch": its exemptions from the scene's initial state (``validity.exemptions.exemptions``).
         """
-        natural = exemptions(self.geometry.scene, SymbolicState.initial(self.geometry.scene), action)
-        return any(s.error <= IK_TOLERANCE and s.contacts <= natural for o in self.options(action) for s in o.solutions)
+        natural = exemptions(
+            self.geometry.scene, SymbolicState.initial(self.geometry.scene), action
+        )
+        return any(
+            s.error <= IK_TOLERANCE and s.contacts <= natural
+            for o in self.options(action)
+            for s in o.solutions
+        )
 
     def extended_from_base(self, base: np.ndarray, action: Action) -> ReachOption | None:
         """The :meth:`extended` option standing at ``base`` (3,), if there is one."""
@@ -234,8 +271,10 @@ class ReachTable:
             if d[0] <= BASE_MATCH[0] and d[1] <= BASE_MATCH[0] and dyaw <= BASE_MATCH[1]:
                 return opt
         base = quantized(base)  # solved at the key's pose, whoever asks first
-        return self.here.get_or_compute((goal_key(self.geometry.scene, action), tuple(base.tolist())),
-                                        lambda: self._solve_here(base, action))
+        return self.here.get_or_compute(
+            (goal_key(self.geometry.scene, action), tuple(base.tolist())),
+            lambda: self._solve_here(base, action),
+        )
 
     def _solve_here(self, base: np.ndarray, action: Action) -> ReachOption:
         ip = interaction_point(self.geometry.scene, action)
@@ -245,4 +284,3 @@ class ReachTable:
         # A query-time solve (the base is not a table pose): fewer, shorter retries.
         (sols,) = self._solve(base[None], np.asarray([ip], dtype=float), retries=6, iterations=40)
         return ReachOption(base, "here", sols)
-

@@ -103,7 +103,9 @@ class SegmentGoal:
         return np.asarray(CARRY_ARM if self.holding else STOW_ARM, dtype=float)
 
 
-def next_focus(ws: PlanningWorkspace, state: SymbolicState, action: Action, nxt: Action | None) -> np.ndarray | None:
+def next_focus(
+    ws: PlanningWorkspace, state: SymbolicState, action: Action, nxt: Action | None
+) -> np.ndarray | None:
     """The interaction point of ``nxt`` if it will be performed from where ``action`` stops."""
     if action.name != "NAVIGATE" or nxt is None or nxt.name not in MANIPULATION:
         return None
@@ -134,13 +136,23 @@ def resolve_goal(
     exempt = exemptions(scene, state, action)
     grip = GRIPPER_CLOSED if holding else GRIPPER_OPEN
     final = {"PICK": GRIPPER_CLOSED, "PLACE": GRIPPER_OPEN}.get(action.name, grip)
-    common = dict(action=action, exempt=exempt, holding=holding, held=state.holding, grip_travel=grip, grip_final=final, pour=action.name == "POUR")
+    common = dict(
+        action=action,
+        exempt=exempt,
+        holding=holding,
+        held=state.holding,
+        grip_travel=grip,
+        grip_final=final,
+        pour=action.name == "POUR",
+    )
     if action.name == "NAVIGATE":
         return _navigate_goal(ws, action, state, start, next_action, holding, common)
     return _reach_goal(ws, action, state, start, holding, common)
 
 
-def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOption], held: str | None) -> tuple[list[GoalOption], int]:
+def _reachable(
+    ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOption], held: str | None
+) -> tuple[list[GoalOption], int]:
     """Options in the start's free-space component whose pose is valid; and that component.
 
     While carrying, the carry posture at the pose is also checked in pybullet directly:
@@ -154,7 +166,10 @@ def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOptio
         label = ws.component_at(float(esc[0]), float(esc[1])) if esc is not None else 0
     ok = []
     for o in options:
-        if not valid(*map(float, o.base)) or ws.component_at(float(o.base[0]), float(o.base[1])) != label:
+        if (
+            not valid(*map(float, o.base))
+            or ws.component_at(float(o.base[0]), float(o.base[1])) != label
+        ):
             continue
         if held is not None:
             q = np.concatenate([o.base, CARRY_ARM, [GRIPPER_CLOSED]])
@@ -164,14 +179,30 @@ def _reachable(ws: PlanningWorkspace, start: np.ndarray, options: list[GoalOptio
     return ok, label
 
 
-def _fallback_option(ws: PlanningWorkspace, label: int, near: np.ndarray, face_point: np.ndarray, arms=(),
-                     held: str | None = None) -> GoalOption | None:
+def _fallback_option(
+    ws: PlanningWorkspace,
+    label: int,
+    near: np.ndarray,
+    face_point: np.ndarray,
+    arms=(),
+    held: str | None = None,
+) -> GoalOption | None:
     """The free pose of component ``label`` nearest ``near``, facing ``face_point`` (valid while carrying ``held``)."""
-    valid = make_base_validity(ws.geometry, carrying=held is not None, exempt=frozenset({held}) if held else frozenset())
-    xy = ws.nearest_in_component(label, near, accept=lambda x, y: valid(x, y, heading_to(np.array([x, y]), face_point))) if label else None
+    valid = make_base_validity(
+        ws.geometry, carrying=held is not None, exempt=frozenset({held}) if held else frozenset()
+    )
+    xy = (
+        ws.nearest_in_component(
+            label, near, accept=lambda x, y: valid(x, y, heading_to(np.array([x, y]), face_point))
+        )
+        if label
+        else None
+    )
     if xy is None:
         return None
-    return GoalOption(np.array([xy[0], xy[1], heading_to(xy, face_point)]), "nearest", tuple(arms), False)
+    return GoalOption(
+        np.array([xy[0], xy[1], heading_to(xy, face_point)]), "nearest", tuple(arms), False
+    )
 
 
 def _navigate_goal(ws, action, state, start, next_action, holding, common) -> SegmentGoal:
@@ -185,36 +216,71 @@ def _navigate_goal(ws, action, state, start, next_action, holding, common) -> Se
         after = ws.ctx.domain.apply(state, action)
         nx_exempt = exemptions(scene, after, next_action)
         prefer = np.asarray(CARRY_ARM if holding else STOW_ARM)
-        good = {tuple(np.round(o.base, 3)) for o in ws.reach.options(next_action)
-                if _arm_options(ws, o, nx_exempt, prefer, after.holding)}
+        good = {
+            tuple(np.round(o.base, 3))
+            for o in ws.reach.options(next_action)
+            if _arm_options(ws, o, nx_exempt, prefer, after.holding)
+        }
         reach_ok = [o for o in options if tuple(np.round(o.base, 3)) in good]
         if not reach_ok:
             # The table cannot serve the next action from any of these stops: solve harder, stand closer.
-            reach_ok = [GoalOption(np.asarray(o.base, dtype=float), o.face, (), True) for o in ws.reach.extended(next_action)
-                        if _arm_options(ws, o, nx_exempt, prefer, after.holding)]
+            reach_ok = [
+                GoalOption(np.asarray(o.base, dtype=float), o.face, (), True)
+                for o in ws.reach.extended(next_action)
+                if _arm_options(ws, o, nx_exempt, prefer, after.holding)
+            ]
         picked = ws.ctx.domain.apply(after, next_action).holding
         if picked is not None and after.holding is None:
             # The next action picks something up: prefer stops where the arm can then tuck into the carry posture.
-            reach_ok = [o for o in reach_ok if carry_fits(ws, o.base, nx_exempt | {picked})] or reach_ok
+            reach_ok = [
+                o for o in reach_ok if carry_fits(ws, o.base, nx_exempt | {picked})
+            ] or reach_ok
         options = reach_ok or options
     target_point = np.array([*obj.xy, obj.center[2]])
     ok, label = _reachable(ws, start, options, state.holding)
     if ok:
-        return SegmentGoal(stay=False, options=tuple(ok), focus=focus, target_point=target_point, fallback=False, **common)
+        return SegmentGoal(
+            stay=False,
+            options=tuple(ok),
+            focus=focus,
+            target_point=target_point,
+            fallback=False,
+            **common,
+        )
     face_point = focus if focus is not None else target_point
     near = options[0].base[:2] if options else obj.xy
     fb = _fallback_option(ws, label, near, face_point, held=state.holding)
-    why = "no collision-free place to stand near it" if not options else "every place to stand near it is unreachable from the start"
-    return SegmentGoal(stay=False, options=(fb,) if fb else (), focus=focus, target_point=target_point, fallback=True,
-                       reason=f"{action}: {why}", **common)
+    why = (
+        "no collision-free place to stand near it"
+        if not options
+        else "every place to stand near it is unreachable from the start"
+    )
+    return SegmentGoal(
+        stay=False,
+        options=(fb,) if fb else (),
+        focus=focus,
+        target_point=target_point,
+        fallback=True,
+        reason=f"{action}: {why}",
+        **common,
+    )
 
 
-def _arm_options(ws, opt: ReachOption, exempt, prefer, held: str | None, reached_only: bool = True) -> tuple[np.ndarray, ...]:
+def _arm_options(
+    ws, opt: ReachOption, exempt, prefer, held: str | None, reached_only: bool = True
+) -> tuple[np.ndarray, ...]:
     """Collision-free arm poses of ``opt`` (the table's contacts; while holding, also the held-object check)."""
     tol = IK_TOLERANCE if reached_only else float("inf")
     arms = [s.arm for s in opt.arms(exempt, prefer=prefer, tolerance=tol)]
     if held is not None and arms:
-        valid = make_arm_validity(ws.geometry, ws.fixed_hits, opt.base, gripper=GRIPPER_CLOSED, exempt=exempt, carrying=True)
+        valid = make_arm_validity(
+            ws.geometry,
+            ws.fixed_hits,
+            opt.base,
+            gripper=GRIPPER_CLOSED,
+            exempt=exempt,
+            carrying=True,
+        )
         arms = [a for a in arms if valid(a)]
     return tuple(arms)
 
@@ -227,7 +293,9 @@ def carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) 
     posture (pybullet contacts, then the gripper-height test), cached per (base, exemptions).
     """
     base = quantized(base)  # judged at the key's pose, whoever asks first
-    return ws.carry_fit.get_or_compute((tuple(base.tolist()), exempt), lambda: _carry_fits(ws, base, exempt))
+    return ws.carry_fit.get_or_compute(
+        (tuple(base.tolist()), exempt), lambda: _carry_fits(ws, base, exempt)
+    )
 
 
 def _carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) -> bool:
@@ -237,7 +305,13 @@ def _carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str])
     off = ws.robot.carry_offset.double().numpy()
     c, s = math.cos(float(base[2])), math.sin(float(base[2]))
     x, y = base[0] + c * off[0] - s * off[1], base[1] + s * off[0] + c * off[1]
-    return not surface_above(ws.geometry, ws.geometry.masked_height(exempt), float(x), float(y), float(off[2]) + GRIPPER_HEIGHT_TOLERANCE)
+    return not surface_above(
+        ws.geometry,
+        ws.geometry.masked_height(exempt),
+        float(x),
+        float(y),
+        float(off[2]) + GRIPPER_HEIGHT_TOLERANCE,
+    )
 
 
 def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
@@ -257,20 +331,35 @@ def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
     dead_end: SegmentGoal | None = None
     # The table first; only if it cannot serve the goal at all, its harder-solved extension (``ReachTable.extended``).
     for extended in (False, True):
-        here = ws.reach.extended_from_base(base0, action) if extended else ws.reach.from_base(base0, action)
+        here = (
+            ws.reach.extended_from_base(base0, action)
+            if extended
+            else ws.reach.from_base(base0, action)
+        )
         arms = _arm_options(ws, here, exempt, arm0, held) if here is not None else ()
         if arms:
             opt = GoalOption(base0, here.face, arms, True)
-            stay = SegmentGoal(stay=True, options=(opt,), focus=None, target_point=ip, fallback=False, **common)
+            stay = SegmentGoal(
+                stay=True, options=(opt,), focus=None, target_point=ip, fallback=False, **common
+            )
             if tucks(base0):
                 return stay
             dead_end = dead_end or stay
         table = ws.reach.extended(action) if extended else ws.reach.options(action)
-        options = [GoalOption(o.base, o.face, _arm_options(ws, o, exempt, prefer, held), True) for o in table]
+        options = [
+            GoalOption(o.base, o.face, _arm_options(ws, o, exempt, prefer, held), True)
+            for o in table
+        ]
         ok, label = _reachable(ws, start, [o for o in options if o.arms], state.holding)
         if ok:
-            moving = SegmentGoal(stay=False, options=tuple(o for o in ok if tucks(o.base)) or tuple(ok), focus=None,
-                                 target_point=ip, fallback=False, **common)
+            moving = SegmentGoal(
+                stay=False,
+                options=tuple(o for o in ok if tucks(o.base)) or tuple(ok),
+                focus=None,
+                target_point=ip,
+                fallback=False,
+                **common,
+            )
             if tucks(moving.options[0].base):
                 return moving
             dead_end = dead_end or moving
@@ -281,15 +370,42 @@ def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
     table = [*ws.reach.options(action), *ws.reach.extended(action)]
     # Nothing attains the goal: take the most accurate collision-free reach we can get to.
     cands = [(o, _arm_options(ws, o, exempt, prefer, held, reached_only=False)) for o in table]
-    cands = [GoalOption(o.base, o.face, a, False) for o, a in sorted(cands, key=lambda c: c[0].error) if a]
+    cands = [
+        GoalOption(o.base, o.face, a, False)
+        for o, a in sorted(cands, key=lambda c: c[0].error)
+        if a
+    ]
     approx, _ = _reachable(ws, start, cands, state.holding)
     here_any = _arm_options(ws, here, exempt, arm0, held, reached_only=False)
     why = "the gripper cannot reach the interaction point from any reachable place to stand"
     if approx:
-        return SegmentGoal(stay=False, options=(approx[0],), focus=None, target_point=ip, fallback=True, reason=f"{action}: {why}", **common)
+        return SegmentGoal(
+            stay=False,
+            options=(approx[0],),
+            focus=None,
+            target_point=ip,
+            fallback=True,
+            reason=f"{action}: {why}",
+            **common,
+        )
     if here_any:
         opt = GoalOption(base0, "here", here_any[:1], False)
-        return SegmentGoal(stay=True, options=(opt,), focus=None, target_point=ip, fallback=True, reason=f"{action}: {why}", **common)
+        return SegmentGoal(
+            stay=True,
+            options=(opt,),
+            focus=None,
+            target_point=ip,
+            fallback=True,
+            reason=f"{action}: {why}",
+            **common,
+        )
     fb = _fallback_option(ws, label, ip[:2], ip, held=held)
-    return SegmentGoal(stay=False, options=(fb,) if fb else (), focus=None, target_point=ip, fallback=True,
-                       reason=f"{action}: {why}", **common)
+    return SegmentGoal(
+        stay=False,
+        options=(fb,) if fb else (),
+        focus=None,
+        target_point=ip,
+        fallback=True,
+        reason=f"{action}: {why}",
+        **common,
+    )

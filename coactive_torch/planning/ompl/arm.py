@@ -70,11 +70,19 @@ def plan_arm_path(
         s0[j] = float(start[j])
         g0[j] = float(goal[j])
     ss.setStartAndGoalStates(s0, g0, 1e-4)
-    budget = solve_within_budget(ss, si, planner, range_=range_,
-                                 cost_threshold=cost_slack * float(np.linalg.norm(goal - start)) + 1e-3,
-                                 iterations=iterations, time_cap=time_cap)
+    budget = solve_within_budget(
+        ss,
+        si,
+        planner,
+        range_=range_,
+        cost_threshold=cost_slack * float(np.linalg.norm(goal - start)) + 1e-3,
+        iterations=iterations,
+        time_cap=time_cap,
+    )
     if not ss.haveSolutionPath():
-        return PathResult(np.asarray([start], dtype=float), False, planner, seed, budget.calls, budget.timed_out)
+        return PathResult(
+            np.asarray([start], dtype=float), False, planner, seed, budget.calls, budget.timed_out
+        )
     exact = bool(ss.haveExactSolutionPath())
     path = ss.getSolutionPath()
     if simplify and exact and path.getStateCount() > 2:

@@ -69,7 +69,11 @@ class Budget:
         self.calls += 1
         if self.calls > self.iterations:
             return True
-        if self.time_cap > 0 and (self.calls & 15) == 0 and time.perf_counter() - self._t0 > self.time_cap:
+        if (
+            self.time_cap > 0
+            and (self.calls & 15) == 0
+            and time.perf_counter() - self._t0 > self.time_cap
+        ):
             self.timed_out = True
             return True
         return False
@@ -80,8 +84,9 @@ class Budget:
         return ob.PlannerTerminationCondition(self)
 
 
-def make_planner(name: str, si: ob.SpaceInformation, *, range_: float | None = None,
-                 first_solution: bool = False) -> ob.Planner:
+def make_planner(
+    name: str, si: ob.SpaceInformation, *, range_: float | None = None, first_solution: bool = False
+) -> ob.Planner:
     """Build the named planner.
 
     Args:
@@ -102,8 +107,16 @@ def make_planner(name: str, si: ob.SpaceInformation, *, range_: float | None = N
     return planner
 
 
-def solve_within_budget(ss: og.SimpleSetup, si: ob.SpaceInformation, planner: str, *, range_: float | None,
-                        cost_threshold: float, iterations: int, time_cap: float) -> Budget:
+def solve_within_budget(
+    ss: og.SimpleSetup,
+    si: ob.SpaceInformation,
+    planner: str,
+    *,
+    range_: float | None,
+    cost_threshold: float,
+    iterations: int,
+    time_cap: float,
+) -> Budget:
     """Give ``ss`` the named planner (stopping at its first solution; an asymptotically optimal
     one also once the path is shorter than ``cost_threshold``) and solve within the budget.
 
@@ -119,6 +132,12 @@ def solve_within_budget(ss: og.SimpleSetup, si: ob.SpaceInformation, planner: st
     if budget.timed_out:
         # Every solve is meant to end on its iteration budget: one the clock stopped depends on
         # the machine's speed, so the run that used it is no longer a function of its seed alone.
-        _log.warning("an OMPL %s solve hit the %.1f s wall-clock cap after %d of %d iterations; results "
-                     "that use it depend on this machine's speed", planner, time_cap, budget.calls, iterations)
+        _log.warning(
+            "an OMPL %s solve hit the %.1f s wall-clock cap after %d of %d iterations; results "
+            "that use it depend on this machine's speed",
+            planner,
+            time_cap,
+            budget.calls,
+            iterations,
+        )
     return budget

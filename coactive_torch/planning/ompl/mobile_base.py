@@ -44,7 +44,9 @@ class GridMotionValidator(ob.MotionValidator):
     def checkMotion(self, s1, s2, *rest) -> bool:  # noqa: N802 - OMPL's name
         if rest:  # the (state, state, lastValid) overload: not used by the planners here
             return False
-        return self._motion(s1.getX(), s1.getY(), s1.getYaw(), s2.getX(), s2.getY(), s2.getYaw(), self._step)
+        return self._motion(
+            s1.getX(), s1.getY(), s1.getYaw(), s2.getX(), s2.getY(), s2.getYaw(), self._step
+        )
 
 
 @dataclass(frozen=True)
@@ -118,7 +120,10 @@ def plan_base_path(
     Returns:
         The path (inexact, ending nearest the goal, if none was found in the budget).
     """
-    if not (valid(float(start[0]), float(start[1]), float(start[2])) and valid(float(goal[0]), float(goal[1]), float(goal[2]))):
+    if not (
+        valid(float(start[0]), float(start[1]), float(start[2]))
+        and valid(float(goal[0]), float(goal[1]), float(goal[2]))
+    ):
         return PathResult(np.asarray([start], dtype=float), False, planner, seed)
     reseed(seed)
     space = ob.SE2StateSpace()
@@ -144,10 +149,19 @@ def plan_base_path(
     g0.setY(float(goal[1]))
     g0.setYaw(wrap_yaw(float(goal[2])))
     ss.setStartAndGoalStates(s0, g0, 1e-3)
-    budget = solve_within_budget(ss, si, planner, range_=range_, cost_threshold=cost_slack * se2_distance(start, goal) + 1e-3,
-                                 iterations=iterations, time_cap=time_cap)
+    budget = solve_within_budget(
+        ss,
+        si,
+        planner,
+        range_=range_,
+        cost_threshold=cost_slack * se2_distance(start, goal) + 1e-3,
+        iterations=iterations,
+        time_cap=time_cap,
+    )
     if not ss.haveSolutionPath():
-        return PathResult(np.asarray([start], dtype=float), False, planner, seed, budget.calls, budget.timed_out)
+        return PathResult(
+            np.asarray([start], dtype=float), False, planner, seed, budget.calls, budget.timed_out
+        )
     exact = bool(ss.haveExactSolutionPath())
     path = ss.getSolutionPath()
     if simplify and exact and path.getStateCount() > 2:

@@ -64,7 +64,8 @@ class FixedHits:
             near = [b for b, n in ph.body_names.items() if n not in ignore and n not in far]
             hit = any(
                 pb.getClosestPoints(robot, b, 0.0, linkIndexA=link, physicsClientId=client)
-                for b in near for link in geometry.fixed_links
+                for b in near
+                for link in geometry.fixed_links
             )
             self._verdicts.put(key, hit)
         return hit
@@ -116,7 +117,12 @@ def make_arm_validity(
     heights = geometry.masked_height(exempt) if carrying else None
     heights_max = geometry.height_max_rows(exempt) if carrying else None
     grid = geometry.grid
-    move, closest, aabb, overlap = ph.move_joints, pb.getClosestPoints, pb.getAABB, pb.getOverlappingObjects
+    move, closest, aabb, overlap = (
+        ph.move_joints,
+        pb.getClosestPoints,
+        pb.getAABB,
+        pb.getOverlappingObjects,
+    )
     link_state = pb.getLinkState
     arm_joints = list(geometry.joint_indices[3:8])
     moving = geometry.moving_links
@@ -141,8 +147,13 @@ def make_arm_validity(
         if m > 0.0:
             r = ANCHOR_RADIUS
             for a in anchor_list:
-                if (-r < a[0] - a0 < r and -r < a[1] - a1 < r and -r < a[2] - a2 < r
-                        and -r < a[3] - a3 < r and -r < a[4] - a4 < r):
+                if (
+                    -r < a[0] - a0 < r
+                    and -r < a[1] - a1 < r
+                    and -r < a[2] - a2 < r
+                    and -r < a[3] - a3 < r
+                    and -r < a[4] - a4 < r
+                ):
                     m = 0.0
                     break
         key = (a0, a1, a2, a3, a4, m)
@@ -160,11 +171,22 @@ def make_arm_validity(
         placed = move(arm_joints, [[a0], [a1], [a2], [a3], [a4]])
         e = 0.01 + m
         if three:  # the usual arm: unpacked, ~1 µs cheaper than the list and zips below
-            boxes = (aabb(robot, m0, physicsClientId=client), aabb(robot, m1, physicsClientId=client),
-                     aabb(robot, m2, physicsClientId=client))
+            boxes = (
+                aabb(robot, m0, physicsClientId=client),
+                aabb(robot, m1, physicsClientId=client),
+                aabb(robot, m2, physicsClientId=client),
+            )
             (l0, h0), (l1, h1), (l2, h2) = boxes
-            lo = [min(l0[0], l1[0], l2[0]) - e, min(l0[1], l1[1], l2[1]) - e, min(l0[2], l1[2], l2[2]) - e]
-            hi = [max(h0[0], h1[0], h2[0]) + e, max(h0[1], h1[1], h2[1]) + e, max(h0[2], h1[2], h2[2]) + e]
+            lo = [
+                min(l0[0], l1[0], l2[0]) - e,
+                min(l0[1], l1[1], l2[1]) - e,
+                min(l0[2], l1[2], l2[2]) - e,
+            ]
+            hi = [
+                max(h0[0], h1[0], h2[0]) + e,
+                max(h0[1], h1[1], h2[1]) + e,
+                max(h0[2], h1[2], h2[2]) + e,
+            ]
         else:
             boxes = [aabb(robot, link, physicsClientId=client) for link in moving]
             lows, highs = zip(*boxes, strict=True)
@@ -178,9 +200,15 @@ def make_arm_validity(
             # Exact query per moving link whose box reaches the body's box (usually one).
             blo, bhi = body_boxes[body]
             for link, (a, b) in zip(moving, boxes, strict=True):
-                if (a[0] - e <= bhi[0] and b[0] + e >= blo[0] and a[1] - e <= bhi[1] and b[1] + e >= blo[1]
-                        and a[2] - e <= bhi[2] and b[2] + e >= blo[2]
-                        and closest(robot, body, m, linkIndexA=link, physicsClientId=client)):
+                if (
+                    a[0] - e <= bhi[0]
+                    and b[0] + e >= blo[0]
+                    and a[1] - e <= bhi[1]
+                    and b[1] + e >= blo[1]
+                    and a[2] - e <= bhi[2]
+                    and b[2] + e >= blo[2]
+                    and closest(robot, body, m, linkIndexA=link, physicsClientId=client)
+                ):
                     return False
         if heights is not None:
             # move_joints above already ran forward kinematics: recomputing it
@@ -188,7 +216,9 @@ def make_arm_validity(
             g = link_state(robot, gripper_link, physicsClientId=client)[4]
             z = g[2] + GRIPPER_HEIGHT_TOLERANCE
             idx = _grid_index(grid, g[0], g[1])
-            if idx is None or (heights_max[idx[0]][idx[1]] > z and surface_above(geometry, heights, g[0], g[1], z)):
+            if idx is None or (
+                heights_max[idx[0]][idx[1]] > z and surface_above(geometry, heights, g[0], g[1], z)
+            ):
                 return False
         return True
 
@@ -196,7 +226,9 @@ def make_arm_validity(
     return valid
 
 
-def surface_above(geometry: SceneGeometry, heights: np.ndarray, x: float, y: float, z: float) -> bool:
+def surface_above(
+    geometry: SceneGeometry, heights: np.ndarray, x: float, y: float, z: float
+) -> bool:
     """Whether something stands higher than ``z`` under the point (x, y) (``heights``: a masked height map).
 
     The grid answers where it is unambiguous: nothing higher than ``z`` among the 3x3
@@ -221,12 +253,18 @@ def surface_above(geometry: SceneGeometry, heights: np.ndarray, x: float, y: flo
         f = feet.get(bid)
         if f is None:  # outside the room
             x0, x1, y0, y1 = geometry.scene.bounds
-            if not (x0 + SURFACE_EDGE < x < x1 - SURFACE_EDGE and y0 + SURFACE_EDGE < y < y1 - SURFACE_EDGE):
+            if not (
+                x0 + SURFACE_EDGE < x < x1 - SURFACE_EDGE
+                and y0 + SURFACE_EDGE < y < y1 - SURFACE_EDGE
+            ):
                 return True
         elif f[0] == "box":
             _, cx, cy, c, s, hx, hy = f
             dx, dy = x - cx, y - cy
-            if abs(c * dx + s * dy) < hx - SURFACE_EDGE and abs(-s * dx + c * dy) < hy - SURFACE_EDGE:
+            if (
+                abs(c * dx + s * dy) < hx - SURFACE_EDGE
+                and abs(-s * dx + c * dy) < hy - SURFACE_EDGE
+            ):
                 return True
         elif math.hypot(x - f[1], y - f[2]) < f[3] - SURFACE_EDGE:
             return True

@@ -21,7 +21,9 @@ from coactive_torch.planning.validity.geometry import SceneGeometry
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
 
 _CARRY_X, _CARRY_Y, _CARRY_Z = (0.32, 0.36, 0.39), (-0.045, 0.0, 0.045), 0.88
-CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple((x, y, _CARRY_Z) for x in _CARRY_X for y in _CARRY_Y)
+CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple(
+    (x, y, _CARRY_Z) for x in _CARRY_X for y in _CARRY_Y
+)
 """Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
 CARRY_MARGIN = 0.02
 """Vertical clearance (m) the protruding gripper link keeps above what it passes over."""
@@ -62,8 +64,16 @@ class BaseValidity:
         anchors: (2,) points (start, goal) near which ``inflate`` fades out.
     """
 
-    def __init__(self, geometry: SceneGeometry, *, carrying: bool, exempt: frozenset[str] = frozenset(),
-                 radius: float = FOOTPRINT_RADIUS, inflate: float = 0.0, anchors: Sequence[np.ndarray] = ()) -> None:
+    def __init__(
+        self,
+        geometry: SceneGeometry,
+        *,
+        carrying: bool,
+        exempt: frozenset[str] = frozenset(),
+        radius: float = FOOTPRINT_RADIUS,
+        inflate: float = 0.0,
+        anchors: Sequence[np.ndarray] = (),
+    ) -> None:
         grid = geometry.grid
         self.sdf = grid.sdf
         self.sdf_rows = geometry.sdf_rows  # nested lists: faster scalar lookups than numpy indexing
@@ -82,7 +92,9 @@ class BaseValidity:
         # enough: the carry test passes there without looking at the points. A point's
         # cell index is within ceil(reach / resolution) of the base cell's, +1 for rounding.
         half = int(math.ceil(reach / grid.resolution)) + 1
-        self.carry_free = geometry.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
+        self.carry_free = (
+            geometry.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
+        )
         self.anchors = np.asarray([np.asarray(a, dtype=float)[:2] for a in anchors]).reshape(-1, 2)
         self.anchor_pts = [(float(a[0]), float(a[1])) for a in self.anchors]
         # For ``_clear_around``: the largest need of any state (the inflated need is at most
@@ -151,13 +163,19 @@ class BaseValidity:
         ox, oy, inv = self.ox, self.oy, self.inv
         fx1, fy1 = (x1 - ox) * inv + 0.5, (y1 - oy) * inv + 0.5
         fx2, fy2 = (x2 - ox) * inv + 0.5, (y2 - oy) * inv + 0.5
-        if (min(fx1, fx2) < 1.0 or min(fy1, fy2) < 1.0
-                or max(fx1, fx2) >= self.w - 1 or max(fy1, fy2) >= self.h - 1):
+        if (
+            min(fx1, fx2) < 1.0
+            or min(fy1, fy2) < 1.0
+            or max(fx1, fx2) >= self.w - 1
+            or max(fy1, fy2) >= self.h - 1
+        ):
             return False
         c = self.sdf_rows[int(0.5 * (fy1 + fy2))][int(0.5 * (fx1 + fx2))]
         return c - (0.5 * length + self.cell_diagonal + 1e-6) > self.need_max
 
-    def motion(self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float) -> bool:
+    def motion(
+        self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float
+    ) -> bool:
         """Whether the straight SE(2) motion (heading the short way round) is valid every ``step`` m.
 
         The states are those of OMPL's discrete motion validator (the end state
@@ -236,7 +254,9 @@ class BaseValidity:
         c0 = self.sdf[i, j]
         need = self.radius
         if self.inflate > 0.0 and len(self.anchors):
-            d = np.min(np.hypot(x[:, None] - self.anchors[:, 0], y[:, None] - self.anchors[:, 1]), axis=1)
+            d = np.min(
+                np.hypot(x[:, None] - self.anchors[:, 0], y[:, None] - self.anchors[:, 1]), axis=1
+            )
             need = self._need(d)
         if not bool(np.all(c0 > need)):
             return False
@@ -246,8 +266,12 @@ class BaseValidity:
                 xs, ys, yw = x[close], y[close], yaw[close]
                 c, s = np.cos(yw)[:, None], np.sin(yw)[:, None]
                 px, py, pz = self.points[:, 0], self.points[:, 1], self.points[:, 2]
-                gj = np.floor((xs[:, None] + c * px - s * py - self.ox) * self.inv + 0.5).astype(np.int64)
-                gi = np.floor((ys[:, None] + s * px + c * py - self.oy) * self.inv + 0.5).astype(np.int64)
+                gj = np.floor((xs[:, None] + c * px - s * py - self.ox) * self.inv + 0.5).astype(
+                    np.int64
+                )
+                gi = np.floor((ys[:, None] + s * px + c * py - self.oy) * self.inv + 0.5).astype(
+                    np.int64
+                )
                 if gi.min() < 0 or gj.min() < 0 or gi.max() >= self.h or gj.max() >= self.w:
                     return False
                 if bool(np.any(self.heights[gi, gj] > pz - CARRY_MARGIN)):

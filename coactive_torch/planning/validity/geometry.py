@@ -58,7 +58,10 @@ class SceneGeometry:
         should a body ever stand taller.
         """
         ph = self.ctx.physics
-        top = max((float(pb.getAABB(b, physicsClientId=ph.client)[1][2]) for b in ph.body_names), default=2.0)
+        top = max(
+            (float(pb.getAABB(b, physicsClientId=ph.client)[1][2]) for b in ph.body_names),
+            default=2.0,
+        )
         z_top = max(top + 0.1, 2.3)
 
         class _Rays:
@@ -90,7 +93,9 @@ class SceneGeometry:
             self._heights[key] = ndimage.maximum_filter(h, size=3, mode="nearest").tolist()
         return self._heights[key]
 
-    def height_window_below_rows(self, exempt: frozenset[str], half: int, top: float) -> list[list[bool]]:
+    def height_window_below_rows(
+        self, exempt: frozenset[str], half: int, top: float
+    ) -> list[list[bool]]:
         """Whether every cell within ``half`` cells (a square window) of each cell is at most ``top`` high.
 
         Heights are :meth:`masked_height`'s; cells beyond the grid count as infinitely high.
@@ -126,7 +131,10 @@ class SceneGeometry:
     def aabb_floats(self) -> dict[int, tuple[tuple[float, ...], tuple[float, ...]]]:
         """:attr:`aabbs` by pybullet id, as tuples of floats (comparisons without numpy's scalar overhead)."""
         ids = self.ctx.physics.body_ids
-        return {ids[n]: (tuple(map(float, lo)), tuple(map(float, hi))) for n, (lo, hi) in self.aabbs.items()}
+        return {
+            ids[n]: (tuple(map(float, lo)), tuple(map(float, hi)))
+            for n, (lo, hi) in self.aabbs.items()
+        }
 
     @cached_property
     def footprints(self) -> dict[int, tuple]:
@@ -150,7 +158,8 @@ class SceneGeometry:
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
         return tuple(
-            j for j in range(arm_first, pb.getNumJoints(ph.robot, physicsClientId=ph.client))
+            j
+            for j in range(arm_first, pb.getNumJoints(ph.robot, physicsClientId=ph.client))
             if pb.getCollisionShapeData(ph.robot, j, physicsClientId=ph.client)
         )
 
@@ -159,7 +168,11 @@ class SceneGeometry:
         """pybullet link indices with collision geometry that stay put while the arm moves (base, mast)."""
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
-        return tuple(j for j in range(arm_first) if pb.getCollisionShapeData(ph.robot, j, physicsClientId=ph.client))
+        return tuple(
+            j
+            for j in range(arm_first)
+            if pb.getCollisionShapeData(ph.robot, j, physicsClientId=ph.client)
+        )
 
     def far_bodies(self, base) -> frozenset[str]:
         """Bodies no robot link can touch with the base at ``base`` (their box is out of reach)."""
@@ -187,7 +200,15 @@ def body_footprints(ph: PhysicsWorld) -> dict[int, tuple]:
         yaw = pb.getEulerFromQuaternion(orn)[2]
         shape = pb.getCollisionShapeData(bid, -1, physicsClientId=ph.client)[0]
         if shape[2] == pb.GEOM_BOX:
-            out[bid] = ("box", pos[0], pos[1], math.cos(yaw), math.sin(yaw), shape[3][0] / 2, shape[3][1] / 2)
+            out[bid] = (
+                "box",
+                pos[0],
+                pos[1],
+                math.cos(yaw),
+                math.sin(yaw),
+                shape[3][0] / 2,
+                shape[3][1] / 2,
+            )
         else:  # people: cylinders (height, radius)
             out[bid] = ("disc", pos[0], pos[1], shape[3][1])
     return out
