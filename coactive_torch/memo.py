@@ -106,7 +106,8 @@ def quantized(x, decimals: int | None = None) -> np.ndarray:
 
 def tensor_key(t: torch.Tensor | None) -> tuple | None:
     """A hashable key equal for tensors with the same dtype, shape and bytes (``None`` → ``None``):
-    memos of functions of a tensor's content."""
+    memos of functions of a tensor's content.
+    """
     if t is None:
         return None
     return (str(t.dtype), tuple(t.shape), t.detach().cpu().numpy().tobytes())
@@ -221,7 +222,8 @@ def pure_lru(
 ) -> Callable[[Callable[..., T]], Callable[..., T]]:
     """``functools.lru_cache(maxsize)`` for a function that reads nothing but its (immutable)
     arguments, registered in :data:`CACHES`. Such a memo cannot change a result, so it stays
-    on when caching is off (it sits in the parser's inner loop: no extra call layer)."""
+    on when caching is off (it sits in the parser's inner loop: no extra call layer).
+    """
 
     def decorate(fn: Callable[..., T]) -> Callable[..., T]:
         cached = functools.lru_cache(maxsize=maxsize)(fn)

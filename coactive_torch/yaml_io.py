@@ -42,7 +42,7 @@ DataLoader.add_implicit_resolver(
 def parse_yaml(text: str, file: str | Path = "<string>") -> Any:
     """Parse YAML text; a syntax error becomes a :class:`DataError` naming ``file``."""
     try:
-        return yaml.load(text, Loader=DataLoader)  # noqa: S506 - DataLoader is a SafeLoader
+        return yaml.load(text, Loader=DataLoader)  # DataLoader is a SafeLoader
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else "<file>"
@@ -64,7 +64,8 @@ def read_yaml(path: str | Path) -> Any:
 
 class FieldReader:
     """Checked access to a parsed data file's fields: every problem is a :class:`DataError`
-    naming the file and the dotted field path (scene, category and instruction files)."""
+    naming the file and the dotted field path (scene, category and instruction files).
+    """
 
     def __init__(self, file: str) -> None:
         self.file = file

@@ -8,7 +8,7 @@ import pytest
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 # One thread per process: CI has 2 cores and the tests are many small tensor ops.
-import torch  # noqa: E402
+import torch
 
 torch.set_num_threads(1)
 

@@ -75,7 +75,7 @@ def test_hidden_utility_prefers_the_gold_behaviour(setup):
 
 
 def test_hidden_utility_segment_cache_changes_nothing(setup):
-    robot, planner, theta, oracle, ins, ctx = setup
+    robot, planner, theta, _oracle, ins, ctx = setup
     u = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
     shown = planner.plan(ins.gold_sequence, ctx).trajectory
     q = shown.q.clone()
@@ -94,7 +94,7 @@ def test_hidden_utility_segment_cache_changes_nothing(setup):
 def test_path_cost_gradient_per_segment_equals_one_backward_pass(setup):
     from coactive_torch.planning.planner import trajectory_cost_gradient
 
-    robot, planner, theta, oracle, ins, ctx = setup
+    robot, planner, theta, _oracle, ins, ctx = setup
     shown = planner.plan(ins.gold_sequence, ctx).trajectory
     q = shown.q.detach().clone().double().requires_grad_(True)
     plain = HiddenUtility(ins, ctx, theta, trajectory_features, robot)
@@ -124,7 +124,7 @@ def test_pool_utilities_are_remembered_by_content(setup):
     from coactive_torch.planning.workspace import workspace_for
     from coactive_torch.world.domain import SymbolicState
 
-    robot, planner, theta, oracle, ins, ctx = setup
+    robot, planner, theta, _oracle, ins, ctx = setup
     q0 = robot.stow(ctx.scene.robot_start, 0.08).double().numpy()
     cs = planner.candidates(
         workspace_for(ctx),
@@ -158,7 +158,7 @@ def test_coactive_user_returns_a_better_trajectory_and_nothing_else(setup):
 
 
 def test_coactive_user_is_satisfied_by_the_optimum(setup):
-    robot, planner, theta, oracle, ins, ctx = setup
+    _robot, _planner, _theta, oracle, ins, ctx = setup
     q = make_query(setup, ins.gold_sequence)
     q = dataclasses.replace(q, shown=oracle.optimal(ins, ctx))
     fb = CoactiveUser().respond(q, np.random.default_rng(0))
@@ -181,7 +181,7 @@ def test_informativeness_scales_the_drag(setup):
 
 
 def test_boolean_expert_random_and_noisy_users(setup):
-    robot, planner, theta, oracle, ins, ctx = setup
+    _robot, _planner, _theta, oracle, ins, ctx = setup
     bad = make_query(setup, wrong_object(ins, ctx.scene))
     good = dataclasses.replace(bad, shown=oracle.optimal(ins, ctx))
     rng = np.random.default_rng(0)
@@ -239,7 +239,7 @@ def test_coactive_answers_are_remembered_only_for_the_same_trajectory_and_utilit
     # Another shown trajectory, or the same one judged by another utility object, is answered anew.
     moved = dataclasses.replace(q, shown=first.trajectory)
     assert user.respond(moved, np.random.default_rng(0)) is not first
-    robot, planner, theta, oracle, ins, ctx = setup
+    robot, _planner, theta, _oracle, ins, ctx = setup
     other = dataclasses.replace(
         q, utility=HiddenUtility(ins, ctx, theta, trajectory_features, robot)
     )

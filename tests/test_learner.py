@@ -65,12 +65,15 @@ def test_language_update_raises_the_corrected_sequence(run, dataset):
     inter, fb, dec = first_blaming(run, dataset, "lang")
     g = learner.grounder
     target = dec.lang_target
-    margin = lambda: float(
-        (
-            g.utility(inter.task, inter.ctx, target)
-            - g.utility(inter.task, inter.ctx, inter.sequence)
-        ).detach()
-    )  # noqa: E731
+
+    def margin():
+        return float(
+            (
+                g.utility(inter.task, inter.ctx, target)
+                - g.utility(inter.task, inter.ctx, inter.sequence)
+            ).detach()
+        )
+
     before = margin()
     report = learner.learn(inter, fb)
     assert report.applied and report.weights["lang"] > 0

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 import torch
@@ -75,7 +77,7 @@ def test_motion_check_matches_state_checks(contexts):
     for carrying, inflate in ((False, 0.0), (True, 0.0), (False, 0.25)):
         valid = make_base_validity(ws.geometry, carrying=carrying, inflate=inflate, anchors=anchors)
         poses = [p for p in _random_poses(ctx.scene, 400, seed=3) if valid(*p)]
-        for a, b in zip(poses, poses[1:], strict=False):
+        for a, b in itertools.pairwise(poses):
             d = float(np.hypot(*(b[:2] - a[:2])))
             da = float(np.arctan2(np.sin(b[2] - a[2]), np.cos(b[2] - a[2])))
             n = max(1, int(np.ceil(max(d, 0.4 * abs(da)) / 0.03)))

@@ -112,7 +112,7 @@ def test_manipulation_moves_the_base_first_when_out_of_reach(ctx, robot64):
 @pytest.fixture(scope="module")
 def walled(living_room):
     """living_room_01 with the plant's corner walled off."""
-    walls = living_room.walls + (Wall((4.3, 5.2), (4.3, 3.3)), Wall((4.25, 3.3), (6.2, 3.3)))
+    walls = (*living_room.walls, Wall((4.3, 5.2), (4.3, 3.3)), Wall((4.25, 3.3), (6.2, 3.3)))
     c = SceneContext(dataclasses.replace(living_room, walls=walls))
     yield c
     c.close()

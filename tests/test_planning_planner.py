@@ -148,8 +148,8 @@ def test_a_cached_plan_does_not_depend_on_which_nearby_start_came_first(ctx):
     stop = planner.plan(_seq(SEQ[:1]), ctx).segments[0].best[-1].double().numpy()
     arm_out = np.concatenate(
         [
-            np.asarray(ctx.scene.robot_start) + [0.0123456789, -0.0098765432, 0.0011111111],
-            np.asarray(STOW_ARM) + [0.31234567, 0.0, 0.21234567, 0.0, 0.0],
+            np.asarray(ctx.scene.robot_start) + [0.0123456789, -0.0098765432, 0.0011111111],  # noqa: RUF005 - element-wise add
+            np.asarray(STOW_ARM) + [0.31234567, 0.0, 0.21234567, 0.0, 0.0],  # noqa: RUF005 - element-wise add
             [GRIPPER_OPEN],
         ]
     )

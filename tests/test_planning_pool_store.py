@@ -226,17 +226,20 @@ def test_a_second_process_reads_every_pool_the_first_wrote(tmp_path):
     # The whole sequence: the PICK's tuck check before the second NAVIGATE runs in a process
     # that has generated nothing (no grid yet: the checker's own ray casts move the robot).
     seq = SEQ
-    run = lambda: (
-        subprocess.run(
-            [sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],  # noqa: E731
-            capture_output=True,
-            text=True,
-            check=True,
+
+    def run():
+        return (
+            subprocess.run(
+                [sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],
+                capture_output=True,
+                text=True,
+                check=True,
+            )
+            .stdout.strip()
+            .splitlines()[-1]
+            .split()
         )
-        .stdout.strip()
-        .splitlines()[-1]
-        .split()
-    )
+
     first, second = run(), run()
     assert first[:2] == ["0", str(len(seq))] and second[:2] == [str(len(seq)), "0"]
     assert first[2] == second[2]  # the same trajectory, bit for bit

@@ -32,11 +32,11 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from coactive_torch.planning import PlannerConfig, TrajectoryPlanner, workspace_for  # noqa: E402
-from coactive_torch.planning.bench_sequences import fetch_and_place  # noqa: E402
-from coactive_torch.world.context import SceneContext  # noqa: E402
-from coactive_torch.world.paths import SCENES_DIR  # noqa: E402
-from coactive_torch.world.scene_io import load_scenes  # noqa: E402
+from coactive_torch.planning import PlannerConfig, TrajectoryPlanner, workspace_for
+from coactive_torch.planning.bench_sequences import fetch_and_place
+from coactive_torch.world.context import SceneContext
+from coactive_torch.world.paths import SCENES_DIR
+from coactive_torch.world.scene_io import load_scenes
 
 
 def _pct(xs: list[float], q: float) -> float:

@@ -74,7 +74,8 @@ def segment_distance(a: torch.Tensor, b: torch.Tensor) -> float:
 
 def segment_distances(many: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     """(K,) :func:`segment_distance` of each segment of ``many: (K, T, 9)`` to ``b: (T', 9)`` (float64;
-    the same numbers as one call each)."""
+    the same numbers as one call each).
+    """
     ra, rb = resampled_xy(many, 16), resampled_xy(b, 16)
     return (ra - rb).norm(dim=-1).mean(-1) + (ra[:, -1] - rb[-1]).norm(dim=-1)
 

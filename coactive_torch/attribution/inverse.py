@@ -398,11 +398,16 @@ def _dependents(seq: Sequence[Action], i: int) -> list[int]:
     """
     drop = {i}
     a = seq[i]
-    if a.name == "NAVIGATE" and i + 1 < len(seq) and seq[i + 1].name != "NAVIGATE":
-        if seq[i + 1].target == a.args[0] or (
-            seq[i + 1].name == "PICK" and seq[i + 1].args[0] == a.args[0]
-        ):
-            drop |= set(_dependents(seq, i + 1))
+    if (
+        a.name == "NAVIGATE"
+        and i + 1 < len(seq)
+        and seq[i + 1].name != "NAVIGATE"
+        and (
+            seq[i + 1].target == a.args[0]
+            or (seq[i + 1].name == "PICK" and seq[i + 1].args[0] == a.args[0])
+        )
+    ):
+        drop |= set(_dependents(seq, i + 1))
     if (
         a.name != "NAVIGATE"
         and i > 0

@@ -61,8 +61,8 @@ def stop_score(scene: Scene, owner_has_front: bool, pose: ApproachPose) -> float
 
 
 def _label_at(grid, labels: np.ndarray, x: float, y: float) -> int:
-    i = int(round((y - grid.origin[1]) / grid.resolution))
-    j = int(round((x - grid.origin[0]) / grid.resolution))
+    i = int(round((y - grid.origin[1]) / grid.resolution))  # noqa: RUF046 - round() of a numpy<2 scalar is a float
+    j = int(round((x - grid.origin[0]) / grid.resolution))  # noqa: RUF046 - round() of a numpy<2 scalar is a float
     return int(labels[i, j]) if 0 <= i < labels.shape[0] and 0 <= j < labels.shape[1] else 0
 
 

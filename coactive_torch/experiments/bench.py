@@ -10,6 +10,7 @@ checkpoints); ``process_s`` adds the interpreter start and the imports.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import statistics
@@ -22,10 +23,8 @@ from pathlib import Path
 
 def _one_core() -> None:
     if hasattr(os, "sched_setaffinity"):
-        try:
+        with contextlib.suppress(OSError):
             os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-        except OSError:
-            pass
 
 
 def bench_run(

@@ -8,11 +8,11 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from coactive_torch.experiments.aggregate import RunResult, by_variant, curve  # noqa: E402
-from coactive_torch.experiments.variants import LABELS  # noqa: E402
-from coactive_torch.world.render import save_figure  # noqa: E402
+from coactive_torch.experiments.aggregate import RunResult, by_variant, curve
+from coactive_torch.experiments.variants import LABELS
+from coactive_torch.world.render import save_figure
 
 COLOURS = {
     "coactive": "#2ca02c",

@@ -152,7 +152,8 @@ class HiddenUtility:
 
     def path_cost_gradient(self, trajectory: Trajectory) -> torch.Tensor:
         """``g: (T, 2)``, ∂(θ*·ψ(τ))/∂(x, y) of the base at the waypoints strictly inside segments
-        (float64; the start and the stops get 0): which way a person would drag a waypoint."""
+        (float64; the start and the stops get 0): which way a person would drag a waypoint.
+        """
         if self.gradient is not None:
             return self.gradient(trajectory, self.ctx, self.theta_star, cache=self._gradient_cache)
         q = trajectory.q.detach().clone().double().requires_grad_(True)
@@ -172,7 +173,8 @@ class HiddenUtility:
 
     def values(self, trajectories: list[Trajectory]) -> list[float]:
         """U*(x, τ) of each trajectory; the segments they add are scored together (the same
-        numbers as one call per trajectory)."""
+        numbers as one call per trajectory).
+        """
         keys = [t.content_key() for t in trajectories]
         out = [self._values.get(k) for k in keys]
         todo = [i for i, v in enumerate(out) if v is None]

@@ -71,7 +71,7 @@ class NoisyUser(SimulatedUser):
         self.user = user
         self.fraction = fraction
         self.adversarial = adversarial
-        self.name = f"{user.name}+noise{int(round(fraction * 100))}"
+        self.name = f"{user.name}+noise{int(round(fraction * 100))}"  # noqa: RUF046 - round() of a numpy<2 scalar is a float
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
         honest = self.user.respond(query, rng)

@@ -1,12 +1,12 @@
-"""CCG categories, combinators and a CKY chart parser with a beam.
+r"""CCG categories, combinators and a CKY chart parser with a beam.
 
 Categories are atoms (``S``, ``NP``, ``N``, ``PP``, ``PRT``, ``CONJ``) or functors
-``X/Y`` (wants a ``Y`` on its right) and ``X\\Y`` (on its left). The combinators are
+``X/Y`` (wants a ``Y`` on its right) and ``X\Y`` (on its left). The combinators are
 those of Steedman's CCG as used for semantic parsing by Zettlemoyer & Collins
 (UAI 2005):
 
-* forward / backward application ``X/Y Y → X``, ``Y X\\Y → X``;
-* forward / backward composition ``X/Y Y/Z → X/Z``, ``Y\\Z X\\Y → X\\Z``;
+* forward / backward application ``X/Y Y → X``, ``Y X\Y → X``;
+* forward / backward composition ``X/Y Y/Z → X/Z``, ``Y\Z X\Y → X\Z``;
 * coordination ``CONJ X → X[conj]``, ``X X[conj] → X`` for ``S`` (sequencing:
   *and*, *then*, commas, *after that*) and ``NP``;
 * unary type changes: a bare noun ``N → NP``; ellipsis ``(S/PP)/NP → S/PP`` with an
@@ -28,6 +28,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from operator import attrgetter
+from typing import ClassVar
 
 import numpy as np
 
@@ -47,7 +48,7 @@ COMPOSABLE = frozenset({"S"})
 
 
 class Cat:
-    """A CCG category: an atom, or ``res slash arg``; ``conj`` marks X[conj].
+    r"""A CCG category: an atom, or ``res slash arg``; ``conj`` marks X[conj].
 
     Categories are interned (build them with :meth:`make` or :func:`parse_cat`), so
     equality is identity and hashing is cheap.
@@ -55,22 +56,19 @@ class Cat:
     Attributes:
         atom: Atom name, or ``None`` for a functor.
         res: Result category of a functor.
-        slash: ``/`` (argument on the right) or ``\\`` (on the left).
+        slash: ``/`` (argument on the right) or ``\`` (on the left).
         arg: Argument category of a functor.
         conj: Whether this is a right conjunct awaiting its left partner.
     """
 
-    __slots__ = ("atom", "res", "slash", "arg", "conj", "_text")
-    _interned: dict[tuple, Cat] = {}
+    __slots__ = ("_text", "arg", "atom", "conj", "res", "slash")
+    _interned: ClassVar[dict[tuple, Cat]] = {}
 
     def __init__(
         self, atom: str | None, res: Cat | None, slash: str | None, arg: Cat | None, conj: bool
     ) -> None:
         self.atom, self.res, self.slash, self.arg, self.conj = atom, res, slash, arg, conj
-        if atom is not None:
-            text = atom
-        else:
-            text = f"{_wrap(res)}{slash}{_wrap(arg)}"
+        text = atom if atom is not None else f"{_wrap(res)}{slash}{_wrap(arg)}"
         self._text = text + ("[conj]" if conj else "")
 
     @classmethod
@@ -278,17 +276,17 @@ class Item:
     """
 
     __slots__ = (
-        "cat",
-        "sem",
-        "start",
-        "end",
-        "own",
-        "lin",
         "bonus",
-        "score",
-        "rule",
+        "cat",
+        "end",
         "kids",
         "lex",
+        "lin",
+        "own",
+        "rule",
+        "score",
+        "sem",
+        "start",
     )
 
     def __init__(
@@ -610,7 +608,8 @@ class ChartParser:
         cfg: ParseConfig,
     ) -> list[Item]:
         """Sequence the sentences' readings (a sentence may be skipped whole, at the cost of
-        ``skip_sentence``): root items."""
+        ``skip_sentence``): root items.
+        """
         if len(segments) == 1:
             return per_segment[0]
         rf = self.rule_feature
@@ -623,7 +622,7 @@ class ChartParser:
             for lin, bonus, kids, own in beam:
                 nxt.append((lin + skip_cost, bonus, kids, own + skip_own))
                 for r in roots:
-                    nxt.append((lin + r.lin, bonus + r.bonus, kids + (r,), own))
+                    nxt.append((lin + r.lin, bonus + r.bonus, (*kids, r), own))
             nxt.sort(key=lambda t: -(t[0] + t[1]))
             beam = nxt[: cfg.roots]
         out: dict[object, Item] = {}

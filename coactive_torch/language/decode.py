@@ -125,7 +125,8 @@ def log_softmax(x: np.ndarray) -> np.ndarray:
 
 def sense_scores(x: np.ndarray) -> np.ndarray:
     """``log(K · p(sense | word))`` for K senses with weights ``x``: 0 for an entry that has
-    learned nothing (uniform), ``log K`` at most — a sense's log-odds against chance."""
+    learned nothing (uniform), ``log K`` at most — a sense's log-odds against chance.
+    """
     return log_softmax(x) + np.log(len(x))
 
 
@@ -242,7 +243,8 @@ class Decoder:
         need: np.ndarray | None = None,
     ) -> list[tuple[int, float]]:
         """Candidate referents: the ``m`` best objects the slot's affordance admits (``need``,
-        (N,) bool) plus the best object overall; all ``forced`` objects in forced mode."""
+        (N,) bool) plus the best object overall; all ``forced`` objects in forced mode.
+        """
         key = ("<objects>", ref, None if need is None else id(need), m)
         hit = cache.get(key) if forced is None else None
         if hit is not None:
@@ -370,8 +372,9 @@ class Decoder:
                     cands = objects_for(np_arg, (), need)
                 if group is not None:  # "them" = the whole group; stands for its first member here
                     cands = [
-                        (group[0], group_w, (lex_features.g("pron_group"),), True, group)
-                    ] + cands
+                        (group[0], group_w, (lex_features.g("pron_group"),), True, group),
+                        *cands,
+                    ]
                 theme_cache[key] = cands
             return theme_cache[key]
 
@@ -590,7 +593,7 @@ class Decoder:
             beam = [_State(0.0)]
             for clause in root.sem.clauses:
                 has_pron = any(
-                    isinstance(a, Ref) and a.pronoun or isinstance(a, PP) and a.ref.pronoun
+                    (isinstance(a, Ref) and a.pronoun) or (isinstance(a, PP) and a.ref.pronoun)
                     for a in clause.args
                 )
                 nxt: list[_State] = []
@@ -668,11 +671,11 @@ class Decoder:
         group, group_of = st.group, st.group_of
         g = ch.clause.group
         if g is not None and ch.objects:
-            group = (group + (ch.objects[0],)) if g == group_of else (ch.objects[0],)
+            group = (*group, ch.objects[0]) if g == group_of else (ch.objects[0],)
             group_of = g
         return _State(
             score=st.score + ch.score,
-            choices=st.choices + (ch,),
+            choices=(*st.choices, ch),
             raw=st.raw + ch.actions,
             mentions=st.mentions + tuple(o for o in ch.objects if o >= 0),
             holding=holding,

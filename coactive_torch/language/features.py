@@ -159,7 +159,8 @@ def fuzzy(word: str, name: str) -> float:
 def lexical_features(key: str, cat: str, cls: str, seed: bool) -> tuple[int, ...]:
     """θ indices of using the entry ``key ⊢ cat``: its own weight, the seed/induced prior
     and, for an induced entry, a template weight ``T|cat`` shared by all induced entries
-    of that category (so learning that unknown words are often verbs generalises)."""
+    of that category (so learning that unknown words are often verbs generalises).
+    """
     if seed:
         return (h(f"L|{key}|{cat}"), g("seed_entry"))
     return (h(f"L|{key}|{cat}"), g(f"induced_{cls}"), h(f"T|{cat}"))

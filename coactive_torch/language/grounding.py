@@ -264,7 +264,8 @@ class ReferenceModel:
 
     def noun(self, w: Word, sf: SceneFeatures, theta, ops: Ops):
         """(N,) ``log(C · p(category(o) | w))``: the softmax over the noun's C category senses,
-        as log-odds against chance (0 everywhere for a noun that has learned nothing)."""
+        as log-odds against chance (0 everywhere for a noun that has learned nothing).
+        """
         if w.cls == "any":
             return ops.zeros(sf.n)
         idx, val = self.tables(w, "N")

@@ -137,8 +137,36 @@ FUNCTION_WORDS: dict[str, list[tuple[str, str, tuple[str, ...]]]] = {
 }
 # Semantically empty function words: their skip is cheap (skip_function).
 EMPTY_WORDS: frozenset[str] = frozenset(
-    "please pls can could would will you i me us robot hey now just kindly also for thanks thank "
-    "ok okay so here there over ahead be do".split()
+    [
+        "please",
+        "pls",
+        "can",
+        "could",
+        "would",
+        "will",
+        "you",
+        "i",
+        "me",
+        "us",
+        "robot",
+        "hey",
+        "now",
+        "just",
+        "kindly",
+        "also",
+        "for",
+        "thanks",
+        "thank",
+        "ok",
+        "okay",
+        "so",
+        "here",
+        "there",
+        "over",
+        "ahead",
+        "be",
+        "do",
+    ]
 )
 # Verbs whose frames the fuzzy prior compares induced verbs with.
 FRAME_NAMES: dict[str, str] = {

@@ -23,6 +23,7 @@ so the gradient is that of ``S_θ(c)``.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -147,7 +148,8 @@ class GroundingResult:
 
 def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
     """Positions that end a sentence: final punctuation, plus coordinators (or, failing
-    those, a hard cut) inside sentences longer than :data:`MAX_SENTENCE` tokens."""
+    those, a hard cut) inside sentences longer than :data:`MAX_SENTENCE` tokens.
+    """
     ends = [t.index for t in tokens if t.surface in SENTENCE_END]
     out: list[int] = []
     start = 0
@@ -251,13 +253,15 @@ class LanguageGrounder(nn.Module):
 
     def weights(self) -> torch.Tensor:
         """Effective weights ``w``: (P,), differentiable in θ_lang — the G globals are
-        ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself."""
+        ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself.
+        """
         g = lex_features.G
         return torch.cat((torch.addcmul(self.prior, self.scale, self.theta[:g]), self.theta[g:]))
 
     def _weights_np(self) -> np.ndarray:
         """The effective weights as numpy (no graph; read-only), refreshed only after a write to
-        θ, the priors or the scales (their versions, identities and storage, as :meth:`content_key`)."""
+        θ, the priors or the scales (their versions, identities and storage, as :meth:`content_key`).
+        """
         if self._wbuf is None or not self._unwritten(self._wbuf[0]):
             th = self.theta.detach().numpy()
             w = th.copy()
@@ -347,7 +351,8 @@ class LanguageGrounder(nn.Module):
     # ------------------------------------------------------------ lexical
     def _lex(self, text: str) -> _Parsed:
         """Tokens, lexical items (seed and induced), skip features, clause starts and
-        sentence ends of ``text`` (θ-independent, cached per text)."""
+        sentence ends of ``text`` (θ-independent, cached per text).
+        """
         cached = self._lexical.get(text)
         if cached is not None:
             return cached
@@ -394,7 +399,7 @@ class LanguageGrounder(nn.Module):
                     )
                 )
         # Induced two-word nouns over unknown words ("bedside table", "breakfast bar").
-        for a, b in zip(tokens, tokens[1:], strict=False):
+        for a, b in itertools.pairwise(tokens):
             if a.is_punct or b.is_punct or a.lemma in EMPTY_WORDS or b.lemma in EMPTY_WORDS:
                 continue
             unknown = [t.index not in covered for t in (a, b)]
@@ -517,7 +522,8 @@ class LanguageGrounder(nn.Module):
 
     def content_key(self) -> bytes:
         """A digest of everything ``ground`` reads besides its arguments: θ_lang, the priors and
-        scales, the vocabulary and the parse/decode beams (recomputed only after a write)."""
+        scales, the vocabulary and the parse/decode beams (recomputed only after a write).
+        """
         c = self._content
         if c is None or not self._unwritten(c[0]):
             stamp = self._stamp()
@@ -529,7 +535,8 @@ class LanguageGrounder(nn.Module):
 
     def clear_memo(self) -> None:
         """Forget remembered groundings, in every grounder of the process (benchmarks time the
-        parse, not the memo)."""
+        parse, not the memo).
+        """
         _GROUNDINGS.clear()
 
     def _ground(self, task: Task, ctx: SceneContext, *, k: int) -> GroundingResult:
@@ -581,7 +588,8 @@ class LanguageGrounder(nn.Module):
         self, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
     ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
         """Per target: the best candidate yielding it and 0, or the best partial match and
-        its (constant) penalty. One widened parse is shared by all targets."""
+        its (constant) penalty. One widened parse is shared by all targets.
+        """
         with torch.no_grad():
             theta = self._weights_np()
             parsed = self._lex(task.text)
@@ -658,6 +666,9 @@ class LanguageGrounder(nn.Module):
         """U_lang of several sequences of one instruction: ``(B,)`` tensor (one parse shared).
 
         Args:
+            task: The instruction the sequences would carry out.
+            ctx: The scene context the sequences are grounded in.
+            sequences: The action sequences to score.
             details: Also return, per sequence, whether a derivation yields it exactly.
         """
         results, sf = self._forced_many(task, ctx, [tuple(s) for s in sequences])

@@ -81,7 +81,8 @@ def _cached_hash(self) -> int:
 
 def meaning(cls):
     """``@dataclass(frozen=True)`` with a cached structural hash (meanings are dictionary
-    keys in every chart cell, and hashing nested dataclasses field by field is slow)."""
+    keys in every chart cell, and hashing nested dataclasses field by field is slow).
+    """
     cls = dataclass(frozen=True)(cls)
     names = [f.name for f in fields(cls) if f.compare]
     getter = operator.attrgetter(*names) if names else (lambda self: ())
@@ -276,7 +277,7 @@ class Adj(Fn):
 
 @meaning
 class PostAdj(Fn):
-    """``on the left`` ⊢ N\\N: an adjective after its noun."""
+    r"""``on the left`` ⊢ N\N: an adjective after its noun."""
 
     word: Word
 
@@ -298,7 +299,7 @@ class PostAdj(Fn):
 
 @meaning
 class PostMod(Fn):
-    """``next to the sink`` ⊢ N\\N."""
+    r"""``next to the sink`` ⊢ N\N."""
 
     mod: Mod
 
@@ -320,7 +321,7 @@ class PostMod(Fn):
 
 @meaning
 class ModFn(Fn):
-    """``next to`` ⊢ (N\\N)/NP."""
+    r"""``next to`` ⊢ (N\N)/NP."""
 
     word: Word
 
@@ -404,11 +405,11 @@ class Seq(Fn):
 
 @meaning
 class Order(Fn):
-    """``after`` / ``before`` ⊢ (S/S)/S or (S\\S)/S: orders two clauses explicitly.
+    r"""``after`` / ``before`` ⊢ (S/S)/S or (S\S)/S: orders two clauses explicitly.
 
     Attributes:
         word: The entry (``after`` or ``before``).
-        forward: True for (S/S)/S (``after X, Y``), False for (S\\S)/S (``Y after X``).
+        forward: True for (S/S)/S (``after X, Y``), False for (S\S)/S (``Y after X``).
         first: The clause taken first (the one inside the ``after`` phrase).
     """
 

@@ -98,7 +98,8 @@ def relation_matrices(scene: Scene) -> np.ndarray:
 
 def lateral_positions(scene: Scene) -> np.ndarray:
     """``(N,)`` how far left (+) or right (−) each object is, seen from the robot, in
-    units of the room's diagonal."""
+    units of the room's diagonal.
+    """
     if not scene.objects:
         return np.zeros(0)
     pos, left = viewer(scene)

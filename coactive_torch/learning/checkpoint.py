@@ -156,7 +156,7 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
         )
     try:
         state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
-    except Exception as exc:  # noqa: BLE001 - torch raises many types for bad files
+    except Exception as exc:  # torch raises many types for bad files
         raise CheckpointError(f"{pt}: cannot be loaded ({type(exc).__name__}: {exc})") from None
     if not isinstance(state, dict):
         raise CheckpointError(f"{pt}: expected a dict of state, got {type(state).__name__}")

@@ -44,11 +44,11 @@ class Logger(ABC):
     def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         """Record text (optional)."""
 
-    def hparams(
+    def hparams(  # noqa: B027 - optional hook
         self,
         hparams: Mapping[str, Any],
         metrics: Mapping[str, float],
-        *,  # noqa: B027 - optional hook
+        *,
         step: int = 0,
     ) -> None:
         """Record a run's hyperparameters and the metrics to compare runs by (optional).
@@ -116,7 +116,7 @@ class TensorBoardLogger(Logger):
 
         self._summary(summary.image(tag, image, dataformats="HWC"), step)
 
-    def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
+    def text(self, tag: str, text: str, step: int) -> None:
         from torch.utils.tensorboard import summary
 
         self._summary(summary.text(tag, text), step)
@@ -138,12 +138,12 @@ class TensorBoardLogger(Logger):
         for tag, v in scores.items():
             self.scalar(tag, v, step)
 
-    def flush(self) -> None:  # noqa: B027 - optional hook
+    def flush(self) -> None:
         if not self._file.closed:
             self._file.flush()
             os.fsync(self._file.fileno())
 
-    def close(self) -> None:  # noqa: B027 - optional hook
+    def close(self) -> None:
         if not self._file.closed:
             self.flush()
             self._file.close()
@@ -166,7 +166,7 @@ class MemoryLogger(Logger):
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
         self.images.setdefault(tag, []).append((step, tuple(image.shape)))
 
-    def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
+    def text(self, tag: str, text: str, step: int) -> None:
         self.texts.setdefault(tag, []).append((step, text))
 
     def hparams(

@@ -58,7 +58,7 @@ def apply_delta(module: nn.Module, delta: Delta, step: float) -> float:
 
 
 def add_deltas(acc: Delta, delta: Delta, weight: float = 1.0) -> Delta:
-    """acc + weight · delta (for batch mode)."""
+    """Return acc + weight · delta (for batch mode)."""
     out = dict(acc)
     for k, v in delta.items():
         out[k] = out[k] + weight * v if k in out else weight * v

@@ -387,7 +387,9 @@ class TrajectoryPlanner(nn.Module):
         pool's, or ``None`` if nothing moved ≥ 0.1 m usably, the segment only moves the arm, or no
         valid path was found.
         """
-        from coactive_torch.planning.candidates.replan import replan_through  # noqa: PLC0415 - imported on first use
+        from coactive_torch.planning.candidates.replan import (
+            replan_through,  # imported on first use
+        )
 
         return replan_through(self, plan, index, corrected_segment, ctx)
 
@@ -400,7 +402,8 @@ class TrajectoryPlanner(nn.Module):
         self, trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None
     ) -> torch.Tensor:
         """(S, F) features of each segment of any trajectory (differentiable in its ``q``;
-        ``cache``: see :func:`trajectory_features`)."""
+        ``cache``: see :func:`trajectory_features`).
+        """
         return trajectory_features(trajectory, ctx, cache=cache)
 
     def features(self, trajectory: Trajectory, ctx: SceneContext) -> torch.Tensor:
@@ -427,7 +430,8 @@ def trajectories_features(
     trajectories: Sequence[Trajectory], ctx: SceneContext, *, cache: dict | None = None
 ) -> list[torch.Tensor]:
     """:func:`trajectory_features` of many trajectories at once (no gradient; their new segments
-    are computed in a few batches, see :func:`~.cost.features.trajectories_segment_features`)."""
+    are computed in a few batches, see :func:`~.cost.features.trajectories_segment_features`).
+    """
     if not trajectories:
         return []
     return trajectories_segment_features(trajectories, workspace_for(ctx).tensors, cache=cache)
@@ -437,6 +441,7 @@ def trajectory_cost_gradient(
     trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *, cache: dict | None = None
 ) -> torch.Tensor:
     """(T, 2) gradient of ``weights·ψ(τ)`` in the base position at the waypoints inside segments
-    (see :func:`~.cost.gradient.inner_waypoint_cost_gradient`), in ``ctx``'s scene."""
+    (see :func:`~.cost.gradient.inner_waypoint_cost_gradient`), in ``ctx``'s scene.
+    """
     ws = workspace_for(ctx)
     return inner_waypoint_cost_gradient(trajectory, ws.tensors(torch.float64), weights, cache=cache)

@@ -79,8 +79,8 @@ class PlanningWorkspace:
     def component_at(self, x: float, y: float) -> int:
         """Component label of the cell at (x, y) (0 if the footprint does not fit there)."""
         g = self.grid
-        i = int(round((y - g.origin[1]) / g.resolution))
-        j = int(round((x - g.origin[0]) / g.resolution))
+        i = int(round((y - g.origin[1]) / g.resolution))  # noqa: RUF046 - round() of a numpy<2 scalar is a float
+        j = int(round((x - g.origin[0]) / g.resolution))  # noqa: RUF046 - round() of a numpy<2 scalar is a float
         if 0 <= i < g.shape[0] and 0 <= j < g.shape[1]:
             return int(self.components[i, j])
         return 0
@@ -144,7 +144,8 @@ class PlanningWorkspace:
 
     def in_collision(self, q, *, ignore: frozenset[str] = frozenset()) -> bool:
         """``PhysicsWorld.in_collision(q, ignore=ignore)``, querying only the bodies within the arm's
-        reach of ``q``'s base (the others cannot be touched: the same verdict, fewer queries)."""
+        reach of ``q``'s base (the others cannot be touched: the same verdict, fewer queries).
+        """
         return self.ctx.physics.in_collision(q, ignore=ignore | self.geometry.far_bodies(q[:2]))
 
     # ------------------------------------------------------------------ torch

@@ -186,7 +186,7 @@ def approach_poses(
     near: list[ApproachPose] = []
     far: list[ApproachPose] = []
     for face, (normal, tangent, h_normal, h_tangent) in faces.items():
-        n_along = max(1, int(math.floor(2 * h_tangent / spacing)) + 1)
+        n_along = max(1, math.floor(2 * h_tangent / spacing) + 1)
         offsets = (
             np.linspace(-h_tangent, h_tangent, n_along + 2)[1:-1]
             if n_along > 1

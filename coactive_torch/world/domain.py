@@ -214,11 +214,8 @@ class Domain:
                 out.append((f"cannot navigate to {obj.id}: it is in the gripper", ()))
             return out
         target = self.scene.object(action.target)
-        if n != "PLACE" or action.args[1] != "near":
-            if not self.near(state, target.id):
-                out.append(
-                    (f"robot is not next to {target.id}", (Action("NAVIGATE", (target.id,)),))
-                )
+        if (n != "PLACE" or action.args[1] != "near") and not self.near(state, target.id):
+            out.append((f"robot is not next to {target.id}", (Action("NAVIGATE", (target.id,)),)))
         if n == "PICK":
             if not obj.is_("pickable"):
                 out.append((f"{obj.id} ({obj.category.key}) cannot be picked up", ()))

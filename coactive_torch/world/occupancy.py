@@ -66,8 +66,8 @@ class OccupancyGrid:
         return self.sdf.shape
 
     def _index(self, x: float, y: float) -> tuple[int, int]:
-        j = int(round((x - self.origin[0]) / self.resolution))
-        i = int(round((y - self.origin[1]) / self.resolution))
+        j = int(round((x - self.origin[0]) / self.resolution))  # noqa: RUF046 - round() of a numpy<2 scalar is a float
+        i = int(round((y - self.origin[1]) / self.resolution))  # noqa: RUF046 - round() of a numpy<2 scalar is a float
         return i, j
 
     def clearance_at(self, x: float, y: float) -> float:

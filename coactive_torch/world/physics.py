@@ -247,7 +247,7 @@ class PhysicsWorld:
         self.close()
 
     def __del__(self) -> None:
-        try:
+        try:  # noqa: SIM105 - plain try: contextlib may be gone at interpreter shutdown
             self.close()
-        except Exception:  # noqa: BLE001 - interpreter shutdown
+        except Exception:  # interpreter shutdown
             pass

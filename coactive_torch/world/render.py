@@ -9,12 +9,12 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Circle, FancyArrow, Polygon  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Circle, FancyArrow, Polygon
 
-from coactive_torch.world.robot import BASE_RADIUS  # noqa: E402
-from coactive_torch.world.scene import Scene  # noqa: E402
+from coactive_torch.world.robot import BASE_RADIUS
+from coactive_torch.world.scene import Scene
 
 _FILL = {"furniture": "#c8a27a", "appliance": "#9aa7b4", "item": "#e2574c"}
 _COLOUR_NAMES = {

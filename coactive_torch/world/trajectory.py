@@ -8,6 +8,7 @@ symbolic labels: which action a stop performs is for the learner to infer.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -43,7 +44,7 @@ class Trajectory:
         if not kf:
             raise ValueError("Trajectory needs at least one keyframe")
         if (
-            any(b <= a for a, b in zip(kf, kf[1:], strict=False))
+            any(b <= a for a, b in itertools.pairwise(kf))
             or kf[0] < 0
             or kf[-1] != self.q.shape[0] - 1
         ):
@@ -103,7 +104,8 @@ class Trajectory:
 
     def content_key(self) -> tuple:
         """A hashable key equal for trajectories with the same stops and bit-identical ``q``
-        (memos of functions of the trajectory alone)."""
+        (memos of functions of the trajectory alone).
+        """
         return (self.keyframes, tensor_key(self.q))
 
     def __eq__(self, other: object) -> bool:

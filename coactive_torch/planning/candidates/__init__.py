@@ -1,2 +1,3 @@
 """Candidate segments: generation (:mod:`.generate`, :mod:`.phases`), their set (:mod:`.candidate_set`),
-grid routes, resampling, gradient refinement, re-planning through an edit, and the on-disk pool store."""
+grid routes, resampling, gradient refinement, re-planning through an edit, and the on-disk pool store.
+"""

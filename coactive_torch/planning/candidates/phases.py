@@ -8,6 +8,7 @@ rounded end poses and settings; see :mod:`.generate` for how candidates are asse
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -364,10 +365,10 @@ def _snap_to_checked(
     With ``keep_yaw`` only (x, y) move (the validity of the stowed base ignores the heading).
     """
     lattice = [np.asarray(states[0], dtype=float)]
-    for a, b in zip(states[:-1], states[1:], strict=True):
+    for a, b in itertools.pairwise(states):
         dx, dy = float(b[0] - a[0]), float(b[1] - a[1])
         da = wrap_angle(b[2] - a[2])
-        n = max(1, int(math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step)))
+        n = max(1, math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step))
         f = np.arange(1, n + 1) / n
         lattice.extend(np.column_stack([a[0] + f * dx, a[1] + f * dy, a[2] + f * da]))
     pts = np.asarray(lattice)

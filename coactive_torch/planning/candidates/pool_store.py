@@ -220,7 +220,7 @@ class PoolStore:
         except FileNotFoundError:
             self.misses += 1
             return None
-        except Exception as exc:  # noqa: BLE001 - any unreadable file is a miss, regenerated
+        except Exception as exc:  # any unreadable file is a miss, regenerated
             log.warning(
                 "pool store: ignoring unreadable %s (%s: %s)", path, type(exc).__name__, exc
             )
@@ -272,7 +272,7 @@ class PoolStore:
         }
         try:
             atomic_write(path, lambda f: torch.save(record, f), durable=False)
-        except Exception as exc:  # noqa: BLE001 - a cache write must never end a run
+        except Exception as exc:  # a cache write must never end a run
             self._write_failed = True
             log.warning(
                 "pool store: cannot write under %s (%s); planning goes on without storing pools",
@@ -281,4 +281,4 @@ class PoolStore:
             )
 
 
-__all__ = ["PoolStore", "STORE_FORMAT", "canonical", "code_digest", "scene_digest"]
+__all__ = ["STORE_FORMAT", "PoolStore", "canonical", "code_digest", "scene_digest"]

@@ -12,6 +12,7 @@ between consecutive waypoints stays valid on the planner's grid (see
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import torch
@@ -109,5 +110,5 @@ def _path_valid(valid, pts: torch.Tensor, resolution: float) -> bool:
     """Every waypoint of ``pts: (N, 9)`` and every straight motion between them is valid."""
     p = pts[:, 0:3].tolist()
     return all(valid(*a) for a in p) and all(
-        valid.motion(*a, *b, resolution) for a, b in zip(p, p[1:], strict=False)
+        valid.motion(*a, *b, resolution) for a, b in itertools.pairwise(p)
     )

@@ -41,6 +41,7 @@ Arm-only segments (the base does not move) are out of scope: ``None``.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -197,7 +198,7 @@ def _through(
         note = "escaped a blocked start"
     stops = [s, *vias, np.asarray(end, dtype=float)]
     parts: list[np.ndarray] = []
-    for k, (frm, to) in enumerate(zip(stops[:-1], stops[1:], strict=True)):
+    for k, (frm, to) in enumerate(itertools.pairwise(stops)):
         sd = stable_seed(seed, "leg", k)
         res = plan_base_path(
             valid,
@@ -476,7 +477,7 @@ def replan_through(
         reach, final = None, travel
         a_exact = False
         for arm_goal in end.arms:
-            path, exact, a_note, _ = arm_motion(
+            path, exact, _a_note, _ = arm_motion(
                 ws,
                 base_end,
                 travel,

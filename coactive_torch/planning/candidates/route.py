@@ -172,8 +172,7 @@ def grid_route(
         states.append(np.array([pts[good][0], pts[good][1], yaw]))
         i = good
     end = np.asarray(goal, dtype=float)
-    if carrying:
-        if abs(wrap_angle(goal_yaw - yaw)) > 1e-6:
-            states.append(end.copy())
+    if carrying and abs(wrap_angle(goal_yaw - yaw)) > 1e-6:
+        states.append(end.copy())
     states[-1] = end.copy()
     return np.asarray(states)

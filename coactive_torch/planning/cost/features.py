@@ -483,7 +483,8 @@ def trajectories_segment_features(
 ) -> list[torch.Tensor]:
     """:func:`trajectory_segment_features` of many trajectories at once (no gradient; ``tensors(dtype)``:
     the scene's tensors for each trajectory's dtype): the segments none of them shares with ``cache``
-    are computed in a few batches."""
+    are computed in a few batches.
+    """
     pieces = [_pieces(t) for t in trajectories]
     rows = _segment_rows([p for ps in pieces for p in ps], tensors, cache)
     out, at = [], 0

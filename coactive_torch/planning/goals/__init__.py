@@ -1,2 +1,3 @@
 """Where a segment ends: an action's goal options (:mod:`.resolve`), the scene's IK reach table
-(:mod:`.reach`) and the batched IK it is built with (:mod:`.ik`)."""
+(:mod:`.reach`) and the batched IK it is built with (:mod:`.ik`).
+"""

@@ -41,7 +41,7 @@ class GridMotionValidator(ob.MotionValidator):
         self._motion = motion
         self._step = step
 
-    def checkMotion(self, s1, s2, *rest) -> bool:  # noqa: N802 - OMPL's name
+    def checkMotion(self, s1, s2, *rest) -> bool:  # OMPL's name
         if rest:  # the (state, state, lastValid) overload: not used by the planners here
             return False
         return self._motion(

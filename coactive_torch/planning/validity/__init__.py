@@ -1,2 +1,3 @@
 """State validity for the planners: exemptions, the base against the grid, the arm against
-pybullet, and the scene geometry they read (:mod:`.geometry`)."""
+pybullet, and the scene geometry they read (:mod:`.geometry`).
+"""

@@ -100,6 +100,11 @@ def make_arm_validity(
     Args:
         geometry: The scene's grid, height maps and pybullet tables.
         fixed_hits: The scene's shared verdicts on the base and mast (see :class:`FixedHits`).
+        base: The base pose (x, y, yaw) the arm is checked at.
+        gripper: The gripper opening held during the checks.
+        exempt: Names of the bodies the arm may touch (left out of the checks).
+        carrying: Whether an object is held; then the gripper must also not be below a
+            surface of the height map (``exempt`` masked out).
         margin: Clearance (m) demanded from the arm links, except within
             :data:`ANCHOR_RADIUS` (rad) of an ``anchors`` configuration: motions then
             keep a little room between their checked states, while a goal pose may

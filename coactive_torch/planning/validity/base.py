@@ -91,7 +91,7 @@ class BaseValidity:
         # Base cells from which every cell a carry point can fall in (any heading) is low
         # enough: the carry test passes there without looking at the points. A point's
         # cell index is within ceil(reach / resolution) of the base cell's, +1 for rounding.
-        half = int(math.ceil(reach / grid.resolution)) + 1
+        half = math.ceil(reach / grid.resolution) + 1
         self.carry_free = (
             geometry.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
         )
@@ -188,7 +188,7 @@ class BaseValidity:
         if self._clear_around(x1, y1, x2, y2, length):
             return True
         da = wrap_angle(a2 - a1)
-        n = max(1, int(math.ceil(max(length, 0.4 * abs(da)) / step)))
+        n = max(1, math.ceil(max(length, 0.4 * abs(da)) / step))
         rows, ox, oy, inv, h, w = self.sdf_rows, self.ox, self.oy, self.inv, self.h, self.w
         radius, inflate = self.radius, self.inflate
         if n > 64:

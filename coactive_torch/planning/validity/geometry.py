@@ -124,7 +124,7 @@ class SceneGeometry:
     # --------------------------------------------------------------- pybullet
     @cached_property
     def aabbs(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        """pybullet bounding boxes of the scene bodies."""
+        """Pybullet bounding boxes of the scene bodies."""
         return body_aabbs(self.ctx.physics)
 
     @cached_property
@@ -143,7 +143,7 @@ class SceneGeometry:
 
     @cached_property
     def joint_indices(self) -> tuple[int, ...]:
-        """pybullet joint indices of ``Q_NAMES[:8]`` followed by the ``gripper_frame`` link index."""
+        """Pybullet joint indices of ``Q_NAMES[:8]`` followed by the ``gripper_frame`` link index."""
         ph = self.ctx.physics
         by_name, links = {}, {}
         for j in range(pb.getNumJoints(ph.robot, physicsClientId=ph.client)):
@@ -154,7 +154,7 @@ class SceneGeometry:
 
     @cached_property
     def moving_links(self) -> tuple[int, ...]:
-        """pybullet link indices of the arm links that have collision geometry (they move with the arm)."""
+        """Pybullet link indices of the arm links that have collision geometry (they move with the arm)."""
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
         return tuple(
@@ -165,7 +165,7 @@ class SceneGeometry:
 
     @cached_property
     def fixed_links(self) -> tuple[int, ...]:
-        """pybullet link indices with collision geometry that stay put while the arm moves (base, mast)."""
+        """Pybullet link indices with collision geometry that stay put while the arm moves (base, mast)."""
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
         return tuple(
