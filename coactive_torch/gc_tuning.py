@@ -9,7 +9,10 @@ from contextlib import contextmanager
 YOUNG_THRESHOLD = 20_000
 """Allocations between young-generation collections (CPython's default is 700)."""
 FULL_COLLECT_EVERY = 8
-"""With ``stay_frozen``, every this many blocks start by unfreezing everything (a full collection)."""
+"""With ``stay_frozen``, every this many blocks start by unfreezing everything.
+
+That is, a full collection.
+"""
 
 _entries = 0
 """Blocks entered in this process (counts towards the next full collection)."""

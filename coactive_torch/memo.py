@@ -34,10 +34,12 @@ import torch
 T = TypeVar("T")
 
 KEY_DECIMALS = 5
-"""Decimals to which caches of poses round them (10 µm, 10 µrad; :func:`quantized`): a float32
-and a float64 rendering of one pose (≤ 5e-7 apart) usually share a key (a coordinate near a
-rounding boundary does not: a miss, never a wrong value), and what is computed from the
-rounded pose differs from the exact one's by far less than any tolerance of the planner."""
+"""Decimals to which caches of poses round them (10 µm, 10 µrad; :func:`quantized`).
+
+A float32 and a float64 rendering of one pose (≤ 5e-7 apart) usually share a key (a coordinate near
+a rounding boundary does not: a miss, never a wrong value), and what is computed from the rounded
+pose differs from the exact one's by far less than any tolerance of the planner.
+"""
 
 _enabled = os.environ.get("COACTIVE_TORCH_CACHES", "on").strip().lower() not in (
     "off",
@@ -48,7 +50,10 @@ _enabled = os.environ.get("COACTIVE_TORCH_CACHES", "on").strip().lower() not in 
 
 
 def caching_enabled() -> bool:
-    """Whether the caches of :data:`CACHES` remember anything (``COACTIVE_TORCH_CACHES=off`` turns them off)."""
+    """Whether the caches of :data:`CACHES` remember anything.
+
+    ``COACTIVE_TORCH_CACHES=off`` turns them off.
+    """
     return _enabled
 
 
@@ -93,7 +98,9 @@ def register(name: str, *, owner: str, key: str, clear: Callable[[], None]) -> N
 
 
 def quantized(x, decimals: int | None = None) -> np.ndarray:
-    """``x`` rounded to ``decimals`` as float64, with −0.0 made 0.0: the value a rounded cache key stands for.
+    """``x`` rounded to ``decimals`` as float64, with −0.0 made 0.0.
+
+    The value a rounded cache key stands for.
 
     A cache keyed by rounded poses must also *compute* from the rounded pose: computed from
     the first requester's exact pose, its value would depend on which of two nearby poses
@@ -105,8 +112,9 @@ def quantized(x, decimals: int | None = None) -> np.ndarray:
 
 
 def tensor_key(t: torch.Tensor | None) -> tuple | None:
-    """A hashable key equal for tensors with the same dtype, shape and bytes (``None`` → ``None``):
-    memos of functions of a tensor's content.
+    """A hashable key equal for tensors with the same dtype, shape and bytes (``None`` → ``None``).
+
+    Memos of functions of a tensor's content.
     """
     if t is None:
         return None
@@ -122,7 +130,8 @@ class OwnedMemo:
 
     Args:
         size: Most entries kept before starting afresh.
-        name: ``module.name`` to register under (``None``: a memo owned by an object, not registered).
+        name: ``module.name`` to register under (``None``: a memo owned by an object, not
+            registered).
         key: What the key holds (for :data:`CACHES`).
     """
 

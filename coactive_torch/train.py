@@ -1,10 +1,12 @@
-"""``python -m coactive_torch.train``: co-active training (Hydra; see ``coactive_torch/conf/config.yaml``).
+"""``python -m coactive_torch.train``.
+
+Co-active training (Hydra; see ``coactive_torch/conf/config.yaml``).
 
 Examples::
 
     python -m coactive_torch.train                         # co-active defaults
-    python -m coactive_torch.train +exp=ablation_nolang    # an experiment from coactive_torch/conf/exp/
-    python -m coactive_torch.train feedback=boolean seed=3 # swap one part
+    python -m coactive_torch.train +exp=ablation_nolang    # an experiment from
+    coactive_torch/conf/exp/ python -m coactive_torch.train feedback=boolean seed=3 # swap one part
     python -m coactive_torch.train resume=true             # continue from the last checkpoint
 
 The run directory (Hydra's output dir) receives ``tb/`` (TensorBoard event files, with the
@@ -130,7 +132,8 @@ def run_training(
             )
         resume_from = resolve_checkpoint(ckpt_dir)
     meta = {"config": resolved, "name": resolved["name"]}
-    # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed step.
+    # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed
+    # step.
     logger = instantiate(resolved["logger"], log_dir=run_dir / "tb")
     try:
         trainer = Trainer(

@@ -63,8 +63,10 @@ def read_yaml(path: str | Path) -> Any:
 
 
 class FieldReader:
-    """Checked access to a parsed data file's fields: every problem is a :class:`DataError`
-    naming the file and the dotted field path (scene, category and instruction files).
+    """Checked access to a parsed data file's fields.
+
+    Every problem is a :class:`DataError` naming the file and the dotted field path (scene, category
+    and instruction files).
     """
 
     def __init__(self, file: str) -> None:

@@ -1,6 +1,7 @@
 """Runs training configs one after another in this process, as a sweep worker does; prints a
 JSON line per run with its final metrics, regret, corrections, the SHA-256 of its final
-checkpoint (θ and the loop state) and of the learner's state alone. Used by ``test_determinism.py`` in fresh processes.
+checkpoint (θ and the loop state) and of the learner's state alone. Used by ``test_determinism.py``
+in fresh processes.
 
     python tests/run_sequence.py SPEC.json
 

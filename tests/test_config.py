@@ -1,5 +1,7 @@
-"""The train/eval configs: structured (types and keys checked at compose time), every part
-built from its group's ``_target_``, shared blocks written once."""
+"""The train/eval configs: structured (types and keys checked at compose time).
+
+Every part built from its group's ``_target_``, shared blocks written once.
+"""
 
 from __future__ import annotations
 
@@ -91,8 +93,11 @@ def test_every_group_names_the_target_that_builds_its_part():
 
 
 def test_shared_blocks_are_written_once():
-    """Each attribution file differs from the combined one in its mode only; every user gets the
-    same noise block; batch learning is online learning with another mode and batch size."""
+    """Each attribution file differs from the combined one in its mode only.
+
+    Every user gets the same noise block; batch learning is online learning with another mode and
+    batch size.
+    """
     base = OmegaConf.to_container(_compose([]), resolve=True)
     for mode in ("heuristic", "learned"):
         other = OmegaConf.to_container(_compose([f"attribution={mode}"]), resolve=True)[
@@ -123,7 +128,10 @@ def test_the_planner_group_can_swap_the_class(tmp_path):
 
 
 def test_the_study_composes_with_the_slurm_launcher(tmp_path):
-    """The keys slurm.yaml's comment tells the user to set exist, and the study's sweep composes with it."""
+    """The keys slurm.yaml's comment tells the user to set exist.
+
+    And the study's sweep composes with it.
+    """
     cmd = sweep_command(
         variants=["coactive", "boolean"], seeds=[0, 1], out=tmp_path, jobs=1, launcher="slurm"
     )

@@ -57,7 +57,8 @@ def test_coverage_of_phenomena(dataset):
         assert {"NAVIGATE", "PICK", "PLACE", "OPEN"} <= set(kinds)
         assert any(len(i.gold) == 1 for i in split), "simple navigation in every split"
         assert any(len(i.gold) >= 6 for i in split), "long household tasks in every split"
-    # Missing steps are really missing from the text: OPEN appears in the gold without "open" in the words.
+    # Missing steps are really missing from the text: OPEN appears in the gold without "open" in the
+    # words.
     implicit = [
         i
         for i in dataset.train + dataset.test

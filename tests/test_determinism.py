@@ -126,10 +126,12 @@ TINY = [
 
 
 def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path):
-    """The default suite's check (the six-run one is ``slow``): a tiny co-active run alone in a
-    fresh process with every cache off equals the same run in a process that first ran another
-    variant with another seed and one with the same seed, sharing a pool store — on every
-    evaluation, regret, corrections, θ and checkpoint bytes."""
+    """The default suite's check (the six-run one is ``slow``).
+
+    A tiny co-active run alone in a fresh process with every cache off equals the same run in a
+    process that first ran another variant with another seed and one with the same seed, sharing a
+    pool store — on every evaluation, regret, corrections, θ and checkpoint bytes.
+    """
     target = ["+exp=coactive", "seed=0", *TINY]
     store = [f"planner.pool_store={tmp_path / 'pools'}"]
     alone = _run(
@@ -165,14 +167,20 @@ def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path)
 @pytest.mark.slow  # six runs in three processes; the fast check in this file covers fresh vs warm
 @pytest.mark.parametrize("way", ["after_others", "resumed", "from_store"])
 def test_one_result_per_config_and_seed(runs, way):
-    """Metrics (every evaluation of the run), regret, corrections, θ and checkpoint bytes are identical."""
+    """Metrics, regret, corrections, θ and checkpoint bytes are identical.
+
+    Metrics: every evaluation of the run.
+    """
     assert runs[way] == runs["alone"]
 
 
 @pytest.mark.slow  # shares the six-run fixture
 def test_evaluating_less_often_changes_nothing_but_the_curve(runs):
-    """Evaluations only read the modules: with test metrics at the start and the end only, the run
-    learns the same θ and ends with the same metrics (its checkpoint holds a shorter history)."""
+    """Evaluations only read the modules.
+
+    With test metrics at the start and the end only, the run learns the same θ and ends with the
+    same metrics (its checkpoint holds a shorter history).
+    """
     few, every = runs["final_eval_only"], runs["alone"]
     assert (
         few["learner_sha256"] == every["learner_sha256"]
@@ -275,8 +283,11 @@ def _package_modules():
 
 
 def test_every_cache_that_outlives_a_run_is_registered():
-    """Module-level memos, lru caches, weak maps and empty-at-import containers are all in
-    ``memo.CACHES`` (so the caching switch and the tests above cover them), each with its owner and key."""
+    """Module-level memos, lru caches.
+
+    Weak maps and empty-at-import containers are all in ``memo.CACHES`` (so the caching switch and
+    the tests above cover them), each with its owner and key.
+    """
     names: dict[int, set[str]] = {}
     for module in _package_modules():
         for attr, value in vars(module).items():

@@ -28,7 +28,10 @@ UPPER_LAYERS = (
 
 
 def module_names() -> dict[str, Path]:
-    """Every module of the package by dotted name (a package by its own name, for its ``__init__.py``)."""
+    """Every module of the package by dotted name.
+
+    A package by its own name, for its ``__init__.py``.
+    """
     out = {}
     for f in sorted(ROOT.rglob("*.py")):
         parts = f.relative_to(ROOT.parent).with_suffix("").parts

@@ -31,7 +31,8 @@ def installed(tmp_path_factory) -> tuple[Path, dict]:
     interpreter's site-packages), and an environment for running it from elsewhere."""
     root = tmp_path_factory.mktemp("wheel")
     dist = root / "dist"
-    # The build's own dependencies (setuptools, wheel) are those of the running interpreter: no network.
+    # The build's own dependencies (setuptools, wheel) are those of the running interpreter: no
+    # network.
     _run(
         [
             sys.executable,
@@ -132,7 +133,10 @@ def test_installed_package_trains_evaluates_and_checks_from_an_empty_directory(i
 
 
 def test_installed_package_takes_the_users_own_configs_and_scenes(installed, tmp_path):
-    """``--config-dir`` adds an experiment of the user's; ``data.scenes_dir`` points at their scenes."""
+    """``--config-dir`` adds an experiment of the user's.
+
+    ``data.scenes_dir`` points at their scenes.
+    """
     _, inst = installed
     python, env = inst["python"], inst["env"]
     work = tmp_path / "mine"
@@ -150,7 +154,8 @@ def test_installed_package_takes_the_users_own_configs_and_scenes(installed, tmp
             env=env,
         ).stdout.strip()
     )
-    # The user's folder holds only some scenes: instructions naming the others must be refused by name.
+    # The user's folder holds only some scenes: instructions naming the others must be refused by
+    # name.
     for name in ("categories.yaml", "kitchen_01.yaml"):
         (scenes / name).write_bytes((shipped / name).read_bytes())
     out = subprocess.run(

@@ -121,8 +121,11 @@ def test_batched_features_equal_per_candidate(ctx, plan):
 
 
 def test_a_segments_features_do_not_depend_on_the_batch_around_it(ctx, plan):
-    """ψ of a segment alone equals its row in any batch, bit for bit (float32 and float64, with and
-    without a focus point, carrying or not): memos may batch what they miss without changing results."""
+    """ψ of a segment alone equals its row in any batch.
+
+    Bit for bit (float32 and float64, with and without a focus point, carrying or not): memos may
+    batch what they miss without changing results.
+    """
     gen = torch.Generator().manual_seed(0)
     segs = torch.cat([sp.pool.q for sp in plan.segments])  # every generated candidate, all phases
     segs = torch.cat([segs, segs + 0.05 * torch.randn(segs.shape, generator=gen)])
@@ -146,7 +149,10 @@ def test_a_segments_features_do_not_depend_on_the_batch_around_it(ctx, plan):
 
 
 def test_many_trajectories_at_once_equal_one_at_a_time(ctx, plan):
-    """Features of several edited trajectories, batched through a shared cache, equal one call each."""
+    """Features of several edited trajectories, batched through a shared cache.
+
+    They equal one call each.
+    """
     from coactive_torch.planning.cost.features import trajectories_segment_features
 
     trajs = []
@@ -262,7 +268,10 @@ def test_goal_front_feature(ctx):
 
 
 def test_carry_features_need_holding(ctx):
-    """Carrying the gripper over the (fragile) tv counts; the same motion with an open gripper does not."""
+    """Carrying the gripper over the (fragile) tv counts.
+
+    The same motion with an open gripper does not.
+    """
     st = workspace_for(ctx).tensors(torch.float64)
     # The carry posture holds the gripper 0.42 m ahead: at x = 5.75, over the tv.
     over = _line((5.33, 1.6), (5.33, 3.4), arm=CARRY_ARM, grip=GRIPPER_CLOSED, yaw=0.0)

@@ -1,4 +1,7 @@
-"""Goals: where segments end, how the gripper acts at the stops, and what happens when a goal is out of reach."""
+"""Goals: where segments end, how the gripper acts at the stops.
+
+Also what happens when a goal is out of reach.
+"""
 
 from __future__ import annotations
 
@@ -60,7 +63,10 @@ def test_goals_are_reached_within_tolerance(ctx, robot64):
 
 
 def test_stops_read_as_their_actions(ctx, robot64):
-    """The gripper closes at PICK, opens at PLACE, the wrist rolls at POUR, the arm tucks for NAVIGATE."""
+    """The gripper closes at PICK, opens at PLACE, the wrist rolls at POUR.
+
+    The arm tucks for NAVIGATE.
+    """
     seq = _seq(
         "NAVIGATE(coffee_table_1)",
         "PICK(mug_1)",
@@ -81,7 +87,10 @@ def test_stops_read_as_their_actions(ctx, robot64):
 
 
 def test_navigate_goals_offer_several_stops(ctx):
-    """Where to stop is part of the candidate set: NAVIGATE candidates end at different goal poses."""
+    """Where to stop is part of the candidate set.
+
+    NAVIGATE candidates end at different goal poses.
+    """
     result = TrajectoryPlanner().plan(_seq("NAVIGATE(bookshelf_1)"), ctx)
     sp = result.segments[0]
     assert len(sp.candidates) >= TrajectoryPlanner().config.k

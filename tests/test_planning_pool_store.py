@@ -1,4 +1,7 @@
-"""PoolStore: pools read back are the pools generated, keys are stable across processes, bad files are misses."""
+"""PoolStore: pools read back are the pools generated, keys are stable across processes.
+
+Bad files are misses.
+"""
 
 from __future__ import annotations
 

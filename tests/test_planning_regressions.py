@@ -56,7 +56,10 @@ def test_previously_failing_gold_sequences_reach_their_goals(dataset, planner, r
 
 
 def test_narrow_passage_takes_the_grid_route_deterministically(dataset, planner):
-    """tr_023: the lamp's corner of living_room_01 is behind a one-cell gap; the same route twice."""
+    """tr_023: the lamp's corner of living_room_01 is behind a one-cell gap.
+
+    The same route twice.
+    """
     ins = _instruction(dataset, "tr_023")
     ctx = dataset.context(ins.task.scene_id)
     ws = workspace_for(ctx)
@@ -71,7 +74,10 @@ def test_narrow_passage_takes_the_grid_route_deterministically(dataset, planner)
 
 
 def test_gripper_over_a_surface_uses_exact_footprints(dataset):
-    """Near an edge the footprint decides, not the nearest grid cell (kitchen_05's island, top 0.92 m)."""
+    """Near an edge the footprint decides, not the nearest grid cell.
+
+    Here: kitchen_05's island, top 0.92 m.
+    """
     ctx = dataset.context("kitchen_05")
     ws = workspace_for(ctx)
     island = ctx.scene.object("kitchen_island_1")
@@ -92,7 +98,7 @@ def test_gripper_over_a_surface_uses_exact_footprints(dataset):
 
 
 def test_a_pick_stop_the_arm_cannot_tuck_from_is_avoided(dataset, planner, monkeypatch):
-    """If the tuck after a PICK fails from the best candidate's stop, the next-best one is chosen."""
+    """The next-best candidate is chosen if the tuck after a PICK fails from the best one's stop."""
     import coactive_torch.planning.planner as planner_module
 
     ins = _instruction(

@@ -1,4 +1,7 @@
-"""Re-planning a corrected segment through the user's edit (``TrajectoryPlanner.replan_through``)."""
+"""Re-planning a corrected segment through the user's edit.
+
+``TrajectoryPlanner.replan_through``.
+"""
 
 from __future__ import annotations
 
@@ -19,7 +22,10 @@ from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
 
 NAV_FAR = (Action("NAVIGATE", ("side_table_1",)),)
-"""From the robot's start (4.2, 0.7) to the reading corner: between the coffee table and the TV, across the view."""
+"""From the robot's start (4.2, 0.7) to the reading corner.
+
+Between the coffee table and the TV, across the view.
+"""
 FETCH = (
     Action("NAVIGATE", ("coffee_table_1",)),
     Action("PICK", ("mug_1",)),
@@ -85,7 +91,10 @@ def _check_like_a_candidate(out: ReplannedCandidate, plan, index: int, ctx: Scen
 def _sideways_drag(
     ctx, chosen: torch.Tensor, index: int, amount: float, carrying: bool
 ) -> torch.Tensor:
-    """(2,) a drag of waypoint ``index`` perpendicular to the path, onto the side where the base fits."""
+    """(2,) a drag of waypoint ``index`` perpendicular to the path.
+
+    Onto the side where the base fits.
+    """
     d = (chosen[index + 1, :2] - chosen[index - 1, :2]).double()
     d = d / d.norm()
     normal = torch.stack([-d[1], d[0]])
@@ -118,7 +127,8 @@ def test_waypoint_drag_is_replanned_through_the_via_point(ctx, planner, sequence
     assert out is not None, "a 0.4 m drag into free space must be re-planned"
     assert out.via is not None and out.via.shape == (2,)
     assert not out.end_moved and out.reached
-    # The via point is the user's drag (the dragged waypoint is where the corrected path deviates most).
+    # The via point is the user's drag (the dragged waypoint is where the corrected path deviates
+    # most).
     assert float(np.linalg.norm(out.via.numpy() - corrected[mid, :2].double().numpy())) < 0.1
     assert _distance_to_path(out.via.numpy(), out.q) < 0.15
     assert _mean_distance(out.q, corrected) < _mean_distance(chosen, corrected)
@@ -241,8 +251,11 @@ def test_malformed_input_raises(ctx, planner):
 
 
 def test_a_leg_the_budget_does_not_solve_takes_the_grid_route(ctx, planner, monkeypatch):
-    """Where OMPL finds no path for a leg in its budget, the leg comes from the grid route (the
-    candidates' fallback, seeded by its own key), and the result is still a valid candidate."""
+    """Where OMPL finds no path for a leg in its budget.
+
+    The leg comes from the grid route (the candidates' fallback, seeded by its own key), and the
+    result is still a valid candidate.
+    """
     import coactive_torch.planning.candidates.replan as replan_module
     from coactive_torch.planning.candidates.phases import ROUTE_NOTE
     from coactive_torch.planning.ompl.mobile_base import PathResult

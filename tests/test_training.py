@@ -1,4 +1,7 @@
-"""The training loop end to end: configs, determinism, resume, save/load, eval = train, checkpoints."""
+"""The training loop end to end.
+
+Configs, determinism, resume, save/load, eval = train, checkpoints.
+"""
 
 from __future__ import annotations
 

@@ -73,8 +73,9 @@ def segment_distance(a: torch.Tensor, b: torch.Tensor) -> float:
 
 
 def segment_distances(many: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
-    """(K,) :func:`segment_distance` of each segment of ``many: (K, T, 9)`` to ``b: (T', 9)`` (float64;
-    the same numbers as one call each).
+    """(K,) :func:`segment_distance` of each segment of ``many: (K, T, 9)`` to ``b: (T', 9)``.
+
+    Float64; the same numbers as one call each.
     """
     ra, rb = resampled_xy(many, 16), resampled_xy(b, 16)
     return (ra - rb).norm(dim=-1).mean(-1) + (ra[:, -1] - rb[-1]).norm(dim=-1)
@@ -254,7 +255,9 @@ class Attributor:
         plan_step: float,
         train_network: bool = True,
     ) -> Decomposition:
-        """Run F on one correction of ``interaction`` (a :class:`~coactive_torch.learning.learner.Interaction`).
+        """Run F on one correction of ``interaction``.
+
+        ``interaction`` is a :class:`~coactive_torch.learning.learner.Interaction`.
 
         Args:
             interaction: What the learner did (its grounding, sequence, plan, trajectory).

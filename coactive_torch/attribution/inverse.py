@@ -1,4 +1,6 @@
-"""φ_lang: what a corrected trajectory says about the symbolic sequence (the paper's inverse mapping).
+"""φ_lang: what a corrected trajectory says about the symbolic sequence.
+
+The paper's inverse mapping.
 
 Given the learner's own sequence y_lang, the trajectory it showed (one stop per action)
 and the user's corrected trajectory, infer the sequence the user meant, using only the
@@ -115,14 +117,19 @@ def _candidates(scene: Scene, affordance: str | None, exclude: set[str]) -> list
 
 
 KEEP_TARGET_BONUS = 0.1
-"""Metres of residual the current target is forgiven before a drag re-targets a release; a
-base stop dragged to within this of the standing distance of its own target keeps the target."""
+"""Metres of residual the current target is forgiven before a drag re-targets a release.
+
+A base stop dragged to within this of the standing distance of its own target keeps the target.
+"""
 
 
 def _retarget(
     scene: Scene, action: Action, before: np.ndarray, after: np.ndarray
 ) -> tuple[Action, str] | None:
-    """The action with the argument the drag points at, or ``None`` if it points at the same target."""
+    """The action with the argument the drag points at.
+
+    Returns ``None`` if it points at the same target.
+    """
     arg, aff = _RETARGET[action.name]
     current = action.args[arg]
     drag = float(np.linalg.norm(after - before))

@@ -74,7 +74,10 @@ def rel_to(path: Path | str, base: Path) -> str:
 
 
 def machine_description() -> str:
-    """The hardware and software a study ran on: ``x86_64, 2 CPU cores (model), Linux, Python 3.11.7``."""
+    """The hardware and software a study ran on.
+
+    For example ``x86_64, 2 CPU cores (model), Linux, Python 3.11.7``.
+    """
     model = ""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -259,7 +262,8 @@ def main(argv: list[str] | None = None) -> int:
         return code
     bench = None
     if not args.tiny and args.bench > 0:
-        # One run alone, measured after the sweep (not part of its time): seconds per run on one core.
+        # One run alone, measured after the sweep (not part of its time): seconds per run on one
+        # core.
         from coactive_torch.experiments.bench import bench_run
 
         bench = bench_run(

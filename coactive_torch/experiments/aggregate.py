@@ -79,7 +79,10 @@ def write_csv(runs: Iterable[RunResult], path: Path) -> None:
 
 
 def mean_ci(values: Sequence[float], level: float = 0.95) -> tuple[float, float]:
-    """(mean, half-width of the ``level`` Student-t confidence interval); half-width 0 for one value."""
+    """(mean, half-width of the ``level`` Student-t confidence interval).
+
+    Half-width 0 for one value.
+    """
     x = np.asarray([v for v in values if math.isfinite(v)], dtype=float)
     if len(x) == 0:
         return float("nan"), float("nan")

@@ -1,4 +1,7 @@
-"""Learning-curve figures (the paper's Figures 2-3): test IED and END against cumulative corrections."""
+"""Learning-curve figures (the paper's Figures 2-3).
+
+Test IED and END against cumulative corrections.
+"""
 
 from __future__ import annotations
 

@@ -32,7 +32,8 @@ def sweep_command(
             the runs share candidate pools through ``out/pool_store`` (see ``planning.pool_store``).
         jobs: Parallel jobs (joblib) .
         launcher: ``joblib`` (local, parallel), ``submitit_local`` (local processes through
-            submitit), ``slurm`` (``coactive_torch/conf/hydra/launcher/slurm.yaml``) or ``basic`` (sequential).
+            submitit), ``slurm`` (``coactive_torch/conf/hydra/launcher/slurm.yaml``) or ``basic``
+            (sequential).
         extra: More overrides (e.g. smaller sizes for a quick check).
     """
     if launcher not in LAUNCHERS:

@@ -1,4 +1,6 @@
-"""The co-active user: hands back the shown trajectory, slightly improved (Shivaswamy & Joachims 2012).
+"""The co-active user: hands back the shown trajectory, slightly improved.
+
+Shivaswamy & Joachims 2012.
 
 The user looks at the shown trajectory, considers the single edits a person would make
 in a top-down view (:mod:`.edits`) and returns the one that helps most under their
@@ -61,7 +63,10 @@ class Edit:
 
 
 def _free_base(goal_xy: torch.Tensor, start_xy: torch.Tensor, free) -> torch.Tensor:
-    """A base position 0.5-0.8 m from ``goal_xy`` that ``free(x, y)`` accepts, nearest the robot's side."""
+    """A base position 0.5-0.8 m from ``goal_xy`` that ``free(x, y)`` accepts.
+
+    The one nearest the robot's side.
+    """
     d = goal_xy - start_xy
     ang0 = math.atan2(float(-d[1]), float(-d[0])) if float(d.norm()) > 1e-6 else 0.0
     for r in (0.6, 0.7, 0.5, 0.8):

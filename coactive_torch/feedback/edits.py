@@ -2,9 +2,9 @@
 
 These are the only ways a correction is formed — by the simulated users and by the
 interactive page alike: drag a stop (keyframe) across the floor, drag one waypoint,
-add a stop, remove one, or make a stop do something else (put the hand on a handle). Drags move the base in (x, y); the waypoints around the
-dragged one follow smoothly so the path stays a path. Every edit returns a new
-:class:`Trajectory` and leaves its input untouched.
+add a stop, remove one, or make a stop do something else (put the hand on a handle). Drags move the
+base in (x, y); the waypoints around the dragged one follow smoothly so the path stays a path. Every
+edit returns a new :class:`Trajectory` and leaves its input untouched.
 """
 
 from __future__ import annotations
@@ -45,7 +45,9 @@ def drag_stop(trajectory: Trajectory, stop: int, delta_xy: torch.Tensor) -> Traj
 def drag_waypoint(
     trajectory: Trajectory, index: int, delta_xy: torch.Tensor, *, width: float = 2.5
 ) -> Trajectory:
-    """Move waypoint ``index`` by ``delta_xy`` (2,); neighbours in its segment follow (Gaussian, ``width`` waypoints).
+    """Move waypoint ``index`` by ``delta_xy`` (2,).
+
+    Neighbours in its segment follow (Gaussian, ``width`` waypoints).
 
     Stops stay fixed: the displacement fades to zero at the segment's ends. A stop
     itself cannot be dragged this way (use :func:`drag_stop`).
@@ -135,7 +137,10 @@ def replace_stop(trajectory: Trajectory, stop: int, configs: torch.Tensor) -> Tr
 
 
 def delete_stop(trajectory: Trajectory, stop: int) -> Trajectory:
-    """Remove stop ``stop``: its segment and the next merge; removing the last stop ends the trajectory early."""
+    """Remove stop ``stop``: its segment and the next merge.
+
+    Removing the last stop ends the trajectory early.
+    """
     if trajectory.num_segments == 1:
         # Nothing left to do but stand still at the start.
         return Trajectory(trajectory.q[:1].detach().clone(), (0,))

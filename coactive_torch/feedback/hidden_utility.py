@@ -39,17 +39,24 @@ GAP_EXTRA = 1.5
 """Cost of a stop no gold step asks for."""
 
 FeatureFn = Callable[..., torch.Tensor]
-"""``features(trajectory, ctx, *, cache=None) -> (S, F)``: per-segment features (the planner's
-:func:`~coactive_torch.planning.planner.trajectory_features`). ``cache`` is a dict the caller
-keeps to memoise unchanged segments; it is passed only under ``torch.no_grad()``. Without it the
-result is differentiable in ``trajectory.q``."""
+"""``features(trajectory, ctx, *, cache=None) -> (S, F)``.
+
+Per-segment features (the planner's :func:`~coactive_torch.planning.planner.trajectory_features`).
+``cache`` is a dict the caller keeps to memoise unchanged segments; it is passed only under
+``torch.no_grad()``. Without it the result is differentiable in ``trajectory.q``.
+"""
 FeaturesManyFn = Callable[..., list]
-"""``features_many(trajectories, ctx, *, cache) -> [(S, F), ...]``: :data:`FeatureFn` of many
-trajectories at once, without gradient (the planner's
-:func:`~coactive_torch.planning.planner.trajectories_features`); equal to calling it on each."""
+"""``features_many(trajectories, ctx, *, cache) -> [(S, F), ...]``.
+
+:data:`FeatureFn` of many trajectories at once, without gradient (the planner's
+:func:`~coactive_torch.planning.planner.trajectories_features`); equal to calling it on each.
+"""
 GradientFn = Callable[..., torch.Tensor]
-"""``gradient(trajectory, ctx, weights, *, cache=None) -> (T, 2)``: ∂(weights·ψ)/∂(x, y) of the base at
-the waypoints inside segments (the planner's :func:`~coactive_torch.planning.planner.trajectory_cost_gradient`)."""
+"""``gradient(trajectory, ctx, weights, *, cache=None) -> (T, 2)``.
+
+∂(weights·ψ)/∂(x, y) of the base at the waypoints inside segments (the planner's
+:func:`~coactive_torch.planning.planner.trajectory_cost_gradient`).
+"""
 
 
 @dataclass(frozen=True)
@@ -106,8 +113,8 @@ class HiddenUtility:
         features: Per-segment trajectory features (the planner's definitions).
         robot: Kinematics (to read where the gripper is).
         gradient: Optional ``(trajectory, ctx, weights, cache=...) → (T, 2)`` gradient of
-            ``weights·features`` in the base position at the waypoints inside segments, memoised per segment
-            (:func:`~coactive_torch.planning.planner.trajectory_cost_gradient`); default:
+            ``weights·features`` in the base position at the waypoints inside segments, memoised per
+            segment (:func:`~coactive_torch.planning.planner.trajectory_cost_gradient`); default:
             one backward pass through ``features``.
         features_many: Optional :data:`FeaturesManyFn` for :meth:`values` (default: ``features``
             on each trajectory).
@@ -172,8 +179,9 @@ class HiddenUtility:
         return self.values([trajectory])[0]
 
     def values(self, trajectories: list[Trajectory]) -> list[float]:
-        """U*(x, τ) of each trajectory; the segments they add are scored together (the same
-        numbers as one call per trajectory).
+        """U*(x, τ) of each trajectory.
+
+        The segments they add are scored together (the same numbers as one call per trajectory).
         """
         keys = [t.content_key() for t in trajectories]
         out = [self._values.get(k) for k in keys]

@@ -87,11 +87,14 @@ class NoisyUser(SimulatedUser):
 
 
 def with_noise(*, user: SimulatedUser, noise: Mapping[str, float]) -> SimulatedUser:
-    """``user``, wrapped in :class:`NoisyUser` if ``noise["fraction"]`` > 0 (``conf/feedback/*.yaml``).
+    """``user``, wrapped in :class:`NoisyUser` if ``noise["fraction"]`` > 0.
+
+    See ``conf/feedback/*.yaml``.
 
     Args:
         user: The simulated user.
-        noise: ``fraction`` of answers replaced by noisy ones, of which ``adversarial`` are adversarial.
+        noise: ``fraction`` of answers replaced by noisy ones, of which ``adversarial`` are
+            adversarial.
     """
     fraction = float(noise.get("fraction", 0.0))
     if fraction > 0:

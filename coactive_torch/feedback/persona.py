@@ -11,7 +11,9 @@ from coactive_torch.planning.cost.plan_cost import weights_to_tensor
 
 
 def persona_weights(*, name: str, theta: Mapping[str, float]) -> torch.Tensor:
-    """θ* (F,) of a persona (``conf/persona/NAME.yaml``): plan feature name → weight, 0 for the rest.
+    """θ* (F,) of a persona (``conf/persona/NAME.yaml``).
+
+    Plan feature name → weight, 0 for the rest.
 
     Raises:
         DataError: naming the persona's file and the unknown feature.

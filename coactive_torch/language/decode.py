@@ -124,8 +124,10 @@ def log_softmax(x: np.ndarray) -> np.ndarray:
 
 
 def sense_scores(x: np.ndarray) -> np.ndarray:
-    """``log(K · p(sense | word))`` for K senses with weights ``x``: 0 for an entry that has
-    learned nothing (uniform), ``log K`` at most — a sense's log-odds against chance.
+    """``log(K · p(sense | word))`` for K senses with weights ``x``.
+
+    0 for an entry that has learned nothing (uniform), ``log K`` at most — a sense's log-odds
+    against chance.
     """
     return log_softmax(x) + np.log(len(x))
 
@@ -304,7 +306,10 @@ class Decoder:
         allowed_actions: frozenset[Action] | None,
         limit: int,
     ) -> list[Choice]:
-        """The ``limit`` best ways to fill ``clause`` in state ``st`` (frames × objects × relations)."""
+        """The ``limit`` best ways to fill ``clause`` in state ``st``.
+
+        Frames × objects × relations.
+        """
         syntax = clause.syntax
         fidx, fval = self.tables(clause.verb, syntax)
         fscore = sense_scores((theta[fidx] * fval).sum(-1))  # log K·p(frame | verb)
@@ -391,8 +396,9 @@ class Decoder:
             rel_opts = [(pr, float(lp_rel[k]), (k,)) for pr, k in best.items()]
             into = next(o for o in rel_opts if o[0] == "in")  # pouring reads the relation as "into"
         goal_cache: dict[tuple, list] = {}
-        # combos: (score, frame index, x, x-pronoun-features, y, y-pronoun-features, rel senses, action,
-        #          static affordance violations, members of a group / counted phrase or None)
+        # combos: (score, frame index, x, x-pronoun-features, y, y-pronoun-features, rel senses,
+        #          action, static affordance violations, members of a group / counted phrase
+        #          or None)
         combos: list[tuple] = []
         for fk, frame in enumerate(frames):
             if frame not in allowed:

@@ -12,8 +12,9 @@ and ``w[G:] = θ[G:]``:
   lexical entry ``L|word|category``, per sense ``S|word|class|sense``, per skip
   ``K|word``, and templates shared by all induced entries (``T|category``,
   ``T|kind|sense``: what unknown words tend to be). All start at 0 (neutral), so an
-  induced entry's candidate senses tie until learning separates them. The table has a fixed size, so the lexicon may grow without
-  changing the state dict; the keys are hashed with CRC-32 (stable across runs).
+  induced entry's candidate senses tie until learning separates them. The table has a fixed size, so
+  the lexicon may grow without changing the state dict; the keys are hashed with CRC-32 (stable
+  across runs).
 
 Index 0 is ``pad``: a weight that always meets a zero value (padding of index arrays).
 """
@@ -157,9 +158,11 @@ def fuzzy(word: str, name: str) -> float:
 
 
 def lexical_features(key: str, cat: str, cls: str, seed: bool) -> tuple[int, ...]:
-    """θ indices of using the entry ``key ⊢ cat``: its own weight, the seed/induced prior
-    and, for an induced entry, a template weight ``T|cat`` shared by all induced entries
-    of that category (so learning that unknown words are often verbs generalises).
+    """θ indices of using the entry ``key ⊢ cat``.
+
+    Its own weight, the seed/induced prior and, for an induced entry, a template weight ``T|cat``
+    shared by all induced entries of that category (so learning that unknown words are often verbs
+    generalises).
     """
     if seed:
         return (h(f"L|{key}|{cat}"), g("seed_entry"))

@@ -14,8 +14,8 @@ a sum of
   its sense weights and ``ev`` = ``attr_match`` / ``attr_conflict`` with the object's
   attributes or ``lateral`` × its left/right position;
 * **modifier** terms — ``rel_weight · log(ε + Σ_r p(r | word) Σ_l p(l | landmark) R[r, o, l])``:
-  the probability that the object stands in the word's relation to the landmark, the landmark itself grounded
-  recursively (``the cup next to the sink``) — plus the landmark phrase's best score
+  the probability that the object stands in the word's relation to the landmark, the landmark itself
+  grounded recursively (``the cup next to the sink``) — plus the landmark phrase's best score
   ``max_l s_landmark(l)``, so a landmark's words count as much as a verb argument's;
 * **salience** — closeness to the robot, being a small item (weights start at 0).
 
@@ -263,8 +263,10 @@ class ReferenceModel:
         return v
 
     def noun(self, w: Word, sf: SceneFeatures, theta, ops: Ops):
-        """(N,) ``log(C · p(category(o) | w))``: the softmax over the noun's C category senses,
-        as log-odds against chance (0 everywhere for a noun that has learned nothing).
+        """(N,) ``log(C · p(category(o) | w))``.
+
+        The softmax over the noun's C category senses, as log-odds against chance (0 everywhere for
+        a noun that has learned nothing).
         """
         if w.cls == "any":
             return ops.zeros(sf.n)

@@ -1,8 +1,8 @@
 """The seed lexicon: canonical category names, attribute values, a few verbs, function words.
 
 The seed deliberately knows little: each category's canonical ``name`` from
-``coactive_torch/scenes/categories.yaml`` (``sofa``, ``fridge``, ``coffee table``), the attribute values,
-the verbs *go, put, pick (up), open, close, turn (on/off), pour, take*, spatial
+``coactive_torch/scenes/categories.yaml`` (``sofa``, ``fridge``, ``coffee table``), the attribute
+values, the verbs *go, put, pick (up), open, close, turn (on/off), pour, take*, spatial
 prepositions, determiners, pronouns, sequencing words and a few semantically empty
 words. Everything else (``couch``, ``refrigerator``, ``grab``, ``beside``) goes through
 :mod:`coactive_torch.language.induction`.

@@ -86,9 +86,11 @@ _GROUNDINGS = OwnedMemo(
     name=f"{__name__}._GROUNDINGS",
     key="text, scene, k and the grounder's content digest (θ_lang, priors, vocabulary, beams)",
 )
-"""Groundings by text, scene and the grounder's content (weights, vocabulary, beams), shared by
-every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
-never change it, and a run that repeats another's updates repeats its groundings."""
+"""Groundings by text, scene and the grounder's content (weights, vocabulary, beams).
+
+Shared by every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
+never change it, and a run that repeats another's updates repeats its groundings.
+"""
 STATE_VERSION = 1
 
 FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
@@ -147,8 +149,10 @@ class GroundingResult:
 
 
 def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
-    """Positions that end a sentence: final punctuation, plus coordinators (or, failing
-    those, a hard cut) inside sentences longer than :data:`MAX_SENTENCE` tokens.
+    """Positions that end a sentence.
+
+    Final punctuation, plus coordinators (or, failing those, a hard cut) inside sentences longer
+    than :data:`MAX_SENTENCE` tokens.
     """
     ends = [t.index for t in tokens if t.surface in SENTENCE_END]
     out: list[int] = []
@@ -252,15 +256,18 @@ class LanguageGrounder(nn.Module):
             )
 
     def weights(self) -> torch.Tensor:
-        """Effective weights ``w``: (P,), differentiable in θ_lang — the G globals are
-        ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself.
+        """Effective weights ``w``: (P,), differentiable in θ_lang.
+
+        The G globals are ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself.
         """
         g = lex_features.G
         return torch.cat((torch.addcmul(self.prior, self.scale, self.theta[:g]), self.theta[g:]))
 
     def _weights_np(self) -> np.ndarray:
-        """The effective weights as numpy (no graph; read-only), refreshed only after a write to
-        θ, the priors or the scales (their versions, identities and storage, as :meth:`content_key`).
+        """The effective weights as numpy (no graph; read-only).
+
+        Refreshed only after a write to θ, the priors or the scales (their versions, identities and
+        storage, as :meth:`content_key`).
         """
         if self._wbuf is None or not self._unwritten(self._wbuf[0]):
             th = self.theta.detach().numpy()
@@ -350,8 +357,9 @@ class LanguageGrounder(nn.Module):
 
     # ------------------------------------------------------------ lexical
     def _lex(self, text: str) -> _Parsed:
-        """Tokens, lexical items (seed and induced), skip features, clause starts and
-        sentence ends of ``text`` (θ-independent, cached per text).
+        """Tokens, lexical items (seed and induced), skip features.
+
+        Clause starts and sentence ends of ``text`` (θ-independent, cached per text).
         """
         cached = self._lexical.get(text)
         if cached is not None:
@@ -521,8 +529,10 @@ class LanguageGrounder(nn.Module):
         return _GROUNDINGS.get_or_compute(key, ctx.scene, lambda: self._ground(task, ctx, k=k))
 
     def content_key(self) -> bytes:
-        """A digest of everything ``ground`` reads besides its arguments: θ_lang, the priors and
-        scales, the vocabulary and the parse/decode beams (recomputed only after a write).
+        """A digest of everything ``ground`` reads besides its arguments.
+
+        θ_lang, the priors and scales, the vocabulary and the parse/decode beams (recomputed only
+        after a write).
         """
         c = self._content
         if c is None or not self._unwritten(c[0]):
@@ -534,8 +544,9 @@ class LanguageGrounder(nn.Module):
         return c[1]
 
     def clear_memo(self) -> None:
-        """Forget remembered groundings, in every grounder of the process (benchmarks time the
-        parse, not the memo).
+        """Forget remembered groundings, in every grounder of the process.
+
+        Benchmarks time the parse, not the memo.
         """
         _GROUNDINGS.clear()
 
@@ -587,8 +598,10 @@ class LanguageGrounder(nn.Module):
     def _forced_many(
         self, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
     ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
-        """Per target: the best candidate yielding it and 0, or the best partial match and
-        its (constant) penalty. One widened parse is shared by all targets.
+        """Per target: the best candidate yielding it and 0.
+
+        Otherwise the best partial match and its (constant) penalty. One widened parse is shared by
+        all targets.
         """
         with torch.no_grad():
             theta = self._weights_np()

@@ -80,8 +80,10 @@ def _cached_hash(self) -> int:
 
 
 def meaning(cls):
-    """``@dataclass(frozen=True)`` with a cached structural hash (meanings are dictionary
-    keys in every chart cell, and hashing nested dataclasses field by field is slow).
+    """``@dataclass(frozen=True)`` with a cached structural hash.
+
+    Meanings are dictionary keys in every chart cell, and hashing nested dataclasses field by field
+    is slow.
     """
     cls = dataclass(frozen=True)(cls)
     names = [f.name for f in fields(cls) if f.compare]

@@ -97,8 +97,9 @@ def relation_matrices(scene: Scene) -> np.ndarray:
 
 
 def lateral_positions(scene: Scene) -> np.ndarray:
-    """``(N,)`` how far left (+) or right (−) each object is, seen from the robot, in
-    units of the room's diagonal.
+    """``(N,)`` how far left (+) or right (−) each object is, seen from the robot.
+
+    In units of the room's diagonal.
     """
     if not scene.objects:
         return np.zeros(0)

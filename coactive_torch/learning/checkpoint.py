@@ -1,4 +1,6 @@
-"""Checkpoints: state dicts plus the recipe (resolved config) and data fingerprint, written atomically.
+"""Checkpoints: state dicts plus the recipe (resolved config) and data fingerprint.
+
+Written atomically.
 
 A checkpoint is two files in a checkpoint directory:
 
@@ -107,7 +109,10 @@ def save_checkpoint(
 
 
 def resolve_checkpoint(path: str | Path) -> Path:
-    """The ``.pt`` file for a checkpoint path, a ``.json`` beside it, or a checkpoint directory (its latest)."""
+    """The ``.pt`` file for a checkpoint path, a ``.json`` beside it, or a checkpoint directory.
+
+    For a directory, its latest checkpoint.
+    """
     path = Path(path)
     if path.is_dir():
         latest = path / "latest.json"

@@ -25,13 +25,18 @@ _EVALUATIONS = OwnedMemo(
     name=f"{__name__}._EVALUATIONS",
     key="the content of θ_lang, θ_plan and θ*, the settings and the instructions",
 )
-"""Metrics by everything an evaluation reads (see ``_memo_key``), per dataset: in a sweep worker
-every run's step-0 evaluation of a seed is the same, and so is every evaluation of a run
-whose modules do not change (the baseline)."""
+"""Metrics by everything an evaluation reads (see ``_memo_key``), per dataset.
+
+In a sweep worker every run's step-0 evaluation of a seed is the same, and so is every evaluation of
+a run whose modules do not change (the baseline).
+"""
 
 
 def _memo_key(learner, instructions: Sequence[LabeledInstruction], oracle: Oracle) -> tuple | None:
-    """Key of an evaluation's result, or ``None`` if a module has no content digest (not memoised)."""
+    """Key of an evaluation's result, or ``None`` if a module has no content digest.
+
+    Without a digest the result is not memoised.
+    """
     content = getattr(learner.grounder, "content_key", None)
     planner = learner.planner
     if content is None or not hasattr(planner, "config"):

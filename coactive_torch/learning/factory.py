@@ -45,7 +45,10 @@ def make_planner(
     initial_weights: Mapping[str, float] | None = None,
     pool_store: str | None = None,
 ) -> TrajectoryPlanner:
-    """A :class:`TrajectoryPlanner` from plain config values (``pool_store``: a directory, or ``None``)."""
+    """A :class:`TrajectoryPlanner` from plain config values.
+
+    ``pool_store``: a directory, or ``None``.
+    """
     cost = PlanCost.from_dict(dict(initial_weights)) if initial_weights else PlanCost()
     config = PlannerConfig(
         k=int(k),

@@ -164,7 +164,10 @@ class CoactiveLearner:
 
     @contextlib.contextmanager
     def evaluation(self):
-        """Act with the averaged θ inside the block (no-op unless ``average`` and feedback was seen)."""
+        """Act with the averaged θ inside the block.
+
+        No-op unless ``average`` and feedback was seen.
+        """
         if not self.average or not self._avg:
             yield self
             return
@@ -295,7 +298,10 @@ class CoactiveLearner:
         return report
 
     def _learn_judgement(self, interaction: Interaction, good: bool) -> UpdateReport:
-        """Boolean feedback: a bad verdict pushes toward the runner-up outputs, a good one away from them."""
+        """Boolean feedback: a bad verdict pushes toward the runner-up outputs.
+
+        A good verdict pushes away from them.
+        """
         report = UpdateReport("judgement")
         w = self.boolean_weight
         cands = interaction.grounding.candidates

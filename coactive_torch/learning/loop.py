@@ -49,7 +49,8 @@ class LoopConfig:
         train_limit: Use only the first N training instructions (None = all).
         test_limit: Evaluate on only the first N test instructions (None = all).
         progress: Show a progress bar on stderr.
-        stop_after: Stop after this many interactions (simulates an interruption; None = run to the end).
+        stop_after: Stop after this many interactions (simulates an interruption; None = run to the
+            end).
     """
 
     passes: int = 5
@@ -270,7 +271,10 @@ class Trainer:
         self._log_theta(s)
 
     def _log_theta(self, step: int) -> None:
-        """θ norms, and θ_plan weight by weight (``theta_plan/<feature>``): reads only, no state changes."""
+        """θ norms, and θ_plan weight by weight (``theta_plan/<feature>``).
+
+        Reads only, no state changes.
+        """
         self.logger.scalar("theta/lang_norm", parameter_norm(self.learner.grounder), step)
         self.logger.scalar("theta/plan_norm", parameter_norm(self.learner.planner), step)
         # A planner without a PlanCost-like θ over FEATURE_NAMES logs no per-feature curves.

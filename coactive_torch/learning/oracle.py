@@ -66,7 +66,10 @@ def segment_hidden_utilities(
     theta_star: torch.Tensor,
     robot: RobotModel,
 ) -> torch.Tensor:
-    """U*_seg (K,) of candidate segments for gold ``step`` (remembered by content; do not modify)."""
+    """U*_seg (K,) of candidate segments for gold ``step``.
+
+    Remembered by content; do not modify.
+    """
     key = (
         tuple(step.goal),
         step.action.name,

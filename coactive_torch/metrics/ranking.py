@@ -1,4 +1,7 @@
-"""nDCG of a ranked candidate list against utilities the ranker never saw (Järvelin & Kekäläinen 2002)."""
+"""nDCG of a ranked candidate list against utilities the ranker never saw.
+
+Järvelin & Kekäläinen 2002.
+"""
 
 from __future__ import annotations
 

@@ -17,7 +17,10 @@ def edit_distance(predicted: Sequence[object], gold: Sequence[object]) -> int:
 
 
 def ied(predicted: Sequence[object], gold: Sequence[object]) -> float:
-    """IED score in [0, 100]: ``100 * (1 - Lev / max(|pred|, |gold|))``; two empty sequences score 100."""
+    """IED score in [0, 100]: ``100 * (1 - Lev / max(|pred|, |gold|))``.
+
+    Two empty sequences score 100.
+    """
     n = max(len(predicted), len(gold))
     if n == 0:
         return 100.0

@@ -36,7 +36,10 @@ def fetch_and_place(scene: Scene, n: int, *, seed: int = 0) -> list[tuple[Action
 
 
 def single_actions(scene: Scene) -> list[tuple[Action, ...]]:
-    """One completed sequence per kind of action the scene affords (NAVIGATE, OPEN, TURN_ON, ...)."""
+    """One completed sequence per kind of action the scene affords.
+
+    For example NAVIGATE, OPEN, TURN_ON, ...
+    """
     domain = Domain(scene)
     out: list[tuple[Action, ...]] = []
     furniture = [o for o in scene.objects if o.category.kind != "item" and o.category.collides]

@@ -54,7 +54,8 @@ def draw_plan(
             )
             if chosen:
                 g = gripper_positions(q[c]).numpy()
-                # The gripper's own path where the arm moves (it rides along with the base otherwise).
+                # The gripper's own path where the arm moves (it rides along with the base
+                # otherwise).
                 arm_moves = (q[c, 1:, 3:8] - q[c, :-1, 3:8]).abs().max(dim=-1).values.numpy() > 1e-4
                 for t in np.nonzero(arm_moves)[0]:
                     ax.plot(

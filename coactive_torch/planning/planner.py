@@ -63,10 +63,12 @@ class SegmentPlan:
         candidates: (K, T_seg, 9) top-k candidates, ranked.
         features: (K, F) their features.
         costs: (K,) their costs θ·ψ.
-        chosen: Index of the candidate the trajectory uses: the best that attains the goal (0) - before a
-            NAVIGATE, the best from whose stop the arm can tuck (see ``TrajectoryPlanner._first_that_tucks``).
+        chosen: Index of the candidate the trajectory uses: the best that attains the goal (0) -
+            before a NAVIGATE, the best from whose stop the arm can tuck (see
+            ``TrajectoryPlanner._first_that_tucks``).
         reached: (K,) whether each candidate attains the goal.
-        fallback: No candidate attains the goal; the chosen one goes to the nearest reachable substitute.
+        fallback: No candidate attains the goal; the chosen one goes to the nearest reachable
+            substitute.
         info: Per-candidate provenance (planner, goal option, seed).
         goal: The resolved goal (options, focus, exemptions).
         generated: Number of candidates generated before the top-k cut.
@@ -339,7 +341,9 @@ class TrajectoryPlanner(nn.Module):
     def refine(
         self, result: PlanResult, ctx: SceneContext, *, iterations: int = 10, step: float = 0.05
     ) -> PlanResult:
-        """``result`` with each chosen segment polished by gradient steps on the cost (see :mod:`.refine`).
+        """``result`` with each chosen segment polished by gradient steps on the cost.
+
+        See :mod:`.refine`.
 
         Only base-phase waypoints move; every step keeps them collision-free on the grid.
         The stops, the arm and the candidate lists are unchanged; the refined chosen
@@ -379,13 +383,15 @@ class TrajectoryPlanner(nn.Module):
     def replan_through(
         self, plan: PlanResult, index: int, corrected_segment: torch.Tensor, ctx: SceneContext
     ):
-        """Segment ``index`` of ``plan`` re-planned with OMPL through the user's correction (see :mod:`.replan`).
+        """Segment ``index`` of ``plan`` re-planned with OMPL through the user's correction.
 
-        ``corrected_segment`` (T, 9) is the user's version of the segment (a waypoint dragged, its stop
-        moved). Returns a :class:`~.candidates.replan.ReplannedCandidate` (``q`` (T_seg, 9), ``features`` (F,),
-        ``reached``, ``via``, ``end_moved``) in this segment's layout with features computed as the
-        pool's, or ``None`` if nothing moved ≥ 0.1 m usably, the segment only moves the arm, or no
-        valid path was found.
+        See :mod:`.replan`.
+
+        ``corrected_segment`` (T, 9) is the user's version of the segment (a waypoint dragged, its
+        stop moved). Returns a :class:`~.candidates.replan.ReplannedCandidate` (``q`` (T_seg, 9),
+        ``features`` (F,), ``reached``, ``via``, ``end_moved``) in this segment's layout with
+        features computed as the pool's, or ``None`` if nothing moved ≥ 0.1 m usably, the segment
+        only moves the arm, or no valid path was found.
         """
         from coactive_torch.planning.candidates.replan import (
             replan_through,  # imported on first use
@@ -394,15 +400,19 @@ class TrajectoryPlanner(nn.Module):
         return replan_through(self, plan, index, corrected_segment, ctx)
 
     def project_parameters_(self) -> None:
-        """Keep θ_plan feasible after an update (non-negative cost weights, :meth:`PlanCost.project_`)."""
+        """Keep θ_plan feasible after an update.
+
+        That is, non-negative cost weights (:meth:`PlanCost.project_`).
+        """
         self.cost.project_()
 
     # ---------------------------------------------------------------- utility
     def segment_features(
         self, trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None
     ) -> torch.Tensor:
-        """(S, F) features of each segment of any trajectory (differentiable in its ``q``;
-        ``cache``: see :func:`trajectory_features`).
+        """(S, F) features of each segment of any trajectory.
+
+        Differentiable in its ``q``; ``cache``: see :func:`trajectory_features`.
         """
         return trajectory_features(trajectory, ctx, cache=cache)
 
@@ -418,7 +428,9 @@ class TrajectoryPlanner(nn.Module):
 def trajectory_features(
     trajectory: Trajectory, ctx: SceneContext, *, cache: dict | None = None
 ) -> torch.Tensor:
-    """(S, F) per-segment features of ``trajectory`` in ``ctx``'s scene (shared with simulated users).
+    """(S, F) per-segment features of ``trajectory`` in ``ctx``'s scene.
+
+    Shared with simulated users.
 
     ``cache``: see :func:`~.cost.features.trajectory_segment_features` (no-grad callers only).
     """
@@ -429,8 +441,10 @@ def trajectory_features(
 def trajectories_features(
     trajectories: Sequence[Trajectory], ctx: SceneContext, *, cache: dict | None = None
 ) -> list[torch.Tensor]:
-    """:func:`trajectory_features` of many trajectories at once (no gradient; their new segments
-    are computed in a few batches, see :func:`~.cost.features.trajectories_segment_features`).
+    """:func:`trajectory_features` of many trajectories at once.
+
+    No gradient; their new segments are computed in a few batches, see
+    :func:`~.cost.features.trajectories_segment_features`.
     """
     if not trajectories:
         return []

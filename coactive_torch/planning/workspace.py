@@ -5,8 +5,8 @@ A :class:`PlanningWorkspace` sits beside a :class:`~coactive_torch.world.context
 grid (to tell unreachable goals apart before any OMPL solve), the
 :class:`~.validity.geometry.SceneGeometry` the validity checks read (grid, height maps, body
 footprints and bounding boxes), the batched IK :class:`~.goals.reach.ReachTable`, the grid
-:class:`~.candidates.route.RouteGraph`, the torch :class:`~.cost.scene_tensors.SceneTensors`, and the
-caches of arm paths, grid routes, base-and-mast verdicts and candidate sets (which never
+:class:`~.candidates.route.RouteGraph`, the torch :class:`~.cost.scene_tensors.SceneTensors`, and
+the caches of arm paths, grid routes, base-and-mast verdicts and candidate sets (which never
 depend on θ_plan). It owns what it builds: none of those modules imports this one.
 """
 
@@ -51,7 +51,8 @@ class PlanningWorkspace:
         self.geometry = SceneGeometry(ctx)
         """Grid, height maps and pybullet tables of the scene (what the validity checks read)."""
         self.reach = ReachTable(self.geometry, self.robot)
-        # Query caches (pure functions of their keys, so every run sharing the context may use them).
+        # Query caches (pure functions of their keys, so every run sharing the context may use
+        # them).
         self.arm_paths = BoundedCache(QUERY_CACHE_SIZE)
         """Arm motions by their rounded end poses and settings (``phases.arm_motion``)."""
         self.routes = BoundedCache(QUERY_CACHE_SIZE)
@@ -59,7 +60,10 @@ class PlanningWorkspace:
         self.carry_fit = BoundedCache(QUERY_CACHE_SIZE)
         """Carry-posture verdicts by rounded base and exemptions (``resolve.carry_fits``)."""
         self.fixed_hits = FixedHits(QUERY_CACHE_SIZE)
-        """Base-and-mast verdicts shared by the arm checkers (``validity.arm.FixedHits``; pass it to ``make_arm_validity``)."""
+        """Base-and-mast verdicts shared by the arm checkers.
+
+        A ``validity.arm.FixedHits``; pass it to ``make_arm_validity``.
+        """
         self.candidates = BoundedCache(CANDIDATE_CACHE_SIZE)
         """Candidate sets by ``TrajectoryPlanner.candidates``' key."""
         self._tensors: dict[torch.dtype, SceneTensors] = {}
@@ -88,7 +92,9 @@ class PlanningWorkspace:
     def nearest_in_component(
         self, label: int, xy: np.ndarray, accept=None, tries: int = 400
     ) -> np.ndarray | None:
-        """The free cell centre (2,) of component ``label`` nearest to ``xy``, well inside free space.
+        """The free cell centre (2,) of component ``label`` nearest to ``xy``.
+
+        Well inside free space.
 
         Cells with a little more clearance than the footprint are preferred so the
         returned point is robustly valid; falls back to any cell of the component. With
@@ -115,7 +121,10 @@ class PlanningWorkspace:
         return None
 
     def nearest_in_component_any(self, xy: np.ndarray) -> np.ndarray | None:
-        """The free cell centre (2,) nearest to ``xy`` in any component (an escape for a blocked start)."""
+        """The free cell centre (2,) nearest to ``xy`` in any component.
+
+        An escape for a blocked start.
+        """
         g = self.grid
         for extra in (0.05, 0.0):
             cells = np.argwhere((self.components > 0) & (g.sdf > FOOTPRINT_RADIUS + extra))
@@ -137,14 +146,19 @@ class PlanningWorkspace:
     # --------------------------------------------------------------- pybullet
     @cached_property
     def arm_limits(self) -> np.ndarray:
-        """(5, 2) arm joint limits (lower, upper) in float64, converted from the robot's tensor once (read-only: shared)."""
+        """(5, 2) arm joint limits (lower, upper) in float64.
+
+        Converted from the robot's tensor once (read-only: shared).
+        """
         limits = self.robot.arm_limits.double().numpy()
         limits.setflags(write=False)
         return limits
 
     def in_collision(self, q, *, ignore: frozenset[str] = frozenset()) -> bool:
-        """``PhysicsWorld.in_collision(q, ignore=ignore)``, querying only the bodies within the arm's
-        reach of ``q``'s base (the others cannot be touched: the same verdict, fewer queries).
+        """``PhysicsWorld.in_collision(q, ignore=ignore)``.
+
+        Queries only the bodies within the arm's reach of ``q``'s base (the others cannot be
+        touched: the same verdict, fewer queries).
         """
         return self.ctx.physics.in_collision(q, ignore=ignore | self.geometry.far_bodies(q[:2]))
 
@@ -157,7 +171,10 @@ class PlanningWorkspace:
 
     # ------------------------------------------------------------ lifecycle
     def precompute(self) -> None:
-        """Build what does not change per query: grid, components, IK table (extended where needed), scene tensors."""
+        """Build what does not change per query.
+
+        Grid, components, IK table (extended where needed), scene tensors.
+        """
         g = self.geometry
         _ = g.grid, self.components, g.aabbs, g.aabb_floats, g.footprints
         self.reach.precompute(scene_manipulations(self.scene), extend=True)

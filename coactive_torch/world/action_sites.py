@@ -192,7 +192,8 @@ def approach_poses(
             if n_along > 1
             else np.array([0.0])
         )
-        # Prefer the point of the face nearest the focus, so small items on a big table get a pose in front of them.
+        # Prefer the point of the face nearest the focus, so small items on a big table get a pose
+        # in front of them.
         proj = float(np.dot(focus_xy - owner.xy, tangent))
         offsets = np.unique(np.concatenate([offsets, [np.clip(proj, -h_tangent, h_tangent)]]))
         for off in offsets:

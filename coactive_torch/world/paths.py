@@ -10,10 +10,16 @@ PACKAGE_DIR = Path(__file__).resolve().parents[1]
 CONF_DIR = PACKAGE_DIR / "conf"
 """The shipped Hydra configs (``--config-dir`` adds a user's own)."""
 SCENES_DIR = PACKAGE_DIR / "scenes"
-"""The shipped scenes, category vocabulary and instruction splits (``data.scenes_dir`` overrides)."""
+"""The shipped scenes, category vocabulary and instruction splits.
+
+``data.scenes_dir`` overrides.
+"""
 INSTRUCTIONS_DIR = SCENES_DIR / "instructions"
 REPO_ROOT = PACKAGE_DIR.parent
-"""The checkout's root, when running from one (the study writes ``results/`` and ``RESULTS.md`` there)."""
+"""The checkout's root, when running from one.
+
+The study writes ``results/`` and ``RESULTS.md`` there.
+"""
 
 
 def resolve_scene_path(scene: str, folder: str | Path | None = None) -> Path:

@@ -131,7 +131,9 @@ class PhysicsWorld:
 
     # ------------------------------------------------------------------ robot
     def move_joints(self, joints: Sequence[int], values: Sequence[Sequence[float]]) -> int:
-        """Set pybullet joint positions (``values``: one ``[angle]`` per joint index); returns the new :attr:`pose_version`.
+        """Set pybullet joint positions (``values``: one ``[angle]`` per joint index).
+
+        Returns the new :attr:`pose_version`.
 
         The one place the robot moves: nothing else in the package resets a joint.
         """

@@ -202,7 +202,10 @@ class RobotModel:
         return m[:, :3, 3].reshape(*lead, 3)
 
     def ik_starts(self, retries: int, seed: int) -> torch.Tensor:
-        """(max(retries, 2), 5) IK initial configurations: stowed, carry, then seeded random ones."""
+        """(max(retries, 2), 5) IK initial configurations.
+
+        Stowed, carry, then seeded random ones.
+        """
         gen = torch.Generator().manual_seed(seed)
         lo, hi = self.arm_limits[:, 0], self.arm_limits[:, 1]
         starts = torch.tensor([STOW_ARM, CARRY_ARM], dtype=self.dtype)

@@ -82,8 +82,8 @@ def align_in_order(
         gap_b: Cost of leaving an item of the second sequence unmatched.
 
     Returns:
-        (pairs ``(i, j)`` in order, unmatched ``i``, unmatched ``j``, total cost, cost of each pair).
-        Ties prefer a match, then skipping an item of the first sequence.
+        (pairs ``(i, j)`` in order, unmatched ``i``, unmatched ``j``, total cost, cost of each
+        pair). Ties prefer a match, then skipping an item of the first sequence.
     """
     n, m = pair_cost.shape
     cost = np.zeros((n + 1, m + 1))

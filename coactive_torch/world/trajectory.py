@@ -103,8 +103,9 @@ class Trajectory:
         return Trajectory(self.q.detach().clone(), self.keyframes)
 
     def content_key(self) -> tuple:
-        """A hashable key equal for trajectories with the same stops and bit-identical ``q``
-        (memos of functions of the trajectory alone).
+        """A hashable key equal for trajectories with the same stops and bit-identical ``q``.
+
+        Memos of functions of the trajectory alone.
         """
         return (self.keyframes, tensor_key(self.q))
 

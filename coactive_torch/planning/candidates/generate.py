@@ -85,7 +85,10 @@ def _assemble(
 
 
 BASE_GENERATORS = ("plain", "detour", "clearance", "optimal", "detour", "detour", "detour")
-"""Per goal option, the order in which base-path generators are tried (see :func:`_base_variant`)."""
+"""Per goal option, the order in which base-path generators are tried.
+
+See :func:`_base_variant`.
+"""
 
 
 def _base_variant(cfg: PlannerConfig, option: int, rep: int) -> str:
@@ -229,8 +232,9 @@ def _moving_candidates(ws, goal: SegmentGoal, start: np.ndarray, prev_exempt, cf
                 ws, goal, base0, opt.base, variant=variant, seed=seed, cfg=cfg
             )
             if not b_exact or ROUTE_NOTE in note:
-                # Unreachable, or through a passage only the grid route found (every other generator would
-                # fail the same way and fall back to the same route): no more candidates for this option.
+                # Unreachable, or through a passage only the grid route found (every other generator
+                # would fail the same way and fall back to the same route): no more candidates for
+                # this option.
                 failed.add(oi)
             if is_straight and kind == "plain":
                 straight[oi] = base_path

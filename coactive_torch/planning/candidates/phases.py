@@ -1,5 +1,7 @@
-"""The motions of a candidate segment's phases: arm motions, base motions (OMPL, detours,
-grid routes), the base path's waypoints, and the final arm pose at the stop.
+"""The motions of a candidate segment's phases.
+
+Arm motions, base motions (OMPL, detours, grid routes), the base path's waypoints, and the final arm
+pose at the stop.
 
 Results are cached in the scene's workspace (``arm_paths``, ``routes``), keyed by
 rounded end poses and settings; see :mod:`.generate` for how candidates are assembled.
@@ -60,7 +62,9 @@ def arm_motion(
     salt: int = 0,
     simplify: bool = True,
 ) -> tuple[np.ndarray, bool, str, bool]:
-    """An arm motion at a fixed base, resampled to ``steps + 1`` waypoints (cached); exact; note; straight.
+    """An arm motion at a fixed base, resampled to ``steps + 1`` waypoints (cached).
+
+    Returned with: exact; note; straight.
 
     OMPL checks the motion every ``cfg.arm_resolution`` rad keeping ``ARM_MARGIN`` of
     clearance; the resampled waypoints are then checked again exactly (no margin), so
@@ -235,7 +239,9 @@ def _base_motion(
     seed: int,
     cfg: PlannerConfig,
 ) -> tuple[np.ndarray, bool, str, bool]:
-    """Resampled base waypoints (n_base + 1, 3), exact flag, a note, and whether the path is straight.
+    """Resampled base waypoints (n_base + 1, 3), exact flag, a note.
+
+    Also whether the path is straight.
 
     ``variant`` is a planner name, optionally with ``+clearance`` (demand
     ``cfg.clearance`` extra clearance away from start and goal) or ``+detour`` (pass
@@ -319,7 +325,9 @@ def _base_motion(
 def base_waypoints(
     states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerConfig, *, snap: bool
 ) -> tuple[np.ndarray, str | None]:
-    """A planned base path ``states`` (N, 3) as the segment's base waypoints (``cfg.n_base`` + 1, 3).
+    """A planned base path ``states`` (N, 3) as the segment's base waypoints.
+
+    Those are (``cfg.n_base`` + 1, 3).
 
     Resampled by arc length; the heading turns steadily from start to goal (the disc does
     not care), except while carrying, where the heading matters and OMPL's is kept unless

@@ -19,8 +19,8 @@ the versions of torch, numpy, OMPL, pybullet and pytorch-kinematics, so a change
 code, the robot model, a library or a scene never reads an old pool. Each file also holds
 its canonical key, compared on load. Writes go to a temporary file renamed into place: a
 reader never sees half a file, and of two workers writing one pool the last one wins.
-An unreadable or mismatching file is a miss, regenerated and replaced. The format is a ``torch.save`` of tensors and plain values, loaded with
-``weights_only=True`` (no pickled objects).
+An unreadable or mismatching file is a miss, regenerated and replaced. The format is a
+``torch.save`` of tensors and plain values, loaded with ``weights_only=True`` (no pickled objects).
 """
 
 from __future__ import annotations
@@ -98,8 +98,10 @@ def _library_version(name: str) -> str:
 
 
 _CODE_SUFFIXES = (".py", ".urdf")
-"""What the code digest reads: the package's code and robot model (scenes enter by content,
-configs through each pool's key)."""
+"""What the code digest reads.
+
+The package's code and robot model (scenes enter by content, configs through each pool's key).
+"""
 
 
 def _code_digest() -> str:
@@ -242,9 +244,12 @@ class PoolStore:
         )
 
     def put(self, scene, key: tuple, pool: CandidateSet) -> None:
-        """Store ``pool`` under ``key`` (atomically); a failing write disables writing, with a warning.
+        """Store ``pool`` under ``key`` (atomically).
 
-        ``torch.save`` reports a full disk as ``RuntimeError``, so any exception counts as a failed write.
+        A failing write disables writing, with a warning.
+
+        ``torch.save`` reports a full disk as ``RuntimeError``, so any exception counts as a failed
+        write.
         """
         if self._write_failed:
             return

@@ -7,7 +7,8 @@ IJRR 2015 re-rank sampled trajectories, this adds local improvement). Only the
 interior waypoints of the base phase move, only in (x, y); the start, the stop and the
 arm keep their values. A step is taken only if every moved waypoint and every motion
 between consecutive waypoints stays valid on the planner's grid (see
-:class:`~coactive_torch.planning.validity.base.BaseValidity`); otherwise the step is halved (backtracking).
+:class:`~coactive_torch.planning.validity.base.BaseValidity`); otherwise the step is halved
+(backtracking).
 """
 
 from __future__ import annotations

@@ -1,4 +1,6 @@
-"""Re-planning a segment through a user's correction (PlanIt: the planner's own version of the edit).
+"""Re-planning a segment through a user's correction.
+
+PlanIt: the planner's own version of the edit.
 
 A co-active user corrects a shown segment by dragging one waypoint of it across the floor
 (go round the other side of the coffee table) or by dragging its stop (stop on the front
@@ -79,7 +81,10 @@ MIN_DISPLACEMENT = 0.1
 RESAMPLE = 64
 """Points per base path when comparing the corrected path with a planned one (by arc length)."""
 MAX_VIAS = 2
-"""Via points at most: the user's farthest deviation, then where the planned path still strays most."""
+"""Via points at most: the user's farthest deviation.
+
+Then where the planned path still strays most.
+"""
 MOVED = 1e-3
 """Base path length (m) below which a segment counts as not driving."""
 
@@ -94,8 +99,8 @@ class ReplannedCandidate:
         reached: Whether it attains the goal: the motions are exact and the stop serves the
             action (NAVIGATE: the goal had a reachable place to stand; a manipulation: the
             gripper reaches the interaction point from the stop).
-        via: (2,) the via point the base passes through (the user's farthest deviation; a second one,
-            if any, is in ``note``), or ``None``.
+        via: (2,) the via point the base passes through (the user's farthest deviation; a second
+            one, if any, is in ``note``), or ``None``.
         end_moved: The stop is not the chosen candidate's.
         note: How it was made (end rule used, fallbacks).
     """
@@ -151,7 +156,10 @@ def mean_path_distance(
 def farthest_deviation(
     corrected_xy: np.ndarray, reference_xy: np.ndarray
 ) -> tuple[np.ndarray, float]:
-    """The point of the corrected path (arc-length resampled) farthest from ``reference_xy``, and that distance."""
+    """The point of the corrected path (arc-length resampled) farthest from ``reference_xy``.
+
+    Also that distance.
+    """
     pts = arc_resample(corrected_xy)
     d = distance_to_polyline(pts, reference_xy)
     i = int(np.argmax(d))
@@ -161,7 +169,10 @@ def farthest_deviation(
 def carried_reference(
     chosen_xy: np.ndarray, start_shift: np.ndarray, end_shift: np.ndarray
 ) -> np.ndarray:
-    """The chosen base path (arc-length resampled) carried along to moved ends, linearly in arc length."""
+    """The chosen base path (arc-length resampled) carried along to moved ends.
+
+    It is carried linearly in arc length.
+    """
     ref = arc_resample(chosen_xy)
     f = np.linspace(0.0, 1.0, len(ref))[:, None]
     return ref + (1.0 - f) * start_shift[None] + f * end_shift[None]
@@ -177,7 +188,9 @@ def _through(
     seed: int,
     cfg: PlannerConfig,
 ) -> tuple[np.ndarray | None, str]:
-    """Base waypoints (n_base + 1, 3) start → vias → end, as a candidate's base phase; or None and why.
+    """Base waypoints (n_base + 1, 3) start → vias → end, as a candidate's base phase.
+
+    Or None, and why.
 
     ``vias`` are full poses (3,), in order. Each leg is one budgeted solve of the feasibility
     planner, else the grid route (``phases._routed``). Resampling, headings and the
@@ -339,7 +352,8 @@ def replan_through(
     """The segment ``index`` of ``plan`` re-planned through the user's correction (see module doc).
 
     Args:
-        planner: The :class:`~coactive_torch.planning.planner.TrajectoryPlanner` that made ``plan`` (its config is used).
+        planner: The :class:`~coactive_torch.planning.planner.TrajectoryPlanner` that made ``plan``
+            (its config is used).
         plan: The learner's :class:`~coactive_torch.planning.planner.PlanResult`.
         index: The segment.
         corrected_segment: (T, 9) the user's version of that segment (same start; waypoints
@@ -444,8 +458,8 @@ def replan_through(
     if base_path is None:
         return None
     if len(vias) < MAX_VIAS:
-        # Where the planned path still strays from the user's by MIN_DISPLACEMENT, go through the user's path
-        # there too (kept only if that brings the path closer to the corrected one).
+        # Where the planned path still strays from the user's by MIN_DISPLACEMENT, go through the
+        # user's path there too (kept only if that brings the path closer to the corrected one).
         planned = arc_resample(base_path[:, :2])
         xy2, d2 = farthest_deviation(corr_xy, planned)
         via2 = via_at(xy2, planned) if d2 >= MIN_DISPLACEMENT else None

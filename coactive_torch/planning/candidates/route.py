@@ -76,7 +76,10 @@ class RouteGraph:
         return -1
 
     def cells_between(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
-        """(N, 2) cell centres of the cheapest route from the cell of ``a`` to that of ``b`` (None if none)."""
+        """(N, 2) cell centres of the cheapest route from the cell of ``a`` to that of ``b``.
+
+        None if none.
+        """
         s, t = self.node(float(a[0]), float(a[1])), self.node(float(b[0]), float(b[1]))
         if s < 0 or t < 0:
             return None
@@ -117,14 +120,17 @@ def grid_route(
     goal_yaw = float(goal[2])
 
     def leg(i: int, k: int, yaw_in: float, more: bool) -> float | None:
-        """A heading the leg pts[i] -> pts[k] can be driven at (turning on the spot first), or None."""
+        """A heading the leg pts[i] -> pts[k] can be driven at (turning on the spot first).
+
+        Or None.
+        """
         a, b = pts[i], pts[k]
         if not carrying:
             return yaw_in if valid.motion(a[0], a[1], 0.0, b[0], b[1], 0.0, step) else None
         along = _heading(a, b, yaw_in)
-        # The base is holonomic: if heading along the leg puts the gripper over something, another heading may
-        # not (``more``: try the sideways and backwards ones too). The last leg must also be able to turn to the
-        # goal heading at its end (arriving at it is best).
+        # The base is holonomic: if heading along the leg puts the gripper over something, another
+        # heading may not (``more``: try the sideways and backwards ones too). The last leg must
+        # also be able to turn to the goal heading at its end (arriving at it is best).
         headings: tuple[float, ...] = (along, yaw_in)
         if more:
             headings += (goal_yaw, along + math.pi / 2, along - math.pi / 2, along + math.pi)

@@ -119,7 +119,10 @@ def _norm(v: torch.Tensor) -> torch.Tensor:
 # arithmetic, rounding): a segment's ψ is then bit for bit the same alone or in any batch.
 _TWO_PI = 2.0 * math.pi
 _SIGMOID_RANGE = 40.0
-"""Beyond ±this the logistic is 0 or 1 to double precision (clamped: no overflow, no NaN gradient)."""
+"""Beyond ±this the logistic is 0 or 1 to double precision.
+
+Clamped: no overflow, no NaN gradient.
+"""
 
 
 def _sigmoid(x: torch.Tensor) -> torch.Tensor:
@@ -419,8 +422,9 @@ def _segment_rows(
     tensors: Callable[[torch.dtype], SceneTensors],
     cache: dict | None,
 ) -> list[torch.Tensor]:
-    """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient; each
-    computed against ``tensors(segment dtype)`` (as a call on that segment alone would be).
+    """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient.
+
+    Each computed against ``tensors(segment dtype)`` (as a call on that segment alone would be).
 
     Rows found in ``cache`` (by segment content and focus) are reused; the others are computed
     in one :func:`segment_features` batch per (length, dtype, focus given) and stored. A row
@@ -461,7 +465,9 @@ def _pieces(trajectory) -> list[tuple[torch.Tensor, torch.Tensor | None]]:
 def trajectory_segment_features(
     trajectory, st: SceneTensors, *, cache: dict | None = None
 ) -> torch.Tensor:
-    """Per-segment features (S, F) of a :class:`~coactive_torch.world.trajectory.Trajectory` (differentiable in ``q``).
+    """Per-segment features (S, F) of a :class:`~coactive_torch.world.trajectory.Trajectory`.
+
+    Differentiable in ``q``.
 
     ``cache`` (a dict the caller keeps for one scene) memoises rows by segment content and
     focus, for callers that score many trajectories differing in one segment (a simulated
@@ -482,8 +488,8 @@ def trajectories_segment_features(
     cache: dict | None = None,
 ) -> list[torch.Tensor]:
     """:func:`trajectory_segment_features` of many trajectories at once (no gradient; ``tensors(dtype)``:
-    the scene's tensors for each trajectory's dtype): the segments none of them shares with ``cache``
-    are computed in a few batches.
+    the scene's tensors for each trajectory's dtype): the segments none of them shares with
+    ``cache`` are computed in a few batches.
     """
     pieces = [_pieces(t) for t in trajectories]
     rows = _segment_rows([p for ps in pieces for p in ps], tensors, cache)

@@ -1,4 +1,7 @@
-"""The gradient of the weighted features along a trajectory's base path (where a person would drag a waypoint)."""
+"""The gradient of the weighted features along a trajectory's base path.
+
+Where a person would drag a waypoint.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,7 @@
-"""Gripper positions of whole-robot configurations for the features (pytorch-kinematics FK, memoised per arm pose)."""
+"""Gripper positions of whole-robot configurations for the features.
+
+They come from pytorch-kinematics FK, memoised per arm pose.
+"""
 
 from __future__ import annotations
 
@@ -48,8 +51,11 @@ def gripper_positions(q: torch.Tensor, *, arm_gradient: bool | None = None) -> t
 _ARM_POSITIONS = OwnedMemo(
     100_000, name=f"{__name__}._ARM_POSITIONS", key="one arm configuration (content) and the robot"
 )
-"""Base-frame gripper positions by arm configuration: a dragged stop or base waypoint keeps
-the arm's poses, and the stowed and carry poses recur in every segment."""
+"""Base-frame gripper positions by arm configuration.
+
+A dragged stop or base waypoint keeps the arm's poses, and the stowed and carry poses recur in every
+segment.
+"""
 
 
 def _arm_positions(robot: RobotModel, arm: torch.Tensor) -> torch.Tensor:

@@ -1,4 +1,6 @@
-"""The reach table: for each manipulation goal, where the base can stand and which arm poses reach it.
+"""The reach table of the manipulation goals.
+
+For each goal, where the base can stand and which arm poses reach it.
 
 For a manipulation action the gripper target is its ``interaction_point``; the base
 stands at one of ``approach_poses`` around the target's footprint facing that point.
@@ -30,13 +32,19 @@ DEEP_RETRIES = 32
 DEEP_KEEP = 24
 """Distinct solutions kept per problem of the extended table (the table's own: 8)."""
 CLOSE_IN = (0.04, 0.08)
-"""How much closer (m) than an approach pose the extended table also stands, where that pose is out of reach."""
+"""How much closer (m) than an approach pose the extended table also stands.
+
+It does so where that pose is out of reach.
+"""
 CLOSE_IN_SLACK = 0.03
 """A pose out of reach by more than ``CLOSE_IN[-1]`` plus this (m) gets no closer stands."""
 QUERY_CACHE_SIZE = 20000
 """Query-time solves kept (least recently used dropped first)."""
 CLOSE_IN_CLEARANCE = 0.02
-"""Grid clearance (m) beyond the footprint a closer stand must keep (``approach_poses``' own margin)."""
+"""Grid clearance (m) beyond the footprint a closer stand must keep.
+
+This is ``approach_poses``' own margin.
+"""
 
 
 @dataclass(frozen=True)
@@ -60,7 +68,8 @@ class ReachOption:
 
     Attributes:
         base: (3,) base pose (x, y, yaw).
-        face: Side of the target's footprint (front/back/left/right; ``here`` = where the robot stood).
+        face: Side of the target's footprint (front/back/left/right; ``here`` = where the robot
+            stood).
         solutions: Distinct IK solutions, most accurate first.
     """
 
@@ -108,7 +117,10 @@ class ReachTable:
         self._options: dict[tuple, list[ReachOption]] = {}
         self._extended: dict[tuple, list[ReachOption]] = {}
         self.here = BoundedCache(QUERY_CACHE_SIZE)
-        """Query-time solves at bases that are not table poses, by goal and rounded base (:meth:`from_base`)."""
+        """Query-time solves at bases that are not table poses, by goal and rounded base.
+
+        See :meth:`from_base`.
+        """
 
     # ------------------------------------------------------------- building
     def _problems(self, action: Action) -> tuple[tuple, list, np.ndarray]:
@@ -183,7 +195,10 @@ class ReachTable:
         return self._options[key]
 
     def extended(self, action: Action) -> list[ReachOption]:
-        """The table's options solved harder, for goals the table cannot serve (see :meth:`extend`)."""
+        """The table's options solved harder, for goals the table cannot serve.
+
+        See :meth:`extend`.
+        """
         key = goal_key(self.geometry.scene, action)
         if key not in self._extended:
             self.extend([action])

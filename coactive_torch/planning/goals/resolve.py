@@ -53,7 +53,8 @@ class GoalOption:
     Attributes:
         base: (3,) base pose at the stop.
         face: Side of the target it stands at (``here`` = stays where it was).
-        arms: Collision-free arm poses (5,) reaching the goal from ``base`` (manipulation), best first.
+        arms: Collision-free arm poses (5,) reaching the goal from ``base`` (manipulation), best
+            first.
         reached: Whether this option attains the goal (else it is the nearest reachable substitute).
     """
 
@@ -73,7 +74,8 @@ class SegmentGoal:
         options: Goal options, in a θ-independent order.
         focus: (3,) point the final pose serves (NAVIGATE followed by a reach from there), or None.
         target_point: (3,) interaction point (manipulation) or the object's centre (NAVIGATE).
-        exempt: Bodies the robot may touch during this action (see ``validity.exemptions.exemptions``).
+        exempt: Bodies the robot may touch during this action (see
+            ``validity.exemptions.exemptions``).
         holding: Whether the gripper holds something during the segment's motion.
         held: Id of the held object (or None).
         grip_travel: Gripper opening while moving.
@@ -187,7 +189,10 @@ def _fallback_option(
     arms=(),
     held: str | None = None,
 ) -> GoalOption | None:
-    """The free pose of component ``label`` nearest ``near``, facing ``face_point`` (valid while carrying ``held``)."""
+    """The free pose of component ``label`` nearest ``near``, facing ``face_point``.
+
+    Valid while carrying ``held``.
+    """
     valid = make_base_validity(
         ws.geometry, carrying=held is not None, exempt=frozenset({held}) if held else frozenset()
     )
@@ -223,7 +228,8 @@ def _navigate_goal(ws, action, state, start, next_action, holding, common) -> Se
         }
         reach_ok = [o for o in options if tuple(np.round(o.base, 3)) in good]
         if not reach_ok:
-            # The table cannot serve the next action from any of these stops: solve harder, stand closer.
+            # The table cannot serve the next action from any of these stops: solve harder, stand
+            # closer.
             reach_ok = [
                 GoalOption(np.asarray(o.base, dtype=float), o.face, (), True)
                 for o in ws.reach.extended(next_action)
@@ -231,7 +237,8 @@ def _navigate_goal(ws, action, state, start, next_action, holding, common) -> Se
             ]
         picked = ws.ctx.domain.apply(after, next_action).holding
         if picked is not None and after.holding is None:
-            # The next action picks something up: prefer stops where the arm can then tuck into the carry posture.
+            # The next action picks something up: prefer stops where the arm can then tuck into the
+            # carry posture.
             reach_ok = [
                 o for o in reach_ok if carry_fits(ws, o.base, nx_exempt | {picked})
             ] or reach_ok
@@ -269,7 +276,10 @@ def _navigate_goal(ws, action, state, start, next_action, holding, common) -> Se
 def _arm_options(
     ws, opt: ReachOption, exempt, prefer, held: str | None, reached_only: bool = True
 ) -> tuple[np.ndarray, ...]:
-    """Collision-free arm poses of ``opt`` (the table's contacts; while holding, also the held-object check)."""
+    """Collision-free arm poses of ``opt``.
+
+    Checked against the table's contacts; while holding, also the held-object check.
+    """
     tol = IK_TOLERANCE if reached_only else float("inf")
     arms = [s.arm for s in opt.arms(exempt, prefer=prefer, tolerance=tol)]
     if held is not None and arms:
@@ -286,7 +296,9 @@ def _arm_options(
 
 
 def carry_fits(ws: PlanningWorkspace, base: np.ndarray, exempt: frozenset[str]) -> bool:
-    """Whether the carry posture at ``base`` (3,) is collision-free, the gripper not over anything higher.
+    """Whether the carry posture at ``base`` (3,) is collision-free.
+
+    The gripper must not be over anything higher.
 
     The arm tucks into it after a PICK; a stop where it cannot is a dead end for the rest of
     the instruction. The verdict of ``make_arm_validity(..., carrying=True)`` on the carry
@@ -329,7 +341,8 @@ def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
 
     prefer = np.asarray(CARRY_ARM if holding else STOW_ARM)
     dead_end: SegmentGoal | None = None
-    # The table first; only if it cannot serve the goal at all, its harder-solved extension (``ReachTable.extended``).
+    # The table first; only if it cannot serve the goal at all, its harder-solved extension
+    # (``ReachTable.extended``).
     for extended in (False, True):
         here = (
             ws.reach.extended_from_base(base0, action)
@@ -364,7 +377,8 @@ def _reach_goal(ws, action, state, start, holding, common) -> SegmentGoal:
                 return moving
             dead_end = dead_end or moving
         if dead_end is not None:
-            # Reaches, but the arm cannot tuck into the carry posture afterwards anywhere it reaches from.
+            # Reaches, but the arm cannot tuck into the carry posture afterwards anywhere it reaches
+            # from.
             return dead_end
     here = ws.reach.from_base(base0, action)
     table = [*ws.reach.options(action), *ws.reach.extended(action)]

@@ -1,1 +1,4 @@
-"""OMPL solves: shared seeding and budgets (:mod:`.common`), the SE(2) base (:mod:`.mobile_base`), the 5-D arm (:mod:`.arm`)."""
+"""OMPL solves: shared seeding and budgets (:mod:`.common`), the SE(2) base (:mod:`.mobile_base`).
+
+Also the 5-D arm (:mod:`.arm`).
+"""

@@ -2,8 +2,9 @@
 
 The base stands still while the arm moves (the robot either drives with its arm tucked
 or reaches from where it stands), so an arm motion is a path in the joint box of the
-URDF's limits. Validity is a caller-supplied ``valid(arm)`` (see :mod:`coactive_torch.planning.validity`:
-``PhysicsWorld.in_collision`` with the documented exemptions).
+URDF's limits. Validity is a caller-supplied ``valid(arm)`` (see
+:mod:`coactive_torch.planning.validity`: ``PhysicsWorld.in_collision`` with the documented
+exemptions).
 """
 
 from __future__ import annotations

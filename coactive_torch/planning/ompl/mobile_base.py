@@ -2,8 +2,8 @@
 
 The base is holonomic (prismatic x, y and a yaw joint), so its configuration space is
 SE(2) with straight-line (geodesic) motions. Validity comes from a caller-supplied
-``valid(x, y, yaw)`` (see :mod:`coactive_torch.planning.validity`: the grid precomputed from pybullet, plus
-the protruding arm while carrying), checked by OMPL's discrete motion validator every
+``valid(x, y, yaw)`` (see :mod:`coactive_torch.planning.validity`: the grid precomputed from
+pybullet, plus the protruding arm while carrying), checked by OMPL's discrete motion validator every
 ``resolution`` metres.
 """
 

@@ -23,17 +23,25 @@ from coactive_torch.planning.validity.geometry import SceneGeometry
 from coactive_torch.world.robot import STOW_ARM
 
 ARM_MARGIN = 0.01
-"""Clearance (m) arm motions keep from obstacles between their end poses (see ``make_arm_validity``)."""
+"""Clearance (m) arm motions keep from obstacles between their end poses.
+
+See ``make_arm_validity``.
+"""
 ANCHOR_RADIUS = 0.25
 """Joint distance (rad, max over joints) from a motion's end poses within which contact-free is enough."""
 GRIPPER_HEIGHT_TOLERANCE = 0.02
 """While carrying, the gripper point may dip this far (m) below the height of a surface it is over."""
 SURFACE_EDGE = 0.01
-"""A point within this distance (m) of a body's footprint edge is not over the body (see :func:`surface_above`)."""
+"""A point within this distance (m) of a body's footprint edge is not over the body.
+
+See :func:`surface_above`.
+"""
 
 
 class FixedHits:
-    """Whether the robot's still parts (base and mast) touch a non-exempt body, by base pose and exemptions.
+    """Whether the robot's still parts (base and mast) touch a non-exempt body.
+
+    Shared by base pose and exemptions.
 
     The base and mast depend on the base pose only, so their verdict is shared by the arm
     checkers of one query at the same base (several retries and goal options). Keys are
@@ -234,7 +242,9 @@ def make_arm_validity(
 def surface_above(
     geometry: SceneGeometry, heights: np.ndarray, x: float, y: float, z: float
 ) -> bool:
-    """Whether something stands higher than ``z`` under the point (x, y) (``heights``: a masked height map).
+    """Whether something stands higher than ``z`` under the point (x, y).
+
+    ``heights``: a masked height map.
 
     The grid answers where it is unambiguous: nothing higher than ``z`` among the 3x3
     cells around the point. Near a high cell the bodies of those cells decide with their

@@ -108,7 +108,9 @@ class BaseValidity:
         return self.radius + self.inflate * np.clip((d - 0.6) / 0.6, 0.0, 1.0)
 
     def _need_at(self, x: float, y: float) -> float:
-        """``float(self._need(d))`` at one point (d: distance to the nearest anchor), in plain floats.
+        """``float(self._need(d))`` at one point (d: distance to the nearest anchor).
+
+        Computed in plain floats.
 
         numpy's scalar overhead was most of a state check; ``min(max(v, 0.0), 1.0)`` is
         ``np.clip(v, 0.0, 1.0)`` exactly (comparisons, no rounding), so the value is the same.
@@ -150,7 +152,9 @@ class BaseValidity:
         return True
 
     def _clear_around(self, x1: float, y1: float, x2: float, y2: float, length: float) -> bool:
-        """Whether every state of the motion (x1, y1) -> (x2, y2) passes, by one lookup at its midpoint (exact).
+        """Whether every state of the motion (x1, y1) -> (x2, y2) passes.
+
+        Decided by one lookup at its midpoint (exact).
 
         The SDF is a Euclidean distance transform of the occupied cells (minus half a cell),
         so for a free cell ``sdf(b) >= sdf(a) - |a - b|`` (cell centres). Every checked state
@@ -194,7 +198,8 @@ class BaseValidity:
         if n > 64:
             # Most long motions fail, nearly always at a state this stride finds: a state off
             # the grid or within the bare footprint radius fails :meth:`many` too (its need
-            # is at least the radius; the states and cells are computed alike), for ~1/5 of its cost.
+            # is at least the radius; the states and cells are computed alike), for ~1/5 of its
+            # cost.
             for k in range(n, 0, -8):
                 f = k / n
                 fx = (x1 + f * dx - ox) * inv + 0.5

@@ -129,7 +129,10 @@ class SceneGeometry:
 
     @cached_property
     def aabb_floats(self) -> dict[int, tuple[tuple[float, ...], tuple[float, ...]]]:
-        """:attr:`aabbs` by pybullet id, as tuples of floats (comparisons without numpy's scalar overhead)."""
+        """:attr:`aabbs` by pybullet id, as tuples of floats.
+
+        Comparisons without numpy's scalar overhead.
+        """
         ids = self.ctx.physics.body_ids
         return {
             ids[n]: (tuple(map(float, lo)), tuple(map(float, hi)))
@@ -154,7 +157,10 @@ class SceneGeometry:
 
     @cached_property
     def moving_links(self) -> tuple[int, ...]:
-        """Pybullet link indices of the arm links that have collision geometry (they move with the arm)."""
+        """Pybullet link indices of the arm links that have collision geometry.
+
+        They move with the arm.
+        """
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
         return tuple(
@@ -165,7 +171,10 @@ class SceneGeometry:
 
     @cached_property
     def fixed_links(self) -> tuple[int, ...]:
-        """Pybullet link indices with collision geometry that stay put while the arm moves (base, mast)."""
+        """Pybullet link indices with collision geometry that stay put while the arm moves.
+
+        The base and the mast.
+        """
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
         return tuple(
