@@ -42,7 +42,8 @@ def evaluate_checkpoint(path: str | Path, split: str = "test", limit: int | None
         fp = dataset.fingerprint()
         if ck.meta.get("dataset_fingerprint") != fp:
             raise CheckpointError(
-                f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
+                f"{ck.path}: saved for a different dataset (fingerprint "
+                f"{str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
             )
         run = build(cfg, dataset)
         try:

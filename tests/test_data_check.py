@@ -115,8 +115,8 @@ def test_instruction_naming_an_absent_object(data_dir):
     res = run_check(data_dir)
     assert res.returncode != 0
     assert (
-        "instructions/train.yaml: instructions[0].gold[1].action: scene 'living_room_01' has no object 'piano_1'"
-        in res.stdout
+        "instructions/train.yaml: instructions[0].gold[1].action: scene 'living_room_01' has no "
+        "object 'piano_1'" in res.stdout
     )
 
 
@@ -125,8 +125,8 @@ def test_gold_sequence_violating_a_precondition(data_dir):
     (data_dir / "instructions" / "train.yaml").write_text(bad)
     err = errors_of(data_dir)[0]
     assert (
-        "instructions[0].gold[0].action: PICK(mug_1) violates a precondition: robot is not next to mug_1"
-        in err
+        "instructions[0].gold[0].action: PICK(mug_1) violates a precondition: robot is not next to "
+        "mug_1" in err
     )
     assert "insert NAVIGATE(mug_1)" in err
 

@@ -83,7 +83,8 @@ def test_missing_steps_are_inserted(kitchen):
     d = Domain(kitchen)
     done = d.complete(seq("PICK(milk_1)", "PLACE(milk_1,on,counter_1)"))
     assert format_sequence(done) == (
-        "NAVIGATE(milk_1) OPEN(fridge_1) PICK(milk_1) NAVIGATE(counter_1) PLACE(milk_1,on,counter_1)"
+        "NAVIGATE(milk_1) OPEN(fridge_1) PICK(milk_1) NAVIGATE(counter_1) "
+        "PLACE(milk_1,on,counter_1)"
     )
     assert d.is_executable(done)
     back = d.complete(seq("PICK(mug_1)", "PLACE(mug_1,in,fridge_1)"))

@@ -142,8 +142,9 @@ def test_installed_package_takes_the_users_own_configs_and_scenes(installed, tmp
     work = tmp_path / "mine"
     (work / "conf" / "exp").mkdir(parents=True)
     (work / "conf" / "exp" / "tiny_mine.yaml").write_text(
-        "# @package _global_\nname: tiny_mine\ntrain:\n  passes: 1\n  train_limit: 2\n  test_limit: 2\n"
-        "  eval_every: 0\n  checkpoint_every: 0\n  image_every: 0\n  progress: false\n"
+        "# @package _global_\nname: tiny_mine\ntrain:\n  passes: 1\n  train_limit: 2\n  "
+        "test_limit: 2\n  eval_every: 0\n  checkpoint_every: 0\n  image_every: 0\n  progress: "
+        "false\n"
     )
     scenes = work / "my_scenes"
     scenes.mkdir()

@@ -194,17 +194,14 @@ def test_same_seed_same_plans_across_processes(ctx):
     ws.clear_caches()
     here = _digest(TrajectoryPlanner().plan(_seq(), ctx))
     code = (
-        "import hashlib, torch; torch.set_num_threads(1)\n"
-        "from coactive_torch.world.scene_io import load_scene\n"
-        "from coactive_torch.world.context import SceneContext\n"
-        "from coactive_torch.world.domain import parse_action\n"
-        "from coactive_torch.world.paths import SCENES_DIR\n"
-        "from coactive_torch.planning import TrajectoryPlanner\n"
-        f"seq = [parse_action(a) for a in {SEQ!r}]\n"
-        "r = TrajectoryPlanner().plan(seq, SceneContext(load_scene(SCENES_DIR / 'living_room_01.yaml')))\n"
-        "h = hashlib.sha256()\n"
-        "for sp in r.segments: h.update(sp.candidates.numpy().round(6).tobytes())\n"
-        "print(h.hexdigest())\n"
+        "import hashlib, torch; torch.set_num_threads(1)\nfrom coactive_torch.world.scene_io "
+        "import load_scene\nfrom coactive_torch.world.context import SceneContext\nfrom "
+        "coactive_torch.world.domain import parse_action\nfrom coactive_torch.world.paths import "
+        "SCENES_DIR\nfrom coactive_torch.planning import TrajectoryPlanner\nseq = "
+        f"[parse_action(a) for a in {SEQ!r}]\nr = TrajectoryPlanner().plan(seq, "
+        "SceneContext(load_scene(SCENES_DIR / 'living_room_01.yaml')))\nh = hashlib.sha256()\nfor "
+        "sp in r.segments: "
+        "h.update(sp.candidates.numpy().round(6).tobytes())\nprint(h.hexdigest())\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr[-2000:]

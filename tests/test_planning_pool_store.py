@@ -171,12 +171,14 @@ def test_canonical_keys_ignore_set_order_and_keep_floats_exact():
 @pytest.mark.slow  # two planning subprocesses; canonical keys are unit-tested here
 def test_file_names_are_equal_across_processes_with_different_string_hashing(ctx, tmp_path):
     code = (
-        "import sys; from coactive_torch.planning.candidates.pool_store import PoolStore;"
-        "from coactive_torch.world.scene_io import load_scenes; from coactive_torch.world.categories import load_vocabulary;"
-        "from coactive_torch.world.paths import SCENES_DIR;"
-        "s = load_scenes(SCENES_DIR, load_vocabulary())['living_room_01'];"
-        "key = (('seed', 0), 'PICK(mug_1)', None, (1.0, 2.0, 0.5), ('x', None, frozenset({'a', 'b', 'c', 'd'}), frozenset(), frozenset({('mug_1', ('on', 'coffee_table_1')), ('cup_1', ('in', 'sink_1'))})), frozenset({'sofa_1', 'tv_1', 'rug_1'}));"
-        "print(PoolStore(sys.argv[1])._locate(s, key)[0])"
+        "import sys; from coactive_torch.planning.candidates.pool_store import PoolStore;from "
+        "coactive_torch.world.scene_io import load_scenes; from coactive_torch.world.categories "
+        "import load_vocabulary;from coactive_torch.world.paths import SCENES_DIR;s = "
+        "load_scenes(SCENES_DIR, load_vocabulary())['living_room_01'];key = (('seed', 0), "
+        "'PICK(mug_1)', None, (1.0, 2.0, 0.5), ('x', None, frozenset({'a', 'b', 'c', 'd'}), "
+        "frozenset(), frozenset({('mug_1', ('on', 'coffee_table_1')), ('cup_1', ('in', "
+        "'sink_1'))})), frozenset({'sofa_1', 'tv_1', "
+        "'rug_1'}));print(PoolStore(sys.argv[1])._locate(s, key)[0])"
     )
     names = set()
     for hash_seed in ("1", "2", "3"):

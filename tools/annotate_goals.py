@@ -48,7 +48,8 @@ def main(argv: list[str] | None = None) -> int:
     doc = read_yaml(args.draft)
     contexts: dict[str, SceneContext] = {}
     lines = [
-        f"# {Path(args.out).name}: gold goals annotated by tools/annotate_goals.py; this file is the source of truth.",
+        f"# {Path(args.out).name}: gold goals annotated by tools/annotate_goals.py; this file is "
+        "the source of truth.",
         f"split: {doc['split']}",
         "instructions:",
     ]

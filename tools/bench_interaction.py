@@ -97,10 +97,12 @@ def main() -> None:
 
     c, w = summary(cold), summary(warm)
     print(
-        f"first pass (cold planning): median {c['median_ms']} ms, p95 {c['p95_ms']} ms over {c['n']}"
+        f"first pass (cold planning): median {c['median_ms']} ms, p95 {c['p95_ms']} ms over "
+        f"{c['n']}"
     )
     print(
-        f"later passes (cached candidates): median {w['median_ms']} ms, p95 {w['p95_ms']} ms over {w['n']}"
+        f"later passes (cached candidates): median {w['median_ms']} ms, p95 {w['p95_ms']} ms over "
+        f"{w['n']}"
     )
     print(
         json.dumps(

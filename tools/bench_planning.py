@@ -103,29 +103,35 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{sid:16s} {len(xs):3d} {statistics.median(xs):10.1f} {max(xs):8.1f}")
     print(
         f"instructions: {len(jobs)} ({len(per_scene)} scenes, 4 actions each); k={args.k}; "
-        f"candidates per segment: mean {np.mean(n_cand):.1f}, min {min(n_cand)}; with a fallback segment: {n_fallback}"
+        f"candidates per segment: mean {np.mean(n_cand):.1f}, min {min(n_cand)}; with a fallback "
+        f"segment: {n_fallback}"
     )
     print(
-        f"scene cold (precompute + first plan): median {statistics.median(scene_cold):.0f} ms, max {max(scene_cold):.0f} ms"
+        f"scene cold (precompute + first plan): median {statistics.median(scene_cold):.0f} ms, max "
+        f"{max(scene_cold):.0f} ms"
     )
     print(
-        f"query cold (caches cleared):          median {statistics.median(query_cold):.1f} ms, p95 {_pct(query_cold, 95):.1f} ms"
+        f"query cold (caches cleared):          median {statistics.median(query_cold):.1f} ms, p95 "
+        f"{_pct(query_cold, 95):.1f} ms"
     )
     print(
-        f"query cold, CPU time of this process: median {statistics.median(query_cpu):.1f} ms, p95 {_pct(query_cpu, 95):.1f} ms "
-        "(wall time above includes waiting for a core if other processes run)"
+        f"query cold, CPU time of this process: median {statistics.median(query_cpu):.1f} ms, p95 "
+        f"{_pct(query_cpu, 95):.1f} ms (wall time above includes waiting for a core if other "
+        "processes run)"
     )
     print(
-        f"warm (cached candidates, re-rank):    median {statistics.median(warm):.2f} ms, p95 {_pct(warm, 95):.2f} ms"
+        f"warm (cached candidates, re-rank):    median {statistics.median(warm):.2f} ms, p95 "
+        f"{_pct(warm, 95):.2f} ms"
     )
     print(
         json.dumps(
             {
                 "median_ms": round(statistics.median(query_cold), 2),
                 "p95_ms": round(_pct(query_cold, 95), 2),
-                "counted": "TrajectoryPlanner.plan wall time per 4-action instruction (NAVIGATE, PICK, NAVIGATE, PLACE), "
-                "1 thread, scene context precomputed (pybullet, grid, IK table, scene tensors), "
-                "candidate and arm-path caches cleared before each instruction",
+                "counted": "TrajectoryPlanner.plan wall time per 4-action instruction (NAVIGATE, "
+                "PICK, NAVIGATE, PLACE), 1 thread, scene context precomputed (pybullet, grid, IK "
+                "table, scene tensors), candidate and arm-path caches cleared before each "
+                "instruction",
                 "cpu_median_ms": round(statistics.median(query_cpu), 2),
                 "cpu_p95_ms": round(_pct(query_cpu, 95), 2),
                 "warm_median_ms": round(statistics.median(warm), 3),

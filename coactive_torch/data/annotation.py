@@ -84,7 +84,8 @@ def preferred_stop(ctx: SceneContext, target: str, focus: np.ndarray | None = No
     ]
     if not poses:
         raise ValueError(
-            f"{scene.id}: no collision-free place to stand near {target} that the robot can drive to"
+            f"{scene.id}: no collision-free place to stand near {target} that the robot can drive "
+            "to"
         )
     owner = footprint_owner(scene, obj)
     return max(poses, key=lambda p: stop_score(scene, owner.category.has_front, p))

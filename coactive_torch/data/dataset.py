@@ -140,7 +140,8 @@ def validate_instruction(ins: LabeledInstruction, ctx: SceneContext) -> None:
                 raise DataError(
                     file,
                     gf,
-                    f"gripper goal is {d:.2f} m from {oid}, more than {MANIPULATION_GOAL_TOLERANCE} m",
+                    f"gripper goal is {d:.2f} m from {oid}, more than "
+                    f"{MANIPULATION_GOAL_TOLERANCE} m",
                 )
 
 
@@ -254,7 +255,8 @@ def check_dataset(
                         DataError(
                             f,
                             f"{ins.where}.scene",
-                            f"unknown scene {ins.task.scene_id!r} (known: {', '.join(sorted(scenes))})",
+                            f"unknown scene {ins.task.scene_id!r} (known: "
+                            f"{', '.join(sorted(scenes))})",
                         )
                     )
                 )

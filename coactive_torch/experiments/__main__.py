@@ -88,8 +88,8 @@ def machine_description() -> str:
         pass
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return (
-        f"{platform.machine()}, {cores} CPU cores{f' ({model})' if model else ''}, {platform.system()}, "
-        f"Python {platform.python_version()}"
+        f"{platform.machine()}, {cores} CPU cores{f' ({model})' if model else ''}, "
+        f"{platform.system()}, Python {platform.python_version()}"
     )
 
 
@@ -179,7 +179,8 @@ def main(argv: list[str] | None = None) -> int:
         type=int,
         default=1,
         metavar="N",
-        help="after the sweep, time N co-active runs alone on one core (tools/bench_run.py; 0 = none)",
+        help="after the sweep, time N co-active runs alone on one core (tools/bench_run.py; 0 = "
+        "none)",
     )
     st.add_argument(
         "--jobs", type=int, default=2, help="parallel runs (joblib launcher; default 2)"

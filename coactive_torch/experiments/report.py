@@ -121,9 +121,10 @@ def bench_sentence(bench: dict | None) -> str:
         return ""
     runs = ", ".join(f"{r:.1f}" for r in bench.get("run_s", []))
     return (
-        f" One {bench.get('variant', 'coactive')} run alone takes **{bench['median_run_s']:.1f} s** (median of "
-        f"{bench.get('repeats', 1)}: {runs} s; seed {bench.get('seed', 0)}, a fresh process on one core, cold caches, "
-        "no pool store: `python tools/bench_run.py`, measured after the sweep)."
+        f" One {bench.get('variant', 'coactive')} run alone takes **{bench['median_run_s']:.1f} "
+        f"s** (median of {bench.get('repeats', 1)}: {runs} s; seed {bench.get('seed', 0)}, a fresh "
+        "process on one core, cold caches, no pool store: `python tools/bench_run.py`, measured "
+        "after the sweep)."
     )
 
 
@@ -154,22 +155,24 @@ def write_results(
         "# Results",
         "",
         f"Produced by `{command}` at commit `{commit}` on {date}; wall time of the whole study "
-        f"**{minutes(wall_s)}**{f' ({wall_s:.0f} s)' if math.isfinite(wall_s) else ''} on {machine}."
-        f"{bench_sentence(bench)} {len(runs)} runs: "
-        f"{len(groups)} variants × seeds {seeds}. Every number is the mean over seeds ± the half-width of a 95 % "
-        f"Student-t confidence interval, on {n_text} test instructions (the test split holds 3 scenes training never "
+        f"**{minutes(wall_s)}**{f' ({wall_s:.0f} s)' if math.isfinite(wall_s) else ''} on "
+        f"{machine}.{bench_sentence(bench)} {len(runs)} runs: {len(groups)} variants × seeds "
+        f"{seeds}. Every number is the mean over seeds ± the half-width of a 95 % Student-t "
+        f"confidence interval, on {n_text} test instructions (the test split holds 3 scenes "
+        "training never "
         "shows) after training. Per-run numbers: [" + csv_path + "](" + csv_path + ").",
         "",
         "## Table 1 analogue: feedback types",
         "",
         *table(groups, TABLE1, LABELS, paper, ("paper IED %", "paper END %", "paper nDCG")),
         "",
-        "The paper's columns are reprinted for reference only: its IED and END are reported as percentages "
-        "(improvements) over an OpenRAVE dataset, while here IED is the Tell Me Dave score "
-        "100·(1 − Lev/max len) of the final sequence (higher is better), END is the distance in metres to the "
-        "final gold goal (lower is better) with a success rate within 0.35 m (base) / 0.15 m (gripper), and nDCG "
-        "ranks every candidate the planner generated for each gold action against the simulated user's hidden "
-        "utility. The orderings are comparable; the magnitudes are not.",
+        "The paper's columns are reprinted for reference only: its IED and END are reported as "
+        "percentages (improvements) over an OpenRAVE dataset, while here IED is the Tell Me Dave "
+        "score 100·(1 − Lev/max len) of the final sequence (higher is better), END is the distance "
+        "in metres to the final gold goal (lower is better) with a success rate within 0.35 m "
+        "(base) / 0.15 m (gripper), and nDCG ranks every candidate the planner generated for each "
+        "gold action against the simulated user's hidden utility. The orderings are comparable; "
+        "the magnitudes are not.",
         "",
         f"![IED learning curve]({figures['ied']})",
         f"![END learning curve]({figures['end_m']})",
@@ -226,9 +229,10 @@ def update_readme(
     block = [
         README_BEGIN,
         "",
-        f"Table 1 analogue (mean ± 95 % CI over {len({r.seed for r in runs})} seeds, final test metrics), made by "
-        f"`{command}` at commit `{commit}` in {minutes(wall_s)}{f' on {machine}' if machine else ''}; the full tables, "
-        "the quality bars and what the metrics mean are in [RESULTS.md](RESULTS.md).",
+        f"Table 1 analogue (mean ± 95 % CI over {len({r.seed for r in runs})} seeds, final test "
+        f"metrics), made by `{command}` at commit `{commit}` in "
+        f"{minutes(wall_s)}{f' on {machine}' if machine else ''}; the full tables, the quality "
+        "bars and what the metrics mean are in [RESULTS.md](RESULTS.md).",
         "",
         *table(groups, TABLE1, LABELS),
         "",

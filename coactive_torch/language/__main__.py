@@ -86,22 +86,23 @@ def _evaluate(args: argparse.Namespace) -> int:
             "train_ied": evaluate_ied(grounder, ds.train, ds.context),
         }
         print(
-            f"untrained   test IED {untrained['ied']:6.2f}   train IED {untrained['train_ied']:6.2f}"
-            f"   ({len(ds.test)} / {len(ds.train)} instructions)"
+            f"untrained   test IED {untrained['ied']:6.2f}   train IED "
+            f"{untrained['train_ied']:6.2f}   ({len(ds.test)} / {len(ds.train)} instructions)"
         )
         log = train_supervised(
             grounder, ds.train, ds, epochs=args.epochs, lr=args.lr, seed=args.seed
         )
         print(
-            f"perceptron  epochs {len(log.mistakes)}  mistakes/epoch {log.mistakes}  updates/epoch {log.updates}"
+            f"perceptron  epochs {len(log.mistakes)}  mistakes/epoch {log.mistakes}  updates/epoch "
+            f"{log.updates}"
         )
         supervised = {
             "ied": evaluate_ied(grounder, ds.test, ds.context),
             "train_ied": evaluate_ied(grounder, ds.train, ds.context),
         }
         print(
-            f"supervised  test IED {supervised['ied']:6.2f}   train IED {supervised['train_ied']:6.2f}"
-            f"   ({time.perf_counter() - t0:.1f} s)"
+            f"supervised  test IED {supervised['ied']:6.2f}   train IED "
+            f"{supervised['train_ied']:6.2f}   ({time.perf_counter() - t0:.1f} s)"
         )
         if args.save:
             _save(grounder, args.save)

@@ -251,8 +251,9 @@ class LanguageGrounder(nn.Module):
             or list(state.get("globals", [])) != list(lex_features.GLOBAL_NAMES)
         ):
             raise CheckpointError(
-                "language grounder checkpoint has a different θ layout "
-                f"(expected {len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed slots)"
+                "language grounder checkpoint has a different θ layout (expected "
+                f"{len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed "
+                "slots)"
             )
 
     def weights(self) -> torch.Tensor:
@@ -578,7 +579,10 @@ class LanguageGrounder(nn.Module):
             words = " ".join(t.surface for t in parsed.tokens)
             return "no known words: " + (words if len(words) <= 80 else words[:77] + "...")
         if best.root is None:
-            return "no interpretation beats the empty sequence (no parse, or every reading is impossible here)"
+            return (
+                "no interpretation beats the empty sequence (no parse, or every reading is "
+                "impossible here)"
+            )
         theta = self._weights_np()
         uniform = 1.0 / max(len(self._categories), 1)
         for ref, o in best.recipe.refs:
@@ -588,7 +592,10 @@ class LanguageGrounder(nn.Module):
                 p = float(np.exp(self.refs.noun(w, sf, theta, NUMPY_OPS)[o])) * uniform
                 if p < 2.0 * uniform:  # nothing (seed or learned) ties the word to this object
                     name = w.key.replace("_", " ")
-                    return f"no object in scene {sf.scene.id!r} is known to match {name!r} (guessed {sf.ids[o]})"
+                    return (
+                        f"no object in scene {sf.scene.id!r} is known to match {name!r} (guessed "
+                        f"{sf.ids[o]})"
+                    )
         if best.violations:
             return "best sequence violates preconditions: " + "; ".join(
                 v.reason for v in best.violations

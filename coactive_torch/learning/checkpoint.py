@@ -153,11 +153,13 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
     digest = hashlib.sha256(data).hexdigest()
     if meta.get("sha256") != digest:
         raise CheckpointError(
-            f"{pt}: corrupt checkpoint (checksum {digest[:12]}… does not match {str(meta.get('sha256'))[:12]}…)"
+            f"{pt}: corrupt checkpoint (checksum {digest[:12]}… does not match "
+            f"{str(meta.get('sha256'))[:12]}…)"
         )
     if meta.get("format_version") != FORMAT_VERSION:
         raise CheckpointError(
-            f"{meta_path}: format version {meta.get('format_version')} (this code reads {FORMAT_VERSION})"
+            f"{meta_path}: format version {meta.get('format_version')} (this code reads "
+            f"{FORMAT_VERSION})"
         )
     try:
         state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)

@@ -237,7 +237,8 @@ class Trainer:
         fp = self.dataset.fingerprint()
         if ck.meta.get("dataset_fingerprint") != fp:
             raise CheckpointError(
-                f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
+                f"{ck.path}: saved for a different dataset (fingerprint "
+                f"{str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
             )
         self.learner.load_state_dict(ck.state["learner"])
         self.state.load_state_dict(ck.state["loop"])

@@ -2,27 +2,30 @@
 
 DEFINITIONS: dict[str, str] = {
     "ied": (
-        "Instruction Edit Distance score, higher is better: 100 * (1 - Lev(y_hat, y_star) / max(|y_hat|, |y_star|)) "
-        "over action tokens such as PLACE(mug_1,in,sink_1) (Tell Me Dave's normalisation); 100 = exact sequence."
+        "Instruction Edit Distance score, higher is better: 100 * (1 - Lev(y_hat, y_star) / "
+        "max(|y_hat|, |y_star|)) over action tokens such as PLACE(mug_1,in,sink_1) (Tell Me Dave's "
+        "normalisation); 100 = exact sequence."
     ),
-    "ied_raw": "Raw Levenshtein distance between predicted and gold action-token sequences (lower is better).",
+    "ied_raw": "Raw Levenshtein distance between predicted and gold action-token sequences (lower "
+    "is better).",
     "end_m": (
-        "END, metres, lower is better: Euclidean distance from the trajectory's final robot position to the "
-        "instruction's final gold goal - the base position (x, y) if the final gold action is NAVIGATE, else the "
-        "gripper position (x, y, z)."
+        "END, metres, lower is better: Euclidean distance from the trajectory's final robot "
+        "position to the instruction's final gold goal - the base position (x, y) if the final "
+        "gold action is NAVIGATE, else the gripper position (x, y, z)."
     ),
     "end_success": (
-        "Fraction of instructions whose END is within tolerance: 0.35 m for a base goal, 0.15 m for a gripper goal."
+        "Fraction of instructions whose END is within tolerance: 0.35 m for a base goal, 0.15 m "
+        "for a gripper goal."
     ),
     "ndcg@1": (
-        "nDCG@1 of the planner's ranking of every candidate it generated for each action segment of the gold "
-        "sequence, against the user's hidden utility (W_TASK * goal error + theta* . psi); relevance = hidden utility "
-        "min-max scaled to [0, 1] within the segment's candidates, gain 2^rel - 1; averaged over segments with >= 2 "
-        "candidates."
+        "nDCG@1 of the planner's ranking of every candidate it generated for each action segment "
+        "of the gold sequence, against the user's hidden utility (W_TASK * goal error + theta* . "
+        "psi); relevance = hidden utility min-max scaled to [0, 1] within the segment's "
+        "candidates, gain 2^rel - 1; averaged over segments with >= 2 candidates."
     ),
     "ndcg@3": "As ndcg@1 with the top 3 positions.",
     "regret": (
-        "REG_T: mean over interactions of U*(x, y*) - U*(x, y), the hidden utility of the expert's trajectory "
-        "minus that of the trajectory shown (>= 0 when the expert is optimal)."
+        "REG_T: mean over interactions of U*(x, y*) - U*(x, y), the hidden utility of the expert's "
+        "trajectory minus that of the trajectory shown (>= 0 when the expert is optimal)."
     ),
 }

@@ -122,12 +122,13 @@ def main(argv: list[str] | None = None) -> int:
             reached = "" if bool(sp.reached[r]) else " not reached"
             how = " + ".join(x for x in (info.base_planner, info.arm_planner) if x) or "stay"
             print(
-                f"  {mark}{r + 1}. cost {float(sp.costs[r]):7.3f}  {info.face:8s} {how}{reached}  ({terms})"
+                f"  {mark}{r + 1}. cost {float(sp.costs[r]):7.3f}  {info.face:8s} {how}{reached}  "
+                f"({terms})"
             )
     t = result.trajectory
     print(
-        f"\ntrajectory: {t.num_waypoints} waypoints, stops at {list(t.keyframes)}; "
-        f"reached: {result.reached}; utility {float(planner.utility(t, ctx).detach()):.3f}"
+        f"\ntrajectory: {t.num_waypoints} waypoints, stops at {list(t.keyframes)}; reached: "
+        f"{result.reached}; utility {float(planner.utility(t, ctx).detach()):.3f}"
     )
     if args.out:
         from coactive_torch.planning.draw import draw_plan

@@ -39,7 +39,8 @@ class PlanCost(nn.Module):
         theta = torch.as_tensor(theta, dtype=torch.float32).detach().clone().reshape(-1)
         if theta.shape != (NUM_FEATURES,):
             raise ValueError(
-                f"theta must have {NUM_FEATURES} entries ({', '.join(FEATURE_NAMES)}), got {tuple(theta.shape)}"
+                f"theta must have {NUM_FEATURES} entries ({', '.join(FEATURE_NAMES)}), got "
+                f"{tuple(theta.shape)}"
             )
         if not torch.isfinite(theta).all():
             raise ValueError("theta has a non-finite entry")
