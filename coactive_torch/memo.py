@@ -229,9 +229,10 @@ class BoundedCache:
 def pure_lru(
     maxsize: int, *, key: str = "the arguments"
 ) -> Callable[[Callable[..., T]], Callable[..., T]]:
-    """``functools.lru_cache(maxsize)`` for a function that reads nothing but its (immutable)
-    arguments, registered in :data:`CACHES`. Such a memo cannot change a result, so it stays
-    on when caching is off (it sits in the parser's inner loop: no extra call layer).
+    """``functools.lru_cache(maxsize)``, registered in :data:`CACHES`, for a pure function.
+
+    The function reads nothing but its (immutable) arguments. Such a memo cannot change a result,
+    so it stays on when caching is off (it sits in the parser's inner loop: no extra call layer).
     """
 
     def decorate(fn: Callable[..., T]) -> Callable[..., T]:

@@ -84,7 +84,10 @@ class FieldReader:
     def require(
         self, m: Mapping[str, Any], key: str, field: str, *, allow_none: bool = False
     ) -> Any:
-        """``m[key]``; missing (or ``None`` unless ``allow_none``, or ``m`` not a mapping) is an error."""
+        """``m[key]``; a missing value is an error.
+
+        Missing includes ``None`` unless ``allow_none``, and ``m`` not being a mapping.
+        """
         if not isinstance(m, Mapping) or key not in m or (m[key] is None and not allow_none):
             raise self.fail(f"{field}.{key}" if field else key, "missing required field")
         return m[key]

@@ -24,7 +24,7 @@ def run(dataset):
 
 
 def corrections(run, dataset, limit=30):
-    """(instruction, interaction, correction) for the first training instructions the user corrects."""
+    """(instruction, interaction, correction) for the first training instructions corrected."""
     learner = run.learner
     for ins in dataset.train[:limit]:
         ctx = dataset.context(ins.task.scene_id)
@@ -44,7 +44,7 @@ def corrections(run, dataset, limit=30):
 
 
 def first_blaming(run, dataset, module: str):
-    """(interaction, correction, decomposition) of the first training correction F blames ``module`` for."""
+    """(interaction, correction, decomposition) of the first correction F blames ``module`` for."""
     learner = run.learner
     for _ins, inter, fb in corrections(run, dataset):
         dec = learner.attributor.decompose(

@@ -174,7 +174,7 @@ def test_every_solve_is_time_bounded(ctx):
 
 
 def test_goal_features_can_express_the_datasets_stop_convention(scenes):
-    """Weights mirroring data/annotation.py's NAVIGATE convention pick the gold stop among the candidates."""
+    """Weights mirroring data/annotation.py's NAVIGATE convention pick the gold stop."""
     from coactive_torch.data.annotation import annotate_goals
     from coactive_torch.planning import PlanCost
     from coactive_torch.planning.bench_sequences import fetch_and_place, single_actions

@@ -221,7 +221,8 @@ from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.scene_io import load_scenes
 ctx = SceneContext(load_scenes(SCENES_DIR, load_vocabulary())["living_room_01"])
 store = PoolStore(sys.argv[1])
-plan = TrajectoryPlanner(config=PlannerConfig(seed=0), pool_store=store).plan([parse_action(a) for a in sys.argv[2:]], ctx)
+planner = TrajectoryPlanner(config=PlannerConfig(seed=0), pool_store=store)
+plan = planner.plan([parse_action(a) for a in sys.argv[2:]], ctx)
 print(store.hits, store.misses, hashlib.sha256(plan.trajectory.q.numpy().tobytes()).hexdigest())
 """
 

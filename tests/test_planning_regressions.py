@@ -132,7 +132,10 @@ def test_a_pick_stop_the_arm_cannot_tuck_from_is_avoided(dataset, planner, monke
 
 
 def test_carry_fits_is_the_arm_checkers_verdict(dataset):
-    """``carry_fits`` (pybullet + gripper height) equals ``make_arm_validity(carrying=True)`` on the carry posture."""
+    """``carry_fits`` (pybullet + gripper height) equals ``make_arm_validity(carrying=True)``.
+
+    Compared on the carry posture.
+    """
     from coactive_torch.planning.goals.resolve import carry_fits
     from coactive_torch.planning.validity.arm import make_arm_validity
     from coactive_torch.world.robot import CARRY_ARM, GRIPPER_CLOSED

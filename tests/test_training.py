@@ -83,7 +83,8 @@ def test_smoke_run_logs_metrics_attribution_and_pictures(tmp_path, dataset):
     assert "correction/before_after" in ev.Tags()["images"]
 
 
-@pytest.mark.slow  # two full smoke trainings; tests/test_determinism.py's fast check covers same-seed identity
+# Two full smoke trainings; tests/test_determinism.py's fast check covers same-seed identity.
+@pytest.mark.slow
 def test_same_seed_gives_identical_theta_and_eval_equals_train(tmp_path, dataset):
     a = run_training(
         make_cfg(tmp_path / "a", "+exp=smoke"), tmp_path / "a" / "run", dataset=dataset

@@ -50,7 +50,10 @@ def resampled_base_path(trajectory: Trajectory, n: int = 32) -> torch.Tensor:
 
 
 def resampled_xy(q: torch.Tensor, n: int) -> torch.Tensor:
-    """(..., n, 2) base positions of waypoints ``q: (..., T, 9)`` at evenly spaced fractions of their index."""
+    """(..., n, 2) base positions of waypoints ``q: (..., T, 9)``.
+
+    Taken at evenly spaced fractions of their index.
+    """
     xy = q[..., 0:2].detach().double()
     t_len = xy.shape[-2]
     if t_len == 1:

@@ -30,7 +30,9 @@ def main(argv: list[str] | None = None) -> int:
         nargs="+",
         default=None,
         metavar="FILE",
-        help="instruction files (default: the shipped scenes/instructions/train.yaml and test.yaml)",
+        help=(
+            "instruction files (default: the shipped scenes/instructions/train.yaml and test.yaml)"
+        ),
     )
     args = parser.parse_args(argv)
 

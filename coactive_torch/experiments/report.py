@@ -142,7 +142,10 @@ def write_results(
     notes: Sequence[str] = (),
     bench: dict | None = None,
 ) -> Path:
-    """Write RESULTS.md (figure and CSV paths relative to it; ``bench``: :func:`~.bench.bench_run`'s figures)."""
+    """Write RESULTS.md (figure and CSV paths relative to it).
+
+    ``bench``: :func:`~.bench.bench_run`'s figures.
+    """
     groups = by_variant(runs)
     paper = {
         v: [f"{p['ied']:.2f}", f"{p['end']:.2f}", f"{p['ndcg']:.2f}"]

@@ -36,9 +36,11 @@ TYPICAL_S = {
     "expert": 12,
     "baseline": 1.5,
 }
-"""Typical seconds per run of each variant in a sweep worker (2 cores busy; a worker's later runs reuse
-its scene contexts, and a baseline run replays remembered pools, groundings and evaluations); the
-sweep starts the long ones first."""
+"""Typical seconds per run of each variant in a sweep worker.
+
+Measured with 2 cores busy; a worker's later runs reuse its scene contexts, and a baseline run
+replays remembered pools, groundings and evaluations. The sweep starts the long ones first.
+"""
 
 
 def sweep_order(variants: tuple[str, ...] | list[str]) -> list[str]:

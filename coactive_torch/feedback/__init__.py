@@ -1,4 +1,7 @@
-"""Simulated users (co-active, boolean, expert, random, noisy) and the feedback types they return."""
+"""Simulated users and the feedback types they return.
+
+The users: co-active, boolean, expert, random, noisy.
+"""
 
 from coactive_torch.feedback.types import Correction, Demonstration, Feedback, Judgement
 

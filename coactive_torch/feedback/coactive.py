@@ -275,8 +275,10 @@ class CoactiveUser(SimulatedUser):
         return out
 
     def _waypoint_drags(self, query: Query) -> list[Trajectory]:
-        """The shown trajectory with its most objectionable inner waypoint dragged down the path-cost
-        gradient by a few lengths (those that stay on free floor).
+        """The shown trajectory with its most objectionable inner waypoint dragged downhill.
+
+        The waypoint moves down the path-cost gradient by a few lengths (those that stay on free
+        floor).
         """
         shown = query.shown
         inner = [i for i in range(1, shown.num_waypoints) if i not in shown.keyframes]

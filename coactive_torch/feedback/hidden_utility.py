@@ -158,8 +158,10 @@ class HiddenUtility:
         return (psi.double() * self.theta_star).sum()
 
     def path_cost_gradient(self, trajectory: Trajectory) -> torch.Tensor:
-        """``g: (T, 2)``, ∂(θ*·ψ(τ))/∂(x, y) of the base at the waypoints strictly inside segments
-        (float64; the start and the stops get 0): which way a person would drag a waypoint.
+        """``g: (T, 2)``: which way a person would drag a waypoint.
+
+        ∂(θ*·ψ(τ))/∂(x, y) of the base at the waypoints strictly inside segments (float64; the
+        start and the stops get 0).
         """
         if self.gradient is not None:
             return self.gradient(trajectory, self.ctx, self.theta_star, cache=self._gradient_cache)

@@ -607,8 +607,9 @@ class ChartParser:
         rule_w: dict[str, float],
         cfg: ParseConfig,
     ) -> list[Item]:
-        """Sequence the sentences' readings (a sentence may be skipped whole, at the cost of
-        ``skip_sentence``): root items.
+        """Sequence the sentences' readings into root items.
+
+        A sentence may be skipped whole, at the cost of ``skip_sentence``.
         """
         if len(segments) == 1:
             return per_segment[0]

@@ -244,8 +244,10 @@ class Decoder:
         forced: Sequence[int] | None,
         need: np.ndarray | None = None,
     ) -> list[tuple[int, float]]:
-        """Candidate referents: the ``m`` best objects the slot's affordance admits (``need``,
-        (N,) bool) plus the best object overall; all ``forced`` objects in forced mode.
+        """Candidate referents of a slot.
+
+        The ``m`` best objects the slot's affordance admits (``need``, (N,) bool) plus the best
+        object overall; all ``forced`` objects in forced mode.
         """
         key = ("<objects>", ref, None if need is None else id(need), m)
         hit = cache.get(key) if forced is None else None

@@ -292,7 +292,10 @@ class ReferenceModel:
         return ops.logsumexp(ev + log_p, axis=1)
 
     def modifier(self, w: Word, landmark, sf: SceneFeatures, theta, ops: Ops):
-        """(N,) ``rel_weight · log(ε + Σ_r p(r | w) Σ_l p(l | landmark) R[r, o, l]) + max s_landmark``."""
+        """(N,) modifier term of each object.
+
+        ``rel_weight · log(ε + Σ_r p(r | w) Σ_l p(l | landmark) R[r, o, l]) + max s_landmark``.
+        """
         idx, val = self.tables(w, "(N\\N)/NP")
         p_r = ops.softmax(ops.dot_rows(theta, idx, val))  # (R,)
         p_l = ops.softmax(landmark)  # (N,)

@@ -87,7 +87,10 @@ class TensorBoardLogger(Logger):
         self._event = event_pb2
         self.log_dir = Path(log_dir)
         self.log_dir.mkdir(parents=True, exist_ok=True)
-        name = f"events.out.tfevents.{int(time.time()):010d}.{socket.gethostname()}.{os.getpid()}.{next(_FILES)}"
+        name = (
+            f"events.out.tfevents.{int(time.time()):010d}."
+            f"{socket.gethostname()}.{os.getpid()}.{next(_FILES)}"
+        )
         self._file = open(self.log_dir / name, "wb", buffering=1 << 20)  # noqa: SIM115 - closed in close()
         self._records = RecordWriter(self._file)
         self._write(event_pb2.Event(wall_time=time.time(), file_version="brain.Event:2"))

@@ -226,7 +226,8 @@ class Trainer:
             "saved_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
         }
         self.last_checkpoint = save_checkpoint(self.checkpoint_dir, self.state.step, state, meta)
-        self.logger.flush()  # the curves reach at least as far as the checkpoint a resume starts from
+        # The curves reach at least as far as the checkpoint a resume starts from.
+        self.logger.flush()
         return self.last_checkpoint
 
     def resume(self, path: str | Path) -> None:

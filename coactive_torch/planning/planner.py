@@ -149,7 +149,8 @@ class TrajectoryPlanner(nn.Module):
     Args:
         cost: The cost module (default: the engineering default of :class:`PlanCost`).
         config: Candidate generation settings.
-        pool_store: Where pools are shared with other processes (see :mod:`.pool_store`); ``None``: memory only.
+        pool_store: Where pools are shared with other processes (see :mod:`.pool_store`);
+            ``None``: memory only.
     """
 
     def __init__(
@@ -300,7 +301,9 @@ class TrajectoryPlanner(nn.Module):
         after: SymbolicState,
         nxt: Action | None,
     ) -> int:
-        """Index of the best reached candidate from whose stop the arm can tuck for the next NAVIGATE (else 0).
+        """Index of the best reached candidate from whose stop the arm can tuck (else 0).
+
+        The tuck is the one before the next NAVIGATE.
 
         A manipulation ends with the arm out; the next NAVIGATE first tucks it into the
         travel posture (carry or stowed). The motion is planned here exactly as that
@@ -454,8 +457,10 @@ def trajectories_features(
 def trajectory_cost_gradient(
     trajectory: Trajectory, ctx: SceneContext, weights: torch.Tensor, *, cache: dict | None = None
 ) -> torch.Tensor:
-    """(T, 2) gradient of ``weights·ψ(τ)`` in the base position at the waypoints inside segments
-    (see :func:`~.cost.gradient.inner_waypoint_cost_gradient`), in ``ctx``'s scene.
+    """(T, 2) gradient of ``weights·ψ(τ)`` in the base position, in ``ctx``'s scene.
+
+    Taken at the waypoints inside segments (see
+    :func:`~.cost.gradient.inner_waypoint_cost_gradient`).
     """
     ws = workspace_for(ctx)
     return inner_waypoint_cost_gradient(trajectory, ws.tensors(torch.float64), weights, cache=cache)

@@ -1,4 +1,6 @@
-"""Reading scene files (``coactive_torch/scenes/*.yaml``) into :class:`~coactive_torch.world.scene.Scene`.
+"""Reading scene files into :class:`~coactive_torch.world.scene.Scene`.
+
+The files are ``coactive_torch/scenes/*.yaml``.
 
 The schema is documented in ``docs/scene_format.md`` (with its conventions). Every problem raises
 :class:`~coactive_torch.errors.DataError` naming the file, the field and what is wrong.

@@ -58,7 +58,9 @@ class CandidateSet:
         return int(self.q.shape[0])
 
     def started_at(self, index, start: np.ndarray | torch.Tensor) -> torch.Tensor:
-        """Candidates ``q[index]`` (a copy) begun at the exact ``start`` (9,) instead of the set's own.
+        """Candidates ``q[index]`` (a copy) begun at the exact ``start`` (9,).
+
+        The set's own start is replaced.
 
         A set is generated from its cache key's rounded start (10 µm / 10 µrad); every waypoint
         that holds that start's base (a segment that only moves the arm, the tuck before

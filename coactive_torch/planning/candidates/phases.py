@@ -366,7 +366,9 @@ def base_waypoints(
 def _snap_to_checked(
     states: np.ndarray, path: np.ndarray, bad: list[int], valid, step: float, *, keep_yaw: bool
 ) -> np.ndarray | None:
-    """``path`` (T, 3) with its waypoints ``bad`` moved to the nearest state OMPL's motion check tested.
+    """``path`` (T, 3) with its waypoints ``bad`` moved onto checked states.
+
+    Each moves to the nearest state OMPL's motion check tested.
 
     Those are the states ``BaseValidity.motion`` tests along each edge of ``states`` (every
     ``step`` m, the heading turning the short way round); None if one of them is not valid.
@@ -398,7 +400,10 @@ def _snap_to_checked(
 ROUTE_NOTE = "grid route (no OMPL path in the budget)"
 """Candidate note of a base path that came from the grid route (:mod:`.route`)."""
 ROUTE_BUDGET_FACTOR = 20
-"""Iteration budget (x ``base_iterations``) of the last-resort RRTConnect solve when the grid route fails."""
+"""Iteration budget (x ``base_iterations``) of the last-resort RRTConnect solve.
+
+That solve runs when the grid route fails.
+"""
 
 
 def _routed(

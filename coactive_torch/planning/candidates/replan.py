@@ -147,7 +147,10 @@ def distance_to_polyline(pts: np.ndarray, line: np.ndarray) -> np.ndarray:
 def mean_path_distance(
     a: np.ndarray | torch.Tensor, b: np.ndarray | torch.Tensor, n: int = RESAMPLE
 ) -> float:
-    """Mean distance (m) between two base paths (T, ≥2) resampled by arc length to ``n`` points each."""
+    """Mean distance (m) between two base paths (T, ≥2).
+
+    Each is resampled by arc length to ``n`` points.
+    """
     ra = arc_resample(np.asarray(torch.as_tensor(a).detach().double()[:, :2]), n)
     rb = arc_resample(np.asarray(torch.as_tensor(b).detach().double()[:, :2]), n)
     return float(np.linalg.norm(ra - rb, axis=1).mean())

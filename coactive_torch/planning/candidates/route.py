@@ -29,7 +29,10 @@ from coactive_torch.world.occupancy import OccupancyGrid
 from coactive_torch.world.robot import FOOTPRINT_RADIUS
 
 CLEARANCE_PREFERENCE = 2.0
-"""Extra cost per metre (relative) of stepping through a cell with no clearance beyond the footprint."""
+"""Extra cost per metre (relative) of stepping through a cell.
+
+Applies to a cell with no clearance beyond the footprint.
+"""
 CLEARANCE_SCALE = 0.15
 """Clearance (m) beyond the footprint above which a cell costs its length only."""
 

@@ -367,7 +367,10 @@ def _cast(st: SceneTensors, dt: torch.dtype) -> SceneTensors:
 
 
 def _over_fragile(pts: torch.Tensor, st: SceneTensors, dt: torch.dtype) -> torch.Tensor:
-    """Smooth count (…,) of fragile footprints (grown by ``FRAGILE_MARGIN``) each point lies over."""
+    """Smooth count (…,) of fragile footprints each point lies over.
+
+    The footprints are grown by ``FRAGILE_MARGIN``.
+    """
     if st.fragile_xy.shape[0] == 0:
         return torch.zeros(pts.shape[:-1], dtype=dt)
     rel = pts[..., None, :] - st.fragile_xy.to(dt)
@@ -396,7 +399,9 @@ def _not_front(
 
 
 def stop_focus(trajectory_q: torch.Tensor, keyframes: tuple[int, ...]) -> list[torch.Tensor | None]:
-    """Per segment, the point its stop serves if the next segment reaches out from it without moving.
+    """Per segment, the point its stop serves.
+
+    That is the point the next segment reaches out to from the stop without moving.
 
     This mirrors the planner, which gives a NAVIGATE segment the interaction point of
     the manipulation that follows from the same spot.
@@ -487,9 +492,10 @@ def trajectories_segment_features(
     *,
     cache: dict | None = None,
 ) -> list[torch.Tensor]:
-    """:func:`trajectory_segment_features` of many trajectories at once (no gradient; ``tensors(dtype)``:
-    the scene's tensors for each trajectory's dtype): the segments none of them shares with
-    ``cache`` are computed in a few batches.
+    """:func:`trajectory_segment_features` of many trajectories at once (no gradient).
+
+    ``tensors(dtype)``: the scene's tensors for each trajectory's dtype. The segments none of them
+    shares with ``cache`` are computed in a few batches.
     """
     pieces = [_pieces(t) for t in trajectories]
     rows = _segment_rows([p for ps in pieces for p in ps], tensors, cache)

@@ -15,8 +15,9 @@ from coactive_torch.planning.cost.scene_tensors import SceneTensors
 def inner_waypoint_cost_gradient(
     trajectory, st: SceneTensors, weights: torch.Tensor, *, cache: dict | None = None
 ) -> torch.Tensor:
-    """``g: (T, 2)``, ∂(Σ_s weights·ψ_s)/∂(x, y) of the base at the waypoints strictly inside
-    segments (float64): which way a person dragging a waypoint in the top-down view would move it.
+    """``g: (T, 2)``: which way a person dragging a waypoint in the top-down view would move it.
+
+    ∂(Σ_s weights·ψ_s)/∂(x, y) of the base at the waypoints strictly inside segments (float64).
 
     A waypoint inside segment ``s`` enters only ψ_s (the stops' focus points are read
     without gradient), so each segment's rows come from a backward pass through that

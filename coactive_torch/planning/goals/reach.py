@@ -256,9 +256,12 @@ class ReachTable:
         ]
 
     def served(self, action: Action) -> bool:
-        """Whether some table solution reaches ``action``'s goal touching only what the action itself may touch.
+        """Whether some table solution reaches ``action``'s goal.
 
-        "May touch": its exemptions from the scene's initial state (``validity.exemptions.exemptions``).
+        It may touch only what the action itself may touch.
+
+        "May touch": its exemptions from the scene's initial state
+        (``validity.exemptions.exemptions``).
         """
         natural = exemptions(
             self.geometry.scene, SymbolicState.initial(self.geometry.scene), action

@@ -117,8 +117,10 @@ def solve_within_budget(
     iterations: int,
     time_cap: float,
 ) -> Budget:
-    """Give ``ss`` the named planner (stopping at its first solution; an asymptotically optimal
-    one also once the path is shorter than ``cost_threshold``) and solve within the budget.
+    """Give ``ss`` the named planner and solve within the budget.
+
+    The planner stops at its first solution; an asymptotically optimal one also once the path is
+    shorter than ``cost_threshold``.
 
     Returns the :class:`Budget` (its ``calls`` and ``timed_out`` say how the solve ended).
     """

@@ -28,9 +28,15 @@ ARM_MARGIN = 0.01
 See ``make_arm_validity``.
 """
 ANCHOR_RADIUS = 0.25
-"""Joint distance (rad, max over joints) from a motion's end poses within which contact-free is enough."""
+"""Joint distance (rad, max over joints) from a motion's end poses.
+
+Within it, contact-free is enough.
+"""
 GRIPPER_HEIGHT_TOLERANCE = 0.02
-"""While carrying, the gripper point may dip this far (m) below the height of a surface it is over."""
+"""While carrying, the gripper point may dip this far (m) below a surface's height.
+
+The surface is the one the point is over.
+"""
 SURFACE_EDGE = 0.01
 """A point within this distance (m) of a body's footprint edge is not over the body.
 
@@ -58,7 +64,9 @@ class FixedHits:
         self._verdicts = BoundedCache(size)
 
     def hit(self, geometry: SceneGeometry, q: list[float], ignore: frozenset[str]) -> bool:
-        """Whether the base and mast at whole-robot configuration ``q`` (its base part counts) touch a body not in ``ignore``.
+        """Whether the base and mast at configuration ``q`` touch a body not in ``ignore``.
+
+        ``q`` is a whole-robot configuration; its base part counts.
 
         Computed on a miss with the robot put at ``q`` in pybullet.
         """

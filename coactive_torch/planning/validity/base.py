@@ -24,7 +24,10 @@ _CARRY_X, _CARRY_Y, _CARRY_Z = (0.32, 0.36, 0.39), (-0.045, 0.0, 0.045), 0.88
 CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple(
     (x, y, _CARRY_Z) for x in _CARRY_X for y in _CARRY_Y
 )
-"""Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
+"""Base-frame points (m) on and just beyond the underside of the gripper link.
+
+In the carry posture, 0.32-0.36 m ahead.
+"""
 CARRY_MARGIN = 0.02
 """Vertical clearance (m) the protruding gripper link keeps above what it passes over."""
 _CARRY_TOP = _CARRY_Z - CARRY_MARGIN
@@ -119,7 +122,10 @@ class BaseValidity:
         return self.radius + self.inflate * min(max((d - 0.6) / 0.6, 0.0), 1.0)
 
     def _carry_clear(self, x: float, y: float, yaw: float, i: int, j: int) -> bool:
-        """Whether the carry posture's gripper-link points at pose (x, y, yaw) (base cell (i, j)) pass above what is under them."""
+        """Whether the carry posture's gripper-link points pass above what is under them.
+
+        The base is at pose (x, y, yaw), in base cell (i, j).
+        """
         if self.carry_free[i][j]:
             return True
         rows = self.height_rows
@@ -180,7 +186,9 @@ class BaseValidity:
     def motion(
         self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float
     ) -> bool:
-        """Whether the straight SE(2) motion (heading the short way round) is valid every ``step`` m.
+        """Whether the straight SE(2) motion is valid every ``step`` m.
+
+        The heading turns the short way round.
 
         The states are those of OMPL's discrete motion validator (the end state
         included, the start assumed valid); the number of states also covers the sweep

@@ -96,7 +96,9 @@ class SceneGeometry:
     def height_window_below_rows(
         self, exempt: frozenset[str], half: int, top: float
     ) -> list[list[bool]]:
-        """Whether every cell within ``half`` cells (a square window) of each cell is at most ``top`` high.
+        """Whether every cell within ``half`` cells of each cell is at most ``top`` high.
+
+        The neighbourhood is a square window.
 
         Heights are :meth:`masked_height`'s; cells beyond the grid count as infinitely high.
         Nested lists (see :meth:`height_rows`).
@@ -146,7 +148,7 @@ class SceneGeometry:
 
     @cached_property
     def joint_indices(self) -> tuple[int, ...]:
-        """Pybullet joint indices of ``Q_NAMES[:8]`` followed by the ``gripper_frame`` link index."""
+        """Pybullet joint indices of ``Q_NAMES[:8]``, then the ``gripper_frame`` link index."""
         ph = self.ctx.physics
         by_name, links = {}, {}
         for j in range(pb.getNumJoints(ph.robot, physicsClientId=ph.client)):
