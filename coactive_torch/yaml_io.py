@@ -77,6 +77,7 @@ class FieldReader:
         return DataError(self.file, field, problem)
 
     def mapping(self, value: Any, field: str) -> Mapping[str, Any]:
+        """``value``, checked to be a mapping."""
         if not isinstance(value, Mapping):
             raise self.fail(field, f"expected a mapping, got {type(value).__name__}")
         return value
@@ -93,12 +94,14 @@ class FieldReader:
         return m[key]
 
     def no_unknown(self, m: Mapping[str, Any], allowed: set[str], field: str) -> None:
+        """Fail if ``m`` has a key not in ``allowed``."""
         unknown = sorted(set(m) - allowed)
         if unknown:
             where = f"{field}.{unknown[0]}" if field else unknown[0]
             raise self.fail(where, f"unknown field (allowed: {', '.join(sorted(allowed))})")
 
     def number(self, value: Any, field: str) -> float:
+        """``value`` as a finite float (a bool is not a number)."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.fail(field, f"expected a number, got {value!r}")
         if not math.isfinite(float(value)):
@@ -106,17 +109,20 @@ class FieldReader:
         return float(value)
 
     def numbers(self, value: Any, field: str, lengths: Sequence[int]) -> list[float]:
+        """``value`` as a list of finite floats, of one of the ``lengths``."""
         if not isinstance(value, Sequence) or isinstance(value, str) or len(value) not in lengths:
             want = " or ".join(str(n) for n in lengths)
             raise self.fail(field, f"expected a list of {want} numbers, got {value!r}")
         return [self.number(v, f"{field}[{i}]") for i, v in enumerate(value)]
 
     def ident(self, value: Any, field: str) -> str:
+        """``value``, checked to be an id (lower-case letters, digits, ``_``)."""
         if not isinstance(value, str) or not ID_PATTERN.match(value):
             raise self.fail(field, f"{value!r} is not an id (lower-case letters, digits, '_')")
         return value
 
     def choice(self, value: Any, allowed: Sequence[str], field: str, what: str) -> str:
+        """``value``, checked to be one of ``allowed`` (``what`` names it in the error)."""
         if value not in allowed:
             raise self.fail(field, f"unknown {what} {value!r} (known: {', '.join(allowed)})")
         return str(value)

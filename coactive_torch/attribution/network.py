@@ -102,5 +102,6 @@ class AttributionNetwork(nn.Module):
         return {"optimizer": self.optimizer.state_dict(), "steps": self.steps}
 
     def set_extra_state(self, state: dict) -> None:
+        """Restore the optimizer state and step count saved by :meth:`get_extra_state`."""
         self.optimizer.load_state_dict(state["optimizer"])
         self.steps = int(state["steps"])

@@ -53,4 +53,5 @@ class SilentUser(SimulatedUser):
     name = "none"
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        """Give no feedback."""
         return None

@@ -21,5 +21,6 @@ class BooleanUser(SimulatedUser):
         self.tolerance = tolerance
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        """Judge the shown trajectory good if its regret is within the tolerance."""
         regret = query.utility(query.optimal()) - query.utility(query.shown)
         return Judgement(good=bool(regret <= self.tolerance))

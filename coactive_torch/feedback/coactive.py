@@ -304,6 +304,7 @@ class CoactiveUser(SimulatedUser):
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
         # The answer is a function of the hidden utility and the shown trajectory alone (no
         # randomness), and a learner often shows the same trajectory again on a later pass.
+        """Return the improved trajectory (remembered per utility and shown trajectory)."""
         key = (id(query.utility), query.shown.content_key())
         return self._answers.get_or_compute(key, query.utility, lambda: self._respond(query))
 

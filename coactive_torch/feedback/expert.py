@@ -18,4 +18,5 @@ class ExpertUser(SimulatedUser):
     name = "expert"
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        """Demonstrate the gold sequence with its optimal trajectory."""
         return Demonstration(sequence=query.instruction.gold_sequence, trajectory=query.optimal())

@@ -74,6 +74,7 @@ class NoisyUser(SimulatedUser):
         self.name = f"{user.name}+noise{int(round(fraction * 100))}"  # noqa: RUF046 - round() of a numpy<2 scalar is a float
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        """Answer as the wrapped user, or with a noisy answer ``fraction`` of the time."""
         honest = self.user.respond(query, rng)
         if rng.random() >= self.fraction or isinstance(honest, Demonstration):
             return honest  # an expert's demonstration is never corrupted

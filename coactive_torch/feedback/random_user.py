@@ -35,6 +35,7 @@ class RandomUser(SimulatedUser):
         self.scale = scale
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        """Return a random edit of the shown trajectory (nothing for a single waypoint)."""
         if query.shown.num_waypoints < 2:
             return None
         return Correction(trajectory=random_edit(query.shown, rng, scale=self.scale).detach())

@@ -133,6 +133,7 @@ class Ops:
     """Array operations the grounding model needs (numpy flavour)."""
 
     def const(self, a: np.ndarray, name: str | None = None, sf: SceneFeatures | None = None):
+        """Return ``a`` unchanged (numpy needs no conversion)."""
         return a
 
     def dot_rows(self, theta, idx: np.ndarray, val: np.ndarray):
@@ -140,30 +141,38 @@ class Ops:
         return (theta[idx] * val).sum(-1)
 
     def max(self, x, axis: int):
+        """Maximum of ``x`` along ``axis``."""
         return x.max(axis=axis)
 
     def gather(self, x, idx: np.ndarray):
+        """Entries ``x[idx]``."""
         return x[idx]
 
     def log(self, x):
+        """Natural logarithm of ``x``."""
         return np.log(x)
 
     def softmax(self, x):
+        """Softmax of the vector ``x``."""
         e = np.exp(x - x.max())
         return e / e.sum()
 
     def log_softmax(self, x):
+        """Log-softmax of the vector ``x``."""
         m = x.max()
         return x - m - np.log(np.exp(x - m).sum())
 
     def logsumexp(self, x, axis: int):
+        """Log-sum-exp of ``x`` along ``axis``."""
         m = x.max(axis=axis, keepdims=True)
         return (m + np.log(np.exp(x - m).sum(axis=axis, keepdims=True))).squeeze(axis)
 
     def matvec(self, m, v):
+        """Matrix-vector product ``m @ v``."""
         return m @ v
 
     def zeros(self, n: int):
+        """A float64 zero vector of length ``n``."""
         return np.zeros(n)
 
 
@@ -171,35 +180,45 @@ class TorchOps(Ops):
     """The same operations on torch tensors (differentiable in θ)."""
 
     def const(self, a: np.ndarray, name: str | None = None, sf: SceneFeatures | None = None):
+        """``a`` as a tensor (the scene's tensor ``name`` when ``sf`` is given)."""
         if name is not None and sf is not None:
             return sf.tensor(name)
         return torch.from_numpy(np.ascontiguousarray(a))
 
     def dot_rows(self, theta, idx: np.ndarray, val: np.ndarray):
+        """Per row, the dot product of ``theta[idx]`` with ``val``."""
         return (theta[torch.from_numpy(idx)] * torch.from_numpy(val)).sum(-1)
 
     def max(self, x, axis: int):
+        """Maximum of ``x`` along ``axis``."""
         return x.max(dim=axis).values
 
     def gather(self, x, idx: np.ndarray):
+        """Entries ``x[idx]``."""
         return x[torch.from_numpy(idx)]
 
     def log(self, x):
+        """Natural logarithm of ``x``."""
         return torch.log(x)
 
     def softmax(self, x):
+        """Softmax of the vector ``x``."""
         return torch.softmax(x, dim=0)
 
     def log_softmax(self, x):
+        """Log-softmax of the vector ``x``."""
         return torch.log_softmax(x, dim=0)
 
     def logsumexp(self, x, axis: int):
+        """Log-sum-exp of ``x`` along ``axis``."""
         return torch.logsumexp(x, dim=axis)
 
     def matvec(self, m, v):
+        """Matrix-vector product ``m @ v``."""
         return m @ v
 
     def zeros(self, n: int):
+        """A float64 zero vector of length ``n``."""
         return torch.zeros(n, dtype=torch.float64)
 
 

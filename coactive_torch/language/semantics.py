@@ -228,6 +228,7 @@ class Det(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Give a bare noun phrase this determiner (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             return Ref(
                 arg.nouns,
@@ -250,6 +251,7 @@ class Adj(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Add this adjective (a count, for a number word) to a bare noun phrase; else None."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             if self.word.cls == "num":  # "two": a count, not an attribute
                 return Ref(
@@ -284,6 +286,7 @@ class PostAdj(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Add this adjective to a bare noun phrase (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             return Ref(
                 arg.nouns,
@@ -306,6 +309,7 @@ class PostMod(Fn):
     mod: Mod
 
     def apply(self, arg: object) -> object | None:
+        """Add this modifier to a bare noun phrase (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             return Ref(
                 arg.nouns,
@@ -328,6 +332,7 @@ class ModFn(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Make a modifier with the landmark ``arg`` (None for a pronoun or a non-phrase)."""
         if isinstance(arg, Ref) and not arg.pronoun:
             return PostMod(Mod(self.word, arg))
         return None
@@ -340,6 +345,7 @@ class Prep(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Make a prepositional phrase with the noun phrase ``arg`` (None otherwise)."""
         if isinstance(arg, Ref):
             return PP(self.word, arg)
         return None
@@ -365,6 +371,7 @@ class Verb(Fn):
         return 1 if self.syntax == "TOPIC" else self.syntax.count("/") + self.syntax.count("\\")
 
     def apply(self, arg: object) -> object | None:
+        """Take the next argument; the verb's meaning once saturated (None on a type mismatch)."""
         want = _ARG_TYPES[self.syntax][len(self.args)]
         if not isinstance(arg, want):
             return None
@@ -402,6 +409,7 @@ class Seq(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Pass a plan through unchanged (None for anything else)."""
         return arg if isinstance(arg, Plan) else None
 
 
@@ -420,6 +428,7 @@ class Order(Fn):
     first: Plan | None = None
 
     def apply(self, arg: object) -> object | None:
+        """Take the next clause; once both are given, the two in the order the word says."""
         if not isinstance(arg, Plan):
             return None
         if self.first is None:
@@ -439,6 +448,7 @@ class Compose(Fn):
     g: Fn
 
     def apply(self, arg: object) -> object | None:
+        """Apply ``g``, then ``f`` (None if either does not apply)."""
         inner = self.g.apply(arg)
         return None if inner is None else self.f.apply(inner)
 

@@ -110,16 +110,19 @@ class TensorBoardLogger(Logger):
         self._write(self._event.Event(wall_time=time.time(), step=int(step), summary=summary))
 
     def scalar(self, tag: str, value: float, step: int) -> None:
+        """Write a scalar summary."""
         from torch.utils.tensorboard import summary
 
         self._summary(summary.scalar(tag, float(value)), step)
 
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
+        """Write an (H, W, 3) uint8 image summary."""
         from torch.utils.tensorboard import summary
 
         self._summary(summary.image(tag, image, dataformats="HWC"), step)
 
     def text(self, tag: str, text: str, step: int) -> None:
+        """Write a text summary."""
         from torch.utils.tensorboard import summary
 
         self._summary(summary.text(tag, text), step)
@@ -142,11 +145,13 @@ class TensorBoardLogger(Logger):
             self.scalar(tag, v, step)
 
     def flush(self) -> None:
+        """Flush the event file to disk."""
         if not self._file.closed:
             self._file.flush()
             os.fsync(self._file.fileno())
 
     def close(self) -> None:
+        """Flush and close the event file."""
         if not self._file.closed:
             self.flush()
             self._file.close()
@@ -164,17 +169,21 @@ class MemoryLogger(Logger):
         ] = []
 
     def scalar(self, tag: str, value: float, step: int) -> None:
+        """Remember the scalar."""
         self.scalars.setdefault(tag, []).append((step, float(value)))
 
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
+        """Remember the image's shape."""
         self.images.setdefault(tag, []).append((step, tuple(image.shape)))
 
     def text(self, tag: str, text: str, step: int) -> None:
+        """Remember the text."""
         self.texts.setdefault(tag, []).append((step, text))
 
     def hparams(
         self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0
     ) -> None:
+        """Remember the hyperparameters and metrics; the metrics are also recorded as scalars."""
         scores = {str(k): float(v) for k, v in metrics.items()}
         self.hparam_sets.append(
             (step, {str(k): hparam_value(v) for k, v in hparams.items()}, scores)

@@ -84,6 +84,7 @@ class LoopState:
     agreement: list[int] = field(default_factory=lambda: [0, 0])
 
     def state_dict(self) -> dict:
+        """The loop's progress as a checkpointable dict."""
         return {
             "step": self.step,
             "corrections": self.corrections,
@@ -94,6 +95,7 @@ class LoopState:
         }
 
     def load_state_dict(self, s: dict) -> None:
+        """Restore the progress saved by :meth:`state_dict`."""
         self.step = int(s["step"])
         self.corrections = int(s["corrections"])
         self.history = json.loads(s["history"])
@@ -190,6 +192,7 @@ class Trainer:
     def utility_for(self, ins, ctx) -> HiddenUtility:
         # One per instruction for the whole run: its memo of segment features then serves
         # every later pass (the optimum and unchanged segments are scored once).
+        """The hidden utility of the simulated user for ``ins`` in ``ctx`` (cached)."""
         key = (ins.id, id(ctx))
         if key not in self._utilities:
             self._utilities[key] = HiddenUtility(
@@ -204,6 +207,7 @@ class Trainer:
         return self._utilities[key]
 
     def evaluate(self) -> dict:
+        """Evaluate on the test split, record and log the metrics; returns the record."""
         with self.learner.evaluation():
             metrics = evaluate(self.learner, self.dataset, self.test, self.oracle)
         rec = {"step": self.state.step, "corrections": self.state.corrections, **metrics}
@@ -217,6 +221,7 @@ class Trainer:
         return rec
 
     def checkpoint(self, metrics: dict | None = None) -> Path:
+        """Save a checkpoint of the learner and the loop; returns its path."""
         state = {"learner": self.learner.state_dict(), "loop": self.state.state_dict()}
         meta = {
             **self.meta,

@@ -77,6 +77,7 @@ class PlanCost(nn.Module):
         return (psi * self.theta.to(psi.dtype)).sum(-1)
 
     def extra_repr(self) -> str:
+        """The non-zero weights, for ``repr``."""
         nz = {n: round(v, 3) for n, v in self.to_dict().items() if v != 0.0}
         return f"theta={nz}"
 

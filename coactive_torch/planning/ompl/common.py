@@ -66,6 +66,7 @@ class Budget:
         self._t0 = time.perf_counter()
 
     def __call__(self) -> bool:
+        """Count one iteration; True once the iteration or time budget is spent."""
         self.calls += 1
         if self.calls > self.iterations:
             return True

@@ -42,6 +42,7 @@ class GridMotionValidator(ob.MotionValidator):
         self._step = step
 
     def checkMotion(self, s1, s2, *rest) -> bool:  # OMPL's name
+        """Whether the straight motion between two SE(2) states is valid on the grid."""
         if rest:  # the (state, state, lastValid) overload: not used by the planners here
             return False
         return self._motion(

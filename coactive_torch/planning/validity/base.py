@@ -142,6 +142,7 @@ class BaseValidity:
         return True
 
     def __call__(self, x: float, y: float, yaw: float) -> bool:
+        """Whether the base pose (x, y, yaw) is valid."""
         fx = (x - self.ox) * self.inv + 0.5
         fy = (y - self.oy) * self.inv + 0.5
         if fx < 0.0 or fy < 0.0:
