@@ -42,7 +42,7 @@ DataLoader.add_implicit_resolver(
 def parse_yaml(text: str, file: str | Path = "<string>") -> Any:
     """Parse YAML text; a syntax error becomes a :class:`DataError` naming ``file``."""
     try:
-        return yaml.load(text, Loader=DataLoader)  # noqa: S506 - DataLoader is a SafeLoader
+        return yaml.load(text, Loader=DataLoader)  # DataLoader is a SafeLoader
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else "<file>"
@@ -63,8 +63,11 @@ def read_yaml(path: str | Path) -> Any:
 
 
 class FieldReader:
-    """Checked access to a parsed data file's fields: every problem is a :class:`DataError`
-    naming the file and the dotted field path (scene, category and instruction files)."""
+    """Checked access to a parsed data file's fields.
+
+    Every problem is a :class:`DataError` naming the file and the dotted field path (scene, category
+    and instruction files).
+    """
 
     def __init__(self, file: str) -> None:
         self.file = file
@@ -74,6 +77,7 @@ class FieldReader:
         return DataError(self.file, field, problem)
 
     def mapping(self, value: Any, field: str) -> Mapping[str, Any]:
+        """``value``, checked to be a mapping."""
         if not isinstance(value, Mapping):
             raise self.fail(field, f"expected a mapping, got {type(value).__name__}")
         return value
@@ -81,18 +85,23 @@ class FieldReader:
     def require(
         self, m: Mapping[str, Any], key: str, field: str, *, allow_none: bool = False
     ) -> Any:
-        """``m[key]``; missing (or ``None`` unless ``allow_none``, or ``m`` not a mapping) is an error."""
+        """``m[key]``; a missing value is an error.
+
+        Missing includes ``None`` unless ``allow_none``, and ``m`` not being a mapping.
+        """
         if not isinstance(m, Mapping) or key not in m or (m[key] is None and not allow_none):
             raise self.fail(f"{field}.{key}" if field else key, "missing required field")
         return m[key]
 
     def no_unknown(self, m: Mapping[str, Any], allowed: set[str], field: str) -> None:
+        """Fail if ``m`` has a key not in ``allowed``."""
         unknown = sorted(set(m) - allowed)
         if unknown:
             where = f"{field}.{unknown[0]}" if field else unknown[0]
             raise self.fail(where, f"unknown field (allowed: {', '.join(sorted(allowed))})")
 
     def number(self, value: Any, field: str) -> float:
+        """``value`` as a finite float (a bool is not a number)."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.fail(field, f"expected a number, got {value!r}")
         if not math.isfinite(float(value)):
@@ -100,17 +109,20 @@ class FieldReader:
         return float(value)
 
     def numbers(self, value: Any, field: str, lengths: Sequence[int]) -> list[float]:
+        """``value`` as a list of finite floats, of one of the ``lengths``."""
         if not isinstance(value, Sequence) or isinstance(value, str) or len(value) not in lengths:
             want = " or ".join(str(n) for n in lengths)
             raise self.fail(field, f"expected a list of {want} numbers, got {value!r}")
         return [self.number(v, f"{field}[{i}]") for i, v in enumerate(value)]
 
     def ident(self, value: Any, field: str) -> str:
+        """``value``, checked to be an id (lower-case letters, digits, ``_``)."""
         if not isinstance(value, str) or not ID_PATTERN.match(value):
             raise self.fail(field, f"{value!r} is not an id (lower-case letters, digits, '_')")
         return value
 
     def choice(self, value: Any, allowed: Sequence[str], field: str, what: str) -> str:
+        """``value``, checked to be one of ``allowed`` (``what`` names it in the error)."""
         if value not in allowed:
             raise self.fail(field, f"unknown {what} {value!r} (known: {', '.join(allowed)})")
         return str(value)

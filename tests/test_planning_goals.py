@@ -1,4 +1,7 @@
-"""Goals: where segments end, how the gripper acts at the stops, and what happens when a goal is out of reach."""
+"""Goals: where segments end, how the gripper acts at the stops.
+
+Also what happens when a goal is out of reach.
+"""
 
 from __future__ import annotations
 
@@ -60,7 +63,10 @@ def test_goals_are_reached_within_tolerance(ctx, robot64):
 
 
 def test_stops_read_as_their_actions(ctx, robot64):
-    """The gripper closes at PICK, opens at PLACE, the wrist rolls at POUR, the arm tucks for NAVIGATE."""
+    """The gripper closes at PICK, opens at PLACE, the wrist rolls at POUR.
+
+    The arm tucks for NAVIGATE.
+    """
     seq = _seq(
         "NAVIGATE(coffee_table_1)",
         "PICK(mug_1)",
@@ -81,7 +87,10 @@ def test_stops_read_as_their_actions(ctx, robot64):
 
 
 def test_navigate_goals_offer_several_stops(ctx):
-    """Where to stop is part of the candidate set: NAVIGATE candidates end at different goal poses."""
+    """Where to stop is part of the candidate set.
+
+    NAVIGATE candidates end at different goal poses.
+    """
     result = TrajectoryPlanner().plan(_seq("NAVIGATE(bookshelf_1)"), ctx)
     sp = result.segments[0]
     assert len(sp.candidates) >= TrajectoryPlanner().config.k
@@ -112,7 +121,7 @@ def test_manipulation_moves_the_base_first_when_out_of_reach(ctx, robot64):
 @pytest.fixture(scope="module")
 def walled(living_room):
     """living_room_01 with the plant's corner walled off."""
-    walls = living_room.walls + (Wall((4.3, 5.2), (4.3, 3.3)), Wall((4.25, 3.3), (6.2, 3.3)))
+    walls = (*living_room.walls, Wall((4.3, 5.2), (4.3, 3.3)), Wall((4.25, 3.3), (6.2, 3.3)))
     c = SceneContext(dataclasses.replace(living_room, walls=walls))
     yield c
     c.close()
@@ -165,7 +174,7 @@ def test_every_solve_is_time_bounded(ctx):
 
 
 def test_goal_features_can_express_the_datasets_stop_convention(scenes):
-    """Weights mirroring data/annotation.py's NAVIGATE convention pick the gold stop among the candidates."""
+    """Weights mirroring data/annotation.py's NAVIGATE convention pick the gold stop."""
     from coactive_torch.data.annotation import annotate_goals
     from coactive_torch.planning import PlanCost
     from coactive_torch.planning.bench_sequences import fetch_and_place, single_actions

@@ -1,4 +1,7 @@
-"""PoolStore: pools read back are the pools generated, keys are stable across processes, bad files are misses."""
+"""PoolStore: pools read back are the pools generated, keys are stable across processes.
+
+Bad files are misses.
+"""
 
 from __future__ import annotations
 
@@ -168,12 +171,14 @@ def test_canonical_keys_ignore_set_order_and_keep_floats_exact():
 @pytest.mark.slow  # two planning subprocesses; canonical keys are unit-tested here
 def test_file_names_are_equal_across_processes_with_different_string_hashing(ctx, tmp_path):
     code = (
-        "import sys; from coactive_torch.planning.candidates.pool_store import PoolStore;"
-        "from coactive_torch.world.scene_io import load_scenes; from coactive_torch.world.categories import load_vocabulary;"
-        "from coactive_torch.world.paths import SCENES_DIR;"
-        "s = load_scenes(SCENES_DIR, load_vocabulary())['living_room_01'];"
-        "key = (('seed', 0), 'PICK(mug_1)', None, (1.0, 2.0, 0.5), ('x', None, frozenset({'a', 'b', 'c', 'd'}), frozenset(), frozenset({('mug_1', ('on', 'coffee_table_1')), ('cup_1', ('in', 'sink_1'))})), frozenset({'sofa_1', 'tv_1', 'rug_1'}));"
-        "print(PoolStore(sys.argv[1])._locate(s, key)[0])"
+        "import sys; from coactive_torch.planning.candidates.pool_store import PoolStore;from "
+        "coactive_torch.world.scene_io import load_scenes; from coactive_torch.world.categories "
+        "import load_vocabulary;from coactive_torch.world.paths import SCENES_DIR;s = "
+        "load_scenes(SCENES_DIR, load_vocabulary())['living_room_01'];key = (('seed', 0), "
+        "'PICK(mug_1)', None, (1.0, 2.0, 0.5), ('x', None, frozenset({'a', 'b', 'c', 'd'}), "
+        "frozenset(), frozenset({('mug_1', ('on', 'coffee_table_1')), ('cup_1', ('in', "
+        "'sink_1'))})), frozenset({'sofa_1', 'tv_1', "
+        "'rug_1'}));print(PoolStore(sys.argv[1])._locate(s, key)[0])"
     )
     names = set()
     for hash_seed in ("1", "2", "3"):
@@ -216,7 +221,8 @@ from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.scene_io import load_scenes
 ctx = SceneContext(load_scenes(SCENES_DIR, load_vocabulary())["living_room_01"])
 store = PoolStore(sys.argv[1])
-plan = TrajectoryPlanner(config=PlannerConfig(seed=0), pool_store=store).plan([parse_action(a) for a in sys.argv[2:]], ctx)
+planner = TrajectoryPlanner(config=PlannerConfig(seed=0), pool_store=store)
+plan = planner.plan([parse_action(a) for a in sys.argv[2:]], ctx)
 print(store.hits, store.misses, hashlib.sha256(plan.trajectory.q.numpy().tobytes()).hexdigest())
 """
 
@@ -226,17 +232,20 @@ def test_a_second_process_reads_every_pool_the_first_wrote(tmp_path):
     # The whole sequence: the PICK's tuck check before the second NAVIGATE runs in a process
     # that has generated nothing (no grid yet: the checker's own ray casts move the robot).
     seq = SEQ
-    run = lambda: (
-        subprocess.run(
-            [sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],  # noqa: E731
-            capture_output=True,
-            text=True,
-            check=True,
+
+    def run():
+        return (
+            subprocess.run(
+                [sys.executable, "-c", PLAN_IN_A_NEW_PROCESS, str(tmp_path / "pools"), *seq],
+                capture_output=True,
+                text=True,
+                check=True,
+            )
+            .stdout.strip()
+            .splitlines()[-1]
+            .split()
         )
-        .stdout.strip()
-        .splitlines()[-1]
-        .split()
-    )
+
     first, second = run(), run()
     assert first[:2] == ["0", str(len(seq))] and second[:2] == [str(len(seq)), "0"]
     assert first[2] == second[2]  # the same trajectory, bit for bit

@@ -74,7 +74,10 @@ def rel_to(path: Path | str, base: Path) -> str:
 
 
 def machine_description() -> str:
-    """The hardware and software a study ran on: ``x86_64, 2 CPU cores (model), Linux, Python 3.11.7``."""
+    """The hardware and software a study ran on.
+
+    For example ``x86_64, 2 CPU cores (model), Linux, Python 3.11.7``.
+    """
     model = ""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -85,8 +88,8 @@ def machine_description() -> str:
         pass
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return (
-        f"{platform.machine()}, {cores} CPU cores{f' ({model})' if model else ''}, {platform.system()}, "
-        f"Python {platform.python_version()}"
+        f"{platform.machine()}, {cores} CPU cores{f' ({model})' if model else ''}, "
+        f"{platform.system()}, Python {platform.python_version()}"
     )
 
 
@@ -176,7 +179,8 @@ def main(argv: list[str] | None = None) -> int:
         type=int,
         default=1,
         metavar="N",
-        help="after the sweep, time N co-active runs alone on one core (tools/bench_run.py; 0 = none)",
+        help="after the sweep, time N co-active runs alone on one core (tools/bench_run.py; 0 = "
+        "none)",
     )
     st.add_argument(
         "--jobs", type=int, default=2, help="parallel runs (joblib launcher; default 2)"
@@ -259,7 +263,8 @@ def main(argv: list[str] | None = None) -> int:
         return code
     bench = None
     if not args.tiny and args.bench > 0:
-        # One run alone, measured after the sweep (not part of its time): seconds per run on one core.
+        # One run alone, measured after the sweep (not part of its time): seconds per run on one
+        # core.
         from coactive_torch.experiments.bench import bench_run
 
         bench = bench_run(

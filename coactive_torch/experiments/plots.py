@@ -1,4 +1,7 @@
-"""Learning-curve figures (the paper's Figures 2-3): test IED and END against cumulative corrections."""
+"""Learning-curve figures (the paper's Figures 2-3).
+
+Test IED and END against cumulative corrections.
+"""
 
 from __future__ import annotations
 
@@ -8,11 +11,11 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from coactive_torch.experiments.aggregate import RunResult, by_variant, curve  # noqa: E402
-from coactive_torch.experiments.variants import LABELS  # noqa: E402
-from coactive_torch.world.render import save_figure  # noqa: E402
+from coactive_torch.experiments.aggregate import RunResult, by_variant, curve
+from coactive_torch.experiments.variants import LABELS
+from coactive_torch.world.render import save_figure
 
 COLOURS = {
     "coactive": "#2ca02c",

@@ -71,9 +71,10 @@ class NoisyUser(SimulatedUser):
         self.user = user
         self.fraction = fraction
         self.adversarial = adversarial
-        self.name = f"{user.name}+noise{int(round(fraction * 100))}"
+        self.name = f"{user.name}+noise{int(round(fraction * 100))}"  # noqa: RUF046 - round() of a numpy<2 scalar is a float
 
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
+        """Answer as the wrapped user, or with a noisy answer ``fraction`` of the time."""
         honest = self.user.respond(query, rng)
         if rng.random() >= self.fraction or isinstance(honest, Demonstration):
             return honest  # an expert's demonstration is never corrupted
@@ -87,11 +88,14 @@ class NoisyUser(SimulatedUser):
 
 
 def with_noise(*, user: SimulatedUser, noise: Mapping[str, float]) -> SimulatedUser:
-    """``user``, wrapped in :class:`NoisyUser` if ``noise["fraction"]`` > 0 (``conf/feedback/*.yaml``).
+    """``user``, wrapped in :class:`NoisyUser` if ``noise["fraction"]`` > 0.
+
+    See ``conf/feedback/*.yaml``.
 
     Args:
         user: The simulated user.
-        noise: ``fraction`` of answers replaced by noisy ones, of which ``adversarial`` are adversarial.
+        noise: ``fraction`` of answers replaced by noisy ones, of which ``adversarial`` are
+            adversarial.
     """
     fraction = float(noise.get("fraction", 0.0))
     if fraction > 0:

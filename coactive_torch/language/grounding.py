@@ -14,8 +14,8 @@ a sum of
   its sense weights and ``ev`` = ``attr_match`` / ``attr_conflict`` with the object's
   attributes or ``lateral`` × its left/right position;
 * **modifier** terms — ``rel_weight · log(ε + Σ_r p(r | word) Σ_l p(l | landmark) R[r, o, l])``:
-  the probability that the object stands in the word's relation to the landmark, the landmark itself grounded
-  recursively (``the cup next to the sink``) — plus the landmark phrase's best score
+  the probability that the object stands in the word's relation to the landmark, the landmark itself
+  grounded recursively (``the cup next to the sink``) — plus the landmark phrase's best score
   ``max_l s_landmark(l)``, so a landmark's words count as much as a verb argument's;
 * **salience** — closeness to the robot, being a small item (weights start at 0).
 
@@ -133,6 +133,7 @@ class Ops:
     """Array operations the grounding model needs (numpy flavour)."""
 
     def const(self, a: np.ndarray, name: str | None = None, sf: SceneFeatures | None = None):
+        """Return ``a`` unchanged (numpy needs no conversion)."""
         return a
 
     def dot_rows(self, theta, idx: np.ndarray, val: np.ndarray):
@@ -140,30 +141,38 @@ class Ops:
         return (theta[idx] * val).sum(-1)
 
     def max(self, x, axis: int):
+        """Maximum of ``x`` along ``axis``."""
         return x.max(axis=axis)
 
     def gather(self, x, idx: np.ndarray):
+        """Entries ``x[idx]``."""
         return x[idx]
 
     def log(self, x):
+        """Natural logarithm of ``x``."""
         return np.log(x)
 
     def softmax(self, x):
+        """Softmax of the vector ``x``."""
         e = np.exp(x - x.max())
         return e / e.sum()
 
     def log_softmax(self, x):
+        """Log-softmax of the vector ``x``."""
         m = x.max()
         return x - m - np.log(np.exp(x - m).sum())
 
     def logsumexp(self, x, axis: int):
+        """Log-sum-exp of ``x`` along ``axis``."""
         m = x.max(axis=axis, keepdims=True)
         return (m + np.log(np.exp(x - m).sum(axis=axis, keepdims=True))).squeeze(axis)
 
     def matvec(self, m, v):
+        """Matrix-vector product ``m @ v``."""
         return m @ v
 
     def zeros(self, n: int):
+        """A float64 zero vector of length ``n``."""
         return np.zeros(n)
 
 
@@ -171,35 +180,45 @@ class TorchOps(Ops):
     """The same operations on torch tensors (differentiable in θ)."""
 
     def const(self, a: np.ndarray, name: str | None = None, sf: SceneFeatures | None = None):
+        """``a`` as a tensor (the scene's tensor ``name`` when ``sf`` is given)."""
         if name is not None and sf is not None:
             return sf.tensor(name)
         return torch.from_numpy(np.ascontiguousarray(a))
 
     def dot_rows(self, theta, idx: np.ndarray, val: np.ndarray):
+        """Per row, the dot product of ``theta[idx]`` with ``val``."""
         return (theta[torch.from_numpy(idx)] * torch.from_numpy(val)).sum(-1)
 
     def max(self, x, axis: int):
+        """Maximum of ``x`` along ``axis``."""
         return x.max(dim=axis).values
 
     def gather(self, x, idx: np.ndarray):
+        """Entries ``x[idx]``."""
         return x[torch.from_numpy(idx)]
 
     def log(self, x):
+        """Natural logarithm of ``x``."""
         return torch.log(x)
 
     def softmax(self, x):
+        """Softmax of the vector ``x``."""
         return torch.softmax(x, dim=0)
 
     def log_softmax(self, x):
+        """Log-softmax of the vector ``x``."""
         return torch.log_softmax(x, dim=0)
 
     def logsumexp(self, x, axis: int):
+        """Log-sum-exp of ``x`` along ``axis``."""
         return torch.logsumexp(x, dim=axis)
 
     def matvec(self, m, v):
+        """Matrix-vector product ``m @ v``."""
         return m @ v
 
     def zeros(self, n: int):
+        """A float64 zero vector of length ``n``."""
         return torch.zeros(n, dtype=torch.float64)
 
 
@@ -263,8 +282,11 @@ class ReferenceModel:
         return v
 
     def noun(self, w: Word, sf: SceneFeatures, theta, ops: Ops):
-        """(N,) ``log(C · p(category(o) | w))``: the softmax over the noun's C category senses,
-        as log-odds against chance (0 everywhere for a noun that has learned nothing)."""
+        """(N,) ``log(C · p(category(o) | w))``.
+
+        The softmax over the noun's C category senses, as log-odds against chance (0 everywhere for
+        a noun that has learned nothing).
+        """
         if w.cls == "any":
             return ops.zeros(sf.n)
         idx, val = self.tables(w, "N")
@@ -289,7 +311,10 @@ class ReferenceModel:
         return ops.logsumexp(ev + log_p, axis=1)
 
     def modifier(self, w: Word, landmark, sf: SceneFeatures, theta, ops: Ops):
-        """(N,) ``rel_weight · log(ε + Σ_r p(r | w) Σ_l p(l | landmark) R[r, o, l]) + max s_landmark``."""
+        """(N,) modifier term of each object.
+
+        ``rel_weight · log(ε + Σ_r p(r | w) Σ_l p(l | landmark) R[r, o, l]) + max s_landmark``.
+        """
         idx, val = self.tables(w, "(N\\N)/NP")
         p_r = ops.softmax(ops.dot_rows(theta, idx, val))  # (R,)
         p_l = ops.softmax(landmark)  # (N,)

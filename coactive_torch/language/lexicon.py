@@ -1,8 +1,8 @@
 """The seed lexicon: canonical category names, attribute values, a few verbs, function words.
 
 The seed deliberately knows little: each category's canonical ``name`` from
-``coactive_torch/scenes/categories.yaml`` (``sofa``, ``fridge``, ``coffee table``), the attribute values,
-the verbs *go, put, pick (up), open, close, turn (on/off), pour, take*, spatial
+``coactive_torch/scenes/categories.yaml`` (``sofa``, ``fridge``, ``coffee table``), the attribute
+values, the verbs *go, put, pick (up), open, close, turn (on/off), pour, take*, spatial
 prepositions, determiners, pronouns, sequencing words and a few semantically empty
 words. Everything else (``couch``, ``refrigerator``, ``grab``, ``beside``) goes through
 :mod:`coactive_torch.language.induction`.
@@ -137,8 +137,36 @@ FUNCTION_WORDS: dict[str, list[tuple[str, str, tuple[str, ...]]]] = {
 }
 # Semantically empty function words: their skip is cheap (skip_function).
 EMPTY_WORDS: frozenset[str] = frozenset(
-    "please pls can could would will you i me us robot hey now just kindly also for thanks thank "
-    "ok okay so here there over ahead be do".split()
+    [
+        "please",
+        "pls",
+        "can",
+        "could",
+        "would",
+        "will",
+        "you",
+        "i",
+        "me",
+        "us",
+        "robot",
+        "hey",
+        "now",
+        "just",
+        "kindly",
+        "also",
+        "for",
+        "thanks",
+        "thank",
+        "ok",
+        "okay",
+        "so",
+        "here",
+        "there",
+        "over",
+        "ahead",
+        "be",
+        "do",
+    ]
 )
 # Verbs whose frames the fuzzy prior compares induced verbs with.
 FRAME_NAMES: dict[str, str] = {

@@ -23,6 +23,7 @@ so the gradient is that of ``S_θ(c)``.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -85,9 +86,11 @@ _GROUNDINGS = OwnedMemo(
     name=f"{__name__}._GROUNDINGS",
     key="text, scene, k and the grounder's content digest (θ_lang, priors, vocabulary, beams)",
 )
-"""Groundings by text, scene and the grounder's content (weights, vocabulary, beams), shared by
-every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
-never change it, and a run that repeats another's updates repeats its groundings."""
+"""Groundings by text, scene and the grounder's content (weights, vocabulary, beams).
+
+Shared by every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
+never change it, and a run that repeats another's updates repeats its groundings.
+"""
 STATE_VERSION = 1
 
 FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
@@ -146,8 +149,11 @@ class GroundingResult:
 
 
 def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
-    """Positions that end a sentence: final punctuation, plus coordinators (or, failing
-    those, a hard cut) inside sentences longer than :data:`MAX_SENTENCE` tokens."""
+    """Positions that end a sentence.
+
+    Final punctuation, plus coordinators (or, failing those, a hard cut) inside sentences longer
+    than :data:`MAX_SENTENCE` tokens.
+    """
     ends = [t.index for t in tokens if t.surface in SENTENCE_END]
     out: list[int] = []
     start = 0
@@ -245,19 +251,25 @@ class LanguageGrounder(nn.Module):
             or list(state.get("globals", [])) != list(lex_features.GLOBAL_NAMES)
         ):
             raise CheckpointError(
-                "language grounder checkpoint has a different θ layout "
-                f"(expected {len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed slots)"
+                "language grounder checkpoint has a different θ layout (expected "
+                f"{len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed "
+                "slots)"
             )
 
     def weights(self) -> torch.Tensor:
-        """Effective weights ``w``: (P,), differentiable in θ_lang — the G globals are
-        ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself."""
+        """Effective weights ``w``: (P,), differentiable in θ_lang.
+
+        The G globals are ``prior + scale ⊙ θ[:G]``, the hashed table is ``θ[G:]`` itself.
+        """
         g = lex_features.G
         return torch.cat((torch.addcmul(self.prior, self.scale, self.theta[:g]), self.theta[g:]))
 
     def _weights_np(self) -> np.ndarray:
-        """The effective weights as numpy (no graph; read-only), refreshed only after a write to
-        θ, the priors or the scales (their versions, identities and storage, as :meth:`content_key`)."""
+        """The effective weights as numpy (no graph; read-only).
+
+        Refreshed only after a write to θ, the priors or the scales (their versions, identities and
+        storage, as :meth:`content_key`).
+        """
         if self._wbuf is None or not self._unwritten(self._wbuf[0]):
             th = self.theta.detach().numpy()
             w = th.copy()
@@ -346,8 +358,10 @@ class LanguageGrounder(nn.Module):
 
     # ------------------------------------------------------------ lexical
     def _lex(self, text: str) -> _Parsed:
-        """Tokens, lexical items (seed and induced), skip features, clause starts and
-        sentence ends of ``text`` (θ-independent, cached per text)."""
+        """Tokens, lexical items (seed and induced), skip features.
+
+        Clause starts and sentence ends of ``text`` (θ-independent, cached per text).
+        """
         cached = self._lexical.get(text)
         if cached is not None:
             return cached
@@ -394,7 +408,7 @@ class LanguageGrounder(nn.Module):
                     )
                 )
         # Induced two-word nouns over unknown words ("bedside table", "breakfast bar").
-        for a, b in zip(tokens, tokens[1:], strict=False):
+        for a, b in itertools.pairwise(tokens):
             if a.is_punct or b.is_punct or a.lemma in EMPTY_WORDS or b.lemma in EMPTY_WORDS:
                 continue
             unknown = [t.index not in covered for t in (a, b)]
@@ -516,8 +530,11 @@ class LanguageGrounder(nn.Module):
         return _GROUNDINGS.get_or_compute(key, ctx.scene, lambda: self._ground(task, ctx, k=k))
 
     def content_key(self) -> bytes:
-        """A digest of everything ``ground`` reads besides its arguments: θ_lang, the priors and
-        scales, the vocabulary and the parse/decode beams (recomputed only after a write)."""
+        """A digest of everything ``ground`` reads besides its arguments.
+
+        θ_lang, the priors and scales, the vocabulary and the parse/decode beams (recomputed only
+        after a write).
+        """
         c = self._content
         if c is None or not self._unwritten(c[0]):
             stamp = self._stamp()
@@ -528,8 +545,10 @@ class LanguageGrounder(nn.Module):
         return c[1]
 
     def clear_memo(self) -> None:
-        """Forget remembered groundings, in every grounder of the process (benchmarks time the
-        parse, not the memo)."""
+        """Forget remembered groundings, in every grounder of the process.
+
+        Benchmarks time the parse, not the memo.
+        """
         _GROUNDINGS.clear()
 
     def _ground(self, task: Task, ctx: SceneContext, *, k: int) -> GroundingResult:
@@ -560,7 +579,10 @@ class LanguageGrounder(nn.Module):
             words = " ".join(t.surface for t in parsed.tokens)
             return "no known words: " + (words if len(words) <= 80 else words[:77] + "...")
         if best.root is None:
-            return "no interpretation beats the empty sequence (no parse, or every reading is impossible here)"
+            return (
+                "no interpretation beats the empty sequence (no parse, or every reading is "
+                "impossible here)"
+            )
         theta = self._weights_np()
         uniform = 1.0 / max(len(self._categories), 1)
         for ref, o in best.recipe.refs:
@@ -570,7 +592,10 @@ class LanguageGrounder(nn.Module):
                 p = float(np.exp(self.refs.noun(w, sf, theta, NUMPY_OPS)[o])) * uniform
                 if p < 2.0 * uniform:  # nothing (seed or learned) ties the word to this object
                     name = w.key.replace("_", " ")
-                    return f"no object in scene {sf.scene.id!r} is known to match {name!r} (guessed {sf.ids[o]})"
+                    return (
+                        f"no object in scene {sf.scene.id!r} is known to match {name!r} (guessed "
+                        f"{sf.ids[o]})"
+                    )
         if best.violations:
             return "best sequence violates preconditions: " + "; ".join(
                 v.reason for v in best.violations
@@ -580,8 +605,11 @@ class LanguageGrounder(nn.Module):
     def _forced_many(
         self, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
     ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
-        """Per target: the best candidate yielding it and 0, or the best partial match and
-        its (constant) penalty. One widened parse is shared by all targets."""
+        """Per target: the best candidate yielding it and 0.
+
+        Otherwise the best partial match and its (constant) penalty. One widened parse is shared by
+        all targets.
+        """
         with torch.no_grad():
             theta = self._weights_np()
             parsed = self._lex(task.text)
@@ -658,6 +686,9 @@ class LanguageGrounder(nn.Module):
         """U_lang of several sequences of one instruction: ``(B,)`` tensor (one parse shared).
 
         Args:
+            task: The instruction the sequences would carry out.
+            ctx: The scene context the sequences are grounded in.
+            sequences: The action sequences to score.
             details: Also return, per sequence, whether a derivation yields it exactly.
         """
         results, sf = self._forced_many(task, ctx, [tuple(s) for s in sequences])

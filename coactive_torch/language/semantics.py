@@ -80,8 +80,11 @@ def _cached_hash(self) -> int:
 
 
 def meaning(cls):
-    """``@dataclass(frozen=True)`` with a cached structural hash (meanings are dictionary
-    keys in every chart cell, and hashing nested dataclasses field by field is slow)."""
+    """``@dataclass(frozen=True)`` with a cached structural hash.
+
+    Meanings are dictionary keys in every chart cell, and hashing nested dataclasses field by field
+    is slow.
+    """
     cls = dataclass(frozen=True)(cls)
     names = [f.name for f in fields(cls) if f.compare]
     getter = operator.attrgetter(*names) if names else (lambda self: ())
@@ -225,6 +228,7 @@ class Det(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Give a bare noun phrase this determiner (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             return Ref(
                 arg.nouns,
@@ -247,6 +251,7 @@ class Adj(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Add this adjective (a count, for a number word) to a bare noun phrase; else None."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             if self.word.cls == "num":  # "two": a count, not an attribute
                 return Ref(
@@ -276,11 +281,12 @@ class Adj(Fn):
 
 @meaning
 class PostAdj(Fn):
-    """``on the left`` ⊢ N\\N: an adjective after its noun."""
+    r"""``on the left`` ⊢ N\N: an adjective after its noun."""
 
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Add this adjective to a bare noun phrase (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             return Ref(
                 arg.nouns,
@@ -298,11 +304,12 @@ class PostAdj(Fn):
 
 @meaning
 class PostMod(Fn):
-    """``next to the sink`` ⊢ N\\N."""
+    r"""``next to the sink`` ⊢ N\N."""
 
     mod: Mod
 
     def apply(self, arg: object) -> object | None:
+        """Add this modifier to a bare noun phrase (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
             return Ref(
                 arg.nouns,
@@ -320,11 +327,12 @@ class PostMod(Fn):
 
 @meaning
 class ModFn(Fn):
-    """``next to`` ⊢ (N\\N)/NP."""
+    r"""``next to`` ⊢ (N\N)/NP."""
 
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Make a modifier with the landmark ``arg`` (None for a pronoun or a non-phrase)."""
         if isinstance(arg, Ref) and not arg.pronoun:
             return PostMod(Mod(self.word, arg))
         return None
@@ -337,6 +345,7 @@ class Prep(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Make a prepositional phrase with the noun phrase ``arg`` (None otherwise)."""
         if isinstance(arg, Ref):
             return PP(self.word, arg)
         return None
@@ -362,6 +371,7 @@ class Verb(Fn):
         return 1 if self.syntax == "TOPIC" else self.syntax.count("/") + self.syntax.count("\\")
 
     def apply(self, arg: object) -> object | None:
+        """Take the next argument; the verb's meaning once saturated (None on a type mismatch)."""
         want = _ARG_TYPES[self.syntax][len(self.args)]
         if not isinstance(arg, want):
             return None
@@ -399,16 +409,17 @@ class Seq(Fn):
     word: Word
 
     def apply(self, arg: object) -> object | None:
+        """Pass a plan through unchanged (None for anything else)."""
         return arg if isinstance(arg, Plan) else None
 
 
 @meaning
 class Order(Fn):
-    """``after`` / ``before`` ⊢ (S/S)/S or (S\\S)/S: orders two clauses explicitly.
+    r"""``after`` / ``before`` ⊢ (S/S)/S or (S\S)/S: orders two clauses explicitly.
 
     Attributes:
         word: The entry (``after`` or ``before``).
-        forward: True for (S/S)/S (``after X, Y``), False for (S\\S)/S (``Y after X``).
+        forward: True for (S/S)/S (``after X, Y``), False for (S\S)/S (``Y after X``).
         first: The clause taken first (the one inside the ``after`` phrase).
     """
 
@@ -417,6 +428,7 @@ class Order(Fn):
     first: Plan | None = None
 
     def apply(self, arg: object) -> object | None:
+        """Take the next clause; once both are given, the two in the order the word says."""
         if not isinstance(arg, Plan):
             return None
         if self.first is None:
@@ -436,6 +448,7 @@ class Compose(Fn):
     g: Fn
 
     def apply(self, arg: object) -> object | None:
+        """Apply ``g``, then ``f`` (None if either does not apply)."""
         inner = self.g.apply(arg)
         return None if inner is None else self.f.apply(inner)
 

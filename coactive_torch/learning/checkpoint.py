@@ -1,4 +1,6 @@
-"""Checkpoints: state dicts plus the recipe (resolved config) and data fingerprint, written atomically.
+"""Checkpoints: state dicts plus the recipe (resolved config) and data fingerprint.
+
+Written atomically.
 
 A checkpoint is two files in a checkpoint directory:
 
@@ -107,7 +109,10 @@ def save_checkpoint(
 
 
 def resolve_checkpoint(path: str | Path) -> Path:
-    """The ``.pt`` file for a checkpoint path, a ``.json`` beside it, or a checkpoint directory (its latest)."""
+    """The ``.pt`` file for a checkpoint path, a ``.json`` beside it, or a checkpoint directory.
+
+    For a directory, its latest checkpoint.
+    """
     path = Path(path)
     if path.is_dir():
         latest = path / "latest.json"
@@ -148,15 +153,17 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
     digest = hashlib.sha256(data).hexdigest()
     if meta.get("sha256") != digest:
         raise CheckpointError(
-            f"{pt}: corrupt checkpoint (checksum {digest[:12]}… does not match {str(meta.get('sha256'))[:12]}…)"
+            f"{pt}: corrupt checkpoint (checksum {digest[:12]}… does not match "
+            f"{str(meta.get('sha256'))[:12]}…)"
         )
     if meta.get("format_version") != FORMAT_VERSION:
         raise CheckpointError(
-            f"{meta_path}: format version {meta.get('format_version')} (this code reads {FORMAT_VERSION})"
+            f"{meta_path}: format version {meta.get('format_version')} (this code reads "
+            f"{FORMAT_VERSION})"
         )
     try:
         state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
-    except Exception as exc:  # noqa: BLE001 - torch raises many types for bad files
+    except Exception as exc:  # torch raises many types for bad files
         raise CheckpointError(f"{pt}: cannot be loaded ({type(exc).__name__}: {exc})") from None
     if not isinstance(state, dict):
         raise CheckpointError(f"{pt}: expected a dict of state, got {type(state).__name__}")

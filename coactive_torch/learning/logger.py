@@ -44,11 +44,11 @@ class Logger(ABC):
     def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
         """Record text (optional)."""
 
-    def hparams(
+    def hparams(  # noqa: B027 - optional hook
         self,
         hparams: Mapping[str, Any],
         metrics: Mapping[str, float],
-        *,  # noqa: B027 - optional hook
+        *,
         step: int = 0,
     ) -> None:
         """Record a run's hyperparameters and the metrics to compare runs by (optional).
@@ -87,7 +87,10 @@ class TensorBoardLogger(Logger):
         self._event = event_pb2
         self.log_dir = Path(log_dir)
         self.log_dir.mkdir(parents=True, exist_ok=True)
-        name = f"events.out.tfevents.{int(time.time()):010d}.{socket.gethostname()}.{os.getpid()}.{next(_FILES)}"
+        name = (
+            f"events.out.tfevents.{int(time.time()):010d}."
+            f"{socket.gethostname()}.{os.getpid()}.{next(_FILES)}"
+        )
         self._file = open(self.log_dir / name, "wb", buffering=1 << 20)  # noqa: SIM115 - closed in close()
         self._records = RecordWriter(self._file)
         self._write(event_pb2.Event(wall_time=time.time(), file_version="brain.Event:2"))
@@ -107,16 +110,19 @@ class TensorBoardLogger(Logger):
         self._write(self._event.Event(wall_time=time.time(), step=int(step), summary=summary))
 
     def scalar(self, tag: str, value: float, step: int) -> None:
+        """Write a scalar summary."""
         from torch.utils.tensorboard import summary
 
         self._summary(summary.scalar(tag, float(value)), step)
 
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
+        """Write an (H, W, 3) uint8 image summary."""
         from torch.utils.tensorboard import summary
 
         self._summary(summary.image(tag, image, dataformats="HWC"), step)
 
-    def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
+    def text(self, tag: str, text: str, step: int) -> None:
+        """Write a text summary."""
         from torch.utils.tensorboard import summary
 
         self._summary(summary.text(tag, text), step)
@@ -138,12 +144,14 @@ class TensorBoardLogger(Logger):
         for tag, v in scores.items():
             self.scalar(tag, v, step)
 
-    def flush(self) -> None:  # noqa: B027 - optional hook
+    def flush(self) -> None:
+        """Flush the event file to disk."""
         if not self._file.closed:
             self._file.flush()
             os.fsync(self._file.fileno())
 
-    def close(self) -> None:  # noqa: B027 - optional hook
+    def close(self) -> None:
+        """Flush and close the event file."""
         if not self._file.closed:
             self.flush()
             self._file.close()
@@ -161,17 +169,21 @@ class MemoryLogger(Logger):
         ] = []
 
     def scalar(self, tag: str, value: float, step: int) -> None:
+        """Remember the scalar."""
         self.scalars.setdefault(tag, []).append((step, float(value)))
 
     def image(self, tag: str, image: np.ndarray, step: int) -> None:
+        """Remember the image's shape."""
         self.images.setdefault(tag, []).append((step, tuple(image.shape)))
 
-    def text(self, tag: str, text: str, step: int) -> None:  # noqa: B027 - optional hook
+    def text(self, tag: str, text: str, step: int) -> None:
+        """Remember the text."""
         self.texts.setdefault(tag, []).append((step, text))
 
     def hparams(
         self, hparams: Mapping[str, Any], metrics: Mapping[str, float], *, step: int = 0
     ) -> None:
+        """Remember the hyperparameters and metrics; the metrics are also recorded as scalars."""
         scores = {str(k): float(v) for k, v in metrics.items()}
         self.hparam_sets.append(
             (step, {str(k): hparam_value(v) for k, v in hparams.items()}, scores)

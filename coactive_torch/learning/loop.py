@@ -49,7 +49,8 @@ class LoopConfig:
         train_limit: Use only the first N training instructions (None = all).
         test_limit: Evaluate on only the first N test instructions (None = all).
         progress: Show a progress bar on stderr.
-        stop_after: Stop after this many interactions (simulates an interruption; None = run to the end).
+        stop_after: Stop after this many interactions (simulates an interruption; None = run to the
+            end).
     """
 
     passes: int = 5
@@ -83,6 +84,7 @@ class LoopState:
     agreement: list[int] = field(default_factory=lambda: [0, 0])
 
     def state_dict(self) -> dict:
+        """The loop's progress as a checkpointable dict."""
         return {
             "step": self.step,
             "corrections": self.corrections,
@@ -93,6 +95,7 @@ class LoopState:
         }
 
     def load_state_dict(self, s: dict) -> None:
+        """Restore the progress saved by :meth:`state_dict`."""
         self.step = int(s["step"])
         self.corrections = int(s["corrections"])
         self.history = json.loads(s["history"])
@@ -189,6 +192,7 @@ class Trainer:
     def utility_for(self, ins, ctx) -> HiddenUtility:
         # One per instruction for the whole run: its memo of segment features then serves
         # every later pass (the optimum and unchanged segments are scored once).
+        """The hidden utility of the simulated user for ``ins`` in ``ctx`` (cached)."""
         key = (ins.id, id(ctx))
         if key not in self._utilities:
             self._utilities[key] = HiddenUtility(
@@ -203,6 +207,7 @@ class Trainer:
         return self._utilities[key]
 
     def evaluate(self) -> dict:
+        """Evaluate on the test split, record and log the metrics; returns the record."""
         with self.learner.evaluation():
             metrics = evaluate(self.learner, self.dataset, self.test, self.oracle)
         rec = {"step": self.state.step, "corrections": self.state.corrections, **metrics}
@@ -216,6 +221,7 @@ class Trainer:
         return rec
 
     def checkpoint(self, metrics: dict | None = None) -> Path:
+        """Save a checkpoint of the learner and the loop; returns its path."""
         state = {"learner": self.learner.state_dict(), "loop": self.state.state_dict()}
         meta = {
             **self.meta,
@@ -225,7 +231,8 @@ class Trainer:
             "saved_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
         }
         self.last_checkpoint = save_checkpoint(self.checkpoint_dir, self.state.step, state, meta)
-        self.logger.flush()  # the curves reach at least as far as the checkpoint a resume starts from
+        # The curves reach at least as far as the checkpoint a resume starts from.
+        self.logger.flush()
         return self.last_checkpoint
 
     def resume(self, path: str | Path) -> None:
@@ -236,7 +243,8 @@ class Trainer:
         fp = self.dataset.fingerprint()
         if ck.meta.get("dataset_fingerprint") != fp:
             raise CheckpointError(
-                f"{ck.path}: saved for a different dataset (fingerprint {str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
+                f"{ck.path}: saved for a different dataset (fingerprint "
+                f"{str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
             )
         self.learner.load_state_dict(ck.state["learner"])
         self.state.load_state_dict(ck.state["loop"])
@@ -270,7 +278,10 @@ class Trainer:
         self._log_theta(s)
 
     def _log_theta(self, step: int) -> None:
-        """θ norms, and θ_plan weight by weight (``theta_plan/<feature>``): reads only, no state changes."""
+        """θ norms, and θ_plan weight by weight (``theta_plan/<feature>``).
+
+        Reads only, no state changes.
+        """
         self.logger.scalar("theta/lang_norm", parameter_norm(self.learner.grounder), step)
         self.logger.scalar("theta/plan_norm", parameter_norm(self.learner.planner), step)
         # A planner without a PlanCost-like θ over FEATURE_NAMES logs no per-feature curves.

@@ -186,13 +186,14 @@ def approach_poses(
     near: list[ApproachPose] = []
     far: list[ApproachPose] = []
     for face, (normal, tangent, h_normal, h_tangent) in faces.items():
-        n_along = max(1, int(math.floor(2 * h_tangent / spacing)) + 1)
+        n_along = max(1, math.floor(2 * h_tangent / spacing) + 1)
         offsets = (
             np.linspace(-h_tangent, h_tangent, n_along + 2)[1:-1]
             if n_along > 1
             else np.array([0.0])
         )
-        # Prefer the point of the face nearest the focus, so small items on a big table get a pose in front of them.
+        # Prefer the point of the face nearest the focus, so small items on a big table get a pose
+        # in front of them.
         proj = float(np.dot(focus_xy - owner.xy, tangent))
         offsets = np.unique(np.concatenate([offsets, [np.clip(proj, -h_tangent, h_tangent)]]))
         for off in offsets:

@@ -1,5 +1,7 @@
-"""The motions of a candidate segment's phases: arm motions, base motions (OMPL, detours,
-grid routes), the base path's waypoints, and the final arm pose at the stop.
+"""The motions of a candidate segment's phases.
+
+Arm motions, base motions (OMPL, detours, grid routes), the base path's waypoints, and the final arm
+pose at the stop.
 
 Results are cached in the scene's workspace (``arm_paths``, ``routes``), keyed by
 rounded end poses and settings; see :mod:`.generate` for how candidates are assembled.
@@ -8,6 +10,7 @@ rounded end poses and settings; see :mod:`.generate` for how candidates are asse
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -59,7 +62,9 @@ def arm_motion(
     salt: int = 0,
     simplify: bool = True,
 ) -> tuple[np.ndarray, bool, str, bool]:
-    """An arm motion at a fixed base, resampled to ``steps + 1`` waypoints (cached); exact; note; straight.
+    """An arm motion at a fixed base, resampled to ``steps + 1`` waypoints (cached).
+
+    Returned with: exact; note; straight.
 
     OMPL checks the motion every ``cfg.arm_resolution`` rad keeping ``ARM_MARGIN`` of
     clearance; the resampled waypoints are then checked again exactly (no margin), so
@@ -234,7 +239,9 @@ def _base_motion(
     seed: int,
     cfg: PlannerConfig,
 ) -> tuple[np.ndarray, bool, str, bool]:
-    """Resampled base waypoints (n_base + 1, 3), exact flag, a note, and whether the path is straight.
+    """Resampled base waypoints (n_base + 1, 3), exact flag, a note.
+
+    Also whether the path is straight.
 
     ``variant`` is a planner name, optionally with ``+clearance`` (demand
     ``cfg.clearance`` extra clearance away from start and goal) or ``+detour`` (pass
@@ -318,7 +325,9 @@ def _base_motion(
 def base_waypoints(
     states: np.ndarray, goal: SegmentGoal, valid, cfg: PlannerConfig, *, snap: bool
 ) -> tuple[np.ndarray, str | None]:
-    """A planned base path ``states`` (N, 3) as the segment's base waypoints (``cfg.n_base`` + 1, 3).
+    """A planned base path ``states`` (N, 3) as the segment's base waypoints.
+
+    Those are (``cfg.n_base`` + 1, 3).
 
     Resampled by arc length; the heading turns steadily from start to goal (the disc does
     not care), except while carrying, where the heading matters and OMPL's is kept unless
@@ -357,17 +366,19 @@ def base_waypoints(
 def _snap_to_checked(
     states: np.ndarray, path: np.ndarray, bad: list[int], valid, step: float, *, keep_yaw: bool
 ) -> np.ndarray | None:
-    """``path`` (T, 3) with its waypoints ``bad`` moved to the nearest state OMPL's motion check tested.
+    """``path`` (T, 3) with its waypoints ``bad`` moved onto checked states.
+
+    Each moves to the nearest state OMPL's motion check tested.
 
     Those are the states ``BaseValidity.motion`` tests along each edge of ``states`` (every
     ``step`` m, the heading turning the short way round); None if one of them is not valid.
     With ``keep_yaw`` only (x, y) move (the validity of the stowed base ignores the heading).
     """
     lattice = [np.asarray(states[0], dtype=float)]
-    for a, b in zip(states[:-1], states[1:], strict=True):
+    for a, b in itertools.pairwise(states):
         dx, dy = float(b[0] - a[0]), float(b[1] - a[1])
         da = wrap_angle(b[2] - a[2])
-        n = max(1, int(math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step)))
+        n = max(1, math.ceil(max(math.hypot(dx, dy), 0.4 * abs(da)) / step))
         f = np.arange(1, n + 1) / n
         lattice.extend(np.column_stack([a[0] + f * dx, a[1] + f * dy, a[2] + f * da]))
     pts = np.asarray(lattice)
@@ -389,7 +400,10 @@ def _snap_to_checked(
 ROUTE_NOTE = "grid route (no OMPL path in the budget)"
 """Candidate note of a base path that came from the grid route (:mod:`.route`)."""
 ROUTE_BUDGET_FACTOR = 20
-"""Iteration budget (x ``base_iterations``) of the last-resort RRTConnect solve when the grid route fails."""
+"""Iteration budget (x ``base_iterations``) of the last-resort RRTConnect solve.
+
+That solve runs when the grid route fails.
+"""
 
 
 def _routed(

@@ -19,8 +19,8 @@ the versions of torch, numpy, OMPL, pybullet and pytorch-kinematics, so a change
 code, the robot model, a library or a scene never reads an old pool. Each file also holds
 its canonical key, compared on load. Writes go to a temporary file renamed into place: a
 reader never sees half a file, and of two workers writing one pool the last one wins.
-An unreadable or mismatching file is a miss, regenerated and replaced. The format is a ``torch.save`` of tensors and plain values, loaded with
-``weights_only=True`` (no pickled objects).
+An unreadable or mismatching file is a miss, regenerated and replaced. The format is a
+``torch.save`` of tensors and plain values, loaded with ``weights_only=True`` (no pickled objects).
 """
 
 from __future__ import annotations
@@ -98,8 +98,10 @@ def _library_version(name: str) -> str:
 
 
 _CODE_SUFFIXES = (".py", ".urdf")
-"""What the code digest reads: the package's code and robot model (scenes enter by content,
-configs through each pool's key)."""
+"""What the code digest reads.
+
+The package's code and robot model (scenes enter by content, configs through each pool's key).
+"""
 
 
 def _code_digest() -> str:
@@ -220,7 +222,7 @@ class PoolStore:
         except FileNotFoundError:
             self.misses += 1
             return None
-        except Exception as exc:  # noqa: BLE001 - any unreadable file is a miss, regenerated
+        except Exception as exc:  # any unreadable file is a miss, regenerated
             log.warning(
                 "pool store: ignoring unreadable %s (%s: %s)", path, type(exc).__name__, exc
             )
@@ -242,9 +244,12 @@ class PoolStore:
         )
 
     def put(self, scene, key: tuple, pool: CandidateSet) -> None:
-        """Store ``pool`` under ``key`` (atomically); a failing write disables writing, with a warning.
+        """Store ``pool`` under ``key`` (atomically).
 
-        ``torch.save`` reports a full disk as ``RuntimeError``, so any exception counts as a failed write.
+        A failing write disables writing, with a warning.
+
+        ``torch.save`` reports a full disk as ``RuntimeError``, so any exception counts as a failed
+        write.
         """
         if self._write_failed:
             return
@@ -272,7 +277,7 @@ class PoolStore:
         }
         try:
             atomic_write(path, lambda f: torch.save(record, f), durable=False)
-        except Exception as exc:  # noqa: BLE001 - a cache write must never end a run
+        except Exception as exc:  # a cache write must never end a run
             self._write_failed = True
             log.warning(
                 "pool store: cannot write under %s (%s); planning goes on without storing pools",
@@ -281,4 +286,4 @@ class PoolStore:
             )
 
 
-__all__ = ["PoolStore", "STORE_FORMAT", "canonical", "code_digest", "scene_digest"]
+__all__ = ["STORE_FORMAT", "PoolStore", "canonical", "code_digest", "scene_digest"]

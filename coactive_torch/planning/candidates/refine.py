@@ -7,11 +7,13 @@ IJRR 2015 re-rank sampled trajectories, this adds local improvement). Only the
 interior waypoints of the base phase move, only in (x, y); the start, the stop and the
 arm keep their values. A step is taken only if every moved waypoint and every motion
 between consecutive waypoints stays valid on the planner's grid (see
-:class:`~coactive_torch.planning.validity.base.BaseValidity`); otherwise the step is halved (backtracking).
+:class:`~coactive_torch.planning.validity.base.BaseValidity`); otherwise the step is halved
+(backtracking).
 """
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import torch
@@ -109,5 +111,5 @@ def _path_valid(valid, pts: torch.Tensor, resolution: float) -> bool:
     """Every waypoint of ``pts: (N, 9)`` and every straight motion between them is valid."""
     p = pts[:, 0:3].tolist()
     return all(valid(*a) for a in p) and all(
-        valid.motion(*a, *b, resolution) for a, b in zip(p, p[1:], strict=False)
+        valid.motion(*a, *b, resolution) for a, b in itertools.pairwise(p)
     )

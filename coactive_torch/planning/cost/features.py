@@ -119,7 +119,10 @@ def _norm(v: torch.Tensor) -> torch.Tensor:
 # arithmetic, rounding): a segment's ψ is then bit for bit the same alone or in any batch.
 _TWO_PI = 2.0 * math.pi
 _SIGMOID_RANGE = 40.0
-"""Beyond ±this the logistic is 0 or 1 to double precision (clamped: no overflow, no NaN gradient)."""
+"""Beyond ±this the logistic is 0 or 1 to double precision.
+
+Clamped: no overflow, no NaN gradient.
+"""
 
 
 def _sigmoid(x: torch.Tensor) -> torch.Tensor:
@@ -364,7 +367,10 @@ def _cast(st: SceneTensors, dt: torch.dtype) -> SceneTensors:
 
 
 def _over_fragile(pts: torch.Tensor, st: SceneTensors, dt: torch.dtype) -> torch.Tensor:
-    """Smooth count (…,) of fragile footprints (grown by ``FRAGILE_MARGIN``) each point lies over."""
+    """Smooth count (…,) of fragile footprints each point lies over.
+
+    The footprints are grown by ``FRAGILE_MARGIN``.
+    """
     if st.fragile_xy.shape[0] == 0:
         return torch.zeros(pts.shape[:-1], dtype=dt)
     rel = pts[..., None, :] - st.fragile_xy.to(dt)
@@ -393,7 +399,9 @@ def _not_front(
 
 
 def stop_focus(trajectory_q: torch.Tensor, keyframes: tuple[int, ...]) -> list[torch.Tensor | None]:
-    """Per segment, the point its stop serves if the next segment reaches out from it without moving.
+    """Per segment, the point its stop serves.
+
+    That is the point the next segment reaches out to from the stop without moving.
 
     This mirrors the planner, which gives a NAVIGATE segment the interaction point of
     the manipulation that follows from the same spot.
@@ -419,8 +427,9 @@ def _segment_rows(
     tensors: Callable[[torch.dtype], SceneTensors],
     cache: dict | None,
 ) -> list[torch.Tensor]:
-    """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient; each
-    computed against ``tensors(segment dtype)`` (as a call on that segment alone would be).
+    """ψ rows (F,) of ``(segment (T, 9), focus (3,) or None)`` pieces, without gradient.
+
+    Each computed against ``tensors(segment dtype)`` (as a call on that segment alone would be).
 
     Rows found in ``cache`` (by segment content and focus) are reused; the others are computed
     in one :func:`segment_features` batch per (length, dtype, focus given) and stored. A row
@@ -461,7 +470,9 @@ def _pieces(trajectory) -> list[tuple[torch.Tensor, torch.Tensor | None]]:
 def trajectory_segment_features(
     trajectory, st: SceneTensors, *, cache: dict | None = None
 ) -> torch.Tensor:
-    """Per-segment features (S, F) of a :class:`~coactive_torch.world.trajectory.Trajectory` (differentiable in ``q``).
+    """Per-segment features (S, F) of a :class:`~coactive_torch.world.trajectory.Trajectory`.
+
+    Differentiable in ``q``.
 
     ``cache`` (a dict the caller keeps for one scene) memoises rows by segment content and
     focus, for callers that score many trajectories differing in one segment (a simulated
@@ -481,9 +492,11 @@ def trajectories_segment_features(
     *,
     cache: dict | None = None,
 ) -> list[torch.Tensor]:
-    """:func:`trajectory_segment_features` of many trajectories at once (no gradient; ``tensors(dtype)``:
-    the scene's tensors for each trajectory's dtype): the segments none of them shares with ``cache``
-    are computed in a few batches."""
+    """:func:`trajectory_segment_features` of many trajectories at once (no gradient).
+
+    ``tensors(dtype)``: the scene's tensors for each trajectory's dtype. The segments none of them
+    shares with ``cache`` are computed in a few batches.
+    """
     pieces = [_pieces(t) for t in trajectories]
     rows = _segment_rows([p for ps in pieces for p in ps], tensors, cache)
     out, at = [], 0

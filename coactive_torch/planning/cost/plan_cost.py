@@ -39,7 +39,8 @@ class PlanCost(nn.Module):
         theta = torch.as_tensor(theta, dtype=torch.float32).detach().clone().reshape(-1)
         if theta.shape != (NUM_FEATURES,):
             raise ValueError(
-                f"theta must have {NUM_FEATURES} entries ({', '.join(FEATURE_NAMES)}), got {tuple(theta.shape)}"
+                f"theta must have {NUM_FEATURES} entries ({', '.join(FEATURE_NAMES)}), got "
+                f"{tuple(theta.shape)}"
             )
         if not torch.isfinite(theta).all():
             raise ValueError("theta has a non-finite entry")
@@ -76,6 +77,7 @@ class PlanCost(nn.Module):
         return (psi * self.theta.to(psi.dtype)).sum(-1)
 
     def extra_repr(self) -> str:
+        """The non-zero weights, for ``repr``."""
         nz = {n: round(v, 3) for n, v in self.to_dict().items() if v != 0.0}
         return f"theta={nz}"
 

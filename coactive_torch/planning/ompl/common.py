@@ -66,6 +66,7 @@ class Budget:
         self._t0 = time.perf_counter()
 
     def __call__(self) -> bool:
+        """Count one iteration; True once the iteration or time budget is spent."""
         self.calls += 1
         if self.calls > self.iterations:
             return True
@@ -117,8 +118,10 @@ def solve_within_budget(
     iterations: int,
     time_cap: float,
 ) -> Budget:
-    """Give ``ss`` the named planner (stopping at its first solution; an asymptotically optimal
-    one also once the path is shorter than ``cost_threshold``) and solve within the budget.
+    """Give ``ss`` the named planner and solve within the budget.
+
+    The planner stops at its first solution; an asymptotically optimal one also once the path is
+    shorter than ``cost_threshold``.
 
     Returns the :class:`Budget` (its ``calls`` and ``timed_out`` say how the solve ended).
     """

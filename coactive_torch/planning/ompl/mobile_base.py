@@ -2,8 +2,8 @@
 
 The base is holonomic (prismatic x, y and a yaw joint), so its configuration space is
 SE(2) with straight-line (geodesic) motions. Validity comes from a caller-supplied
-``valid(x, y, yaw)`` (see :mod:`coactive_torch.planning.validity`: the grid precomputed from pybullet, plus
-the protruding arm while carrying), checked by OMPL's discrete motion validator every
+``valid(x, y, yaw)`` (see :mod:`coactive_torch.planning.validity`: the grid precomputed from
+pybullet, plus the protruding arm while carrying), checked by OMPL's discrete motion validator every
 ``resolution`` metres.
 """
 
@@ -41,7 +41,8 @@ class GridMotionValidator(ob.MotionValidator):
         self._motion = motion
         self._step = step
 
-    def checkMotion(self, s1, s2, *rest) -> bool:  # noqa: N802 - OMPL's name
+    def checkMotion(self, s1, s2, *rest) -> bool:  # OMPL's name
+        """Whether the straight motion between two SE(2) states is valid on the grid."""
         if rest:  # the (state, state, lastValid) overload: not used by the planners here
             return False
         return self._motion(

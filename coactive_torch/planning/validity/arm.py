@@ -23,17 +23,31 @@ from coactive_torch.planning.validity.geometry import SceneGeometry
 from coactive_torch.world.robot import STOW_ARM
 
 ARM_MARGIN = 0.01
-"""Clearance (m) arm motions keep from obstacles between their end poses (see ``make_arm_validity``)."""
+"""Clearance (m) arm motions keep from obstacles between their end poses.
+
+See ``make_arm_validity``.
+"""
 ANCHOR_RADIUS = 0.25
-"""Joint distance (rad, max over joints) from a motion's end poses within which contact-free is enough."""
+"""Joint distance (rad, max over joints) from a motion's end poses.
+
+Within it, contact-free is enough.
+"""
 GRIPPER_HEIGHT_TOLERANCE = 0.02
-"""While carrying, the gripper point may dip this far (m) below the height of a surface it is over."""
+"""While carrying, the gripper point may dip this far (m) below a surface's height.
+
+The surface is the one the point is over.
+"""
 SURFACE_EDGE = 0.01
-"""A point within this distance (m) of a body's footprint edge is not over the body (see :func:`surface_above`)."""
+"""A point within this distance (m) of a body's footprint edge is not over the body.
+
+See :func:`surface_above`.
+"""
 
 
 class FixedHits:
-    """Whether the robot's still parts (base and mast) touch a non-exempt body, by base pose and exemptions.
+    """Whether the robot's still parts (base and mast) touch a non-exempt body.
+
+    Shared by base pose and exemptions.
 
     The base and mast depend on the base pose only, so their verdict is shared by the arm
     checkers of one query at the same base (several retries and goal options). Keys are
@@ -50,7 +64,9 @@ class FixedHits:
         self._verdicts = BoundedCache(size)
 
     def hit(self, geometry: SceneGeometry, q: list[float], ignore: frozenset[str]) -> bool:
-        """Whether the base and mast at whole-robot configuration ``q`` (its base part counts) touch a body not in ``ignore``.
+        """Whether the base and mast at configuration ``q`` touch a body not in ``ignore``.
+
+        ``q`` is a whole-robot configuration; its base part counts.
 
         Computed on a miss with the robot put at ``q`` in pybullet.
         """
@@ -100,6 +116,11 @@ def make_arm_validity(
     Args:
         geometry: The scene's grid, height maps and pybullet tables.
         fixed_hits: The scene's shared verdicts on the base and mast (see :class:`FixedHits`).
+        base: The base pose (x, y, yaw) the arm is checked at.
+        gripper: The gripper opening held during the checks.
+        exempt: Names of the bodies the arm may touch (left out of the checks).
+        carrying: Whether an object is held; then the gripper must also not be below a
+            surface of the height map (``exempt`` masked out).
         margin: Clearance (m) demanded from the arm links, except within
             :data:`ANCHOR_RADIUS` (rad) of an ``anchors`` configuration: motions then
             keep a little room between their checked states, while a goal pose may
@@ -229,7 +250,9 @@ def make_arm_validity(
 def surface_above(
     geometry: SceneGeometry, heights: np.ndarray, x: float, y: float, z: float
 ) -> bool:
-    """Whether something stands higher than ``z`` under the point (x, y) (``heights``: a masked height map).
+    """Whether something stands higher than ``z`` under the point (x, y).
+
+    ``heights``: a masked height map.
 
     The grid answers where it is unambiguous: nothing higher than ``z`` among the 3x3
     cells around the point. Near a high cell the bodies of those cells decide with their

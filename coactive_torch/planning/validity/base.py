@@ -24,7 +24,10 @@ _CARRY_X, _CARRY_Y, _CARRY_Z = (0.32, 0.36, 0.39), (-0.045, 0.0, 0.045), 0.88
 CARRY_POINTS: tuple[tuple[float, float, float], ...] = tuple(
     (x, y, _CARRY_Z) for x in _CARRY_X for y in _CARRY_Y
 )
-"""Base-frame points (m) on and just beyond the underside of the gripper link (0.32-0.36 m ahead) in the carry posture."""
+"""Base-frame points (m) on and just beyond the underside of the gripper link.
+
+In the carry posture, 0.32-0.36 m ahead.
+"""
 CARRY_MARGIN = 0.02
 """Vertical clearance (m) the protruding gripper link keeps above what it passes over."""
 _CARRY_TOP = _CARRY_Z - CARRY_MARGIN
@@ -91,7 +94,7 @@ class BaseValidity:
         # Base cells from which every cell a carry point can fall in (any heading) is low
         # enough: the carry test passes there without looking at the points. A point's
         # cell index is within ceil(reach / resolution) of the base cell's, +1 for rounding.
-        half = int(math.ceil(reach / grid.resolution)) + 1
+        half = math.ceil(reach / grid.resolution) + 1
         self.carry_free = (
             geometry.height_window_below_rows(exempt, half, _CARRY_TOP) if carrying else None
         )
@@ -108,7 +111,9 @@ class BaseValidity:
         return self.radius + self.inflate * np.clip((d - 0.6) / 0.6, 0.0, 1.0)
 
     def _need_at(self, x: float, y: float) -> float:
-        """``float(self._need(d))`` at one point (d: distance to the nearest anchor), in plain floats.
+        """``float(self._need(d))`` at one point (d: distance to the nearest anchor).
+
+        Computed in plain floats.
 
         numpy's scalar overhead was most of a state check; ``min(max(v, 0.0), 1.0)`` is
         ``np.clip(v, 0.0, 1.0)`` exactly (comparisons, no rounding), so the value is the same.
@@ -117,7 +122,10 @@ class BaseValidity:
         return self.radius + self.inflate * min(max((d - 0.6) / 0.6, 0.0), 1.0)
 
     def _carry_clear(self, x: float, y: float, yaw: float, i: int, j: int) -> bool:
-        """Whether the carry posture's gripper-link points at pose (x, y, yaw) (base cell (i, j)) pass above what is under them."""
+        """Whether the carry posture's gripper-link points pass above what is under them.
+
+        The base is at pose (x, y, yaw), in base cell (i, j).
+        """
         if self.carry_free[i][j]:
             return True
         rows = self.height_rows
@@ -134,6 +142,7 @@ class BaseValidity:
         return True
 
     def __call__(self, x: float, y: float, yaw: float) -> bool:
+        """Whether the base pose (x, y, yaw) is valid."""
         fx = (x - self.ox) * self.inv + 0.5
         fy = (y - self.oy) * self.inv + 0.5
         if fx < 0.0 or fy < 0.0:
@@ -150,7 +159,9 @@ class BaseValidity:
         return True
 
     def _clear_around(self, x1: float, y1: float, x2: float, y2: float, length: float) -> bool:
-        """Whether every state of the motion (x1, y1) -> (x2, y2) passes, by one lookup at its midpoint (exact).
+        """Whether every state of the motion (x1, y1) -> (x2, y2) passes.
+
+        Decided by one lookup at its midpoint (exact).
 
         The SDF is a Euclidean distance transform of the occupied cells (minus half a cell),
         so for a free cell ``sdf(b) >= sdf(a) - |a - b|`` (cell centres). Every checked state
@@ -176,7 +187,9 @@ class BaseValidity:
     def motion(
         self, x1: float, y1: float, a1: float, x2: float, y2: float, a2: float, step: float
     ) -> bool:
-        """Whether the straight SE(2) motion (heading the short way round) is valid every ``step`` m.
+        """Whether the straight SE(2) motion is valid every ``step`` m.
+
+        The heading turns the short way round.
 
         The states are those of OMPL's discrete motion validator (the end state
         included, the start assumed valid); the number of states also covers the sweep
@@ -188,13 +201,14 @@ class BaseValidity:
         if self._clear_around(x1, y1, x2, y2, length):
             return True
         da = wrap_angle(a2 - a1)
-        n = max(1, int(math.ceil(max(length, 0.4 * abs(da)) / step)))
+        n = max(1, math.ceil(max(length, 0.4 * abs(da)) / step))
         rows, ox, oy, inv, h, w = self.sdf_rows, self.ox, self.oy, self.inv, self.h, self.w
         radius, inflate = self.radius, self.inflate
         if n > 64:
             # Most long motions fail, nearly always at a state this stride finds: a state off
             # the grid or within the bare footprint radius fails :meth:`many` too (its need
-            # is at least the radius; the states and cells are computed alike), for ~1/5 of its cost.
+            # is at least the radius; the states and cells are computed alike), for ~1/5 of its
+            # cost.
             for k in range(n, 0, -8):
                 f = k / n
                 fx = (x1 + f * dx - ox) * inv + 0.5

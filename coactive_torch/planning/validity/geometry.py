@@ -96,7 +96,9 @@ class SceneGeometry:
     def height_window_below_rows(
         self, exempt: frozenset[str], half: int, top: float
     ) -> list[list[bool]]:
-        """Whether every cell within ``half`` cells (a square window) of each cell is at most ``top`` high.
+        """Whether every cell within ``half`` cells of each cell is at most ``top`` high.
+
+        The neighbourhood is a square window.
 
         Heights are :meth:`masked_height`'s; cells beyond the grid count as infinitely high.
         Nested lists (see :meth:`height_rows`).
@@ -124,12 +126,15 @@ class SceneGeometry:
     # --------------------------------------------------------------- pybullet
     @cached_property
     def aabbs(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        """pybullet bounding boxes of the scene bodies."""
+        """Pybullet bounding boxes of the scene bodies."""
         return body_aabbs(self.ctx.physics)
 
     @cached_property
     def aabb_floats(self) -> dict[int, tuple[tuple[float, ...], tuple[float, ...]]]:
-        """:attr:`aabbs` by pybullet id, as tuples of floats (comparisons without numpy's scalar overhead)."""
+        """:attr:`aabbs` by pybullet id, as tuples of floats.
+
+        Comparisons without numpy's scalar overhead.
+        """
         ids = self.ctx.physics.body_ids
         return {
             ids[n]: (tuple(map(float, lo)), tuple(map(float, hi)))
@@ -143,7 +148,7 @@ class SceneGeometry:
 
     @cached_property
     def joint_indices(self) -> tuple[int, ...]:
-        """pybullet joint indices of ``Q_NAMES[:8]`` followed by the ``gripper_frame`` link index."""
+        """Pybullet joint indices of ``Q_NAMES[:8]``, then the ``gripper_frame`` link index."""
         ph = self.ctx.physics
         by_name, links = {}, {}
         for j in range(pb.getNumJoints(ph.robot, physicsClientId=ph.client)):
@@ -154,7 +159,10 @@ class SceneGeometry:
 
     @cached_property
     def moving_links(self) -> tuple[int, ...]:
-        """pybullet link indices of the arm links that have collision geometry (they move with the arm)."""
+        """Pybullet link indices of the arm links that have collision geometry.
+
+        They move with the arm.
+        """
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
         return tuple(
@@ -165,7 +173,10 @@ class SceneGeometry:
 
     @cached_property
     def fixed_links(self) -> tuple[int, ...]:
-        """pybullet link indices with collision geometry that stay put while the arm moves (base, mast)."""
+        """Pybullet link indices with collision geometry that stay put while the arm moves.
+
+        The base and the mast.
+        """
         ph = self.ctx.physics
         arm_first = self.joint_indices[3]
         return tuple(
