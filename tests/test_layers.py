@@ -1,4 +1,4 @@
-"""The package's import structure: no import cycle, one-way layers, and world imports nothing above it.
+"""The package's import structure: no import cycle, one-way layers, world at the bottom.
 
 The graph is read from the source with ``ast`` (nothing is imported): an edge ``a -> b``
 for every ``import coactive_torch.b`` / ``from coactive_torch.b import x`` in module ``a``
@@ -146,7 +146,6 @@ def test_world_imports_nothing_above_it():
     assert not bad, f"world imports upper layers: {bad}"
 
 
-
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors",),
     ("yaml_io", "atomic_io", "memo", "gc_tuning"),
@@ -159,21 +158,25 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("experiments", "config_schema"),
     ("train", "eval"),
 )
-"""The layers of ``docs/design.md``'s picture, bottom first: a part imports only from lower layers."""
+"""The layers of ``docs/design.md``'s picture, bottom first.
+
+A part imports only from lower layers."""
 
 
 def _part(module: str) -> str:
-    """The top-level part of the package a module belongs to (``coactive_torch.planning.ompl.arm`` → ``planning``)."""
+    """The top-level part a module belongs to (``coactive_torch.planning.ompl.arm`` → ``planning``)."""
     parts = module.split(".")
     return parts[1] if len(parts) > 1 else parts[0]
 
 
 def test_parts_import_only_from_lower_layers():
-    """The picture in docs/design.md holds for every import, at module level and inside functions."""
+    """docs/design.md's picture holds for every import, at module level and inside functions."""
     tier = {part: i for i, layer in enumerate(LAYERS) for part in layer}
     names = module_names()
     unplaced = sorted({_part(m) for m in names} - set(tier) - {PACKAGE})
-    assert not unplaced, f"parts missing from LAYERS (and from docs/design.md's picture): {unplaced}"
+    assert not unplaced, (
+        f"parts missing from LAYERS (and from docs/design.md's picture): {unplaced}"
+    )
     bad = sorted(
         (m, t)
         for g in (import_graph(function_level=False), import_graph(function_level=True))
@@ -184,7 +187,9 @@ def test_parts_import_only_from_lower_layers():
     assert not bad, f"imports that go sideways or up: {bad}"
     design = (ROOT.parent / "docs" / "design.md").read_text(encoding="utf-8")
     for layer in LAYERS:
-        assert " · ".join(layer) in design, f"docs/design.md's layer picture lacks the row {' · '.join(layer)}"
+        assert " · ".join(layer) in design, (
+            f"docs/design.md's layer picture lacks the row {' · '.join(layer)}"
+        )
 
 
 if __name__ == "__main__":
