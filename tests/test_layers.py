@@ -164,7 +164,7 @@ A part imports only from lower layers."""
 
 
 def _part(module: str) -> str:
-    """The top-level part a module belongs to (``coactive_torch.planning.ompl.arm`` → ``planning``)."""
+    """The top-level part a module is in (``coactive_torch.planning.ompl.arm`` → ``planning``)."""
     parts = module.split(".")
     return parts[1] if len(parts) > 1 else parts[0]
 
