@@ -13,7 +13,7 @@ from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.errors import CheckpointError
 from coactive_torch.language import LanguageGrounder
 from coactive_torch.language import features as lex_features
-from coactive_torch.language.ccg import ParseConfig
+from coactive_torch.language.chart import ParseConfig
 from coactive_torch.language.grounding import NUMPY_OPS
 from coactive_torch.language.supervised import evaluate_ied, train_supervised
 from coactive_torch.metrics.sequence import ied

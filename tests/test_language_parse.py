@@ -7,7 +7,7 @@ from test_language_fixtures import kitchen, seq, task  # noqa: F401  (fixture)
 
 from coactive_torch.language import LanguageGrounder
 from coactive_torch.language import semantics as sm
-from coactive_torch.language.ccg import combinations, combine_semantics, parse_cat
+from coactive_torch.language.categories import combinations, combine_semantics, parse_cat
 from coactive_torch.language.lexicon import Lexicon
 from coactive_torch.language.tokens import tokenize
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from coactive_torch.language import features as lex_features
-from coactive_torch.language.ccg import Item
+from coactive_torch.language.chart import Item
 from coactive_torch.language.grounding import NUMPY_OPS, Ops, ReferenceModel, SceneFeatures
 from coactive_torch.language.semantics import (
     FRAME_ACTION,

@@ -6,7 +6,7 @@ Zettlemoyer & Collins, UAI 2005):
 1. :func:`~coactive_torch.language.tokens.tokenize` (simplemma lemmas);
 2. lexical lookup — seed entries (:mod:`.lexicon`) and induced candidates for unknown
    words (:mod:`.induction`);
-3. CKY chart parsing over CCG categories with a beam (:mod:`.ccg`), items scored by
+3. CKY chart parsing over CCG categories with a beam (:mod:`.chart`), items scored by
    θ_lang (entry, rule, skip weights) plus the best grounding of their noun phrases;
 4. decoding (:mod:`.decode`): verb frames, referents (:mod:`.grounding`, spatial
    relations from :mod:`.spatial`), pronouns, implicit PICK, domain completion/check;
@@ -35,7 +35,7 @@ from torch import nn
 from coactive_torch.data.instructions import Task
 from coactive_torch.errors import CheckpointError
 from coactive_torch.language import features as lex_features
-from coactive_torch.language.ccg import ChartParser, Item, LexItem, ParseConfig
+from coactive_torch.language.chart import ChartParser, Item, LexItem, ParseConfig
 from coactive_torch.language.decode import Candidate, DecodeConfig, Decoder, Recipe, sense_scores
 from coactive_torch.language.grounding import (
     NUMPY_OPS,
