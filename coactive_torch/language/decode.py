@@ -28,6 +28,7 @@ import numpy as np
 from coactive_torch.language import features as lex_features
 from coactive_torch.language.chart import Item
 from coactive_torch.language.grounding import NUMPY_OPS, Ops, ReferenceModel, SceneFeatures
+from coactive_torch.language.rewrites import interleave, redundant_steps, with_implicit_picks
 from coactive_torch.language.semantics import (
     FRAME_ACTION,
     FRAMES,
@@ -198,23 +199,6 @@ class _State:
     afford: int = 0
     group: tuple[int, ...] = ()  # objects of the latest coordinated group (for "them")
     group_of: object = None
-
-
-def redundant_steps(seq: Sequence[Action], domain: Domain) -> int:
-    """PLACEs that put an object straight back where it was picked from (a no-op request)."""
-    location = {o.id: o.support for o in domain.scene.objects if o.support is not None}
-    picked_from: dict[str, tuple[str, str] | None] = {}
-    n = 0
-    for a in seq:
-        if a.name == "PICK":
-            picked_from[a.args[0]] = location.pop(a.args[0], None)
-        elif a.name == "POUR":
-            picked_from.pop(a.args[0], None)  # used in between: putting it back is no no-op
-        elif a.name == "PLACE":
-            if picked_from.pop(a.args[0], "none") == (a.args[1], a.args[2]):
-                n += 1
-            location[a.args[0]] = (a.args[1], a.args[2])
-    return n
 
 
 class Decoder:
@@ -702,55 +686,3 @@ def _pronoun_context(st: _State) -> tuple:
             if len(recent) == 3:
                 break
     return (tuple(recent), st.holding, st.group)
-
-
-def interleave(raw: Sequence[Action]) -> list[Action]:
-    """Move each PLACE of a held object before the next PICK of another one.
-
-    ``take the mug and the cup ... and put them on the table`` names PICK, PICK, PLACE,
-    PLACE; a one-armed robot must do PICK, PLACE, PICK, PLACE.
-    """
-    rest = list(raw)
-    out: list[Action] = []
-    held: str | None = None
-    i = 0
-    while i < len(rest):
-        a = rest[i]
-        if a.name == "PICK" and held is not None and a.args[0] != held:
-            j = next(
-                (
-                    k
-                    for k in range(i + 1, len(rest))
-                    if rest[k].name == "PLACE" and rest[k].args[0] == held
-                ),
-                None,
-            )
-            if j is not None:
-                out.append(rest.pop(j))
-                held = None
-                continue
-        out.append(a)
-        if a.name == "PICK":
-            held = a.args[0]
-        elif a.name == "PLACE" and a.args[0] == held:
-            held = None
-        i += 1
-    return out
-
-
-def with_implicit_picks(raw: Sequence[Action]) -> tuple[list[Action], int]:
-    """Insert ``PICK(x)`` before a ``PLACE``/``POUR`` of an ``x`` not in the gripper."""
-    out: list[Action] = []
-    held: str | None = None
-    n = 0
-    for a in raw:
-        if a.name in ("PLACE", "POUR") and held != a.args[0]:
-            out.append(Action("PICK", (a.args[0],)))
-            n += 1
-            held = a.args[0]
-        out.append(a)
-        if a.name == "PICK":
-            held = a.args[0]
-        elif a.name == "PLACE":
-            held = None
-    return out, n
