@@ -4,8 +4,8 @@ Pipeline for one instruction (Misra et al., RSS 2014 / IJRR 2016, with the CCG p
 Zettlemoyer & Collins, UAI 2005):
 
 1. :func:`~coactive_torch.language.tokens.tokenize` (simplemma lemmas);
-2. lexical lookup — seed entries (:mod:`.lexicon`) and induced candidates for unknown
-   words (:mod:`.induction`);
+2. lexical analysis (:mod:`.lexical`) — seed entries (:mod:`.lexicon`) and induced
+   candidates for unknown words (:mod:`.induction`);
 3. CKY chart parsing over CCG categories with a beam (:mod:`.chart`), items scored by
    θ_lang (entry, rule, skip weights) plus the best grounding of their noun phrases;
 4. decoding (:mod:`.decode`): verb frames, referents (:mod:`.grounding`, spatial
@@ -13,17 +13,16 @@ Zettlemoyer & Collins, UAI 2005):
 5. ranking by the total score ``S_θ(x, d, g)`` — a log-linear score of derivation ``d``
    and grounding ``g``.
 
-``U_lang(x, y) = max_{d, g : out(d, g) = y} S_θ(x, d, g)`` (forced decoding). If no
-derivation in the (widened) beam yields ``y`` exactly, the fallback is the *best partial
-match*: the candidate ``c`` with the smallest token edit distance to ``y`` (ties: higher
-score), and ``U = S_θ(c) − FALLBACK_PENALTY · Lev(out(c), y)``. The penalty is a constant,
-so the gradient is that of ``S_θ(c)``.
+``U_lang(x, y) = max_{d, g : out(d, g) = y} S_θ(x, d, g)`` (forced decoding,
+:mod:`.forced`). If no derivation in the (widened) beam yields ``y`` exactly, the fallback is
+the *best partial match*: the candidate ``c`` with the smallest token edit distance to ``y``
+(ties: higher score), and ``U = S_θ(c) − FALLBACK_PENALTY · Lev(out(c), y)``. The penalty is a
+constant, so the gradient is that of ``S_θ(c)``.
 """
 
 from __future__ import annotations
 
 import hashlib
-import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -34,7 +33,9 @@ from torch import nn
 
 from coactive_torch.data.instructions import Task
 from coactive_torch.errors import CheckpointError
+from coactive_torch.language import explain as explanations
 from coactive_torch.language import features as lex_features
+from coactive_torch.language import forced as forcing
 from coactive_torch.language.chart import ChartParser, Item, LexItem, ParseConfig
 from coactive_torch.language.decode import Candidate, DecodeConfig, Decoder, Recipe, sense_scores
 from coactive_torch.language.grounding import (
@@ -44,41 +45,15 @@ from coactive_torch.language.grounding import (
     SceneFeatures,
     SenseTable,
 )
-from coactive_torch.language.induction import ANYTHING, CLASS_STARTS, candidate_categories
-from coactive_torch.language.lexicon import EMPTY_WORDS, FRAME_NAMES, LATERAL_SENSES, Lexicon
+from coactive_torch.language.lexical import Parsed, analyse
+from coactive_torch.language.lexicon import FRAME_NAMES, LATERAL_SENSES, Lexicon
 from coactive_torch.language.semantics import FRAMES, RELATIONS, Ref, Word
-from coactive_torch.language.tokens import Token, tokenize
 from coactive_torch.memo import OwnedMemo
-from coactive_torch.metrics.sequence import edit_distance
 from coactive_torch.world.categories import Vocabulary, load_vocabulary
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
 from coactive_torch.world.scene import Scene
 
-SENTENCE_END = frozenset({".", "?", "!", ";"})
-MAX_SENTENCE = 24
-"""Longer sentences are cut at coordinators (``,``/``and``/``then``) so CKY stays cheap."""
-SPLITTERS = frozenset({",", "and", "then"})
-CLAUSE_BOUNDARY = frozenset(
-    {
-        ",",
-        ";",
-        ".",
-        "!",
-        "?",
-        "and",
-        "then",
-        "first",
-        "next",
-        "finally",
-        "also",
-        "afterwards",
-        "that",
-    }
-)
-"""Tokens after which a new clause may begin (for the topic / verbless rules)."""
-FALLBACK_PENALTY = 10.0
-"""Score offset per edit of the fallback (best partial match) utility."""
 MEMO_SIZE = 2048
 """Groundings remembered per process (cleared when full)."""
 _GROUNDINGS = OwnedMemo(
@@ -92,9 +67,6 @@ Shared by every grounder in the process: the runs of a sweep worker start from t
 never change it, and a run that repeats another's updates repeats its groundings.
 """
 STATE_VERSION = 1
-
-FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
-FORCED_DECODE = DecodeConfig(objects=3, options=64, beam=64, complete=128)
 
 
 @dataclass(frozen=True)
@@ -148,41 +120,6 @@ class GroundingResult:
         return self.candidates[0].score - self.candidates[1].score
 
 
-def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
-    """Positions that end a sentence.
-
-    Final punctuation, plus coordinators (or, failing those, a hard cut) inside sentences longer
-    than :data:`MAX_SENTENCE` tokens.
-    """
-    ends = [t.index for t in tokens if t.surface in SENTENCE_END]
-    out: list[int] = []
-    start = 0
-    for end in [*ends, len(tokens)]:
-        while end - start > MAX_SENTENCE:
-            window = [
-                t.index
-                for t in tokens[start + 1 : start + MAX_SENTENCE + 1]
-                if t.lemma in SPLITTERS
-            ]
-            cut = window[-1] if window else start + MAX_SENTENCE
-            out.append(cut)
-            start = cut + 1
-        if end < len(tokens):
-            out.append(end)
-        start = end + 1
-    return out
-
-
-@dataclass
-class _Parsed:
-    tokens: list[Token]
-    lexical: list[LexItem]
-    skips: list[tuple[int, ...]]
-    known: bool
-    clause_starts: frozenset[int]
-    sentence_ends: frozenset[int]
-
-
 class LanguageGrounder(nn.Module):
     """Grammar-based language grounding with learnable θ_lang.
 
@@ -227,7 +164,7 @@ class LanguageGrounder(nn.Module):
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
         self._tables: dict[tuple, SenseTable] = {}
         self._scenes: dict[str, SceneFeatures] = {}
-        self._lexical: dict[str, _Parsed] = {}
+        self._lexical: dict[str, Parsed] = {}
         self._categories = list(self.vocab.categories)
 
     # ------------------------------------------------------------ persistence
@@ -357,93 +294,12 @@ class LanguageGrounder(nn.Module):
         return sf
 
     # ------------------------------------------------------------ lexical
-    def _lex(self, text: str) -> _Parsed:
-        """Tokens, lexical items (seed and induced), skip features.
-
-        Clause starts and sentence ends of ``text`` (θ-independent, cached per text).
-        """
+    def _lex(self, text: str) -> Parsed:
+        """The lexical analysis of ``text`` (:func:`~.lexical.analyse`), cached per text."""
         cached = self._lexical.get(text)
         if cached is not None:
             return cached
-        tokens = tokenize(text)
-        matches = self.lexicon.lookup(tokens)
-        covered: set[int] = set()
-        content: set[int] = set()
-        items: list[LexItem] = []
-        for i, j, e in matches:
-            covered.update(range(i, j))
-            if e.cls in ("noun", "verb", "adj"):
-                content.update(range(i, j))
-            w = Word(e.key, e.cls, (i, j), e.seed)
-            items.append(
-                LexItem(i, j, e.cat, w, lex_features.lexical_features(e.key, e.cat, e.cls, True))
-            )
-        known = bool(covered) or any(t.lemma in EMPTY_WORDS for t in tokens)
-        starts: list[frozenset[str]] = []
-        for t in tokens:
-            classes = {e.cls for i, j, e in matches if i == t.index}
-            if t.is_punct:
-                starts.append(frozenset())
-            elif t.index not in covered and t.lemma not in EMPTY_WORDS:
-                starts.append(ANYTHING)
-            else:
-                starts.append(frozenset(k for c in classes for k in CLASS_STARTS.get(c, ())))
-        prt_at = [any(e.cls == "prt" for i, j, e in matches if i == t.index) for t in tokens]
-        for t in tokens:
-            if t.index in covered or t.lemma in EMPTY_WORDS:
-                continue
-            nxt = t.index + 1
-            while nxt < len(tokens) and tokens[nxt].lemma in EMPTY_WORDS and not starts[nxt]:
-                nxt += 1
-            next_starts = starts[nxt] if nxt < len(tokens) else frozenset()
-            for cat, cls in candidate_categories(t, next_starts, any(prt_at[t.index + 1 :])):
-                w = Word(t.lemma, cls, (t.index, t.index + 1))
-                items.append(
-                    LexItem(
-                        t.index,
-                        t.index + 1,
-                        cat,
-                        w,
-                        lex_features.lexical_features(t.lemma, cat, cls, False),
-                    )
-                )
-        # Induced two-word nouns over unknown words ("bedside table", "breakfast bar").
-        for a, b in itertools.pairwise(tokens):
-            if a.is_punct or b.is_punct or a.lemma in EMPTY_WORDS or b.lemma in EMPTY_WORDS:
-                continue
-            unknown = [t.index not in covered for t in (a, b)]
-            open_class = [t.index not in covered or t.index in content for t in (a, b)]
-            if any(unknown) and all(open_class) and a.lemma.isalpha() and b.lemma.isalpha():
-                key = f"{a.lemma}_{b.lemma}"
-                w = Word(key, "noun", (a.index, b.index + 1))
-                items.append(
-                    LexItem(
-                        a.index,
-                        b.index + 1,
-                        "N",
-                        w,
-                        lex_features.lexical_features(key, "N", "noun", False),
-                    )
-                )
-        # Skipping a word the seed lexicon gives a meaning (a determiner, preposition, noun,
-        # verb ...) is expensive; only semantically empty words and unknown words skip cheaply.
-        function = [t.lemma in EMPTY_WORDS or t.is_punct for t in tokens]
-        skips = [
-            lex_features.skip_features(
-                t.lemma, function[t.index], t.index in covered and not function[t.index]
-            )
-            for t in tokens
-        ]
-        # A clause may begin at the start, after a clause boundary, or after a run of
-        # function words from such a place ("could you ..., then please ...").
-        clause_starts: set[int] = set()
-        at_boundary = True
-        for t in tokens:
-            if at_boundary:
-                clause_starts.add(t.index)
-            at_boundary = t.lemma in CLAUSE_BOUNDARY or (at_boundary and t.lemma in EMPTY_WORDS)
-        ends = frozenset(_sentence_ends(tokens))
-        parsed = _Parsed(tokens, items, skips, known, frozenset(clause_starts), ends)
+        parsed = analyse(self.lexicon, text)
         if len(self._lexical) > 4096:
             self._lexical.clear()
         self._lexical[text] = parsed
@@ -463,7 +319,7 @@ class LanguageGrounder(nn.Module):
     # ------------------------------------------------------------ core
     def _parse(
         self,
-        parsed: _Parsed,
+        parsed: Parsed,
         sf: SceneFeatures,
         theta: np.ndarray,
         cache: dict,
@@ -502,7 +358,7 @@ class LanguageGrounder(nn.Module):
 
     def _candidates(
         self, task: Task, ctx: SceneContext
-    ) -> tuple[_Parsed, SceneFeatures, list[Candidate]]:
+    ) -> tuple[Parsed, SceneFeatures, list[Candidate]]:
         theta = self._weights_np()
         parsed = self._lex(task.text)
         sf = self.scene_features(ctx.scene)
@@ -572,98 +428,24 @@ class LanguageGrounder(nn.Module):
         )
         return GroundingResult(out, self._reason(parsed, sf, top[0]), lemmas)
 
-    def _reason(self, parsed: _Parsed, sf: SceneFeatures, best: Candidate) -> str | None:
-        if not parsed.tokens:
-            return "empty instruction"
-        if not parsed.known:
-            words = " ".join(t.surface for t in parsed.tokens)
-            return "no known words: " + (words if len(words) <= 80 else words[:77] + "...")
-        if best.root is None:
-            return (
-                "no interpretation beats the empty sequence (no parse, or every reading is "
-                "impossible here)"
-            )
-        theta = self._weights_np()
-        uniform = 1.0 / max(len(self._categories), 1)
-        for ref, o in best.recipe.refs:
-            for w in ref.nouns:
-                if w.cls == "any":
-                    continue
-                p = float(np.exp(self.refs.noun(w, sf, theta, NUMPY_OPS)[o])) * uniform
-                if p < 2.0 * uniform:  # nothing (seed or learned) ties the word to this object
-                    name = w.key.replace("_", " ")
-                    return (
-                        f"no object in scene {sf.scene.id!r} is known to match {name!r} (guessed "
-                        f"{sf.ids[o]})"
-                    )
-        if best.violations:
-            return "best sequence violates preconditions: " + "; ".join(
-                v.reason for v in best.violations
-            )
-        return None
+    def _reason(self, parsed: Parsed, sf: SceneFeatures, best: Candidate) -> str | None:
+        return explanations.reason(self, parsed, sf, best)
 
     def _forced_many(
         self, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
     ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
-        """Per target: the best candidate yielding it and 0.
-
-        Otherwise the best partial match and its (constant) penalty. One widened parse is shared by
-        all targets.
-        """
-        with torch.no_grad():
-            theta = self._weights_np()
-            parsed = self._lex(task.text)
-            sf = self.scene_features(ctx.scene)
-            cache: dict = {}
-            roots = self._parse(parsed, sf, theta, cache, FORCED_PARSE)
-            free: list[Candidate] | None = None
-            out: list[tuple[Candidate, float]] = []
-            for target in targets:
-                if not target:
-                    out.append((self._empty(theta), 0.0))
-                    continue
-                exact = []
-                if roots and sf.n:
-                    exact = [
-                        c
-                        for c in self.decoder.decode(
-                            roots,
-                            sf,
-                            ctx.domain,
-                            theta,
-                            target=target,
-                            cache=cache,
-                            config=FORCED_DECODE,
-                        )
-                        if c.sequence == target
-                    ]
-                if exact:
-                    out.append((exact[0], 0.0))
-                    continue
-                if free is None:
-                    free = (
-                        self.decoder.decode(
-                            roots, sf, ctx.domain, theta, cache=cache, config=FORCED_DECODE
-                        )
-                        if roots and sf.n
-                        else []
-                    )
-                    free.append(self._empty(theta))
-                best = min(free, key=lambda c: (edit_distance(c.sequence, target), -c.score))
-                out.append((best, -FALLBACK_PENALTY * edit_distance(best.sequence, target)))
-        return out, sf
+        """Per target: the best candidate yielding it and 0 (:func:`~.forced.forced_many`)."""
+        return forcing.forced_many(self, task, ctx, targets)
 
     def _forced(
         self, task: Task, ctx: SceneContext, target: tuple[Action, ...]
     ) -> tuple[Candidate, float, SceneFeatures]:
         """The best candidate yielding ``target`` (or the best partial match) and its offset."""
-        (res,), sf = self._forced_many(task, ctx, [target])
-        return res[0], res[1], sf
+        return forcing.forced(self, task, ctx, target)
 
     def derivable(self, task: Task, ctx: SceneContext, sequence: Sequence[Action]) -> bool:
         """Whether some derivation in the widened beam yields ``sequence`` exactly (no fallback)."""
-        _, offset, _ = self._forced(task, ctx, tuple(sequence))
-        return offset == 0.0
+        return forcing.derivable(self, task, ctx, sequence)
 
     def utility(self, task: Task, ctx: SceneContext, sequence: Sequence[Action]) -> torch.Tensor:
         """U_lang(x, y, scene): a 0-dim tensor, differentiable in θ_lang, for any ``sequence``.
@@ -671,7 +453,7 @@ class LanguageGrounder(nn.Module):
         ``U = max`` over derivations and groundings yielding exactly ``sequence`` of the
         score ``S_θ`` (forced decoding with widened beams). If none does, the best partial
         match: the candidate nearest in token edit distance (ties: higher score), minus
-        :data:`FALLBACK_PENALTY` per edit (a constant: the gradient is that candidate's).
+        :data:`~.forced.FALLBACK_PENALTY` per edit (a constant: the gradient is that candidate's).
         """
         return self.utilities(task, ctx, [sequence])[0]
 
@@ -711,75 +493,7 @@ class LanguageGrounder(nn.Module):
         Returns:
             A JSON-able dict: tokens, unknown words, derivation, lexical entries with their
             chosen senses and weights, rules, clauses, noun-phrase groundings with
-            probabilities, inserted steps, violations, score and reason.
+            probabilities, inserted steps, violations, score and reason (see
+            :func:`~.explain.explain`).
         """
-        result = self.ground(task, ctx, k=2)
-        if sequence is None:
-            cand = result.best.candidate
-            offset = 0.0
-            sf = self.scene_features(ctx.scene)
-        else:
-            cand, offset, sf = self._forced(task, ctx, tuple(sequence))
-        assert cand is not None
-        theta = self._weights_np()
-        parsed = self._lex(task.text)
-        surfaces = [t.surface for t in parsed.tokens]
-        cache: dict = {}
-        entries = []
-        if cand.root is not None:
-            for lx in cand.root.lexical():
-                entries.append(
-                    {
-                        "words": " ".join(surfaces[lx.start : lx.end]),
-                        "category": lx.cat,
-                        "class": lx.word.cls,
-                        "seed": not lx.word.induced,
-                        "weight": float(sum(theta[f] for f in lx.feats)),
-                    }
-                )
-        clauses = []
-        for ch in cand.choices:
-            clauses.append(
-                {
-                    "verb": ch.clause.verb.key,
-                    "syntax": ch.clause.syntax,
-                    "frame": ch.frame,
-                    "objects": [sf.ids[o] for o in ch.objects],
-                    "relation": ch.rel,
-                    "actions": [str(a) for a in ch.actions],
-                    "score": ch.score,
-                }
-            )
-        groundings = []
-        for ref, o in cand.recipe.refs:
-            s = self.refs.scores(ref, sf, theta, NUMPY_OPS, cache)
-            p = np.exp(s - s.max())
-            p /= p.sum()
-            order = np.argsort(-p, kind="stable")[:3]
-            groundings.append(
-                {
-                    "phrase": " ".join(surfaces[ref.span[0] : ref.span[1]]),
-                    "object": sf.ids[o],
-                    "p": float(p[o]),
-                    "alternatives": [{"object": sf.ids[int(a)], "p": float(p[a])} for a in order],
-                    "senses": self.refs.explain(ref, sf, theta, o, cache),
-                }
-            )
-        return {
-            "text": task.text,
-            "scene": ctx.scene.id,
-            "tokens": [{"surface": t.surface, "lemma": t.lemma} for t in parsed.tokens],
-            "unknown_words": sorted({lx.word.key for lx in parsed.lexical if lx.word.induced}),
-            "derivation": cand.root.tree(surfaces) if cand.root is not None else "",
-            "rules": cand.root.rules() if cand.root is not None else [],
-            "lexical_entries": entries,
-            "clauses": clauses,
-            "groundings": groundings,
-            "raw": [str(a) for a in cand.raw],
-            "sequence": [str(a) for a in cand.sequence],
-            "inserted": cand.inserted,
-            "violations": [v.reason for v in cand.violations],
-            "score": float(cand.score) + offset,
-            "fallback": offset != 0.0,
-            "reason": result.reason if sequence is None else None,
-        }
+        return explanations.explain(self, task, ctx, sequence)

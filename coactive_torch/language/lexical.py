@@ -1,0 +1,175 @@
+"""Lexical analysis of an instruction: tokens, lexical items, skips, clause and sentence bounds.
+
+What the chart parser needs to know about a text before θ_lang enters: the seed entries
+(:mod:`.lexicon`) and induced candidates for unknown words (:mod:`.induction`) on every
+span, the features of skipping each token, where a clause may begin and where sentences
+end. Independent of θ, so the grounder keeps it per text.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from coactive_torch.language import features as lex_features
+from coactive_torch.language.chart import LexItem
+from coactive_torch.language.induction import ANYTHING, CLASS_STARTS, candidate_categories
+from coactive_torch.language.lexicon import EMPTY_WORDS, Lexicon
+from coactive_torch.language.semantics import Word
+from coactive_torch.language.tokens import Token, tokenize
+
+SENTENCE_END = frozenset({".", "?", "!", ";"})
+MAX_SENTENCE = 24
+"""Longer sentences are cut at coordinators (``,``/``and``/``then``) so CKY stays cheap."""
+SPLITTERS = frozenset({",", "and", "then"})
+CLAUSE_BOUNDARY = frozenset(
+    {
+        ",",
+        ";",
+        ".",
+        "!",
+        "?",
+        "and",
+        "then",
+        "first",
+        "next",
+        "finally",
+        "also",
+        "afterwards",
+        "that",
+    }
+)
+"""Tokens after which a new clause may begin (for the topic / verbless rules)."""
+
+
+def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
+    """Positions that end a sentence.
+
+    Final punctuation, plus coordinators (or, failing those, a hard cut) inside sentences longer
+    than :data:`MAX_SENTENCE` tokens.
+    """
+    ends = [t.index for t in tokens if t.surface in SENTENCE_END]
+    out: list[int] = []
+    start = 0
+    for end in [*ends, len(tokens)]:
+        while end - start > MAX_SENTENCE:
+            window = [
+                t.index
+                for t in tokens[start + 1 : start + MAX_SENTENCE + 1]
+                if t.lemma in SPLITTERS
+            ]
+            cut = window[-1] if window else start + MAX_SENTENCE
+            out.append(cut)
+            start = cut + 1
+        if end < len(tokens):
+            out.append(end)
+        start = end + 1
+    return out
+
+
+@dataclass
+class Parsed:
+    """The θ-independent analysis of one instruction's text.
+
+    Attributes:
+        tokens: The tokens.
+        lexical: Every lexical item (seed and induced) on every span.
+        skips: Per token, the θ indices of skipping it.
+        known: Whether some word is in the seed lexicon (or semantically empty).
+        clause_starts: Token positions where a clause may begin.
+        sentence_ends: Positions that end a sentence (see :func:`_sentence_ends`).
+    """
+
+    tokens: list[Token]
+    lexical: list[LexItem]
+    skips: list[tuple[int, ...]]
+    known: bool
+    clause_starts: frozenset[int]
+    sentence_ends: frozenset[int]
+
+
+def analyse(lexicon: Lexicon, text: str) -> Parsed:
+    """Tokens, lexical items (seed and induced), skip features, clause starts and sentence ends.
+
+    A function of ``text`` and the lexicon alone (θ-independent).
+    """
+    tokens = tokenize(text)
+    matches = lexicon.lookup(tokens)
+    covered: set[int] = set()
+    content: set[int] = set()
+    items: list[LexItem] = []
+    for i, j, e in matches:
+        covered.update(range(i, j))
+        if e.cls in ("noun", "verb", "adj"):
+            content.update(range(i, j))
+        w = Word(e.key, e.cls, (i, j), e.seed)
+        items.append(
+            LexItem(i, j, e.cat, w, lex_features.lexical_features(e.key, e.cat, e.cls, True))
+        )
+    known = bool(covered) or any(t.lemma in EMPTY_WORDS for t in tokens)
+    starts: list[frozenset[str]] = []
+    for t in tokens:
+        classes = {e.cls for i, j, e in matches if i == t.index}
+        if t.is_punct:
+            starts.append(frozenset())
+        elif t.index not in covered and t.lemma not in EMPTY_WORDS:
+            starts.append(ANYTHING)
+        else:
+            starts.append(frozenset(k for c in classes for k in CLASS_STARTS.get(c, ())))
+    prt_at = [any(e.cls == "prt" for i, j, e in matches if i == t.index) for t in tokens]
+    for t in tokens:
+        if t.index in covered or t.lemma in EMPTY_WORDS:
+            continue
+        nxt = t.index + 1
+        while nxt < len(tokens) and tokens[nxt].lemma in EMPTY_WORDS and not starts[nxt]:
+            nxt += 1
+        next_starts = starts[nxt] if nxt < len(tokens) else frozenset()
+        for cat, cls in candidate_categories(t, next_starts, any(prt_at[t.index + 1 :])):
+            w = Word(t.lemma, cls, (t.index, t.index + 1))
+            items.append(
+                LexItem(
+                    t.index,
+                    t.index + 1,
+                    cat,
+                    w,
+                    lex_features.lexical_features(t.lemma, cat, cls, False),
+                )
+            )
+    # Induced two-word nouns over unknown words ("bedside table", "breakfast bar").
+    for a, b in itertools.pairwise(tokens):
+        if a.is_punct or b.is_punct or a.lemma in EMPTY_WORDS or b.lemma in EMPTY_WORDS:
+            continue
+        unknown = [t.index not in covered for t in (a, b)]
+        open_class = [t.index not in covered or t.index in content for t in (a, b)]
+        if any(unknown) and all(open_class) and a.lemma.isalpha() and b.lemma.isalpha():
+            key = f"{a.lemma}_{b.lemma}"
+            w = Word(key, "noun", (a.index, b.index + 1))
+            items.append(
+                LexItem(
+                    a.index,
+                    b.index + 1,
+                    "N",
+                    w,
+                    lex_features.lexical_features(key, "N", "noun", False),
+                )
+            )
+    # Skipping a word the seed lexicon gives a meaning (a determiner, preposition, noun,
+    # verb ...) is expensive; only semantically empty words and unknown words skip cheaply.
+    function = [t.lemma in EMPTY_WORDS or t.is_punct for t in tokens]
+    skips = [
+        lex_features.skip_features(
+            t.lemma, function[t.index], t.index in covered and not function[t.index]
+        )
+        for t in tokens
+    ]
+    # A clause may begin at the start, after a clause boundary, or after a run of
+    # function words from such a place ("could you ..., then please ...").
+    clause_starts: set[int] = set()
+    at_boundary = True
+    for t in tokens:
+        if at_boundary:
+            clause_starts.add(t.index)
+        at_boundary = t.lemma in CLAUSE_BOUNDARY or (at_boundary and t.lemma in EMPTY_WORDS)
+    ends = frozenset(_sentence_ends(tokens))
+    return Parsed(tokens, items, skips, known, frozenset(clause_starts), ends)
