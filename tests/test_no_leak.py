@@ -17,6 +17,7 @@ from hydra import compose, initialize_config_dir
 from coactive_torch.data.instructions import LabeledInstruction, Task
 from coactive_torch.feedback.types import Correction
 from coactive_torch.learning.learner import CoactiveLearner
+from coactive_torch.memo import caching
 from coactive_torch.train import run_training
 from coactive_torch.world.paths import CONF_DIR
 from coactive_torch.world.trajectory import Trajectory
@@ -74,7 +75,10 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
         cfg = compose(
             config_name="config", overrides=["+exp=smoke", f"checkpoint_dir={tmp_path / 'ckpt'}"]
         )
-    result = run_training(cfg, tmp_path / "run", dataset=dataset)
+    # Caches off: an evaluation another test of this process remembered would not read gold,
+    # and the tripwire below must see the harness read it.
+    with caching(False):
+        result = run_training(cfg, tmp_path / "run", dataset=dataset)
     assert result["corrections"] >= 1
     assert seen_tasks and all(type(t) is Task for t in seen_tasks)
     leaked = sorted(m for m in readers if m.startswith(LEARNER_MODULES))

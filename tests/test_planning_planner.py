@@ -189,6 +189,7 @@ def test_a_cached_plan_does_not_depend_on_which_nearby_start_came_first(ctx):
     ws.clear_caches()
 
 
+@pytest.mark.slow  # two planning subprocesses; test_determinism's fast check covers this
 def test_same_seed_same_plans_across_processes(ctx):
     ws = workspace_for(ctx)
     ws.clear_caches()
@@ -264,6 +265,7 @@ def test_cli_plans_prints_and_draws(tmp_path, capsys):
     assert cli(["plan", "--scene", "no_such_scene", "NAVIGATE(sofa_1)"]) == 2
 
 
+@pytest.mark.slow  # runs a benchmark script (~9 s); the planner it times is tested here
 def test_bench_tool_prints_json(tmp_path):
     out = subprocess.run(
         [

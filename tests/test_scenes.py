@@ -134,6 +134,7 @@ def test_render_command_writes_png(tmp_path):
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
 
 
+@pytest.mark.slow  # a second render subprocess; the render command itself is tested here
 def test_render_command_unknown_scene_is_a_clear_error(tmp_path):
     res = subprocess.run(
         [
