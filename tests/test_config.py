@@ -115,14 +115,14 @@ def test_shared_blocks_are_written_once():
     assert batch == {**base["learning"], "mode": "batch", "batch_size": 10}
 
 
-def test_the_planner_group_can_swap_the_class(tmp_path):
+def test_the_planner_group_can_swap_the_class(tmp_path, dataset):
     """``planner._target_`` is what builds the planner (not a name the factory ignores)."""
     from coactive_torch.learning.factory import build
 
     cfg = OmegaConf.to_container(
         _compose(["+exp=smoke", f"planner._target_={__name__}.other_planner"]), resolve=True
     )
-    run = build(cfg)
+    run = build(cfg, dataset)
     assert type(run.learner.planner) is OtherPlanner
     assert run.oracle.planner is run.learner.planner
 

@@ -153,6 +153,12 @@ def test_missing_and_corrupt_checkpoints_are_clear_errors(tmp_path, dataset):
     pt.write_bytes(bytes(data[:100]))
     with pytest.raises(CheckpointError):
         evaluate_checkpoint(pt)
+
+
+@pytest.mark.slow  # two CLI subprocesses; the errors they print are raised in-process above
+def test_missing_and_corrupt_checkpoints_exit_2_on_the_command_line(tmp_path):
+    pt = tmp_path / "step_000004.pt"
+    pt.write_bytes(b"not a checkpoint")
     res = subprocess.run(
         [
             sys.executable,
