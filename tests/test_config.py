@@ -65,6 +65,7 @@ def test_an_added_key_the_schema_does_not_know_is_refused_by_name():
     check_config(_compose(["checkpoint=x"], name="eval"), EvalConfig, source="<command line>")
 
 
+@pytest.mark.slow  # the command line end to end; check_config is tested in-process above
 def test_the_training_command_rejects_a_typo_with_a_clear_error(tmp_path):
     out = subprocess.run(
         [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "+train.pasess=2"],

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import shutil
 import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
+from coactive_torch.data.__main__ import main as data_main
 from coactive_torch.data.dataset import check_dataset
 from coactive_torch.errors import DataError
 from coactive_torch.world.paths import SCENES_DIR
@@ -38,23 +42,20 @@ def data_dir(tmp_path: Path) -> Path:
     return d
 
 
-def run_check(data_dir: Path, *instruction_files: Path) -> subprocess.CompletedProcess:
+@dataclass
+class CheckResult:
+    returncode: int
+    stdout: str
+
+
+def run_check(data_dir: Path, *instruction_files: Path) -> CheckResult:
+    """``python -m coactive_torch.data check`` in this process (the packaging test runs it as a
+    command)."""
     files = [str(f) for f in instruction_files] or [str(data_dir / "instructions" / "train.yaml")]
-    return subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "coactive_torch.data",
-            "check",
-            "--scenes",
-            str(data_dir),
-            "--instructions",
-            *files,
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        code = data_main(["check", "--scenes", str(data_dir), "--instructions", *files])
+    return CheckResult(code, out.getvalue())
 
 
 def edit_scene(data_dir: Path, old: str, new: str) -> Path:
@@ -71,7 +72,7 @@ def errors_of(data_dir: Path, files=None) -> list[str]:
 
 def test_good_fixture_passes(data_dir):
     res = run_check(data_dir)
-    assert res.returncode == 0, res.stdout + res.stderr
+    assert res.returncode == 0, res.stdout
     summary = json.loads(res.stdout.strip().splitlines()[-1])
     assert summary["scenes"] == 1 and summary["errors"] == 0
     assert summary["instructions"] == {"train": 1, "test": 0}
@@ -83,7 +84,7 @@ def test_missing_field(data_dir):
     res = run_check(data_dir)
     assert res.returncode != 0
     assert "living_room_01.yaml: objects[1].extents: missing required field" in res.stdout
-    assert "Traceback" not in res.stdout + res.stderr
+    assert "Traceback" not in res.stdout
 
 
 def test_unknown_category(data_dir):
@@ -169,6 +170,7 @@ def test_state_and_support_errors(data_dir, vocab):
         load_scene(p, vocab)
 
 
+@pytest.mark.slow  # every shipped scene (~10 s); the fixtures here test the checker itself
 def test_repository_dataset_checks_clean():
     res = subprocess.run(
         [sys.executable, "-m", "coactive_torch.data", "check"],

@@ -145,11 +145,12 @@ def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path)
         "warm",
         [
             {
-                "overrides": ["+exp=boolean", "seed=1", *TINY, *store],
+                # One pass for the runs before the target: they are there to warm the caches.
+                "overrides": ["+exp=boolean", "seed=1", *TINY, "train.passes=1", *store],
                 "out": str(tmp_path / "boolean"),
             },
             {
-                "overrides": ["+exp=ablation_noplan", "seed=0", *TINY, *store],
+                "overrides": ["+exp=ablation_noplan", "seed=0", *TINY, "train.passes=1", *store],
                 "out": str(tmp_path / "noplan"),
             },
             {"overrides": [*target, *store], "out": str(tmp_path / "warm")},

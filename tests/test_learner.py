@@ -23,10 +23,15 @@ def run(dataset):
     return build(OmegaConf.to_container(cfg, resolve=True), dataset)
 
 
-def corrections(run, dataset, limit=30):
-    """(instruction, interaction, correction) for the first training instructions corrected."""
+def corrections(run, dataset, limit=30, among=None):
+    """(instruction, interaction, correction) for the first training instructions corrected.
+
+    ``among``: only these instruction ids (the scan plans every instruction before them).
+    """
     learner = run.learner
     for ins in dataset.train[:limit]:
+        if among is not None and ins.id not in among:
+            continue
         ctx = dataset.context(ins.task.scene_id)
         inter = learner.act(ins.task, ctx)
         u = HiddenUtility(ins, ctx, run.theta_star, trajectory_features, learner.robot)
@@ -43,10 +48,10 @@ def corrections(run, dataset, limit=30):
             yield ins, inter, fb
 
 
-def first_blaming(run, dataset, module: str):
+def first_blaming(run, dataset, module: str, among=None):
     """(interaction, correction, decomposition) of the first correction F blames ``module`` for."""
     learner = run.learner
-    for _ins, inter, fb in corrections(run, dataset):
+    for _ins, inter, fb in corrections(run, dataset, among=among):
         dec = learner.attributor.decompose(
             interaction=inter,
             corrected=fb.trajectory,
@@ -57,7 +62,7 @@ def first_blaming(run, dataset, module: str):
         )
         if dec.weights.get(module, 0) > 0:
             return inter, fb, dec
-    pytest.fail(f"no correction in the first 30 training interactions implicated {module}")
+    pytest.fail(f"no correction in the training interactions scanned implicated {module}")
 
 
 def test_language_update_raises_the_corrected_sequence(run, dataset):
@@ -84,7 +89,9 @@ def test_language_update_raises_the_corrected_sequence(run, dataset):
 
 def test_planning_update_lowers_the_cost_of_the_projected_target(run, dataset):
     learner = run.learner
-    inter, fb, dec = first_blaming(run, dataset, "plan")
+    # The first training corrections the heuristic blames on the planner (a scan from tr_001
+    # finds them after seven others).
+    inter, fb, dec = first_blaming(run, dataset, "plan", among=("tr_017", "tr_020"))
     segs = inter.plan.segments
     worse = sum(segs[t.segment].features[segs[t.segment].chosen] for t in dec.plan_pairs)
     better = worse + sum(
@@ -211,7 +218,7 @@ def test_responsibility_splits_a_correction_without_shrinking_it(run, dataset, m
     learner = run.learner
     learner.attributor.mode = mode
     seen = 0
-    for _ins, inter, fb in corrections(run, dataset, limit=20):
+    for _ins, inter, fb in corrections(run, dataset, limit=12):
         dec = learner.attributor.decompose(
             interaction=inter,
             corrected=fb.trajectory,

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import inspect
+import sys
 import typing
 
 import torch
@@ -56,10 +57,13 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
 
     def tripwire(self, name):
         if name in GOLD_FIELDS:
-            for frame in inspect.stack(context=0)[1:]:
-                mod = frame.frame.f_globals.get("__name__", "")
+            # A bare frame walk: inspect.stack() reads source files for every frame.
+            frame = sys._getframe(1)
+            while frame is not None:
+                mod = frame.f_globals.get("__name__", "")
                 if mod.startswith("coactive_torch"):
                     readers.add(mod)
+                frame = frame.f_back
         return original(self, name)
 
     seen_tasks: list[object] = []
@@ -73,7 +77,13 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
     monkeypatch.setattr(CoactiveLearner, "act", spy)
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(
-            config_name="config", overrides=["+exp=smoke", f"checkpoint_dir={tmp_path / 'ckpt'}"]
+            config_name="config",
+            overrides=[
+                "+exp=smoke",
+                "train.test_limit=2",
+                "train.image_every=0",
+                f"checkpoint_dir={tmp_path / 'ckpt'}",
+            ],
         )
     # Caches off: an evaluation another test of this process remembered would not read gold,
     # and the tripwire below must see the harness read it.

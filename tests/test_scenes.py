@@ -122,19 +122,15 @@ def test_robot_start_is_free_everywhere(scenes):
 
 
 def test_render_command_writes_png(tmp_path):
+    from coactive_torch.world.__main__ import main as world_main
+
     out = tmp_path / "scene.png"
-    res = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.world", "render", "kitchen_01", "--out", str(out)],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert res.returncode == 0, res.stderr
+    assert world_main(["render", "kitchen_01", "--out", str(out)]) == 0
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
 
 
-@pytest.mark.slow  # a second render subprocess; the render command itself is tested here
+@pytest.mark.slow  # the render command as a subprocess; its main() is tested in-process here
 def test_render_command_unknown_scene_is_a_clear_error(tmp_path):
     res = subprocess.run(
         [
