@@ -14,6 +14,10 @@ fixed, and are otherwise open mappings whose ``_target_`` builds the part
 
 from __future__ import annotations
 
+import math
+import re
+import sys
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -22,6 +26,7 @@ from omegaconf import MISSING, DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from coactive_torch.errors import DataError
+from coactive_torch.learning.run_identity import config_digest
 
 # Hydra reads these annotations at runtime: Optional/List spellings, not PEP 604 unions.
 # ruff: noqa: UP045
@@ -138,6 +143,7 @@ class TrainConfig:
     train: LoopSection = field(default_factory=LoopSection)
     resume: bool = MISSING
     checkpoint_dir: str = MISSING
+    trusted_targets: list[str] = field(default_factory=list)
 
 
 @dataclass
@@ -147,6 +153,7 @@ class EvalConfig:
     checkpoint: str = MISSING
     split: str = MISSING
     limit: Optional[int] = MISSING
+    trusted_targets: list[str] = field(default_factory=list)
 
 
 SCHEMAS: dict[tuple[str | None, str], type] = {
@@ -161,24 +168,164 @@ SCHEMAS: dict[tuple[str | None, str], type] = {
 """(group, name) → dataclass, as the YAML files' defaults lists name them."""
 
 
+MAX_PASSES = 1000
+MAX_SEED = 2**32 - 1
+NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,127}")
+"""A run name: one path component, no separators, no leading dot (it names folders)."""
+
+
+def _integer(lo: int, hi: int | None = None, *, none: bool = False) -> Callable[[Any], str]:
+    def check(v: Any) -> str:
+        if v is None:
+            return "" if none else "must be set"
+        if isinstance(v, bool) or not isinstance(v, int):
+            return f"expected an integer, got {v!r}"
+        if v < lo or (hi is not None and v > hi):
+            return (
+                f"must be in [{lo}, {hi}], got {v}"
+                if hi is not None
+                else f"must be ≥ {lo}, got {v}"
+            )
+        return ""
+
+    return check
+
+
+def _real(lo: float, hi: float | None = None, *, above: bool = False) -> Callable[[Any], str]:
+    def check(v: Any) -> str:
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            return f"expected a finite number, got {v!r}"
+        if (v <= lo if above else v < lo) or (hi is not None and v > hi):
+            bound = f"> {lo}" if above else f"≥ {lo}"
+            return f"must be {bound}" + (f" and ≤ {hi}" if hi is not None else "") + f", got {v}"
+        return ""
+
+    return check
+
+
+def _one_of(*choices: str) -> Callable[[Any], str]:
+    return lambda v: "" if v in choices else f"must be one of {list(choices)}, got {v!r}"
+
+
+def _run_name(v: Any) -> str:
+    if isinstance(v, str) and NAME.fullmatch(v):
+        return ""
+    return f"must be letters, digits, '_', '.', '+' or '-' (it names folders), got {v!r}"
+
+
+def _weights(v: Any) -> str:
+    if v is None:
+        return ""
+    if not isinstance(v, dict):
+        return f"expected a mapping of feature name to weight, got {v!r}"
+    for name, w in v.items():
+        msg = _real(-math.inf)(w)
+        if msg:
+            return f"{name}: {msg}"
+    return ""
+
+
+RANGES: dict[type, tuple[tuple[str, Callable[[Any], str]], ...]] = {}
+"""Per schema: (dotted key, check) where a check returns "" or what is wrong with the value."""
+
+
 def check_config(cfg: DictConfig, schema: type, *, source: str) -> None:
-    """Refuse keys a ``+key=value`` override added that ``schema`` does not know.
+    """Refuse unknown keys and values out of range, before any work starts.
 
     Hydra's ``+`` adds keys even under a structured config (that is what ``+`` means), so a
     typo such as ``+train.pasess=2`` would be silently ignored; merging into the schema
-    rejects it.
+    rejects it. Types are the schema's; ranges (``train.passes`` in [1, 1000], probabilities
+    in [0, 1], finite learning rates, …) are :data:`RANGES`.
 
     Raises:
-        DataError: naming ``source`` and Hydra's message (the key and where it sits).
+        DataError: naming ``source``, the key and the problem.
     """
     # As plain data: merging the composed (already typed, opened) config would keep the key.
     plain = OmegaConf.create(OmegaConf.to_container(cfg, resolve=False))
     try:
         OmegaConf.merge(OmegaConf.structured(schema), plain)
+        resolved = OmegaConf.to_container(cfg, resolve=True)
     except OmegaConfBaseException as exc:
         raise DataError(
             source, str(getattr(exc, "full_key", "") or "<config>"), str(exc).splitlines()[0]
         ) from None
+    for key, check in RANGES.get(schema, ()):
+        value: Any = resolved
+        for part in key.split("."):
+            value = value.get(part) if isinstance(value, dict) else None
+        problem = check(value)
+        if problem:
+            raise DataError(source, key, problem)
+
+
+RANGES[TrainConfig] = (
+    ("name", _run_name),
+    ("seed", _integer(0, MAX_SEED)),
+    ("train.passes", _integer(1, MAX_PASSES)),
+    ("train.eval_every", _integer(0)),
+    ("train.checkpoint_every", _integer(0)),
+    ("train.image_every", _integer(0)),
+    ("train.train_limit", _integer(1, none=True)),
+    ("train.test_limit", _integer(1, none=True)),
+    ("train.stop_after", _integer(1, none=True)),
+    ("learning.mode", _one_of("online", "batch")),
+    ("learning.batch_size", _integer(1)),
+    ("learning.lr_lang", _real(0.0)),
+    ("learning.lr_plan", _real(0.0)),
+    ("learning.boolean_weight", _real(0.0)),
+    ("learning.k", _integer(1)),
+    ("planner.k", _integer(1)),
+    ("planner.candidates", _integer(1)),
+    ("planner.arm_candidates", _integer(1)),
+    ("planner.seed", _integer(0, MAX_SEED)),
+    ("planner.initial_weights", _weights),
+    ("attribution.mode", _one_of("heuristic", "learned", "combined")),
+    ("attribution.hidden", _integer(1)),
+    ("attribution.lr", _real(0.0, above=True)),
+    ("attribution.lang_margin", _real(0.0)),
+    ("feedback.noise.fraction", _real(0.0, 1.0)),
+    ("feedback.noise.adversarial", _real(0.0, 1.0)),
+    ("persona.theta", _weights),
+)
+RANGES[EvalConfig] = (
+    ("split", _one_of("train", "test")),
+    ("limit", _integer(1, none=True)),
+)
+
+
+def _config_digest(*, _root_: DictConfig) -> str:
+    """``${config_digest:}``: the run identity's digest (``learning.run_identity``)."""
+    # Without the keys that hold the digest or Hydra's own, so resolving it cannot recurse.
+    tree = OmegaConf.to_container(_root_, resolve=False)
+    tree.pop("checkpoint_dir", None)
+    tree.pop("hydra", None)
+    return config_digest(OmegaConf.to_container(OmegaConf.create(tree), resolve=True))
+
+
+class HydraApp:
+    """Runs a ``@hydra.main`` app so that a config Hydra refuses exits 2, like our own checks.
+
+    Hydra reports a bad override (``seed=abc``, an unknown group option) with its own message
+    and exit status 1, the status of a crash; a config error is the user's to fix, so it gets
+    the project's 2 (``error: FILE: FIELD: PROBLEM`` and friends). The job marks itself
+    started (:meth:`started`), so a failure inside the job keeps its own status.
+    """
+
+    def __init__(self) -> None:
+        self._job_started = False
+
+    def started(self) -> None:
+        """Called first thing in the job function."""
+        self._job_started = True
+
+    def run(self, hydra_main: Callable[[], None]) -> None:
+        """Call ``hydra_main()``; exit 2 if Hydra failed before the job began."""
+        try:
+            hydra_main()
+        except SystemExit as exc:
+            if exc.code == 1 and not self._job_started:
+                sys.exit(2)
+            raise
 
 
 def register_schemas() -> None:
@@ -186,6 +333,8 @@ def register_schemas() -> None:
     cs = ConfigStore.instance()
     for (group, name), node in SCHEMAS.items():
         cs.store(group=group, name=name, node=node)
+    if not OmegaConf.has_resolver("config_digest"):
+        OmegaConf.register_new_resolver("config_digest", _config_digest)
 
 
 register_schemas()

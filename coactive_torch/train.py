@@ -18,6 +18,7 @@ last line on stdout is one JSON object with the final test metrics, ``checkpoint
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sys
 import time
@@ -29,14 +30,14 @@ from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from coactive_torch.atomic_io import atomic_write_json
-from coactive_torch.config_schema import TrainConfig, check_config
+from coactive_torch.config_schema import HydraApp, TrainConfig, check_config
 from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.gc_tuning import tuned_collector
-from coactive_torch.learning.checkpoint import resolve_checkpoint
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR
 
 CONF_DIR = str(PACKAGED_CONF_DIR)
+APP = HydraApp()
 
 HPARAM_KEYS: tuple[tuple[str, str], ...] = (
     ("name", "name"),
@@ -88,9 +89,18 @@ def run_metrics(final: dict, *, corrections: int, regret: float) -> dict[str, fl
 
 
 def run_training(
-    cfg: DictConfig, run_dir: str | Path, *, dataset=None, share_data: bool = False
+    cfg: DictConfig,
+    run_dir: str | Path,
+    *,
+    dataset=None,
+    share_data: bool = False,
+    source: str = "<config>",
 ) -> dict:
     """Train as configured; returns the result record (also written to ``run_dir/result.json``).
+
+    Before any work the config is checked (keys, types, ranges: ``config_schema``), the run
+    and checkpoint folders must be writable, and the checkpoint folder must hold no other
+    run's checkpoints (``learning.checkpoint_dir``).
 
     Args:
         cfg: The composed config (``coactive_torch/conf/config.yaml`` plus overrides).
@@ -99,19 +109,37 @@ def run_training(
             default: load the one the config names. A reused dataset is not closed.
         share_data: Load through the process-wide dataset cache (sweeps: later runs in the
             same worker process reuse the planning caches of earlier ones).
+        source: Where ``cfg`` came from, for error messages.
+
+    Raises:
+        DataError: a bad config value or dataset (e.g. an empty test split).
+        CheckpointError: a checkpoint folder problem, a resume that does not fit, or a
+            checkpoint write that failed (the last good checkpoint is intact).
     """
+    from coactive_torch.learning.checkpoint_dir import claim_checkpoint_dir, ensure_writable
     from coactive_torch.learning.factory import build, load_data
     from coactive_torch.learning.loop import LoopConfig, Trainer
 
     t0 = time.perf_counter()
     torch.set_num_threads(1)
+    check_config(cfg, TrainConfig, source=source)
     resolved = OmegaConf.to_container(cfg, resolve=True)
     run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
+    ensure_writable(run_dir, what="run directory")
+    ckpt_dir = Path(resolved["checkpoint_dir"])
+    resume_from = claim_checkpoint_dir(ckpt_dir, resolved, resume=bool(resolved["resume"]))
     owns_dataset = dataset is None and not share_data
     if dataset is None:
         dataset = load_data(resolved, shared=share_data)
-    run = build(resolved, dataset)
+    try:
+        run = build(
+            resolved, dataset, trusted_targets=resolved.get("trusted_targets") or (), source=source
+        )
+        _check_splits(dataset, resolved)
+    except BaseException:
+        if owns_dataset:
+            dataset.close()
+        raise
     t = resolved["train"]
     loop_cfg = LoopConfig(
         passes=int(t["passes"]),
@@ -123,18 +151,11 @@ def run_training(
         progress=bool(t["progress"]),
         stop_after=t["stop_after"],
     )
-    ckpt_dir = Path(resolved["checkpoint_dir"])
-    resume_from = None
-    if resolved.get("resume"):
-        if not (ckpt_dir / "latest.json").exists():
-            raise CheckpointError(
-                f"resume=true but {ckpt_dir} holds no checkpoint (no latest.json)"
-            )
-        resume_from = resolve_checkpoint(ckpt_dir)
     meta = {"config": resolved, "name": resolved["name"]}
     # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed
     # step.
     logger = instantiate(resolved["logger"], log_dir=run_dir / "tb")
+    trainer = None
     try:
         trainer = Trainer(
             learner=run.learner,
@@ -162,6 +183,15 @@ def run_training(
                 ),
                 step=trainer.state.step,
             )
+    except (OSError, CheckpointError) as exc:
+        _record_failure(run_dir, resolved, trainer, exc)
+        if isinstance(exc, CheckpointError):
+            raise
+        raise CheckpointError(
+            f"the run stopped at step {trainer.state.step if trainer else 0}: a write failed "
+            f"({exc.strerror or exc}: {exc.filename or ''}); the last good checkpoint is "
+            f"{trainer.last_checkpoint if trainer else None}"
+        ) from None
     finally:
         logger.close()
         if owns_dataset:
@@ -185,8 +215,35 @@ def run_training(
     return result
 
 
+def _check_splits(dataset, resolved: dict) -> None:
+    """Refuse a run with nothing to train or evaluate on (its metrics would be NaN)."""
+    files = resolved["data"].get("instruction_files") or "the shipped instructions"
+    for split in ("train", "test"):
+        if not dataset.split(split):
+            raise DataError(
+                str(files),
+                "split",
+                f"no {split} instructions: a run needs both a train and a test split",
+            )
+
+
+def _record_failure(run_dir: Path, resolved: dict, trainer, exc: BaseException) -> None:
+    """Write what is known of a run that a failed write ended into ``result.json``, if possible."""
+    record = {
+        "error": str(exc),
+        "name": resolved["name"],
+        "seed": int(resolved["seed"]),
+        "steps": trainer.state.step if trainer else 0,
+        "checkpoint": str(trainer.last_checkpoint) if trainer else None,
+    }
+    # The disk that failed the checkpoint may fail this too; the error still reaches the user.
+    with contextlib.suppress(OSError):
+        atomic_write_json(run_dir / "result.json", record)
+
+
 @hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
 def _hydra_main(cfg: DictConfig) -> None:
+    APP.started()
     from hydra.core.hydra_config import HydraConfig
 
     hc = HydraConfig.get()
@@ -194,10 +251,9 @@ def _hydra_main(cfg: DictConfig) -> None:
     try:
         # In a multirun, jobs sharing a worker process share the dataset and its planning caches
         # (and leave them frozen for the next job: see tuned_collector).
-        check_config(cfg, TrainConfig, source="<command line>")
         multirun = hc.mode.name == "MULTIRUN"
         with tuned_collector(stay_frozen=multirun):
-            result = run_training(cfg, run_dir, share_data=multirun)
+            result = run_training(cfg, run_dir, share_data=multirun, source="<command line>")
     except (DataError, CheckpointError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         sys.exit(2)
@@ -207,7 +263,7 @@ def _hydra_main(cfg: DictConfig) -> None:
 
 def main() -> None:
     """Console entry point."""
-    _hydra_main()
+    APP.run(_hydra_main)
 
 
 if __name__ == "__main__":

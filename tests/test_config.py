@@ -76,6 +76,15 @@ def test_the_training_command_rejects_a_typo_with_a_clear_error(tmp_path):
     )
     assert out.returncode == 2
     assert "train.pasess" in out.stderr and "Traceback" not in out.stderr
+    # A value Hydra itself refuses at compose time exits 2 too (not 1, a crash's status).
+    out = subprocess.run(
+        [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "seed=abc"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert out.returncode == 2 and "seed=abc" in out.stderr and "Traceback" not in out.stderr
 
 
 def test_every_group_names_the_target_that_builds_its_part():
@@ -120,10 +129,14 @@ def test_the_planner_group_can_swap_the_class(tmp_path, dataset):
     """``planner._target_`` is what builds the planner (not a name the factory ignores)."""
     from coactive_torch.learning.factory import build
 
+    target = f"{__name__}.other_planner"
     cfg = OmegaConf.to_container(
-        _compose(["+exp=smoke", f"planner._target_={__name__}.other_planner"]), resolve=True
+        _compose(["+exp=smoke", f"planner._target_={target}", f"trusted_targets=[{target}]"]),
+        resolve=True,
     )
-    run = build(cfg, dataset)
+    with pytest.raises(DataError, match=r"planner\._target_: 'test_config\.other_planner'"):
+        build(cfg, dataset)  # a name the user has not vouched for is refused
+    run = build(cfg, dataset, trusted_targets=cfg["trusted_targets"])
     assert type(run.learner.planner) is OtherPlanner
     assert run.oracle.planner is run.learner.planner
 

@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import json
+import pickle
+
+import pytest
+import torch
 
 from coactive_torch.language.__main__ import main
 
@@ -51,3 +55,28 @@ def test_evaluate_command_last_line_is_json(capsys, monkeypatch, vocab):
     assert set(res) == {"untrained", "supervised"}
     assert res["supervised"]["train_ied"] == 100.0 > res["untrained"]["train_ied"]
     assert res["supervised"]["ied"] > res["untrained"]["ied"]  # couch and grab transfer
+
+
+def test_ground_command_refuses_bad_checkpoints_and_counts(tmp_path, capsys):
+    random_bytes = tmp_path / "random.pt"
+    random_bytes.write_bytes(bytes(range(256)) * 8)
+    a_pickle = tmp_path / "evil.pt"
+    a_pickle.write_bytes(pickle.dumps({"theta": object()}))
+    not_a_dict = tmp_path / "list.pt"
+    torch.save([1, 2], not_a_dict)
+    nan = tmp_path / "nan.pt"
+    torch.save({"theta": torch.tensor([float("nan")])}, nan)
+    for bad, problem in (
+        (random_bytes, "not a saved state dict"),
+        (a_pickle, "not a saved state dict"),
+        (not_a_dict, "expected a LanguageGrounder state dict"),
+        (nan, "NaN or inf"),
+        (tmp_path / "missing.pt", "not a saved state dict"),
+    ):
+        code = main(["ground", "--scene", "living_room_01", "--checkpoint", str(bad), "go"])
+        err = capsys.readouterr().err
+        assert code == 2 and problem in err and str(bad) in err, err
+    for k in ("0", "-5"):
+        with pytest.raises(SystemExit) as exit_info:
+            main(["ground", "--scene", "living_room_01", "-k", k, "go"])
+        assert exit_info.value.code == 2

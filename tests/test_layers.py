@@ -148,7 +148,7 @@ def test_world_imports_nothing_above_it():
 
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors",),
-    ("yaml_io", "atomic_io", "memo", "gc_tuning"),
+    ("yaml_io", "atomic_io", "memo", "gc_tuning", "checks"),
     ("world",),
     ("data",),
     ("metrics", "planning"),

@@ -6,6 +6,7 @@ import hashlib
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -263,6 +264,18 @@ def test_cli_plans_prints_and_draws(tmp_path, capsys):
     )
     assert cli(["plan", "--scene", "living_room_01", "FLY(sofa_1)"]) == 2
     assert cli(["plan", "--scene", "no_such_scene", "NAVIGATE(sofa_1)"]) == 2
+    # An --out without .png: the printed path is the file written.
+    capsys.readouterr()
+    assert (
+        cli(["plan", "--scene", "living_room_01", "NAVIGATE(sofa_1)", "--out", str(tmp_path / "d")])
+        == 0
+    )
+    printed = Path(capsys.readouterr().out.strip().splitlines()[-1])
+    assert printed == (tmp_path / "d.png").resolve() and printed.is_file()
+    for k in ("0", "-5", "x"):
+        with pytest.raises(SystemExit) as exit_info:
+            cli(["plan", "--scene", "living_room_01", "NAVIGATE(sofa_1)", "--k", k])
+        assert exit_info.value.code == 2
 
 
 @pytest.mark.slow  # runs a benchmark script (~9 s); the planner it times is tested here

@@ -6,6 +6,8 @@ Bad files are misses.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
+import io
 import json
 import logging
 import os
@@ -127,16 +129,45 @@ def test_unreadable_or_foreign_files_are_misses_and_get_replaced(ctx, fresh_ws, 
     assert "unreadable" in caplog.text and str(path) in caplog.text
     assert store.misses == 2 and store.hits == 0
     _assert_same_pool(first.segments[0].pool, again.segments[0].pool)
-    record = torch.load(path, weights_only=True)  # the regenerated pool replaced the bad file
+    record = _read(path)  # the regenerated pool replaced the bad file
     assert record["format"] == STORE_FORMAT and torch.equal(record["q"], first.segments[0].pool.q)
     # A file holding another key's pool (a hash collision, or a copied file) is not used.
-    record["key"] = record["key"] + " "
-    torch.save(record, path)
+    _write(path, {**record, "key": record["key"] + " "})
+    assert _misses_with(store, ctx, fresh_ws, caplog, "another key")
+    # A changed payload (feature rows reversed) fails the digest recorded at write time.
+    data = path.read_bytes()
+    _write(path, {**record, "features": record["features"].flip(0)})
+    path.write_bytes(data[:65] + path.read_bytes()[65:])  # the old digest, the new content
+    assert _misses_with(store, ctx, fresh_ws, caplog, "does not match its digest")
+    # With a recomputed digest, values a pool cannot hold are still refused.
+    _write(path, {**record, "features": record["features"] * float("nan")})
+    assert _misses_with(store, ctx, fresh_ws, caplog, "NaN or inf")
+    _write(path, {**record, "features": record["features"][:1]})
+    assert _misses_with(store, ctx, fresh_ws, caplog, "shapes do not fit")
+    _write(path, {**record, "q": "nope"})
+    assert _misses_with(store, ctx, fresh_ws, caplog, "q is not")
+
+
+def _read(path):
+    data = path.read_bytes()
+    assert hashlib.sha256(data[65:]).hexdigest().encode() == data[:64]
+    return torch.load(io.BytesIO(data[65:]), weights_only=True)
+
+
+def _write(path, record):
+    buf = io.BytesIO()
+    torch.save(record, buf)
+    path.write_bytes(hashlib.sha256(buf.getvalue()).hexdigest().encode() + b"\n" + buf.getvalue())
+
+
+def _misses_with(store, ctx, fresh_ws, caplog, why: str) -> bool:
+    """Plan again from ``store``: the file was ignored (a miss, with ``why`` in the warning)."""
+    hits = store.hits
     fresh_ws.clear_caches()
     caplog.clear()
     with caplog.at_level(logging.WARNING, logger="coactive_torch.planning.candidates.pool_store"):
         _planner(store).plan(_seq()[:1], ctx)
-    assert "another key" in caplog.text and store.hits == 0
+    return why in caplog.text and store.hits == hits
 
 
 def test_unwritable_store_warns_once_and_planning_goes_on(ctx, fresh_ws, tmp_path, caplog):

@@ -29,8 +29,11 @@ train:
   progress: true          # progress bar on stderr
   stop_after: null        # stop after N interactions (to test resuming)
 
-resume: false             # continue from ${checkpoint_dir}/latest.json
-checkpoint_dir: checkpoints/${name}/seed${seed}
+resume: false             # continue from ${checkpoint_dir}/latest.json (same config only)
+# One folder per run identity: the digest covers every key that can change a result (see
+# coactive_torch/learning/run_identity.py), so another config never writes here.
+checkpoint_dir: checkpoints/${name}/seed${seed}-${config_digest:}
+trusted_targets: []       # _target_ names of your own classes your configs may build
 
 hydra:
   run:

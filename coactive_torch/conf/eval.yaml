@@ -6,6 +6,7 @@ defaults:
 checkpoint: ???           # a step_*.pt / step_*.json file or a checkpoint directory (its latest)
 split: test               # train | test
 limit: null               # evaluate the first N instructions (null: as the training run did)
+trusted_targets: []       # _target_ names of your own classes the checkpoint may build
 
 hydra:
   run:

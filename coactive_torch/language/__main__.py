@@ -17,22 +17,36 @@ import json
 import sys
 import time
 
+from coactive_torch.checks import positive_int
 from coactive_torch.errors import CheckpointError, DataError
 
 
 def _load_grounder(checkpoint: str | None):
     import torch
 
+    from coactive_torch.checks import first_non_finite
     from coactive_torch.language.model import LanguageGrounder
 
     grounder = LanguageGrounder()
     if checkpoint:
         try:
             state = torch.load(checkpoint, map_location="cpu", weights_only=True)
-            grounder.load_state_dict(state)
-        except (OSError, RuntimeError, KeyError, CheckpointError) as exc:
+        except Exception as exc:  # torch raises many types for bad files (and refuses pickles)
             raise CheckpointError(
-                f"{checkpoint}: cannot load language grounder state ({exc})"
+                f"{checkpoint}: not a saved state dict ({type(exc).__name__}: {exc})"
+            ) from None
+        if not isinstance(state, dict):
+            raise CheckpointError(
+                f"{checkpoint}: expected a LanguageGrounder state dict, got {type(state).__name__}"
+            )
+        bad = first_non_finite(state)
+        if bad is not None:
+            raise CheckpointError(f"{checkpoint}: the state holds NaN or inf at {bad}")
+        try:
+            grounder.load_state_dict(state)
+        except (KeyError, TypeError, ValueError, AttributeError, IndexError, RuntimeError) as exc:
+            raise CheckpointError(
+                f"{checkpoint}: cannot load language grounder state ({type(exc).__name__}: {exc})"
             ) from None
     return grounder
 
@@ -138,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="folder of scene files (default: the shipped coactive_torch/scenes/)",
     )
-    g.add_argument("-k", type=int, default=5, help="how many groundings (default 5)")
+    g.add_argument("-k", type=positive_int, default=5, help="how many groundings (default 5)")
     g.add_argument("--checkpoint", default=None, help="a saved LanguageGrounder state_dict")
     g.add_argument(
         "--explain", action="store_true", help="also print the best grounding's explanation (JSON)"
@@ -146,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
     e = sub.add_parser(
         "evaluate", help="test IED untrained vs. after supervised perceptron training"
     )
-    e.add_argument("--epochs", type=int, default=10)
+    e.add_argument("--epochs", type=positive_int, default=10)
     e.add_argument("--lr", type=float, default=1.0)
     e.add_argument("--seed", type=int, default=0, help="shuffling seed of the perceptron")
     e.add_argument(

@@ -6,7 +6,7 @@ user, oracle and learner, and the checkpoint's state dicts fill them in.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -25,6 +25,7 @@ from coactive_torch.data.dataset import (
 from coactive_torch.feedback.base import SimulatedUser
 from coactive_torch.learning.learner import CoactiveLearner
 from coactive_torch.learning.oracle import Oracle
+from coactive_torch.learning.targets import allowed_targets, check_targets
 from coactive_torch.memo import caching_enabled, register
 from coactive_torch.planning.candidates.pool_store import PoolStore
 from coactive_torch.planning.config import PlannerConfig
@@ -127,15 +128,35 @@ def load_data(cfg: DictConfig | Mapping[str, Any], *, shared: bool = False) -> D
     return _SHARED[key]
 
 
-def build(cfg: DictConfig | Mapping[str, Any], dataset: Dataset | None = None) -> Run:
+def build(
+    cfg: DictConfig | Mapping[str, Any],
+    dataset: Dataset | None = None,
+    *,
+    trusted_targets: Iterable[str] = (),
+    source: str = "<config>",
+) -> Run:
     """Build a run from a resolved config (see ``coactive_torch/conf/config.yaml``).
 
     Every part is ``hydra.utils.instantiate``-d from its group's ``_target_``: the language
     module (``grounding``), the planner, the simulated user with its noise (``feedback``),
     θ* (``persona``), the attributor and the learner (``learning``, given the other modules).
+    Every ``_target_`` in ``cfg`` is checked against the allow-list first
+    (:mod:`~coactive_torch.learning.targets`); ``cfg``'s own ``trusted_targets`` are ignored,
+    so a checkpoint's config cannot widen it.
+
+    Args:
+        cfg: The resolved config.
+        dataset: The dataset to use (default: the one ``cfg.data`` names).
+        trusted_targets: Extra ``_target_`` names the caller vouches for (the user's own
+            command line, never a file's content).
+        source: Where ``cfg`` came from, for error messages.
+
+    Raises:
+        DataError: for a ``_target_`` outside the allow-list (before anything is built).
     """
     if isinstance(cfg, DictConfig):
         cfg = OmegaConf.to_container(cfg, resolve=True)
+    check_targets(cfg, allowed=allowed_targets(trusted_targets), source=source)
     dataset = dataset or load_data(cfg)
     robot = RobotModel()
     grounder = instantiate(cfg["grounding"])

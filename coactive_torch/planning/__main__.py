@@ -11,6 +11,7 @@ import json
 import sys
 from pathlib import Path
 
+from coactive_torch.checks import non_negative_int, positive_int
 from coactive_torch.errors import DataError
 
 
@@ -46,9 +47,12 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="folder of scene files (default: the shipped coactive_torch/scenes/)",
     )
-    p.add_argument("--out", default=None, help="PNG to draw the plan into")
+    p.add_argument("--out", default=None, help="PNG to draw the plan into (.png is appended)")
     p.add_argument(
-        "--k", type=int, default=None, help="candidates per segment (default: the planner's)"
+        "--k",
+        type=positive_int,
+        default=None,
+        help="candidates per segment (default: the planner's)",
     )
     p.add_argument("--seed", type=int, default=0, help="planner seed")
     p.add_argument(
@@ -60,7 +64,10 @@ def main(argv: list[str] | None = None) -> int:
         "--as-is", action="store_true", help="do not insert the steps the domain requires"
     )
     p.add_argument(
-        "--refine", type=int, default=0, help="gradient refinement steps for the chosen candidates"
+        "--refine",
+        type=non_negative_int,
+        default=0,
+        help="gradient refinement steps for the chosen candidates",
     )
     args = parser.parse_args(argv)
 

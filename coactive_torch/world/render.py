@@ -189,10 +189,16 @@ def render_scene(scene: Scene, out: str | Path) -> Path:
 
 
 def save_figure(fig, out: str | Path) -> Path:
-    """Lay out, write (creating the folder) and close a matplotlib figure; returns the path."""
+    """Lay out, write as PNG (creating the folder) and close a matplotlib figure.
+
+    Returns:
+        The file written: ``out``, with ``.png`` appended unless it already ends so.
+    """
     out = Path(out)
+    if out.suffix.lower() != ".png":
+        out = out.with_name(out.name + ".png")
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(out)
+    fig.savefig(out, format="png")
     plt.close(fig)
     return out

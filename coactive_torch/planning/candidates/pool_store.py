@@ -19,8 +19,12 @@ the versions of torch, numpy, OMPL, pybullet and pytorch-kinematics, so a change
 code, the robot model, a library or a scene never reads an old pool. Each file also holds
 its canonical key, compared on load. Writes go to a temporary file renamed into place: a
 reader never sees half a file, and of two workers writing one pool the last one wins.
-An unreadable or mismatching file is a miss, regenerated and replaced. The format is a
-``torch.save`` of tensors and plain values, loaded with ``weights_only=True`` (no pickled objects).
+An unreadable or mismatching file is a miss, regenerated and replaced. A file is the
+SHA-256 of its payload (64 hex digits and a newline) followed by the payload, a
+``torch.save`` of tensors and plain values loaded with ``weights_only=True`` (no pickled
+objects); a file whose payload fails its digest, or whose tensors are not finite or do not
+fit together, is a miss too, never used. (The digest finds damage and careless edits; it is
+no signature: a store is shared only between runs that trust each other.)
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import importlib.metadata
+import io
 import json
 import logging
 import os
@@ -42,8 +47,8 @@ from coactive_torch.planning.candidates.candidate_set import CandidateInfo, Cand
 from coactive_torch.planning.goals.resolve import GoalOption, SegmentGoal
 from coactive_torch.world.domain import Action
 
-STORE_FORMAT = 1
-"""Bumped when the file layout changes."""
+STORE_FORMAT = 2
+"""Bumped when the file layout changes (2: a content digest heads each file)."""
 _PACKAGE = Path(__file__).resolve().parents[2]
 _LIBRARIES = ("torch", "numpy", "ompl", "pybullet", "pytorch-kinematics")
 """Distributions whose versions enter the code digest."""
@@ -218,30 +223,45 @@ class PoolStore:
         """The stored pool of ``key`` in ``scene``, or ``None`` (absent or unreadable)."""
         path, text = self._locate(scene, key)
         try:
-            d = torch.load(path, weights_only=True)
+            data = path.read_bytes()
         except FileNotFoundError:
             self.misses += 1
             return None
+        except OSError as exc:
+            return self._miss(path, f"unreadable ({exc})")
+        digest, payload = data[:64], data[65:]
+        if data[64:65] != b"\n" or hashlib.sha256(payload).hexdigest().encode() != digest:
+            return self._miss(path, "its content does not match its digest")
+        try:
+            d = torch.load(io.BytesIO(payload), weights_only=True)
         except Exception as exc:  # any unreadable file is a miss, regenerated
-            log.warning(
-                "pool store: ignoring unreadable %s (%s: %s)", path, type(exc).__name__, exc
-            )
-            self.misses += 1
-            return None
+            return self._miss(path, f"unreadable ({type(exc).__name__}: {exc})")
         if not isinstance(d, dict) or d.get("format") != STORE_FORMAT or d.get("key") != text:
-            log.warning("pool store: ignoring %s (written for another key or format)", path)
-            self.misses += 1
-            return None
+            return self._miss(path, "written for another key or format")
+        try:
+            info = tuple(CandidateInfo(*row) for row in d["info"])
+            pool = CandidateSet(
+                _decode_goal(d["goal"]),
+                d["q"],
+                info,
+                d["reached"],
+                d["generation_ms"],
+                features=d["features"],
+            )
+        except Exception as exc:  # a malformed record is a miss like any unreadable file
+            return self._miss(path, f"malformed ({type(exc).__name__}: {exc})")
+        try:
+            problem = _implausible(pool)
+        except Exception as exc:  # e.g. a non-tensor where a tensor belongs
+            problem = f"malformed ({type(exc).__name__}: {exc})"
+        if problem:
+            return self._miss(path, problem)
         self.hits += 1
-        info = tuple(CandidateInfo(*row) for row in d["info"])
-        return CandidateSet(
-            _decode_goal(d["goal"]),
-            d["q"],
-            info,
-            d["reached"],
-            d["generation_ms"],
-            features=d["features"],
-        )
+        return pool
+
+    def _miss(self, path: Path, why: str) -> None:
+        log.warning("pool store: ignoring %s (%s)", path, why)
+        self.misses += 1
 
     def put(self, scene, key: tuple, pool: CandidateSet) -> None:
         """Store ``pool`` under ``key`` (atomically).
@@ -276,7 +296,11 @@ class PoolStore:
             ],
         }
         try:
-            atomic_write(path, lambda f: torch.save(record, f), durable=False)
+            buf = io.BytesIO()
+            torch.save(record, buf)
+            payload = buf.getvalue()
+            framed = hashlib.sha256(payload).hexdigest().encode() + b"\n" + payload
+            atomic_write(path, lambda f: f.write(framed), durable=False)
         except Exception as exc:  # a cache write must never end a run
             self._write_failed = True
             log.warning(
@@ -284,6 +308,23 @@ class PoolStore:
                 self.root,
                 exc,
             )
+
+
+def _implausible(pool: CandidateSet) -> str:
+    """What makes a stored pool unusable ("" if nothing): non-finite values, mismatched sizes."""
+    q, features = pool.q, pool.features
+    n = q.shape[0] if isinstance(q, torch.Tensor) and q.dim() == 3 else -1
+    if n < 1:
+        return f"q is not a (K, T, 9) tensor of candidates: {getattr(q, 'shape', q)!r}"
+    if features is not None and (features.dim() != 2 or features.shape[0] != n):
+        return f"shapes do not fit: q {tuple(q.shape)}, features {tuple(features.shape)}"
+    if len(pool.info) != n or pool.reached.shape[0] != n:
+        return f"{n} candidates but {len(pool.info)} infos and {pool.reached.shape[0]} flags"
+    if not bool(torch.isfinite(q).all()) or (
+        features is not None and not bool(torch.isfinite(features).all())
+    ):
+        return "it holds NaN or inf"
+    return ""
 
 
 __all__ = ["STORE_FORMAT", "PoolStore", "canonical", "code_digest", "scene_digest"]
