@@ -11,7 +11,7 @@ Examples::
 
 The run directory (Hydra's output dir) receives ``tb/`` (TensorBoard event files, with the
 run's hparams and final metrics for the HParams tab: :func:`run_hparams`) and
-``result.json``; checkpoints go to ``checkpoint_dir`` (``checkpoints/NAME/seedN``). The
+``result.json``; checkpoints go to ``checkpoint_dir`` (``checkpoints/NAME/seedN-DIGEST``). The
 last line on stdout is one JSON object with the final test metrics, ``checkpoint`` and
 ``run_dir``.
 """
