@@ -12,10 +12,12 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import hydra
 import torch
 from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 
 from coactive_torch.config_schema import EvalConfig, HydraApp, TrainConfig, check_config
 from coactive_torch.errors import CheckpointError, DataError
@@ -25,6 +27,49 @@ from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR
 
 CONF_DIR = str(PACKAGED_CONF_DIR)
 APP = HydraApp()
+
+
+def checkpoint_config(
+    meta: dict, *, source: str, trusted_targets: Sequence[str] = ()
+) -> dict[str, Any]:
+    """A checkpoint's saved config, verified as data before anything is built from it.
+
+    Raises:
+        CheckpointError: the metadata holds no config.
+        DataError: a ``_target_`` outside the allow-list (checked first: nothing the file
+            names is imported before), or a config the training schema refuses.
+    """
+    cfg = meta.get("config")
+    if not isinstance(cfg, dict):
+        raise CheckpointError(f"{source}: metadata has no config (cannot rebuild the modules)")
+    check_targets(cfg, allowed=allowed_targets(trusted_targets), source=f"{source}: config")
+    # A saved config is resolved already: an interpolation in it could only be an edit.
+    where = _first_interpolation(cfg)
+    if where is not None:
+        raise DataError(f"{source}: config", where, "interpolations are not allowed here")
+    try:
+        node = OmegaConf.create(cfg)
+    except OmegaConfBaseException as exc:
+        raise DataError(f"{source}: config", "<config>", str(exc).splitlines()[0]) from None
+    check_config(node, TrainConfig, source=f"{source}: config")
+    return cfg
+
+
+def _first_interpolation(node: Any, path: str = "") -> str | None:
+    if isinstance(node, str):
+        return (path or "<config>") if "${" in node else None
+    items = (
+        node.items()
+        if isinstance(node, dict)
+        else enumerate(node)
+        if isinstance(node, list)
+        else ()
+    )
+    for key, value in items:
+        found = _first_interpolation(value, f"{path}.{key}" if path else str(key))
+        if found is not None:
+            return found
+    return None
 
 
 def evaluate_checkpoint(
@@ -59,12 +104,7 @@ def evaluate_checkpoint(
         raise DataError("<command line>", "split", f"expected 'train' or 'test', got {split!r}")
     ck = load_checkpoint(path)
     meta_file = str(ck.path.with_suffix(".json"))
-    cfg = ck.meta.get("config")
-    if not isinstance(cfg, dict):
-        raise CheckpointError(f"{meta_file}: metadata has no config (cannot rebuild the modules)")
-    # Targets first: nothing the file names is imported before the allow-list passes it.
-    check_targets(cfg, allowed=allowed_targets(trusted_targets), source=f"{meta_file}: config")
-    check_config(OmegaConf.create(cfg), TrainConfig, source=f"{meta_file}: config")
+    cfg = checkpoint_config(ck.meta, source=meta_file, trusted_targets=trusted_targets)
     dataset = load_data(cfg)
     try:
         fp = dataset.fingerprint()
