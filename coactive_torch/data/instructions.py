@@ -7,14 +7,14 @@ tasks, so gold sequences cannot reach it by accident (``tests/test_no_leak.py``)
 
 from __future__ import annotations
 
-import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from coactive_torch.errors import DataError
 from coactive_torch.world.domain import Action, parse_action
-from coactive_torch.yaml_io import FieldReader, read_yaml
+from coactive_torch.yaml_io import FieldReader, brief, read_yaml
 
 TAGS = frozenset(
     {
@@ -30,6 +30,16 @@ TAGS = frozenset(
     }
 )
 INSTRUCTION_FIELDS = {"id", "scene", "text", "gold", "tags", "note"}
+FILE_FIELDS = {"split", "instructions", "description"}
+STEP_FIELDS = {"action", "goal"}
+MAX_INSTRUCTIONS = 10_000
+"""Most instructions one file may hold (the shipped files hold 60 and 30)."""
+MAX_STEPS = 100
+"""Most gold steps an instruction may have (the shipped ones have at most 12)."""
+MAX_TEXT_LENGTH = 1000
+"""Longest instruction text (characters)."""
+MAX_ACTION_LENGTH = 200
+"""Longest action string (``PLACE(mug_1,in,sink_1)``), in characters."""
 
 
 @dataclass(frozen=True)
@@ -96,6 +106,19 @@ class LabeledInstruction:
         return self.gold[-1]
 
 
+def _action(r: FieldReader, value: object, field: str) -> Action:
+    """``value`` parsed as an action (text such as ``PLACE(mug_1,in,sink_1)``)."""
+    if not isinstance(value, str):
+        raise r.fail(field, f"expected an action such as NAVIGATE(mug_1), got {brief(value)}")
+    if len(value) > MAX_ACTION_LENGTH:
+        # Also keeps the action pattern's backtracking short.
+        raise r.fail(field, f"{len(value)} characters, more than the {MAX_ACTION_LENGTH} allowed")
+    try:
+        return parse_action(value)
+    except ValueError as exc:
+        raise r.fail(field, str(exc)) from None
+
+
 def parse_instruction(
     raw: Any, file: str, field: str, split: str, *, require_goals: bool = True
 ) -> LabeledInstruction:
@@ -115,13 +138,18 @@ def parse_instruction(
         r.require(raw, key, field) for key in ("id", "scene", "text", "gold")
     )
     if not isinstance(iid, str) or not iid.strip():
-        raise r.fail(f"{field}.id", f"expected a non-empty string, got {iid!r}")
+        raise r.fail(f"{field}.id", f"expected a non-empty string, got {brief(iid)}")
     if not isinstance(scene_id, str):
-        raise r.fail(f"{field}.scene", f"expected a scene id, got {scene_id!r}")
+        raise r.fail(f"{field}.scene", f"expected a scene id, got {brief(scene_id)}")
     if not isinstance(text, str) or not text.strip():
         raise r.fail(f"{field}.text", "expected non-empty text")
-    if not isinstance(gold_raw, Sequence) or isinstance(gold_raw, str) or not gold_raw:
+    if len(text) > MAX_TEXT_LENGTH:
+        raise r.fail(
+            f"{field}.text", f"{len(text)} characters, more than the {MAX_TEXT_LENGTH} allowed"
+        )
+    if not isinstance(gold_raw, (list, tuple)) or not gold_raw:
         raise r.fail(f"{field}.gold", "expected a non-empty list of steps")
+    r.sequence(gold_raw, f"{field}.gold", max_len=MAX_STEPS)
     steps: list[GoldStep] = []
     for k, step in enumerate(gold_raw):
         sf = f"{field}.gold[{k}]"
@@ -130,41 +158,36 @@ def parse_instruction(
         elif isinstance(step, Mapping):
             if "action" not in step:
                 raise r.fail(f"{sf}.action", "missing required field")
+            r.no_unknown(step, STEP_FIELDS, sf)
             action_text, goal_raw = step["action"], step.get("goal")
         else:
             raise r.fail(sf, "expected {action: NAME(args), goal: [x, y(, z)]}")
-        try:
-            action = parse_action(str(action_text))
-        except ValueError as exc:
-            raise r.fail(f"{sf}.action", str(exc)) from None
+        action = _action(r, action_text, f"{sf}.action")
         goal: tuple[float, ...] = ()
         if goal_raw is None:
             if require_goals:
                 raise r.fail(f"{sf}.goal", "missing required field")
         else:
             want = 2 if action.name == "NAVIGATE" else 3
-            if (
-                not isinstance(goal_raw, Sequence)
-                or isinstance(goal_raw, str)
-                or len(goal_raw) != want
-                or not all(
-                    isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-                    for v in goal_raw
-                )
-            ):
+            try:
+                goal = tuple(r.numbers(goal_raw, f"{sf}.goal", [want]))
+            except DataError:
                 kind = "(x, y) base goal" if want == 2 else "(x, y, z) gripper goal"
                 raise r.fail(
                     f"{sf}.goal",
-                    f"{action.name} needs a {kind} of {want} finite numbers, got {goal_raw!r}",
-                )
-            goal = tuple(float(v) for v in goal_raw)
+                    f"{action.name} needs a {kind} of {want} finite numbers, got {brief(goal_raw)}",
+                ) from None
         steps.append(GoldStep(action, goal))
-    tags_raw = raw.get("tags") or []
-    if not isinstance(tags_raw, Sequence) or isinstance(tags_raw, str):
+    tags_raw = raw.get("tags")
+    if tags_raw is None:
+        tags_raw = []
+    if not isinstance(tags_raw, (list, tuple)) or not all(isinstance(t, str) for t in tags_raw):
         raise r.fail(f"{field}.tags", "expected a list of tags")
     bad = sorted(set(tags_raw) - TAGS)
     if bad:
-        raise r.fail(f"{field}.tags", f"unknown tag {bad[0]!r} (known: {', '.join(sorted(TAGS))})")
+        raise r.fail(
+            f"{field}.tags", f"unknown tag {brief(bad[0])} (known: {', '.join(sorted(TAGS))})"
+        )
     return LabeledInstruction(
         task=Task(iid.strip(), scene_id, text),
         gold=tuple(steps),
@@ -189,15 +212,15 @@ def load_instruction_file(
     r = FieldReader(file)
     if not isinstance(doc, Mapping):
         raise r.fail("<file>", "expected a mapping with 'split' and 'instructions'")
-    unknown = sorted(set(doc) - {"split", "instructions", "description"})
-    if unknown:
-        raise r.fail(unknown[0], "unknown field (allowed: split, instructions, description)")
+    r.no_unknown(doc, FILE_FIELDS, "")
     split = doc.get("split")
-    if split not in ("train", "test"):
-        raise r.fail("split", f"expected 'train' or 'test', got {split!r}")
-    items = doc.get("instructions")
-    if not isinstance(items, Sequence) or isinstance(items, str) or not items:
-        raise r.fail("instructions", "expected a non-empty list")
+    if not isinstance(split, str) or split not in ("train", "test"):
+        raise r.fail("split", f"expected 'train' or 'test', got {brief(split)}")
+    if doc.get("description") is not None:
+        r.text(doc["description"], "description")
+    items = r.sequence(
+        doc.get("instructions"), "instructions", non_empty=True, max_len=MAX_INSTRUCTIONS
+    )
     out = [
         parse_instruction(item, file, f"instructions[{i}]", split, require_goals=require_goals)
         for i, item in enumerate(items)

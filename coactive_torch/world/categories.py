@@ -6,12 +6,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from coactive_torch.yaml_io import FieldReader, read_yaml
+from coactive_torch.yaml_io import FieldReader, brief, read_yaml
 
 AFFORDANCES = frozenset(
     {"pickable", "surface", "container", "openable", "switchable", "pourable", "receptacle"}
 )
 KINDS = frozenset({"furniture", "appliance", "item"})
+VOCABULARY_FIELDS = {"categories", "attributes", "activities", "postures", "room_types"}
+CATEGORY_FIELDS = {"kind", "affordances", "fragile", "has_front", "collides", "name"}
 
 
 @dataclass(frozen=True)
@@ -91,37 +93,50 @@ def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
     r = FieldReader(file)
     if not isinstance(raw, Mapping):
         raise r.fail("<file>", "expected a mapping at the top level")
+    r.no_unknown(raw, VOCABULARY_FIELDS, "")
     cats_raw = r.require(raw, "categories", "", allow_none=True)
     if not isinstance(cats_raw, Mapping) or not cats_raw:
         raise r.fail("categories", "expected a non-empty mapping")
     categories: dict[str, Category] = {}
     for key, spec in cats_raw.items():
+        if not isinstance(key, str):
+            raise r.fail(f"categories.{key}", f"expected a category name, got {key!r}")
         field = f"categories.{key}"
+        r.no_unknown(r.mapping(spec, field), CATEGORY_FIELDS, field)
         kind = r.require(spec, "kind", field, allow_none=True)
-        if kind not in KINDS:
-            raise r.fail(f"{field}.kind", f"{kind!r} is not one of {sorted(KINDS)}")
-        affs = spec.get("affordances", [])
+        if not isinstance(kind, str) or kind not in KINDS:
+            raise r.fail(f"{field}.kind", f"{brief(kind)} is not one of {sorted(KINDS)}")
+        affs = r.strings(spec.get("affordances", []), f"{field}.affordances")
         unknown = set(affs) - AFFORDANCES
         if unknown:
             raise r.fail(
                 f"{field}.affordances", f"unknown {sorted(unknown)}; known {sorted(AFFORDANCES)}"
             )
-        categories[str(key)] = Category(
-            key=str(key),
+        categories[key] = Category(
+            key=key,
             kind=kind,
             affordances=frozenset(affs),
-            fragile=bool(spec.get("fragile", False)),
-            has_front=bool(spec.get("has_front", False)),
-            collides=bool(spec.get("collides", True)),
-            name=str(spec.get("name", str(key).replace("_", " "))),
+            fragile=r.boolean(spec.get("fragile", False), f"{field}.fragile"),
+            has_front=r.boolean(spec.get("has_front", False), f"{field}.has_front"),
+            collides=r.boolean(spec.get("collides", True), f"{field}.collides"),
+            name=r.text(spec.get("name", key.replace("_", " ")), f"{field}.name", non_empty=True),
         )
-    attrs_raw = raw.get("attributes", {})
-    attributes = {str(k): tuple(str(v) for v in vals) for k, vals in attrs_raw.items()}
+    attrs_raw = r.optional_mapping(raw.get("attributes"), "attributes")
+    attributes: dict[str, tuple[str, ...]] = {}
+    for k, vals in attrs_raw.items():
+        if not isinstance(k, str):
+            raise r.fail(f"attributes.{k}", f"expected an attribute name, got {k!r}")
+        attributes[k] = tuple(r.strings(vals, f"attributes.{k}"))
+
+    def names(key: str) -> tuple[str, ...]:
+        value = raw.get(key)
+        return () if value is None else tuple(r.strings(value, key))
+
     return Vocabulary(
         categories=categories,
         attributes=attributes,
-        activities=tuple(raw.get("activities", ())),
-        postures=tuple(raw.get("postures", ())),
-        room_types=tuple(raw.get("room_types", ())),
+        activities=names("activities"),
+        postures=names("postures"),
+        room_types=names("room_types"),
         source=file,
     )
