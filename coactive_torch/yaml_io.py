@@ -4,11 +4,12 @@ PyYAML follows YAML 1.1, where the bare words ``on``, ``off``, ``yes`` and ``no`
 booleans. Scene files use ``on:`` as a key (``on: table_1``, ``state: {on: true}``), so
 only ``true``/``false`` are booleans here.
 
-Data files hold plain values, lists and mappings. Aliases (``*name``) are refused: a few
-lines of nested aliases expand to billions of nodes ("billion laughs"). So are nesting
-deeper than :data:`MAX_DEPTH`, files larger than :data:`MAX_FILE_BYTES`, and the tags
-that build other Python types (``!!binary``, ``!!set``, ``!!timestamp``, ...); a date-like
-scalar is read as text.
+Data files hold plain values, lists and mappings, each key once. Aliases (``*name``)
+are refused: a few lines of nested aliases expand to billions of nodes ("billion
+laughs"). So are a key repeated in a mapping (PyYAML would keep the last silently),
+nesting deeper than :data:`MAX_DEPTH`, files larger than :data:`MAX_FILE_BYTES`, and the
+tags that build other Python types (``!!binary``, ``!!set``, ``!!timestamp``, ...); a
+date-like scalar is read as text.
 
 :class:`FieldReader` is the one set of field checks the data loaders (scenes, categories,
 instructions) validate a parsed document with.
@@ -19,14 +20,17 @@ from __future__ import annotations
 import math
 import re
 import stat
-from collections.abc import Mapping, Sequence
+from collections.abc import Hashable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import yaml
 from yaml.composer import Composer
 from yaml.constructor import SafeConstructor
+from yaml.parser import Parser
+from yaml.reader import Reader
 from yaml.resolver import Resolver
+from yaml.scanner import Scanner
 
 from coactive_torch.errors import DataError
 
@@ -48,47 +52,17 @@ class DataFileRefused(yaml.MarkedYAMLError):
     """Valid YAML that a data file may not contain (an alias, deep nesting, a tag)."""
 
 
-try:  # libyaml's parser when PyYAML was built with it (about 4x faster), else PyYAML's
-    from yaml import CParser as _Parser
+class _DataComposer(Composer):
+    """PyYAML's composer, refusing aliases and nesting deeper than :data:`MAX_DEPTH`."""
 
-    def _init_parser(loader: Any, stream: str) -> None:
-        _Parser.__init__(loader, stream)
-
-except ImportError:  # pragma: no cover - PyYAML built without libyaml
-    from yaml.parser import Parser
-    from yaml.reader import Reader
-    from yaml.scanner import Scanner
-
-    class _Parser(Reader, Scanner, Parser):  # type: ignore[no-redef]
-        """PyYAML's pure-Python reader, scanner and parser."""
-
-    def _init_parser(loader: Any, stream: str) -> None:
-        Reader.__init__(loader, stream)
-        Scanner.__init__(loader)
-        Parser.__init__(loader)
-
-
-class DataLoader(Composer, _Parser, SafeConstructor, Resolver):  # type: ignore[misc]
-    """A safe YAML loader whose booleans are only ``true`` and ``false``.
-
-    The composer is PyYAML's own (whichever parser is underneath), so aliases and nesting
-    depth are checked in one place, :meth:`compose_node`.
-    """
-
-    def __init__(self, stream: str) -> None:
-        _init_parser(self, stream)
-        Composer.__init__(self)
-        SafeConstructor.__init__(self)
-        Resolver.__init__(self)
-        self._depth = 0
+    _depth = 0
 
     def compose_node(self, parent: Any, index: Any) -> Any:
-        """Compose one node, refusing aliases and nesting deeper than :data:`MAX_DEPTH`."""
+        """Compose one node (the only place aliases are resolved and nesting descends)."""
         if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
             raise DataFileRefused(
                 problem="YAML aliases (*name) are not allowed in data files; write the value out",
-                problem_mark=event.start_mark,
+                problem_mark=self.peek_event().start_mark,
             )
         if self.check_event(yaml.SequenceStartEvent, yaml.MappingStartEvent):
             if self._depth >= MAX_DEPTH:
@@ -104,6 +78,63 @@ class DataLoader(Composer, _Parser, SafeConstructor, Resolver):  # type: ignore[
         return super().compose_node(parent, index)
 
 
+class _DataConstructor(SafeConstructor):
+    """PyYAML's safe constructor, refusing a key given twice in one mapping."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        """Build a mapping; a repeated key (PyYAML keeps the last silently) is an error."""
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = self.construct_object(key_node, deep=deep)
+            if not isinstance(key, Hashable):
+                continue  # the base class reports it
+            if key in seen:
+                raise DataFileRefused(
+                    problem=f"key {brief(key)} appears twice in one mapping",
+                    problem_mark=key_node.start_mark,
+                )
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+class PyDataLoader(_DataComposer, Reader, Scanner, Parser, _DataConstructor, Resolver):
+    """The data loader on PyYAML's pure-Python parser."""
+
+    def __init__(self, stream: str) -> None:
+        Reader.__init__(self, stream)
+        Scanner.__init__(self)
+        Parser.__init__(self)
+        Composer.__init__(self)
+        SafeConstructor.__init__(self)
+        Resolver.__init__(self)
+
+
+_LOADERS: list[type] = [PyDataLoader]
+try:
+    from yaml.cyaml import CParser
+
+    class CDataLoader(_DataComposer, CParser, _DataConstructor, Resolver):  # type: ignore[misc]
+        """The data loader on libyaml's parser (same composer and constructor, 4x faster)."""
+
+        def __init__(self, stream: str) -> None:
+            CParser.__init__(self, stream)
+            Composer.__init__(self)
+            SafeConstructor.__init__(self)
+            Resolver.__init__(self)
+
+    _LOADERS.append(CDataLoader)
+except ImportError:  # pragma: no cover - PyYAML built without libyaml
+    pass
+
+DataLoader: type = _LOADERS[-1]
+"""The loader :func:`parse_yaml` uses: libyaml's parser if PyYAML has it, else PyYAML's.
+
+Either way a safe loader whose booleans are only ``true`` and ``false``.
+"""
+
+
 def _refuse_tag(loader: SafeConstructor, node: yaml.Node) -> Any:
     raise DataFileRefused(
         problem=f"YAML tag {node.tag.replace('tag:yaml.org,2002:', '!!')} is not allowed in "
@@ -112,21 +143,22 @@ def _refuse_tag(loader: SafeConstructor, node: yaml.Node) -> Any:
     )
 
 
-for _tag in REFUSED_TAGS:
-    DataLoader.add_constructor(f"tag:yaml.org,2002:{_tag}", _refuse_tag)
-DataLoader.yaml_implicit_resolvers = {
-    key: [
-        (tag, regexp)
-        for tag, regexp in resolvers
-        if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:timestamp")
-    ]
-    for key, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-DataLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:bool",
-    re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
-    list("tTfF"),
-)
+for _loader in _LOADERS:
+    for _tag in REFUSED_TAGS:
+        _loader.add_constructor(f"tag:yaml.org,2002:{_tag}", _refuse_tag)
+    _loader.yaml_implicit_resolvers = {
+        key: [
+            (tag, regexp)
+            for tag, regexp in resolvers
+            if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:timestamp")
+        ]
+        for key, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+    }
+    _loader.add_implicit_resolver(
+        "tag:yaml.org,2002:bool",
+        re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+        list("tTfF"),
+    )
 
 
 def brief(value: Any) -> str:

@@ -13,9 +13,11 @@ from pathlib import Path
 
 import pytest
 
+from coactive_torch import yaml_io
 from coactive_torch.data.__main__ import main as data_main
 from coactive_torch.data.dataset import check_dataset
 from coactive_torch.errors import DataError
+from coactive_torch.world.categories import load_vocabulary
 from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.scene_io import load_scene
 
@@ -185,3 +187,199 @@ def test_repository_dataset_checks_clean():
     assert all(summary["room_types"].get(r, 0) >= 5 for r in ("kitchen", "bedroom", "living_room"))
     assert summary["instructions"] == {"train": 60, "test": 30}
     assert len(summary["test_only_scenes"]) >= 3
+
+
+# ---------------------------------------------------------------- hostile and careless files
+
+
+def billion_laughs(levels: int = 9) -> str:
+    """``levels`` of aliases, each ten of the one before: 10**levels strings expanded."""
+    lines = ["    l0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
+    for k in range(1, levels):
+        lines.append(f"    l{k}: &l{k} [" + ", ".join([f"*l{k - 1}"] * 10) + "]")
+    return "description:\n" + "\n".join(lines) + "\n"
+
+
+def test_an_alias_bomb_is_refused_not_expanded(data_dir):
+    p = edit_scene(data_dir, "description:", billion_laughs() + "note:")
+    line = p.read_text().split("*l0")[0].count("\n") + 1
+    res = run_check(data_dir)
+    assert res.returncode == 1
+    assert f"error: {p}: line {line}: YAML aliases (*name) are not allowed in data" in res.stdout
+    assert "Traceback" not in res.stdout
+
+
+@pytest.mark.parametrize("loader", yaml_io._LOADERS, ids=lambda c: c.__name__)
+@pytest.mark.parametrize(
+    ("text", "field", "problem"),
+    [
+        ("a: &x [1]\nb: *x\n", "line 2", "YAML aliases (*name) are not allowed"),
+        ("a: " + "[" * 60 + "]" * 60 + "\n", "line 1", "nest deeper than 50 levels"),
+        ("a: 1\nb: 2\na: 3\n", "line 3", "key 'a' appears twice in one mapping"),
+        ("a: !!binary AAAA\n", "line 1", "YAML tag !!binary is not allowed"),
+        ("a: !!set {x}\n", "line 1", "YAML tag !!set is not allowed"),
+        ("a: " + "7" * 5000 + "\n", "<file>", "not valid YAML: Exceeds the limit (4300 digits)"),
+        ("a: !!float lots\n", "<file>", "not valid YAML: could not convert string to float"),
+        ("a: [1, 2\n", "line 2", "not valid YAML"),
+    ],
+)
+def test_refused_yaml(monkeypatch, loader, text, field, problem):
+    monkeypatch.setattr(yaml_io, "DataLoader", loader)
+    with pytest.raises(DataError) as err:
+        yaml_io.parse_yaml(text, "f.yaml")
+    assert (err.value.file, err.value.field) == ("f.yaml", field), str(err.value)
+    assert problem in err.value.problem, str(err.value)
+
+
+@pytest.mark.parametrize("loader", yaml_io._LOADERS, ids=lambda c: c.__name__)
+def test_both_parsers_read_the_shipped_files_alike(monkeypatch, loader):
+    # The loader reads libyaml's events when PyYAML has it; the values must not depend on it.
+    text = (SCENES_DIR / "kitchen_01.yaml").read_text()
+    expected = yaml_io.parse_yaml(text)
+    monkeypatch.setattr(yaml_io, "DataLoader", loader)
+    assert yaml_io.parse_yaml(text) == expected
+    # YAML 1.2 booleans; a date stays text.
+    assert yaml_io.parse_yaml("[on, no, true, False, 2001-12-14, 0x10]") == [
+        "on",
+        "no",
+        True,
+        False,
+        "2001-12-14",
+        16,
+    ]
+
+
+def test_a_file_over_the_size_limit_is_refused(data_dir):
+    p = data_dir / "living_room_01.yaml"
+    size = p.stat().st_size
+    with pytest.raises(DataError, match=f"file is {size} bytes, more than the 100 allowed"):
+        yaml_io.read_yaml(p, max_bytes=100)
+    assert yaml_io.read_yaml(p, max_bytes=size)["id"] == "living_room_01"
+    # A comment is the cheapest valid YAML to pad a file with: refused unread.
+    big = data_dir / "instructions" / "big.yaml"
+    big.write_text("split: train\n#" + " " * yaml_io.MAX_FILE_BYTES)
+    res = run_check(data_dir, big)
+    assert res.returncode == 1
+    n = big.stat().st_size
+    want = f"error: {big}: <file>: file is {n} bytes, more than the {yaml_io.MAX_FILE_BYTES}"
+    assert want in res.stdout
+
+
+def test_a_directory_is_not_a_data_file(data_dir):
+    errs = errors_of(data_dir, [data_dir / "instructions"])
+    assert errs == [f"{data_dir / 'instructions'}: <file>: not a regular file"]
+
+
+def edit_vocabulary(data_dir: Path, old: str, new: str) -> Path:
+    p = data_dir / "categories.yaml"
+    text = p.read_text()
+    assert old in text, old
+    p.write_text(text.replace(old, new, 1))
+    return p
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "field", "problem"),
+    [
+        ("collides: false", 'collides: "no"', "categories.window.collides", "got 'no'"),
+        ("fragile: true, name: plant", "fragile: 1, name: plant", "categories.plant.fragile", ""),
+        (
+            "affordances: [surface], has_front: true,  name: sofa",
+            "affordances: 5, name: sofa",
+            "categories.sofa.affordances",
+            "expected a list, got int",
+        ),
+        (
+            "affordances: [surface], has_front: true,  name: sofa",
+            "affordances: [[surface]]",
+            "categories.sofa.affordances[0]",
+            "expected text, got ['surface']",
+        ),
+        ("name: sofa}", "name: [sofa]}", "categories.sofa.name", "expected text"),
+        (
+            "postures: [standing, sitting, lying]",
+            "postures: standing",
+            "postures",
+            "expected a list, got str",
+        ),
+        ("size: [small, medium, large]", "size: small", "attributes.size", "expected a list"),
+    ],
+)
+def test_wrongly_typed_category_fields(data_dir, old, new, field, problem):
+    edit_vocabulary(data_dir, old, new)
+    errs = errors_of(data_dir)
+    assert len(errs) == 1, errs
+    assert f": {field}: " in errs[0] and problem in errs[0], errs[0]
+
+
+def test_a_posture_without_a_body_shape(data_dir):
+    # People are cylinders of a posture's size; a posture the vocabulary adds has none.
+    vocab = edit_vocabulary(
+        data_dir, "postures: [standing, sitting, lying]", "postures: [standing, kneeling]"
+    )
+    p = edit_scene(data_dir, "posture: sitting", "posture: kneeling")
+    with pytest.raises(DataError, match=r"people\[0\]\.posture: posture 'kneeling' has no body"):
+        load_scene(p, load_vocabulary(vocab))
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "field", "problem"),
+    [
+        (
+            "scene: living_room_01",
+            "scene: living_room_01\n    tags: [[chatty]]",
+            "instructions[0].tags",
+            "expected a list of tags",
+        ),
+        (
+            "scene: living_room_01",
+            "scene: living_room_01\n    tags: chatty",
+            "instructions[0].tags",
+            "expected a list of tags",
+        ),
+        (
+            "goal: [2.9, 1.48]",
+            "goal: [2.9, " + "9" * 400 + "]",
+            "instructions[0].gold[0].goal",
+            "NAVIGATE needs a (x, y) base goal of 2 finite numbers",
+        ),
+        (
+            "goal: [2.9, 1.48]",
+            "goal: [2.9, .nan]",
+            "instructions[0].gold[0].goal",
+            "2 finite numbers, got [2.9, nan]",
+        ),
+        (
+            'action: "PICK(mug_1)"',
+            "action: [PICK, mug_1]",
+            "instructions[0].gold[1].action",
+            "expected an action such as NAVIGATE(mug_1), got ['PICK', 'mug_1']",
+        ),
+        (
+            'action: "PICK(mug_1)"',
+            'action: "PICK(' + " " * 300 + 'mug_1)"',
+            "instructions[0].gold[1].action",
+            "more than the 200 allowed",
+        ),
+        (
+            "goal: [2.9, 1.48]}",
+            "goal: [2.9, 1.48], goals: [1, 1]}",
+            "instructions[0].gold[0].goals",
+            "unknown field",
+        ),
+        ("split: train", "split: [train]", "split", "expected 'train' or 'test', got ['train']"),
+        ("split: train", "split: train\n7: x", "7", "unknown field"),
+        ('text: "grab the blue mug"', "text: [grab]", "instructions[0].text", "non-empty text"),
+        ("instructions:\n", "instructions: 3\nnote:\n", "instructions", "expected a list"),
+    ],
+)
+def test_wrongly_typed_instruction_fields(data_dir, old, new, field, problem):
+    p = data_dir / "instructions" / "train.yaml"
+    assert old in GOOD_INSTRUCTIONS, old
+    text = GOOD_INSTRUCTIONS.replace(old, new, 1)
+    if "note:" in new:  # drop the old list, which would follow as the top level's
+        text = text.split("note:")[0]
+    p.write_text(text)
+    errs = errors_of(data_dir)
+    assert len(errs) == 1, errs
+    assert errs[0].startswith(f"{p}: {field}: ") and problem in errs[0], errs[0]

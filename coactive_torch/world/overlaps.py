@@ -98,9 +98,9 @@ def _overlaps(
     groups: np.ndarray | None,
 ) -> Iterator[tuple[int, int]]:
     """The overlapping pairs in order, computed lazily (chunk by chunk)."""
-    polys = np.asarray(polygons, dtype=float).reshape(len(polygons), -1, 2)
-    if len(polys) < 2:
+    if len(polygons) < 2:
         return
+    polys = np.asarray(polygons, dtype=float).reshape(len(polygons), -1, 2)
     tol = _REL_MARGIN * (1.0 + float(np.abs(polys).max()))
     pairs = _aabb_pairs(
         polys,
