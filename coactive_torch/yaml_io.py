@@ -46,6 +46,7 @@ REFUSED_TAGS = ("binary", "timestamp", "omap", "pairs", "set")
 """YAML tags (``!!binary``, ...) whose values are not plain data."""
 
 _SHOWN = 60  # characters of a value quoted in an error message
+_PLAIN_KEY = re.compile(r"[A-Za-z0-9_]+")  # keys shown unquoted in a field path
 
 
 class DataFileRefused(yaml.MarkedYAMLError):
@@ -276,14 +277,24 @@ class FieldReader:
             raise self.fail(f"{field}.{key}" if field else key, "missing required field")
         return m[key]
 
+    @staticmethod
+    def at(field: str, key: Any) -> str:
+        """The path of ``key`` in the mapping at ``field`` (``objects[2].pose``).
+
+        A key that is not a plain word (``''``, ``'a b'``, ``1.5``) is quoted as Python
+        would print it, so the path stays readable.
+        """
+        shown = key if isinstance(key, str) and _PLAIN_KEY.fullmatch(key) else brief(key)
+        return f"{field}.{shown}" if field else shown
+
     def no_unknown(self, m: Mapping[str, Any], allowed: set[str], field: str) -> None:
         """Fail if ``m`` has a key not in ``allowed``."""
         # Keys may be of any type (``1: x``, ``null: x``); order them by their text.
         unknown = sorted((k for k in m if not (isinstance(k, str) and k in allowed)), key=str)
         if unknown:
-            key = unknown[0] if isinstance(unknown[0], str) else brief(unknown[0])
-            where = f"{field}.{key}" if field else key
-            raise self.fail(where, f"unknown field (allowed: {', '.join(sorted(allowed))})")
+            raise self.fail(
+                self.at(field, unknown[0]), f"unknown field (allowed: {', '.join(sorted(allowed))})"
+            )
 
     def number(
         self, value: Any, field: str, *, lo: float | None = None, hi: float | None = None

@@ -289,3 +289,10 @@ def test_the_scene_reports_the_pair_the_loop_found_first(vocab, kitchen):
     raw = copy.deepcopy(kitchen)
     raw["objects"][18]["pose"] = raw["objects"][17]["pose"]
     rejects(vocab, raw, "objects[18].pose", "'mug_2' overlaps 'mug_1' on 'kitchen_island_1'")
+
+
+@pytest.mark.parametrize("extents", [[0.7, 0.8, 0], [0.7, 1e-300, 1.8], [0.7, 0.8, 6.5]])
+def test_absurd_extents(vocab, kitchen, extents):
+    raw = copy.deepcopy(kitchen)
+    raw["objects"][0]["extents"] = extents
+    rejects(vocab, raw, "objects[0].extents", "each extent must be in [0.001, 6] m")

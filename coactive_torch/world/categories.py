@@ -99,9 +99,9 @@ def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
         raise r.fail("categories", "expected a non-empty mapping")
     categories: dict[str, Category] = {}
     for key, spec in cats_raw.items():
+        field = r.at("categories", key)
         if not isinstance(key, str):
-            raise r.fail(f"categories.{key}", f"expected a category name, got {key!r}")
-        field = f"categories.{key}"
+            raise r.fail(field, f"expected a category name, got {brief(key)}")
         r.no_unknown(r.mapping(spec, field), CATEGORY_FIELDS, field)
         kind = r.require(spec, "kind", field, allow_none=True)
         if not isinstance(kind, str) or kind not in KINDS:
@@ -125,8 +125,8 @@ def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
     attributes: dict[str, tuple[str, ...]] = {}
     for k, vals in attrs_raw.items():
         if not isinstance(k, str):
-            raise r.fail(f"attributes.{k}", f"expected an attribute name, got {k!r}")
-        attributes[k] = tuple(r.strings(vals, f"attributes.{k}"))
+            raise r.fail(r.at("attributes", k), f"expected an attribute name, got {brief(k)}")
+        attributes[k] = tuple(r.strings(vals, r.at("attributes", k)))
 
     def names(key: str) -> tuple[str, ...]:
         value = raw.get(key)

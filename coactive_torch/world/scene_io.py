@@ -48,6 +48,10 @@ MAX_WALLS = 200
 """Most interior walls a scene may hold."""
 MAX_SUPPORT_DEPTH = 32
 """Longest chain of supports (an item on a microwave on a counter is 2 deep)."""
+MIN_EXTENT = 0.001
+"""Smallest box size along any axis (m): a thinner body is no body for the physics."""
+MAX_EXTENT = 6.0
+"""Largest box size along any axis (m)."""
 MAX_COORDINATE = 1000.0
 """Room bounds lie within [-MAX_COORDINATE, MAX_COORDINATE] m."""
 MAX_WALL_THICKNESS = 0.5
@@ -209,13 +213,16 @@ def parse_scene(
         for k, v in attrs_raw.items():
             if k not in vocab.attributes:
                 raise r.fail(
-                    f"{f}.attributes.{k}",
+                    r.at(f"{f}.attributes", k),
                     f"unknown attribute (known: {', '.join(vocab.attributes)})",
                 )
             attributes[k] = r.choice(v, vocab.attributes[k], f"{f}.attributes.{k}", k)
         ext = r.numbers(r.require(o, "extents", f), f"{f}.extents", [3])
-        if any(e <= 0 or e > 6.0 for e in ext):
-            raise r.fail(f"{f}.extents", f"each extent must be in (0, 6] m, got {ext}")
+        if any(e < MIN_EXTENT or e > MAX_EXTENT for e in ext):
+            raise r.fail(
+                f"{f}.extents",
+                f"each extent must be in [{MIN_EXTENT}, {MAX_EXTENT:g}] m, got {ext}",
+            )
         pose = r.numbers(r.require(o, "pose", f), f"{f}.pose", [2, 3])
         yaw = yaw_of(pose, f"{f}.pose")
 
@@ -282,7 +289,7 @@ def parse_scene(
                     if not allowed_state
                     else f"allowed: {', '.join(sorted(allowed_state))}"
                 )
-                raise r.fail(f"{f}.state.{k}", f"{cat_key} has no state {k!r} ({why})")
+                raise r.fail(r.at(f"{f}.state", k), f"{cat_key} has no state {k!r} ({why})")
             state[k] = r.boolean(v, f"{f}.state.{k}")
         for k in sorted(allowed_state - set(state)):
             raise r.fail(f"{f}.state", f"{cat_key} needs state.{k}: true|false")
