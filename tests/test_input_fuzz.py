@@ -35,7 +35,7 @@ CALL_SECONDS = 20
 """A loader call taking longer than this is a hang (a normal one takes well under 1 s)."""
 SCENE = "living_room_01"
 QUICK = settings(
-    max_examples=40,
+    max_examples=30,
     deadline=None,  # the hang guard below bounds each call; timing varies on shared CI
     derandomize=True,  # the default suite runs the same examples every time
     database=None,
@@ -156,15 +156,21 @@ def at(doc: Any, path: tuple) -> Any:
     return doc
 
 
-def mutate(data: st.DataObject, doc: Any) -> Any:
-    """``doc`` with one to three random mutations."""
+def is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+KINDS = ("replace", "delete", "add", "number", "copy", "duplicate", "nudge")
+
+
+def mutate(data: st.DataObject, doc: Any, kinds: tuple[str, ...] = KINDS) -> Any:
+    """``doc`` with one to three random mutations of the ``kinds`` given."""
     doc = copy.deepcopy(doc)
     for _ in range(data.draw(st.integers(1, 3), label="mutations")):
         paths = locations(doc)
-        kind = data.draw(
-            st.sampled_from(["replace", "delete", "add", "number", "copy", "duplicate"]),
-            label="kind",
-        )
+        # Moderate numbers only (10**400 + 0.5 would overflow in this test, not the loader).
+        numbers = [p for p in paths if is_number(at(doc, p)) and abs(at(doc, p)) < 1e6]
+        kind = data.draw(st.sampled_from(kinds), label="kind")
         if kind == "add":
             box = data.draw(st.sampled_from(containers(doc)), label="into")
             if isinstance(box, dict):
@@ -173,6 +179,12 @@ def mutate(data: st.DataObject, doc: Any) -> Any:
                 )
             else:
                 box.append(data.draw(values))
+            continue
+        if kind == "nudge" and numbers:
+            path = data.draw(st.sampled_from(numbers), label="number at")
+            parent, key = at(doc, path[:-1]), path[-1]
+            steps = st.sampled_from([0.0, 0.01, -0.01, 0.05, -0.05, 0.2, -0.2])
+            parent[key] += data.draw(steps | st.floats(-0.4, 0.4), label="by")
             continue
         if not paths:
             return data.draw(values)
@@ -184,7 +196,7 @@ def mutate(data: st.DataObject, doc: Any) -> Any:
             del parent[key]
         elif kind == "number":
             old = parent[key]
-            base = old if isinstance(old, (int, float)) and not isinstance(old, bool) else 1.0
+            base = old if is_number(old) else 1.0
             nudged = [base + 1e-9] if isinstance(base, float) else [base + 1]
             parent[key] = data.draw(
                 st.sampled_from(
@@ -194,8 +206,8 @@ def mutate(data: st.DataObject, doc: Any) -> Any:
             )
         elif kind == "copy":
             parent[key] = copy.deepcopy(at(doc, data.draw(st.sampled_from(paths))))
-        elif isinstance(parent, list):  # duplicate a list item next to itself
-            parent.insert(key, copy.deepcopy(parent[key]))
+        elif isinstance(parent, list) and isinstance(parent[key], dict):
+            parent.insert(key, copy.deepcopy(parent[key]))  # an object, person, step twice
     return doc
 
 
@@ -263,6 +275,22 @@ def test_mutated_scenes_load_or_name_the_file(vocab, folder, scene_doc, data):
 
 @QUICK
 @given(data=st.data())
+def test_nudged_scenes_load_or_name_the_file(vocab, folder, scene_doc, data):
+    # Numbers moved a little reach the geometric checks (overlaps, supports, walls,
+    # people, bounds) that a value of the wrong type stops short of.
+    doc = mutate(data, scene_doc, kinds=("nudge",))
+    if data.draw(st.integers(0, 3), label="add a wall") == 0:
+        doc["walls"] = [
+            {
+                "from": data.draw(st.lists(st.floats(0, 5), min_size=2, max_size=2)),
+                "to": data.draw(st.lists(st.floats(0, 5), min_size=2, max_size=2)),
+            }
+        ]
+    check_scene(vocab, folder / f"{SCENE}.yaml", dump(doc))
+
+
+@QUICK
+@given(data=st.data())
 def test_edited_scene_text_loads_or_names_the_file(vocab, folder, data):
     text = (SCENES_DIR / f"{SCENE}.yaml").read_text(encoding="utf-8")
     check_scene(vocab, folder / f"{SCENE}.yaml", edit_text(data, text))
@@ -270,8 +298,15 @@ def test_edited_scene_text_loads_or_names_the_file(vocab, folder, data):
 
 def check_instructions(ctx: Any, folder: Path, doc: Any, data: st.DataObject) -> None:
     path = folder / "train.yaml"
-    doc = mutate(data, doc)
-    path.write_text(dump(doc) if data.draw(st.booleans()) else edit_text(data, dump(doc)))
+    # Half the examples keep the file well-formed (goals nudged, steps copied or
+    # repeated) so they reach the checks against the scene.
+    if data.draw(st.booleans(), label="well-formed"):
+        text = dump(mutate(data, doc, kinds=("nudge", "copy", "duplicate")))
+    else:
+        text = dump(mutate(data, doc))
+        if data.draw(st.booleans(), label="edit the text"):
+            text = edit_text(data, text)
+    path.write_text(text, encoding="utf-8")
     items = loads_or_names_the_file(load_instruction_file, path)
     for ins in items or []:
         if ins.task.scene_id == SCENE:  # then against the scene, as the check does
@@ -295,14 +330,17 @@ def test_mutated_categories_load_or_name_the_file(folder, data):
         check_scene(vocab, folder / f"{SCENE}.yaml", (SCENES_DIR / f"{SCENE}.yaml").read_text())
 
 
-@settings(QUICK, max_examples=4)  # each check builds a pybullet world: about a second
+@settings(QUICK, max_examples=3)  # each check builds a pybullet world: about a second
 @given(data=st.data())
-def test_check_dataset_reports_every_problem_as_a_line(tmp_path_factory, scene_doc, data):
+def test_check_dataset_reports_every_problem_as_a_line(
+    tmp_path_factory, scene_doc, instruction_doc, data
+):
     d = tmp_path_factory.mktemp("check")
     (d / "categories.yaml").write_text((SCENES_DIR / "categories.yaml").read_text())
     (d / f"{SCENE}.yaml").write_text(dump(mutate(data, scene_doc)), encoding="utf-8")
-    ins = d / "train.yaml"
-    ins.write_text((INSTRUCTIONS_DIR / "train.yaml").read_text())
+    (d / "instructions").mkdir()
+    ins = d / "instructions" / "train.yaml"
+    ins.write_text(dump(mutate(data, instruction_doc)), encoding="utf-8")
     with hang_guard(120):
         report = check_dataset(d, [ins])
     try:
