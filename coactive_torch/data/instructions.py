@@ -35,7 +35,7 @@ STEP_FIELDS = {"action", "goal"}
 MAX_INSTRUCTIONS = 10_000
 """Most instructions one file may hold (the shipped files hold 60 and 30)."""
 MAX_STEPS = 100
-"""Most gold steps an instruction may have (the shipped ones have at most 12)."""
+"""Most gold steps an instruction may have (the shipped ones have at most 9)."""
 MAX_TEXT_LENGTH = 1000
 """Longest instruction text (characters)."""
 MAX_ACTION_LENGTH = 200

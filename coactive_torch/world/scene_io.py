@@ -41,7 +41,7 @@ EPS = 0.01
 CEILING = 2.4
 """Height of every room (m): nothing may reach above it."""
 MAX_OBJECTS = 2000
-"""Most objects a scene may hold (the shipped scenes hold at most 40)."""
+"""Most objects a scene may hold (the shipped scenes hold at most 41)."""
 MAX_PEOPLE = 100
 """Most people a scene may hold."""
 MAX_WALLS = 200
