@@ -245,7 +245,9 @@ def check_config(cfg: DictConfig, schema: type, *, source: str) -> None:
     try:
         OmegaConf.merge(OmegaConf.structured(schema), plain)
         resolved = OmegaConf.to_container(cfg, resolve=True)
-    except OmegaConfBaseException as exc:
+    except (OmegaConfBaseException, OverflowError, ValueError, TypeError, RecursionError) as exc:
+        # OmegaConf re-raises a conversion's own error (e.g. OverflowError for a 400-digit
+        # float) with the key attached: every failure here is a value the config cannot hold.
         raise DataError(
             source, str(getattr(exc, "full_key", "") or "<config>"), str(exc).splitlines()[0]
         ) from None

@@ -49,7 +49,7 @@ def checkpoint_config(
         raise DataError(f"{source}: config", where, "interpolations are not allowed here")
     try:
         node = OmegaConf.create(cfg)
-    except OmegaConfBaseException as exc:
+    except (OmegaConfBaseException, OverflowError, ValueError, TypeError, RecursionError) as exc:
         raise DataError(f"{source}: config", "<config>", str(exc).splitlines()[0]) from None
     check_config(node, TrainConfig, source=f"{source}: config")
     return cfg

@@ -161,3 +161,13 @@ def test_a_failed_write_ends_the_run_clearly_and_keeps_the_last_checkpoint(
     assert load_checkpoint(tmp_path / "ckpt").meta["step"] == 1  # the last good one, intact
     record = json.loads((tmp_path / "run" / "result.json").read_text())
     assert record["steps"] >= 1 and "No space left" in record["error"]
+
+
+def test_a_number_too_large_for_its_field_is_a_clear_error():
+    """Found by the metadata fuzz: OmegaConf raised a bare OverflowError."""
+    cfg = OmegaConf.create(OmegaConf.to_container(_cfg(), resolve=True))
+    cfg.planner.initial_weights = None
+    plain = OmegaConf.to_container(cfg)
+    plain["planner"]["initial_weights"] = {"path_length": 10**400}
+    with pytest.raises(DataError, match=r"planner\.initial_weights"):
+        check_config(OmegaConf.create(plain), TrainConfig, source="x.json")
