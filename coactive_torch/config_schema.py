@@ -248,9 +248,7 @@ def check_config(cfg: DictConfig, schema: type, *, source: str) -> None:
     except (OmegaConfBaseException, OverflowError, ValueError, TypeError, RecursionError) as exc:
         # OmegaConf re-raises a conversion's own error (e.g. OverflowError for a 400-digit
         # float) with the key attached: every failure here is a value the config cannot hold.
-        raise DataError(
-            source, str(getattr(exc, "full_key", "") or "<config>"), str(exc).splitlines()[0]
-        ) from None
+        raise DataError(source, _failing_key(exc), str(exc).splitlines()[0]) from None
     for key, check in RANGES.get(schema, ()):
         value: Any = resolved
         for part in key.split("."):
@@ -258,6 +256,18 @@ def check_config(cfg: DictConfig, schema: type, *, source: str) -> None:
         problem = check(value)
         if problem:
             raise DataError(source, key, problem)
+
+
+def _failing_key(exc: BaseException) -> str:
+    """The dotted key an OmegaConf error is about (its attribute, or the "full_key:" line)."""
+    key = getattr(exc, "full_key", "")
+    if not key:
+        for line in str(exc).splitlines():
+            name = line.strip().removeprefix("full_key:").strip()
+            if line.strip().startswith("full_key:") and name:
+                key = name
+                break
+    return str(key or "<config>")
 
 
 RANGES[TrainConfig] = (
