@@ -42,6 +42,7 @@ def test_the_default_checkpoint_folder_is_per_config():
     assert folder() != folder("seed=1") and folder().startswith("checkpoints/coactive/seed0-")
 
 
+@pytest.mark.slow  # three training runs; claim_checkpoint_dir's decisions are unit-tested here
 def test_a_run_refuses_a_folder_holding_another_configs_checkpoints(tmp_path, dataset):
     ckpt = f"checkpoint_dir={tmp_path / 'ckpt'}"
     first = run_training(_cfg([*TINY, ckpt]), tmp_path / "a", dataset=dataset)
@@ -57,6 +58,7 @@ def test_a_run_refuses_a_folder_holding_another_configs_checkpoints(tmp_path, da
     }
 
 
+@pytest.mark.slow  # training runs; claim_checkpoint_dir's decisions are unit-tested here
 def test_resume_refuses_another_config_and_names_the_keys(tmp_path, dataset):
     ckpt = f"checkpoint_dir={tmp_path / 'ckpt'}"
     run_training(_cfg([*TINY, ckpt, "train.stop_after=1"]), tmp_path / "a", dataset=dataset)
@@ -112,11 +114,46 @@ def test_eval_values_out_of_range_are_refused(override):
         )
 
 
+def test_claiming_a_folder_compares_run_identities(tmp_path):
+    """Another config's folder is refused, the same config's reused; resume lists the keys."""
+    from coactive_torch.learning.checkpoint import save_checkpoint
+
+    mine = OmegaConf.to_container(_cfg(TINY), resolve=True)
+    save_checkpoint(tmp_path, 2, {"learner": {}}, {"config": mine})
+    assert claim_checkpoint_dir(tmp_path, mine, resume=False) is None
+    assert claim_checkpoint_dir(tmp_path, mine, resume=True).name == "step_000002.pt"
+    moved = {**mine, "train": {**mine["train"], "progress": True, "stop_after": 1}}
+    assert claim_checkpoint_dir(tmp_path, moved, resume=True).name == "step_000002.pt"
+    other = OmegaConf.to_container(_cfg([*TINY, "feedback=boolean", "seed=4"]), resolve=True)
+    with pytest.raises(CheckpointError, match=r"another run's checkpoints .*feedback\.user"):
+        claim_checkpoint_dir(tmp_path, other, resume=False)
+    with pytest.raises(CheckpointError, match=r"another config .*feedback\.user.*seed"):
+        claim_checkpoint_dir(tmp_path, other, resume=True)
+    longer = OmegaConf.to_container(_cfg([*TINY, "train.passes=3"]), resolve=True)
+    with pytest.raises(CheckpointError, match=r"another run's checkpoints .*train\.passes"):
+        claim_checkpoint_dir(tmp_path, longer, resume=False)
+    assert claim_checkpoint_dir(tmp_path, longer, resume=True) is not None  # more passes: safe
+    with pytest.raises(CheckpointError, match="holds no checkpoint"):
+        claim_checkpoint_dir(tmp_path / "empty", mine, resume=True)
+
+
+def test_a_dataset_without_a_split_is_refused():
+    from coactive_torch.train import _check_splits
+
+    class OnlyTrain:
+        def split(self, name):
+            return ["an instruction"] if name == "train" else []
+
+    with pytest.raises(DataError, match="no test instructions"):
+        _check_splits(OnlyTrain(), {"data": {"instruction_files": ["train.yaml"]}})
+
+
 def test_every_shipped_experiment_passes_the_checks():
     for exp in sorted((Path(CONF_DIR) / "exp").glob("*.yaml")):
         check_config(_cfg([f"+exp={exp.stem}"]), TrainConfig, source=exp.name)
 
 
+@pytest.mark.slow  # loads a dataset of its own (~5 s); the split check is unit-tested here
 def test_a_run_without_test_instructions_is_refused(tmp_path):
     from coactive_torch.world.paths import INSTRUCTIONS_DIR
 
