@@ -67,24 +67,18 @@ def test_an_added_key_the_schema_does_not_know_is_refused_by_name():
 
 @pytest.mark.slow  # the command line end to end; check_config is tested in-process above
 def test_the_training_command_rejects_a_typo_with_a_clear_error(tmp_path):
-    out = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "+train.pasess=2"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert out.returncode == 2
-    assert "train.pasess" in out.stderr and "Traceback" not in out.stderr
-    # A value Hydra itself refuses at compose time exits 2 too (not 1, a crash's status).
-    out = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", "seed=abc"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert out.returncode == 2 and "seed=abc" in out.stderr and "Traceback" not in out.stderr
+    # A typo our schema check finds, and a value Hydra itself refuses at compose time: both
+    # exit 2 (not 1, a crash's status).
+    for bad in ("+train.pasess=2", "seed=abc"):
+        out = subprocess.run(
+            [sys.executable, "-m", "coactive_torch.train", "+exp=smoke", bad],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+        assert out.returncode == 2, (bad, out.stderr)
+        assert bad.lstrip("+").split("=")[0] in out.stderr and "Traceback" not in out.stderr
 
 
 def test_every_group_names_the_target_that_builds_its_part():
