@@ -172,3 +172,31 @@ def test_state_that_does_not_fit_is_a_checkpoint_error(tmp_path, dataset):
         ck = Checkpoint(state=state, meta={}, path=tmp_path / "step_000001.pt")
         with pytest.raises(CheckpointError, match=r"step_000001\.pt: state\.learner"):
             restore(ck, "learner", learner.load_state_dict)
+
+
+def test_resuming_from_a_checkpoint_whose_state_does_not_fit_is_a_clear_error(tmp_path, dataset):
+    from coactive_torch.train import run_training
+
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        cfg = compose(
+            config_name="config",
+            overrides=["+exp=smoke", "train.train_limit=1", f"checkpoint_dir={tmp_path / 'c'}"],
+        )
+    resolved = OmegaConf.to_container(cfg, resolve=True)
+    _forge(tmp_path / "c", {"learner": {}, "loop": 5}, resolved)
+    meta = json.loads((tmp_path / "c" / "step_000001.json").read_text())
+    meta["dataset_fingerprint"] = dataset.fingerprint()
+    meta["meta_sha256"] = metadata_digest(meta)
+    (tmp_path / "c" / "step_000001.json").write_text(json.dumps(meta))
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        cfg = compose(
+            config_name="config",
+            overrides=[
+                "+exp=smoke",
+                "train.train_limit=1",
+                f"checkpoint_dir={tmp_path / 'c'}",
+                "resume=true",
+            ],
+        )
+    with pytest.raises(CheckpointError, match=r"step_000001\.pt: state\.learner"):
+        run_training(cfg, tmp_path / "run", dataset=dataset)

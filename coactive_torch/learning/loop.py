@@ -22,7 +22,7 @@ from coactive_torch.data.dataset import Dataset
 from coactive_torch.feedback.base import Query, SimulatedUser
 from coactive_torch.feedback.hidden_utility import HiddenUtility
 from coactive_torch.feedback.types import Correction
-from coactive_torch.learning.checkpoint import load_checkpoint, save_checkpoint
+from coactive_torch.learning.checkpoint import load_checkpoint, restore, save_checkpoint
 from coactive_torch.learning.evaluate import evaluate
 from coactive_torch.learning.learner import CoactiveLearner, UpdateReport
 from coactive_torch.learning.logger import Logger
@@ -246,8 +246,9 @@ class Trainer:
                 f"{ck.path}: saved for a different dataset (fingerprint "
                 f"{str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
             )
-        self.learner.load_state_dict(ck.state["learner"])
-        self.state.load_state_dict(ck.state["loop"])
+        # A part that does not fit is a CheckpointError naming it, not a traceback.
+        restore(ck, "learner", self.learner.load_state_dict)
+        restore(ck, "loop", self.state.load_state_dict)
         self.last_checkpoint = ck.path
 
     def _log_update(self, report: UpdateReport) -> None:
