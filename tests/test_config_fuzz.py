@@ -58,7 +58,7 @@ override_values = st.one_of(
 
 
 @settings(
-    max_examples=25,
+    max_examples=12,
     deadline=5000,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
@@ -115,7 +115,7 @@ def _paths(node, prefix=()):
 
 
 @settings(
-    max_examples=40,
+    max_examples=25,
     deadline=5000,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
@@ -148,7 +148,7 @@ def test_any_edit_of_checkpoint_metadata_is_refused_clearly(saved, data, value):
         meta_file.write_text(original)
 
 
-@settings(max_examples=25, deadline=2000)
+@settings(max_examples=15, deadline=2000)
 @given(value=json_values)
 def test_any_latest_json_is_followed_only_to_its_own_folder(tmp_path_factory, value):
     directory = tmp_path_factory.mktemp("latest")

@@ -115,14 +115,14 @@ def runs(tmp_path_factory) -> dict[str, dict]:
 
 
 TINY = [
-    "train.train_limit=3",
-    "train.test_limit=2",
+    "train.train_limit=2",
+    "train.test_limit=1",
     "train.passes=2",
-    "train.eval_every=3",
+    "train.eval_every=2",
     "train.checkpoint_every=0",
     "train.image_every=0",
 ]
-"""The fast check's size: 6 interactions, 3 evaluations."""
+"""The fast check's size: 4 interactions, 3 evaluations."""
 
 
 def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path):

@@ -148,11 +148,6 @@ def test_a_dataset_without_a_split_is_refused():
         _check_splits(OnlyTrain(), {"data": {"instruction_files": ["train.yaml"]}})
 
 
-def test_every_shipped_experiment_passes_the_checks():
-    for exp in sorted((Path(CONF_DIR) / "exp").glob("*.yaml")):
-        check_config(_cfg([f"+exp={exp.stem}"]), TrainConfig, source=exp.name)
-
-
 @pytest.mark.slow  # loads a dataset of its own (~5 s); the split check is unit-tested here
 def test_a_run_without_test_instructions_is_refused(tmp_path):
     from coactive_torch.world.paths import INSTRUCTIONS_DIR

@@ -100,6 +100,7 @@ def test_same_seed_gives_identical_theta_and_eval_equals_train(tmp_path, dataset
         assert ev[k] == pytest.approx(a[k], abs=1e-9), k
 
 
+@pytest.mark.slow  # one resume point; test_resume.py resumes from four in the default suite
 def test_resume_ends_where_an_uninterrupted_run_ends(tmp_path, dataset):
     full = run_training(
         make_cfg(tmp_path / "full", "+exp=smoke"), tmp_path / "full" / "run", dataset=dataset
