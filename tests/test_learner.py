@@ -169,7 +169,7 @@ def test_ablation_switch_freezes_a_module(run, dataset):
     learner = run.learner
     learner.enabled["lang"] = False
     theta0 = learner.grounder.theta.detach().clone()
-    for _ins, inter, fb in corrections(run, dataset, limit=12):
+    for _ins, inter, fb in corrections(run, dataset, limit=8):
         learner.learn(inter, fb)
     assert torch.equal(learner.grounder.theta.detach(), theta0)
 

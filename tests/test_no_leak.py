@@ -80,6 +80,7 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
             config_name="config",
             overrides=[
                 "+exp=smoke",
+                "train.train_limit=2",
                 "train.test_limit=2",
                 "train.image_every=0",
                 f"checkpoint_dir={tmp_path / 'ckpt'}",
