@@ -135,7 +135,7 @@ def test_the_checksum_covers_the_metadata(tmp_path):
         load_checkpoint(tmp_path)
 
 
-def _forge(directory: Path, state: dict, config: dict) -> None:
+def _forge(directory: Path, state: dict, config: dict, fingerprint: str = "x") -> None:
     """A checkpoint written by hand, with valid checksums (anyone can compute them)."""
     buf = io.BytesIO()
     torch.save(state, buf)
@@ -147,7 +147,7 @@ def _forge(directory: Path, state: dict, config: dict) -> None:
         "format_version": 2,
         "sha256": hashlib.sha256(buf.getvalue()).hexdigest(),
         "file": "step_000001.pt",
-        "dataset_fingerprint": "x",
+        "dataset_fingerprint": fingerprint,
     }
     meta["meta_sha256"] = metadata_digest(meta)
     (directory / "step_000001.json").write_text(json.dumps(meta))
@@ -177,26 +177,9 @@ def test_state_that_does_not_fit_is_a_checkpoint_error(tmp_path, dataset):
 def test_resuming_from_a_checkpoint_whose_state_does_not_fit_is_a_clear_error(tmp_path, dataset):
     from coactive_torch.train import run_training
 
+    overrides = ["train.train_limit=1", f"checkpoint_dir={tmp_path / 'c'}"]
+    _forge(tmp_path / "c", {"learner": {}, "loop": 5}, _config(overrides), dataset.fingerprint())
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        cfg = compose(
-            config_name="config",
-            overrides=["+exp=smoke", "train.train_limit=1", f"checkpoint_dir={tmp_path / 'c'}"],
-        )
-    resolved = OmegaConf.to_container(cfg, resolve=True)
-    _forge(tmp_path / "c", {"learner": {}, "loop": 5}, resolved)
-    meta = json.loads((tmp_path / "c" / "step_000001.json").read_text())
-    meta["dataset_fingerprint"] = dataset.fingerprint()
-    meta["meta_sha256"] = metadata_digest(meta)
-    (tmp_path / "c" / "step_000001.json").write_text(json.dumps(meta))
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        cfg = compose(
-            config_name="config",
-            overrides=[
-                "+exp=smoke",
-                "train.train_limit=1",
-                f"checkpoint_dir={tmp_path / 'c'}",
-                "resume=true",
-            ],
-        )
+        cfg = compose(config_name="config", overrides=["+exp=smoke", *overrides, "resume=true"])
     with pytest.raises(CheckpointError, match=r"step_000001\.pt: state\.learner"):
         run_training(cfg, tmp_path / "run", dataset=dataset)
