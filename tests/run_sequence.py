@@ -15,6 +15,7 @@ import hashlib
 import io
 import json
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 import torch
@@ -26,10 +27,16 @@ from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.train import CONF_DIR, run_training
 
 
-def main(spec_path: str) -> None:
-    spec = json.loads(Path(spec_path).read_text())
+def run_records(runs: list[dict], *, dataset=None, stay_frozen: bool = True) -> Iterator[dict]:
+    """Train each ``{"overrides": [...], "out": DIR}`` in turn; yield its record.
+
+    Args:
+        runs: The runs, in order.
+        dataset: The dataset every run uses (default: the process-wide shared one).
+        stay_frozen: What a sweep worker does with the collector between runs.
+    """
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        for run in spec["runs"]:
+        for run in runs:
             out = Path(run["out"])
             cfg = compose(
                 "config",
@@ -39,8 +46,8 @@ def main(spec_path: str) -> None:
                     "train.progress=false",
                 ],
             )
-            with tuned_collector(stay_frozen=True):
-                result = run_training(cfg, out / "run", share_data=True)
+            with tuned_collector(stay_frozen=stay_frozen):
+                result = run_training(cfg, out / "run", dataset=dataset, share_data=dataset is None)
             pt = Path(result["checkpoint"])
             record = {k: result[k] for k in (*METRIC_KEYS, "regret", "corrections", "steps")}
             record["pt_sha256"] = hashlib.sha256(pt.read_bytes()).hexdigest()
@@ -51,7 +58,12 @@ def main(spec_path: str) -> None:
             torch.save(canonical_state(learner), buf)
             record["learner_sha256"] = hashlib.sha256(buf.getvalue()).hexdigest()
             record["history"] = result["history"]
-            print(json.dumps(record), flush=True)
+            yield record
+
+
+def main(spec_path: str) -> None:
+    for record in run_records(json.loads(Path(spec_path).read_text())["runs"]):
+        print(json.dumps(record), flush=True)
 
 
 if __name__ == "__main__":

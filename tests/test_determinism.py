@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import functools
 import importlib
+import importlib.util
 import json
 import os
 import subprocess
@@ -125,12 +126,13 @@ TINY = [
 """The fast check's size: 4 interactions, 3 evaluations."""
 
 
-def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path):
+def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path, dataset):
     """The default suite's check (the six-run one is ``slow``).
 
-    A tiny co-active run alone in a fresh process with every cache off equals the same run in a
-    process that first ran another variant with another seed and one with the same seed, sharing a
-    pool store — on every evaluation, regret, corrections, θ and checkpoint bytes.
+    A tiny co-active run alone in a fresh process with every cache off equals the same run in
+    this test's process — which has run other tests before — after another variant with another
+    seed and one with the same seed, sharing a pool store: on every evaluation, regret,
+    corrections, θ and checkpoint bytes.
     """
     target = ["+exp=coactive", "seed=0", *TINY]
     store = [f"planner.pool_store={tmp_path / 'pools'}"]
@@ -140,29 +142,33 @@ def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path)
         [{"overrides": target, "out": str(tmp_path / "alone")}],
         env={"PYTHONHASHSEED": "1", "COACTIVE_TORCH_CACHES": "off"},
     )
-    warm = _run(
-        tmp_path,
-        "warm",
-        [
-            {
-                # One pass for the runs before the target: they are there to warm the caches.
-                "overrides": ["+exp=boolean", "seed=1", *TINY, "train.passes=1", *store],
-                "out": str(tmp_path / "boolean"),
-            },
-            {
-                "overrides": ["+exp=ablation_noplan", "seed=0", *TINY, "train.passes=1", *store],
-                "out": str(tmp_path / "noplan"),
-            },
-            {"overrides": [*target, *store], "out": str(tmp_path / "warm")},
-        ],
-        env={"PYTHONHASHSEED": "2"},
-    )
-    (a,), w = _records(alone), _records(warm)
+    warm = [
+        {
+            # One pass for the runs before the target: they are there to warm the caches.
+            "overrides": ["+exp=boolean", "seed=1", *TINY, "train.passes=1", *store],
+            "out": str(tmp_path / "boolean"),
+        },
+        {
+            "overrides": ["+exp=ablation_noplan", "seed=0", *TINY, "train.passes=1", *store],
+            "out": str(tmp_path / "noplan"),
+        },
+        {"overrides": [*target, *store], "out": str(tmp_path / "warm")},
+    ]
+    w = list(_sequence().run_records(warm, dataset=dataset, stay_frozen=False))
+    (a,) = _records(alone)
     assert len(w) == 3 and a["corrections"] > 0
     assert w[2] == a
     assert (
         w[0]["pt_sha256"] != a["pt_sha256"]
     )  # the comparison can fail: another variant and seed differ
+
+
+def _sequence():
+    """``run_sequence.py`` as a module (the fresh processes run it as a script)."""
+    spec = importlib.util.spec_from_file_location("run_sequence", RUNNER)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 @pytest.mark.slow  # six runs in three processes; the fast check in this file covers fresh vs warm

@@ -10,6 +10,7 @@ module-level cycles and, separately, the cycles that imports inside functions ad
 from __future__ import annotations
 
 import ast
+import functools
 import sys
 from pathlib import Path
 
@@ -54,20 +55,32 @@ def import_graph(*, function_level: bool) -> dict[str, set[str]]:
     Args:
         function_level: Count only imports inside functions (else only the others).
     """
+    return _import_graphs()[function_level]
+
+
+def _imports(tree: ast.AST) -> list[tuple[ast.Import | ast.ImportFrom, bool]]:
+    """Every import statement of ``tree`` and whether it is inside a function or lambda."""
+    found: list[tuple[ast.Import | ast.ImportFrom, bool]] = []
+    todo: list[tuple[ast.AST, bool]] = [(tree, False)]
+    while todo:
+        node, inside = todo.pop()
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            found.append((node, inside))
+        nested = inside or isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda))
+        todo.extend((child, nested) for child in ast.iter_child_nodes(node))
+    return found
+
+
+@functools.cache  # the source does not change during a test session; parsed once
+def _import_graphs() -> dict[bool, dict[str, set[str]]]:
     names = module_names()
-    graph: dict[str, set[str]] = {m: set() for m in names}
+    graphs: dict[bool, dict[str, set[str]]] = {
+        level: {m: set() for m in names} for level in (False, True)
+    }
     for mod, path in names.items():
         tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
         is_package = path.name == "__init__.py"
-        inside: set[int] = set()
-        for node in ast.walk(tree):
-            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
-                inside.update(id(n) for n in ast.walk(node) if n is not node)
-        for node in ast.walk(tree):
-            if not isinstance(node, (ast.Import, ast.ImportFrom)) or (
-                (id(node) in inside) != function_level
-            ):
-                continue
+        for node, inside in _imports(tree):
             targets: list[str] = []
             if isinstance(node, ast.Import):
                 targets = [a.name for a in node.names]
@@ -85,8 +98,8 @@ def import_graph(*, function_level: bool) -> dict[str, set[str]]:
                 if t == PACKAGE or t.startswith(PACKAGE + "."):
                     r = _resolve(t, names)
                     if r is not None and r != mod:
-                        graph[mod].add(r)
-    return graph
+                        graphs[inside][mod].add(r)
+    return graphs
 
 
 def find_cycles(graph: dict[str, set[str]]) -> list[list[str]]:

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import copy
 import errno
+import functools
 import json
 import re
 from pathlib import Path
 
 import pytest
 from hydra import compose, initialize_config_dir
-from omegaconf import OmegaConf
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from omegaconf import DictConfig, OmegaConf
 
 from coactive_torch.config_schema import EvalConfig, TrainConfig, check_config
 from coactive_torch.errors import CheckpointError, DataError
@@ -103,15 +106,31 @@ def test_resume_refuses_another_config_and_names_the_keys(tmp_path, dataset):
 )
 def test_values_out_of_range_are_refused_before_any_work(override, key):
     with pytest.raises(DataError, match=f"<command line>: {re.escape(key)}: "):
-        check_config(_cfg([override]), TrainConfig, source="<command line>")
+        check_config(_with_override("config", override), TrainConfig, source="<command line>")
 
 
 @pytest.mark.parametrize("override", ["limit=-1", "limit=0", "split=validation"])
 def test_eval_values_out_of_range_are_refused(override):
     with pytest.raises(DataError, match=r"<command line>: (limit|split): "):
-        check_config(
-            _cfg(["checkpoint=x", override], name="eval"), EvalConfig, source="<command line>"
-        )
+        check_config(_with_override("eval", override), EvalConfig, source="<command line>")
+
+
+@functools.cache
+def _plain_defaults(name: str) -> dict:
+    overrides = ["checkpoint=x"] if name == "eval" else []
+    return OmegaConf.to_container(_cfg(overrides, name=name))
+
+
+def _with_override(name: str, override: str) -> DictConfig:
+    """The default config with one ``key=value`` (``+key=value``) applied as Hydra would read it.
+
+    Composed once per config name: a Hydra compose costs ≈ 0.3 s, and what is tested here is
+    ``check_config``; that the command line reaches it is tested in ``test_config.py``.
+    """
+    parsed = OverridesParser.create().parse_override(override)
+    cfg = OmegaConf.create(copy.deepcopy(_plain_defaults(name)))
+    OmegaConf.update(cfg, parsed.key_or_group, parsed.value(), force_add=True)
+    return cfg
 
 
 def test_claiming_a_folder_compares_run_identities(tmp_path):

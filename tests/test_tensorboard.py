@@ -81,6 +81,10 @@ def test_memory_logger_keeps_hparams_and_metric_scalars():
     assert log.scalars["final/ied"] == [(2, 1.5)]
 
 
+SHORT = ["train.train_limit=2", "train.test_limit=1", "train.image_every=0"]
+"""The smoke run made shorter: pictures are tested in ``test_training.py``."""
+
+
 def make_cfg(tmp: Path, *overrides: str):
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         return compose(
@@ -95,7 +99,7 @@ def final_theta_plan(result: dict) -> list[float]:
 def test_training_run_logs_hparams_final_metrics_and_theta_plan(tmp_path, dataset):
     # Expert demonstrations move θ_plan from the first update on (co-active corrections in
     # a run this short may blame language only and leave it at its default).
-    cfg = make_cfg(tmp_path, "+exp=smoke", "feedback=expert", "seed=1")
+    cfg = make_cfg(tmp_path, "+exp=smoke", "feedback=expert", "seed=1", *SHORT)
     result = run_training(cfg, tmp_path / "run", dataset=dataset)
     assert result["corrections"] >= 2
     ev = accumulate(tmp_path / "run" / "tb")
@@ -166,7 +170,9 @@ def test_only_a_finished_schedule_logs_hparams(tmp_path, dataset):
     from tensorboard.plugins.hparams import metadata
 
     stopped = run_training(
-        make_cfg(tmp_path, "+exp=smoke", "train.stop_after=1"), tmp_path / "run1", dataset=dataset
+        make_cfg(tmp_path, "+exp=smoke", *SHORT, "train.stop_after=1"),
+        tmp_path / "run1",
+        dataset=dataset,
     )
     assert stopped["steps"] == 1
     ev = accumulate(tmp_path / "run1" / "tb")
@@ -174,7 +180,7 @@ def test_only_a_finished_schedule_logs_hparams(tmp_path, dataset):
     with pytest.raises(KeyError):  # no summary of the hparams plugin in the file
         ev.PluginTagToContent(metadata.PLUGIN_NAME)
     resumed = run_training(
-        make_cfg(tmp_path, "+exp=smoke", "resume=true"), tmp_path / "run2", dataset=dataset
+        make_cfg(tmp_path, "+exp=smoke", *SHORT, "resume=true"), tmp_path / "run2", dataset=dataset
     )
     ev = accumulate(tmp_path / "run2" / "tb")
     _, start, _ = hparams_records(ev)

@@ -26,10 +26,10 @@ EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "exp").glob("*.yaml"))
 TINY = [
     "train.passes=1",
     "train.train_limit=2",
-    "train.test_limit=2",
+    "train.test_limit=1",
     "train.eval_every=0",
     "train.checkpoint_every=0",
-    "train.image_every=1",
+    "train.image_every=0",
     "train.progress=false",
 ]
 

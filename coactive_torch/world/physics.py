@@ -226,9 +226,11 @@ class PhysicsWorld:
         batch = pb.MAX_RAY_INTERSECTION_BATCH_SIZE - 1
         for s in range(0, n, batch):
             chunk = xy[s : s + batch]
+            # Arrays, not lists: pybullet reads them directly, while .tolist() allocates
+            # three floats a ray and, with a large heap, sets off full garbage collections.
             frm = np.column_stack([chunk, np.full(len(chunk), z_top)])
             to = np.column_stack([chunk, np.full(len(chunk), z_bottom)])
-            hits = pb.rayTestBatch(frm.tolist(), to.tolist(), physicsClientId=self.client)
+            hits = pb.rayTestBatch(frm, to, physicsClientId=self.client)
             for k, h in enumerate(hits):
                 if h[0] >= 0:
                     heights[s + k] = h[3][2]
