@@ -153,6 +153,7 @@ class EvalConfig:
     checkpoint: str = MISSING
     split: str = MISSING
     limit: Optional[int] = MISSING
+    data: DataSection = field(default_factory=DataSection)
     trusted_targets: list[str] = field(default_factory=list)
 
 

@@ -4,13 +4,18 @@ Rebuilds every module from the checkpoint's saved config (the recipe), loads its
 dicts, checks the dataset fingerprint, and prints as its last line one JSON object
 with the metric keys training reports (``ied``, ``ied_raw``, ``end_m``, ``end_success``,
 ``ndcg@1``, ``ndcg@3``). A missing or corrupt checkpoint is a clear error, exit code 2.
+
+``data.scenes_dir=DIR data.instruction_files=[FILE, ...]`` evaluates on other data: its
+``split`` instructions (``test`` by default) in those files. The JSON then names the evaluated
+data's fingerprint beside the one the checkpoint was trained on (``training_dataset_fingerprint``),
+which is reported, not enforced: the data differ on purpose.
 """
 
 from __future__ import annotations
 
 import json
 import sys
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -78,6 +83,7 @@ def evaluate_checkpoint(
     limit: int | None = None,
     *,
     trusted_targets: Sequence[str] = (),
+    data: Mapping[str, Any] | None = None,
 ) -> dict:
     """Metrics of the checkpoint at ``path`` on ``split``.
 
@@ -88,8 +94,12 @@ def evaluate_checkpoint(
     Args:
         path: A ``step_*.pt``/``.json`` file or a checkpoint directory (its latest).
         split: ``train`` or ``test``.
-        limit: Evaluate the first N instructions (None: as the training run did).
+        limit: Evaluate the first N instructions (None: as the training run did; all of other
+            data).
         trusted_targets: ``_target_`` names of the caller's own classes the config may build.
+        data: ``{"scenes_dir": ..., "instruction_files": [...]}`` to evaluate on other data
+            (``None`` values: the checkpoint's own). With other data the checkpoint's dataset
+            fingerprint is reported, not enforced.
 
     Raises:
         CheckpointError: a missing, corrupt or foreign checkpoint.
@@ -105,25 +115,29 @@ def evaluate_checkpoint(
     ck = load_checkpoint(path)
     meta_file = str(ck.path.with_suffix(".json"))
     cfg = checkpoint_config(ck.meta, source=meta_file, trusted_targets=trusted_targets)
+    other_data = {k: v for k, v in (data or {}).items() if v is not None}
+    if other_data:
+        cfg = {**cfg, "data": {**cfg.get("data", {}), **other_data}}
     dataset = load_data(cfg)
+    trained_on = ck.meta.get("dataset_fingerprint")
     try:
         fp = dataset.fingerprint()
-        if ck.meta.get("dataset_fingerprint") != fp:
+        if not other_data and trained_on != fp:
             raise CheckpointError(
                 f"{ck.path}: saved for a different dataset (fingerprint "
-                f"{str(ck.meta.get('dataset_fingerprint'))[:12]}… ≠ {fp[:12]}…)"
+                f"{str(trained_on)[:12]}… ≠ {fp[:12]}…; to evaluate on other data on purpose, "
+                "name it with data.scenes_dir / data.instruction_files)"
             )
         run = build(cfg, dataset, trusted_targets=trusted_targets, source=f"{meta_file}: config")
         restore(ck, "learner", run.learner.load_state_dict)
         items = dataset.split(split)
-        if limit is None and split == "test":
-            limit = cfg["train"].get("test_limit")
-        if limit is None and split == "train":
-            limit = cfg["train"].get("train_limit")
+        if limit is None and not other_data:  # as the training run did, on its own data
+            limit = cfg["train"].get("test_limit" if split == "test" else "train_limit")
         if limit:
             items = items[: int(limit)]
         if not items:
-            raise DataError(meta_file, "config.data", f"the {split} split is empty")
+            where = ("<command line>", "data") if other_data else (meta_file, "config.data")
+            raise DataError(*where, f"the {split} split is empty")
         with run.learner.evaluation():
             metrics = evaluate(run.learner, dataset, items, run.oracle)
     finally:
@@ -135,6 +149,8 @@ def evaluate_checkpoint(
             "split": split,
             "n": int(metrics["n"]),
             "step": ck.meta.get("step"),
+            "dataset_fingerprint": fp,
+            "training_dataset_fingerprint": trained_on,
         }
     )
     return out
@@ -146,7 +162,11 @@ def _hydra_main(cfg: DictConfig) -> None:
     try:
         check_config(cfg, EvalConfig, source="<command line>")
         out = evaluate_checkpoint(
-            cfg.checkpoint, cfg.split, cfg.limit, trusted_targets=list(cfg.trusted_targets)
+            cfg.checkpoint,
+            cfg.split,
+            cfg.limit,
+            trusted_targets=list(cfg.trusted_targets),
+            data=OmegaConf.to_container(cfg.data),
         )
     except (DataError, CheckpointError) as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -7,6 +7,7 @@ import pickle
 
 import pytest
 import torch
+import yaml
 
 from coactive_torch.language.__main__ import main
 
@@ -29,32 +30,47 @@ def test_ground_command_reports_bad_scene_and_empty_text(capsys):
     assert "empty instruction" in capsys.readouterr().out
 
 
-def test_evaluate_command_last_line_is_json(capsys, monkeypatch, vocab):
-    from test_language_fixtures import kitchen_scene, seq, task
+def _instruction_file(path, source, ids, split):
+    doc = yaml.safe_load(source.read_text())
+    doc["split"] = split
+    doc["instructions"] = [i for i in doc["instructions"] if i["id"] in ids]
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
 
-    import coactive_torch.data.dataset as dataset_mod
-    from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 
-    def lab(text, gold, split):
-        return LabeledInstruction(task(text), tuple(GoldStep(a, ()) for a in seq(gold)), split)
+def test_evaluate_command_trains_and_evaluates_the_files_it_is_given(tmp_path, capsys):
+    from coactive_torch.data.dataset import load_dataset
+    from coactive_torch.world.paths import INSTRUCTIONS_DIR, SCENES_DIR
 
-    scene = kitchen_scene(vocab)
-    train = [
-        lab("go to the couch", "NAVIGATE(sofa_1)", "train"),
-        lab("grab the blue mug", "NAVIGATE(mug_1) PICK(mug_1)", "train"),
-    ]
-    test = [
-        lab("grab the red mug", "NAVIGATE(mug_2) PICK(mug_2)", "test"),
-        lab("head to the couch", "NAVIGATE(sofa_1)", "test"),
-    ]
-    small = dataset_mod.Dataset(scenes={scene.id: scene}, train=train, test=test, vocab=vocab)
-    monkeypatch.setattr(dataset_mod, "load_dataset", lambda: small)
-    assert main(["evaluate", "--epochs", "3"]) == 0
-    last = capsys.readouterr().out.strip().splitlines()[-1]
-    res = json.loads(last)
-    assert set(res) == {"untrained", "supervised"}
-    assert res["supervised"]["train_ied"] == 100.0 > res["untrained"]["train_ied"]
-    assert res["supervised"]["ied"] > res["untrained"]["ied"]  # couch and grab transfer
+    train = _instruction_file(
+        tmp_path / "mine_train.yaml", INSTRUCTIONS_DIR / "train.yaml", {"tr_003", "tr_007"}, "train"
+    )
+    held_out = _instruction_file(
+        tmp_path / "mine_test.yaml", INSTRUCTIONS_DIR / "test.yaml", {"te_004"}, "test"
+    )
+    argv = ["evaluate", "--epochs", "3", "--scenes", str(SCENES_DIR), "--train", str(train)]
+    assert main([*argv, "--instructions", str(held_out)]) == 0
+    res = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert set(res) == {"untrained", "supervised", "dataset"}
+    assert res["dataset"]["train"] == {"files": [str(train)], "n": 2}
+    assert res["dataset"]["evaluated"] == {"files": [str(held_out)], "n": 1}
+    ds = load_dataset(SCENES_DIR, [train, held_out])
+    assert res["dataset"]["fingerprint"] == ds.fingerprint()
+    ds.close()
+    # The perceptron learned from its two sentences (both misread untrained).
+    assert res["untrained"]["train_ied"] < res["supervised"]["train_ied"]
+    # A file given for both is refused by name.
+    assert main([*argv, "--instructions", str(train)]) == 2
+    assert "--instructions: also given as --train" in capsys.readouterr().err
+
+
+def test_ground_text_may_start_with_a_dash(capsys):
+    assert main(["ground", "- put the mug on the side table", "--scene", "living_room_01"]) == 0
+    out = capsys.readouterr().out
+    assert "text: '- put the mug on the side table'" in out
+    assert main(["ground", "--scene", "living_room_01", "-k", "2", "--- mug pls"]) == 0
+    out = capsys.readouterr().out
+    assert "text: '--- mug pls'" in out and " 2. " in out and " 3. " not in out
 
 
 def test_ground_command_refuses_bad_checkpoints_and_counts(tmp_path, capsys):

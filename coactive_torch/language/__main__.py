@@ -3,11 +3,16 @@
 ``python -m coactive_torch.language ground --scene SCENE "put the mug in the sink"``
     prints the reason (if any) and the k-best (score, probability, sequence).
 
-``python -m coactive_torch.language evaluate``
-    test-split IED (``100·(1 − Lev/max len)`` over action tokens) of the untrained
-    grounder and after supervised perceptron training on the train split's gold
-    sequences; the LAST line is one JSON object
-    ``{"untrained": {"ied": …, "train_ied": …}, "supervised": {"ied": …, "train_ied": …}}``.
+``python -m coactive_torch.language evaluate [--scenes DIR] [--train FILE…] [--instructions FILE…]``
+    IED (``100·(1 − Lev/max len)`` over action tokens) of the untrained grounder and after
+    supervised perceptron training on the gold sequences of the ``--train`` files (default: the
+    shipped train split), on the instructions of the ``--instructions`` files (default: the
+    shipped test split) — any data, in any folder of scenes; the LAST line is one JSON object
+    ``{"untrained": {"ied": …, "train_ied": …}, "supervised": {…}, "dataset": {"fingerprint": …,
+    "scenes": …, "train": {"files": […], "n": …}, "evaluated": {"files": […], "n": …}}}``.
+
+Instruction text may start with "-" (``ground "- put the mug away" --scene kitchen_01``): a
+word that is not one of the command's options is the text.
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ import argparse
 import json
 import sys
 import time
+from pathlib import Path
 
 from coactive_torch.checks import positive_int
 from coactive_torch.errors import CheckpointError, DataError
@@ -89,38 +95,58 @@ def _evaluate(args: argparse.Namespace) -> int:
 
     from coactive_torch.data.dataset import load_dataset
     from coactive_torch.language.supervised import evaluate_ied, train_supervised
+    from coactive_torch.world.paths import INSTRUCTIONS_DIR, SCENES_DIR
 
     torch.set_num_threads(1)
-    ds = load_dataset()
+    scenes = Path(args.scenes) if args.scenes else SCENES_DIR
+    train_files = [Path(f) for f in args.train or [INSTRUCTIONS_DIR / "train.yaml"]]
+    eval_files = [Path(f) for f in args.instructions or [INSTRUCTIONS_DIR / "test.yaml"]]
+    overlap = {f.resolve() for f in train_files} & {f.resolve() for f in eval_files}
+    if overlap:
+        raise DataError(
+            "<command line>",
+            "--instructions",
+            f"also given as --train: {sorted(map(str, overlap))}",
+        )
+    ds = load_dataset(scenes, [*train_files, *eval_files])
     try:
+        every = [*ds.train, *ds.test]
+        train = [i for i in every if Path(i.source) in train_files]
+        evaluated = [i for i in every if Path(i.source) in eval_files]
+        if not evaluated:
+            raise DataError("<command line>", "--instructions", "no instructions to evaluate")
         grounder = _load_grounder(args.checkpoint)
         t0 = time.perf_counter()
         untrained = {
-            "ied": evaluate_ied(grounder, ds.test, ds.context),
-            "train_ied": evaluate_ied(grounder, ds.train, ds.context),
+            "ied": evaluate_ied(grounder, evaluated, ds.context),
+            "train_ied": evaluate_ied(grounder, train, ds.context),
         }
         print(
-            f"untrained   test IED {untrained['ied']:6.2f}   train IED "
-            f"{untrained['train_ied']:6.2f}   ({len(ds.test)} / {len(ds.train)} instructions)"
+            f"untrained   IED {untrained['ied']:6.2f}   train IED "
+            f"{untrained['train_ied']:6.2f}   ({len(evaluated)} / {len(train)} instructions)"
         )
-        log = train_supervised(
-            grounder, ds.train, ds, epochs=args.epochs, lr=args.lr, seed=args.seed
-        )
+        log = train_supervised(grounder, train, ds, epochs=args.epochs, lr=args.lr, seed=args.seed)
         print(
             f"perceptron  epochs {len(log.mistakes)}  mistakes/epoch {log.mistakes}  updates/epoch "
             f"{log.updates}"
         )
         supervised = {
-            "ied": evaluate_ied(grounder, ds.test, ds.context),
-            "train_ied": evaluate_ied(grounder, ds.train, ds.context),
+            "ied": evaluate_ied(grounder, evaluated, ds.context),
+            "train_ied": evaluate_ied(grounder, train, ds.context),
         }
         print(
-            f"supervised  test IED {supervised['ied']:6.2f}   train IED "
+            f"supervised  IED {supervised['ied']:6.2f}   train IED "
             f"{supervised['train_ied']:6.2f}   ({time.perf_counter() - t0:.1f} s)"
         )
         if args.save:
             _save(grounder, args.save)
             print(f"saved {args.save}")
+        dataset = {
+            "fingerprint": ds.fingerprint(),
+            "scenes": str(scenes),
+            "train": {"files": [str(f) for f in train_files], "n": len(train)},
+            "evaluated": {"files": [str(f) for f in eval_files], "n": len(evaluated)},
+        }
     finally:
         ds.close()
     print(
@@ -128,10 +154,45 @@ def _evaluate(args: argparse.Namespace) -> int:
             {
                 "untrained": {k: round(v, 2) for k, v in untrained.items()},
                 "supervised": {k: round(v, 2) for k, v in supervised.items()},
+                "dataset": dataset,
             }
         )
     )
     return 0
+
+
+def _text_first(argv: list[str], options: set[str]) -> list[str]:
+    """``argv`` with a ``ground`` text that starts with "-" passed as ``--text=…``.
+
+    argparse reads any word starting with "-" as an option; real requests do start with one
+    ("- put the mug away", "-- lamp off pls").
+    """
+    if not argv or argv[0] != "ground":
+        return argv
+    out = list(argv)
+    skip = False
+    for i, word in enumerate(out[1:], 1):
+        if skip:
+            skip = False
+            continue
+        name = word.split("=", 1)[0]
+        if name in options:
+            skip = "=" not in word and name not in ("--explain", "-h", "--help")
+            continue
+        if word.startswith("-") and not _is_number(word):
+            out[i] = f"--text={word}"
+            break
+        if not word.startswith("-"):
+            break  # the positional text
+    return out
+
+
+def _is_number(word: str) -> bool:
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -143,7 +204,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     sub = parser.add_subparsers(dest="command", required=True)
     g = sub.add_parser("ground", help="print the k-best groundings of one instruction in one scene")
-    g.add_argument("text", help="the instruction")
+    g.add_argument("text", nargs="?", help="the instruction")
+    g.add_argument("--text", dest="text_option", default=None, help=argparse.SUPPRESS)
     g.add_argument(
         "--scene", required=True, help="scene id (e.g. kitchen_01) or path to a scene .yaml"
     )
@@ -160,6 +222,23 @@ def main(argv: list[str] | None = None) -> int:
     e = sub.add_parser(
         "evaluate", help="test IED untrained vs. after supervised perceptron training"
     )
+    e.add_argument(
+        "--scenes", default=None, help="folder of scene files (default: the shipped scenes)"
+    )
+    e.add_argument(
+        "--train",
+        nargs="+",
+        default=None,
+        metavar="FILE",
+        help="instruction files to train on (default: the shipped train split)",
+    )
+    e.add_argument(
+        "--instructions",
+        nargs="+",
+        default=None,
+        metavar="FILE",
+        help="instruction files to evaluate (default: the shipped test split)",
+    )
     e.add_argument("--epochs", type=positive_int, default=10)
     e.add_argument("--lr", type=float, default=1.0)
     e.add_argument("--seed", type=int, default=0, help="shuffling seed of the perceptron")
@@ -167,7 +246,14 @@ def main(argv: list[str] | None = None) -> int:
         "--checkpoint", default=None, help="start from this state_dict instead of the seed grammar"
     )
     e.add_argument("--save", default=None, help="write the trained state_dict here (atomically)")
-    args = parser.parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args(_text_first(argv, set(g._option_string_actions)))
+    if args.command == "ground":
+        if args.text is not None and args.text_option is not None:
+            parser.error("ground: two instruction texts given")
+        args.text = args.text if args.text is not None else args.text_option
+        if args.text is None:
+            parser.error("ground: the instruction text is required")
     try:
         return _ground(args) if args.command == "ground" else _evaluate(args)
     except (DataError, CheckpointError) as exc:
