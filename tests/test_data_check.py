@@ -134,6 +134,55 @@ def test_gold_sequence_violating_a_precondition(data_dir):
     assert "insert NAVIGATE(mug_1)" in err
 
 
+EMPTY_GOLD = """\
+  - id: t2
+    scene: living_room_01
+    text: "feed the cat"
+    note: "no cat here"
+    gold: []
+"""
+
+
+def test_an_empty_gold_means_nothing_should_be_done(data_dir):
+    f = data_dir / "instructions" / "train.yaml"
+    f.write_text(GOOD_INSTRUCTIONS + EMPTY_GOLD)
+    report = check_dataset(data_dir, [f])
+    assert report.errors == []
+    assert [len(i.gold) for i in report.dataset.train] == [2, 0]
+    report.dataset.close()
+    # Not a missing gold, nor one of another type: those stay errors.
+    for gold, problem in (("gold:", "missing required field"), ("gold: {}", "expected a list")):
+        f.write_text(GOOD_INSTRUCTIONS + EMPTY_GOLD.replace("gold: []", gold))
+        (err,) = errors_of(data_dir)
+        assert err.startswith(f"{f}: instructions[1].gold: ") and problem in err, err
+
+
+def test_annotate_goals_passes_an_empty_gold_through(data_dir, tmp_path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "annotate_goals", Path(__file__).parents[1] / "tools" / "annotate_goals.py"
+    )
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    draft = tmp_path / "draft.yaml"
+    draft.write_text(
+        "# what the set is for\nsplit: test\ninstructions:\n"
+        '  - {id: t1, scene: living_room_01, text: "grab the blue mug", gold: ["PICK(mug_1)"]}\n'
+        + EMPTY_GOLD
+    )
+    out = tmp_path / "out.yaml"
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert tool.main([str(draft), "--out", str(out), "--scenes", str(data_dir)]) == 0
+    text = out.read_text()
+    assert "# what the set is for\n" in text and "    gold: []\n" in text
+    # NAVIGATE inserted before PICK; the empty gold stays empty; the file checks clean.
+    assert "NAVIGATE(mug_1)" in text
+    report = check_dataset(data_dir, [out])
+    assert report.errors == [] and [len(i.gold) for i in report.dataset.test] == [2, 0]
+    report.dataset.close()
+
+
 def test_unknown_scene_and_bad_goal(data_dir):
     (data_dir / "instructions" / "train.yaml").write_text(
         GOOD_INSTRUCTIONS.replace("scene: living_room_01", "scene: attic_9")

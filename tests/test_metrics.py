@@ -41,6 +41,13 @@ def test_ied_and_raw_edit_distance():
     assert edit_distance(rel, gold) == 1 and ied(rel, gold) == pytest.approx(75.0)
 
 
+def test_ied_against_an_empty_gold():
+    # An empty gold means "nothing should be done": doing nothing scores 100, anything else 0.
+    assert ied([], []) == 100.0 and edit_distance([], []) == 0
+    for pred in (seq("NAVIGATE(cat_1)"), seq("NAVIGATE(mug_1)", "PICK(mug_1)")):
+        assert ied(pred, []) == 0.0 and edit_distance(pred, []) == len(pred)
+
+
 def test_end_distance_uses_base_for_navigation_and_gripper_otherwise(robot):
     q = robot.stow((1.0, 2.0, 0.0)).double()
     traj = Trajectory(q[None], (0,))

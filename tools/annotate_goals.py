@@ -8,6 +8,10 @@ person would name); this tool inserts the steps the domain requires (NAVIGATE be
 acting, OPEN before placing into a closed container), adds gold goals following
 :mod:`coactive_torch.data.annotation`, and writes the finished file. The written file
 is the dataset's source of truth; re-running the tool on it is a no-op for its actions.
+
+An item whose ``gold`` is ``[]`` (nothing should be done: the scene lacks the object or
+action asked for, or a stated condition does not hold) is written with ``gold: []``. The
+draft's leading comment lines and its ``description`` are carried over.
 """
 
 from __future__ import annotations
@@ -26,6 +30,8 @@ from coactive_torch.world.context import SceneContext
 from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.scene_io import load_scene
 from coactive_torch.yaml_io import read_yaml
+
+HEADER = "gold goals annotated by tools/annotate_goals.py; this file is the source of truth."
 
 
 def _flow(seq):
@@ -47,12 +53,16 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     doc = read_yaml(args.draft)
     contexts: dict[str, SceneContext] = {}
-    lines = [
-        f"# {Path(args.out).name}: gold goals annotated by tools/annotate_goals.py; this file is "
-        "the source of truth.",
-        f"split: {doc['split']}",
-        "instructions:",
-    ]
+    lines = [f"# {Path(args.out).name}: {HEADER}"]
+    for line in Path(args.draft).read_text().splitlines():
+        if not line.startswith("#"):
+            break
+        if HEADER not in line:  # the draft's own comments, not an earlier run's header
+            lines.append(line)
+    lines.append(f"split: {doc['split']}")
+    if doc.get("description") is not None:
+        lines.append(f"description: {json.dumps(str(doc['description']))}")
+    lines.append("instructions:")
     failed = 0
     for ins, raw in zip(items, doc["instructions"], strict=True):
         sid = ins.task.scene_id
@@ -76,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
             lines.append(f"    tags: {_flow(list(raw['tags']))}")
         if raw.get("note"):
             lines.append(f"    note: {json.dumps(str(raw['note']))}")
-        lines.append("    gold:")
+        lines.append("    gold:" if seq else "    gold: []")
         for a, g in zip(seq, goals, strict=True):
             lines.append(f'      - {{action: "{a}", goal: {list(g)}}}')
     for c in contexts.values():

@@ -76,7 +76,9 @@ class LabeledInstruction:
 
     Attributes:
         task: What the learner sees.
-        gold: The gold steps, in order, already completed by the domain.
+        gold: The gold steps, in order, already completed by the domain; empty when the right
+            answer is to do nothing (an object or action the scene lacks, a condition that
+            does not hold).
         split: ``train`` or ``test``.
         tags: Phenomena the instruction exercises (see :data:`TAGS`).
         source: File the instruction was read from.
@@ -102,7 +104,11 @@ class LabeledInstruction:
 
     @property
     def final_goal(self) -> GoldStep:
-        """The last gold step (END measures against its goal)."""
+        """The last gold step (END measures against its goal).
+
+        Raises:
+            IndexError: if the gold is empty (nothing should be done: there is no goal).
+        """
         return self.gold[-1]
 
 
@@ -147,8 +153,9 @@ def parse_instruction(
         raise r.fail(
             f"{field}.text", f"{len(text)} characters, more than the {MAX_TEXT_LENGTH} allowed"
         )
-    if not isinstance(gold_raw, (list, tuple)) or not gold_raw:
-        raise r.fail(f"{field}.gold", "expected a non-empty list of steps")
+    # An empty list is a gold of its own: nothing should be done (the scene lacks what is asked).
+    if not isinstance(gold_raw, (list, tuple)):
+        raise r.fail(f"{field}.gold", "expected a list of steps ([] if nothing should be done)")
     r.sequence(gold_raw, f"{field}.gold", max_len=MAX_STEPS)
     steps: list[GoldStep] = []
     for k, step in enumerate(gold_raw):

@@ -19,7 +19,8 @@ def edit_distance(predicted: Sequence[object], gold: Sequence[object]) -> int:
 def ied(predicted: Sequence[object], gold: Sequence[object]) -> float:
     """IED score in [0, 100]: ``100 * (1 - Lev / max(|pred|, |gold|))``.
 
-    Two empty sequences score 100.
+    Two empty sequences score 100: an empty gold (nothing should be done) is matched by doing
+    nothing, and any non-empty prediction against it scores 0 (Lev = |pred| = max).
     """
     n = max(len(predicted), len(gold))
     if n == 0:
