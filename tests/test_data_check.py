@@ -16,9 +16,10 @@ import pytest
 from coactive_torch import yaml_io
 from coactive_torch.data.__main__ import main as data_main
 from coactive_torch.data.dataset import check_dataset
+from coactive_torch.data.instructions import load_instruction_file
 from coactive_torch.errors import DataError
 from coactive_torch.world.categories import load_vocabulary
-from coactive_torch.world.paths import SCENES_DIR
+from coactive_torch.world.paths import INSTRUCTIONS_DIR, SCENES_DIR
 from coactive_torch.world.scene_io import load_scene
 
 GOOD_INSTRUCTIONS = """\
@@ -221,10 +222,12 @@ def test_state_and_support_errors(data_dir, vocab):
         load_scene(p, vocab)
 
 
-@pytest.mark.slow  # every shipped scene (~10 s); the fixtures here test the checker itself
+@pytest.mark.slow  # every shipped scene (~15 s); the fixtures here test the checker itself
 def test_repository_dataset_checks_clean():
+    # The default files and the held-out wild set, which the default leaves out.
+    files = [str(INSTRUCTIONS_DIR / f) for f in ("train.yaml", "test.yaml", "wild.yaml")]
     res = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.data", "check"],
+        [sys.executable, "-m", "coactive_torch.data", "check", "--instructions", *files],
         capture_output=True,
         text=True,
         timeout=300,
@@ -234,7 +237,8 @@ def test_repository_dataset_checks_clean():
     assert summary["errors"] == 0
     assert summary["scenes"] >= 16
     assert all(summary["room_types"].get(r, 0) >= 5 for r in ("kitchen", "bedroom", "living_room"))
-    assert summary["instructions"] == {"train": 60, "test": 30}
+    n_wild = len(load_instruction_file(files[2]))
+    assert summary["instructions"] == {"train": 60, "test": 30 + n_wild}
     assert len(summary["test_only_scenes"]) >= 3
 
 

@@ -120,3 +120,50 @@ def test_end_can_measure_planning_preferences(dataset):
                 not end_success(d_default, ins.final_goal) and end_success(d_star, ins.final_goal)
             )
         assert n >= least, (n, least)
+
+
+WILD_CLASSES = {
+    "typo",
+    "unknown_synonym",
+    "relation",
+    "conditional",
+    "plural",
+    "noun_as_verb",
+    "negation",
+    "landmark_less",
+    "verb_as_noun",
+    "chatty",
+    "terse",
+    "out_of_vocabulary",
+}
+
+
+def test_the_wild_set_is_held_out_and_covers_every_class(scenes):
+    """``wild.yaml``: ≥ 80 instructions, every class, ≥ 12 empty golds, none seen in training.
+
+    Its goals are checked with the rest of the data by the slow ``data check`` test.
+    """
+    from coactive_torch.data.instructions import load_instruction_file
+    from coactive_torch.world.paths import INSTRUCTIONS_DIR
+
+    wild = load_instruction_file(INSTRUCTIONS_DIR / "wild.yaml")
+    assert len(wild) >= 80
+    assert {i.split for i in wild} == {"test"} and all(i.id.startswith("wi_") for i in wild)
+    tags = Counter(t for i in wild for t in i.tags)
+    assert all(tags[c] >= 5 for c in WILD_CLASSES), tags
+    assert all(i.tags & WILD_CLASSES for i in wild)
+    assert sum(not i.gold for i in wild) >= 12
+    oov = [i for i in wild if "out_of_vocabulary" in i.tags]
+    assert len(oov) >= 12 and all(not i.gold for i in oov)
+    for ins in wild:
+        scene = scenes[ins.task.scene_id]
+        assert Domain(scene).check(ins.gold_sequence) == [], ins.id
+        assert Domain(scene).complete(ins.gold_sequence) == ins.gold_sequence, ins.id
+    seen = {
+        " ".join(words(i.task.text))
+        for f in ("train.yaml", "test.yaml")
+        for i in load_instruction_file(INSTRUCTIONS_DIR / f)
+    }
+    texts = [" ".join(words(i.task.text)) for i in wild]
+    assert not set(texts) & seen, sorted(set(texts) & seen)
+    assert len(set(texts)) == len(texts)

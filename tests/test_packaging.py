@@ -86,6 +86,7 @@ def test_wheel_holds_the_configs_scenes_and_robot(installed):
         "coactive_torch/scenes/kitchen_01.yaml",
         "coactive_torch/scenes/instructions/train.yaml",
         "coactive_torch/scenes/instructions/test.yaml",
+        "coactive_torch/scenes/instructions/wild.yaml",
     ):
         assert member in names, member
     assert any(n.startswith("coactive_torch/world/assets/") and n.endswith(".urdf") for n in names)

@@ -27,6 +27,18 @@ TAGS = frozenset(
         "missing_step",  # the domain must insert a step (OPEN before PLACE in a closed fridge)
         "sequencing",  # explicit then / after that / first ... then
         "chatty",  # polite filler, hedges, sloppy spelling
+        # The wild set's classes (scenes/instructions/wild.yaml: held-out crowd phrasing)
+        "typo",  # misspelt, doubled or dropped letters (swich of the lamp)
+        "unknown_synonym",  # a word other than a known category's name (telly, hob)
+        "relation",  # by / beside / next to / take X to the sink (PLACE near, not in)
+        "conditional",  # acts only if a stated object state holds (else an empty gold)
+        "plural",  # plurals and quantifiers: the gold covers every object meant
+        "noun_as_verb",  # noun used as a verb or an implied action/destination (bin the banana)
+        "negation",  # negation and contrast (the white bowl, not the green one)
+        "landmark_less",  # a destination left out (put it inside): the obvious one, or nothing
+        "verb_as_noun",  # verbs a parser may read as objects (set, walk, make sure, stand)
+        "terse",  # a few words, no grammar (lamp off)
+        "out_of_vocabulary",  # an object or action the scene lacks: the gold is empty
     }
 )
 INSTRUCTION_FIELDS = {"id", "scene", "text", "gold", "tags", "note"}
