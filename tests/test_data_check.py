@@ -16,9 +16,10 @@ import pytest
 from coactive_torch import yaml_io
 from coactive_torch.data.__main__ import main as data_main
 from coactive_torch.data.dataset import check_dataset
+from coactive_torch.data.instructions import load_instruction_file
 from coactive_torch.errors import DataError
 from coactive_torch.world.categories import load_vocabulary
-from coactive_torch.world.paths import SCENES_DIR
+from coactive_torch.world.paths import INSTRUCTIONS_DIR, SCENES_DIR
 from coactive_torch.world.scene_io import load_scene
 
 GOOD_INSTRUCTIONS = """\
@@ -134,6 +135,55 @@ def test_gold_sequence_violating_a_precondition(data_dir):
     assert "insert NAVIGATE(mug_1)" in err
 
 
+EMPTY_GOLD = """\
+  - id: t2
+    scene: living_room_01
+    text: "feed the cat"
+    note: "no cat here"
+    gold: []
+"""
+
+
+def test_an_empty_gold_means_nothing_should_be_done(data_dir):
+    f = data_dir / "instructions" / "train.yaml"
+    f.write_text(GOOD_INSTRUCTIONS + EMPTY_GOLD)
+    report = check_dataset(data_dir, [f])
+    assert report.errors == []
+    assert [len(i.gold) for i in report.dataset.train] == [2, 0]
+    report.dataset.close()
+    # Not a missing gold, nor one of another type: those stay errors.
+    for gold, problem in (("gold:", "missing required field"), ("gold: {}", "expected a list")):
+        f.write_text(GOOD_INSTRUCTIONS + EMPTY_GOLD.replace("gold: []", gold))
+        (err,) = errors_of(data_dir)
+        assert err.startswith(f"{f}: instructions[1].gold: ") and problem in err, err
+
+
+def test_annotate_goals_passes_an_empty_gold_through(data_dir, tmp_path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "annotate_goals", Path(__file__).parents[1] / "tools" / "annotate_goals.py"
+    )
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    draft = tmp_path / "draft.yaml"
+    draft.write_text(
+        "# what the set is for\nsplit: test\ninstructions:\n"
+        '  - {id: t1, scene: living_room_01, text: "grab the blue mug", gold: ["PICK(mug_1)"]}\n'
+        + EMPTY_GOLD
+    )
+    out = tmp_path / "out.yaml"
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert tool.main([str(draft), "--out", str(out), "--scenes", str(data_dir)]) == 0
+    text = out.read_text()
+    assert "# what the set is for\n" in text and "    gold: []\n" in text
+    # NAVIGATE inserted before PICK; the empty gold stays empty; the file checks clean.
+    assert "NAVIGATE(mug_1)" in text
+    report = check_dataset(data_dir, [out])
+    assert report.errors == [] and [len(i.gold) for i in report.dataset.test] == [2, 0]
+    report.dataset.close()
+
+
 def test_unknown_scene_and_bad_goal(data_dir):
     (data_dir / "instructions" / "train.yaml").write_text(
         GOOD_INSTRUCTIONS.replace("scene: living_room_01", "scene: attic_9")
@@ -172,10 +222,12 @@ def test_state_and_support_errors(data_dir, vocab):
         load_scene(p, vocab)
 
 
-@pytest.mark.slow  # every shipped scene (~10 s); the fixtures here test the checker itself
+@pytest.mark.slow  # every shipped scene (~15 s); the fixtures here test the checker itself
 def test_repository_dataset_checks_clean():
+    # The default files and the held-out wild set, which the default leaves out.
+    files = [str(INSTRUCTIONS_DIR / f) for f in ("train.yaml", "test.yaml", "wild.yaml")]
     res = subprocess.run(
-        [sys.executable, "-m", "coactive_torch.data", "check"],
+        [sys.executable, "-m", "coactive_torch.data", "check", "--instructions", *files],
         capture_output=True,
         text=True,
         timeout=300,
@@ -185,7 +237,8 @@ def test_repository_dataset_checks_clean():
     assert summary["errors"] == 0
     assert summary["scenes"] >= 16
     assert all(summary["room_types"].get(r, 0) >= 5 for r in ("kitchen", "bedroom", "living_room"))
-    assert summary["instructions"] == {"train": 60, "test": 30}
+    n_wild = len(load_instruction_file(files[2]))
+    assert summary["instructions"] == {"train": 60, "test": 30 + n_wild}
     assert len(summary["test_only_scenes"]) >= 3
 
 

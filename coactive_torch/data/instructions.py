@@ -27,6 +27,18 @@ TAGS = frozenset(
         "missing_step",  # the domain must insert a step (OPEN before PLACE in a closed fridge)
         "sequencing",  # explicit then / after that / first ... then
         "chatty",  # polite filler, hedges, sloppy spelling
+        # The wild set's classes (scenes/instructions/wild.yaml: held-out crowd phrasing)
+        "typo",  # misspelt, doubled or dropped letters (swich of the lamp)
+        "unknown_synonym",  # a word other than a known category's name (telly, hob)
+        "relation",  # by / beside / next to / take X to the sink (PLACE near, not in)
+        "conditional",  # acts only if a stated object state holds (else an empty gold)
+        "plural",  # plurals and quantifiers: the gold covers every object meant
+        "noun_as_verb",  # noun used as a verb or an implied action/destination (bin the banana)
+        "negation",  # negation and contrast (the white bowl, not the green one)
+        "landmark_less",  # a destination left out (put it inside): the obvious one, or nothing
+        "verb_as_noun",  # verbs a parser may read as objects (set, walk, make sure, stand)
+        "terse",  # a few words, no grammar (lamp off)
+        "out_of_vocabulary",  # an object or action the scene lacks: the gold is empty
     }
 )
 INSTRUCTION_FIELDS = {"id", "scene", "text", "gold", "tags", "note"}
@@ -76,7 +88,9 @@ class LabeledInstruction:
 
     Attributes:
         task: What the learner sees.
-        gold: The gold steps, in order, already completed by the domain.
+        gold: The gold steps, in order, already completed by the domain; empty when the right
+            answer is to do nothing (an object or action the scene lacks, a condition that
+            does not hold).
         split: ``train`` or ``test``.
         tags: Phenomena the instruction exercises (see :data:`TAGS`).
         source: File the instruction was read from.
@@ -102,7 +116,11 @@ class LabeledInstruction:
 
     @property
     def final_goal(self) -> GoldStep:
-        """The last gold step (END measures against its goal)."""
+        """The last gold step (END measures against its goal).
+
+        Raises:
+            IndexError: if the gold is empty (nothing should be done: there is no goal).
+        """
         return self.gold[-1]
 
 
@@ -147,8 +165,9 @@ def parse_instruction(
         raise r.fail(
             f"{field}.text", f"{len(text)} characters, more than the {MAX_TEXT_LENGTH} allowed"
         )
-    if not isinstance(gold_raw, (list, tuple)) or not gold_raw:
-        raise r.fail(f"{field}.gold", "expected a non-empty list of steps")
+    # An empty list is a gold of its own: nothing should be done (the scene lacks what is asked).
+    if not isinstance(gold_raw, (list, tuple)):
+        raise r.fail(f"{field}.gold", "expected a list of steps ([] if nothing should be done)")
     r.sequence(gold_raw, f"{field}.gold", max_len=MAX_STEPS)
     steps: list[GoldStep] = []
     for k, step in enumerate(gold_raw):
