@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 import yaml
 from hydra import compose, initialize_config_dir
@@ -14,7 +16,10 @@ from coactive_torch.world.paths import CONF_DIR, INSTRUCTIONS_DIR
 
 @pytest.fixture(scope="module")
 def trained(tmp_path_factory, dataset):
-    """A one-interaction run (test_limit 1) and a file of two re-worded test instructions."""
+    """A one-interaction run (test_limit 1) and a file of other instructions.
+
+    Two re-worded test instructions and a wild request whose gold is empty (nothing to do).
+    """
     tmp = tmp_path_factory.mktemp("other_data")
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(
@@ -34,6 +39,8 @@ def trained(tmp_path_factory, dataset):
     for i, ins in enumerate(doc["instructions"]):
         ins["id"] = f"other_{i}"
         ins["text"] = "please " + ins["text"]
+    wild = yaml.safe_load((INSTRUCTIONS_DIR / "wild.yaml").read_text())["instructions"]
+    doc["instructions"].append(next(i for i in wild if i["gold"] == []))
     other = tmp / "other.yaml"
     other.write_text(yaml.safe_dump(doc, sort_keys=False))
     return result, other
@@ -51,7 +58,8 @@ def test_other_data_is_evaluated_whole_and_both_fingerprints_are_reported(traine
     assert own["ied"] == pytest.approx(result["ied"], abs=1e-9)
 
     theirs = evaluate_checkpoint(result["checkpoint"], data={"instruction_files": [str(other)]})
-    assert theirs["n"] == 2  # all of it: the run's test_limit was about its own data
+    assert theirs["n"] == 3  # all of it: the run's test_limit was about its own data
+    assert math.isfinite(theirs["end_m"])  # over the two with a gold goal
     assert theirs["training_dataset_fingerprint"] == own["dataset_fingerprint"]
     assert theirs["dataset_fingerprint"] != own["dataset_fingerprint"]
 

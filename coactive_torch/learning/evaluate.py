@@ -70,6 +70,8 @@ def evaluate(
 
     nDCG is measured on the planner's candidates (every one it generated) for the *gold*
     sequence, so it scores the planner's ranking alone, independent of grounding errors.
+    An instruction with an empty gold (nothing should be done) counts in IED only: END and
+    nDCG average over the others.
     The result is remembered by the content of θ_lang, θ_plan, θ*, the settings and the
     instructions, so an evaluation of unchanged modules is computed once per process.
     """
@@ -97,6 +99,8 @@ def _evaluate(
         pred = inter.sequence
         ieds.append(ied(pred, ins.gold_sequence))
         raws.append(edit_distance(pred, ins.gold_sequence))
+        if not ins.gold:  # "nothing should be done": no goal to be near, no gold plan to rank
+            continue
         d = end_distance(inter.trajectory, ins.final_goal, learner.robot)
         ends.append(d)
         succ.append(1.0 if end_success(d, ins.final_goal) else 0.0)

@@ -4,14 +4,15 @@ DEFINITIONS: dict[str, str] = {
     "ied": (
         "Instruction Edit Distance score, higher is better: 100 * (1 - Lev(y_hat, y_star) / "
         "max(|y_hat|, |y_star|)) over action tokens such as PLACE(mug_1,in,sink_1) (Tell Me Dave's "
-        "normalisation); 100 = exact sequence."
+        "normalisation); 100 = exact sequence (two empty sequences: 100)."
     ),
     "ied_raw": "Raw Levenshtein distance between predicted and gold action-token sequences (lower "
     "is better).",
     "end_m": (
         "END, metres, lower is better: Euclidean distance from the trajectory's final robot "
         "position to the instruction's final gold goal - the base position (x, y) if the final "
-        "gold action is NAVIGATE, else the gripper position (x, y, z)."
+        "gold action is NAVIGATE, else the gripper position (x, y, z); over instructions whose "
+        "gold is not empty."
     ),
     "end_success": (
         "Fraction of instructions whose END is within tolerance: 0.35 m for a base goal, 0.15 m "
