@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -206,6 +207,10 @@ def run_training(
             "steps": trainer.state.step,
             "corrections": trainer.state.corrections,
             "regret": trainer.state.regret.average,
+            # Of the corrections F decomposed, the fraction it blamed the faulty module(s) for
+            # (null without any); the confusion matrix is counts[fault][blamed].
+            "attribution_accuracy": _finite_or_none(trainer.state.attribution.accuracy),
+            "attribution_confusion": trainer.state.attribution.state_dict(),
             "history": trainer.state.history,
             "wall_s": time.perf_counter()
             - t0,  # how long the run took (not a result: never compared)
@@ -213,6 +218,10 @@ def run_training(
     )
     atomic_write_json(run_dir / "result.json", result)
     return result
+
+
+def _finite_or_none(x: float) -> float | None:
+    return x if math.isfinite(x) else None
 
 
 def _check_splits(dataset, resolved: dict) -> None:

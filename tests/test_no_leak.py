@@ -1,8 +1,9 @@
 """Gold labels never reach the learner on the co-active path.
 
 Two guarantees: the types (a co-active user can only hand back a trajectory; the learner
-is only ever given a Task), and behaviour (a tripwire on every gold field records which
-code reads it during a co-active training run; nothing in the learner's modules may).
+is only ever given a Task), and behaviour (a tripwire on every gold field, and on the
+harness's fault labels for attribution accuracy, records which code reads them during a
+co-active training run; nothing in the learner's modules may).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from hydra import compose, initialize_config_dir
 
 from coactive_torch.data.instructions import LabeledInstruction, Task
 from coactive_torch.feedback.types import Correction
+from coactive_torch.learning.fault import Fault
 from coactive_torch.learning.learner import CoactiveLearner
 from coactive_torch.memo import caching
 from coactive_torch.train import run_training
@@ -55,16 +57,27 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
     readers: set[str] = set()
     original = LabeledInstruction.__getattribute__
 
+    def callers(into: set[str]) -> None:
+        # A bare frame walk: inspect.stack() reads source files for every frame.
+        frame = sys._getframe(2)
+        while frame is not None:
+            mod = frame.f_globals.get("__name__", "")
+            if mod.startswith("coactive_torch"):
+                into.add(mod)
+            frame = frame.f_back
+
     def tripwire(self, name):
         if name in GOLD_FIELDS:
-            # A bare frame walk: inspect.stack() reads source files for every frame.
-            frame = sys._getframe(1)
-            while frame is not None:
-                mod = frame.f_globals.get("__name__", "")
-                if mod.startswith("coactive_torch"):
-                    readers.add(mod)
-                frame = frame.f_back
+            callers(readers)
         return original(self, name)
+
+    fault_readers: set[str] = set()
+    fault_read = Fault.__getattribute__
+
+    def fault_tripwire(self, name):
+        if not name.startswith("__"):
+            callers(fault_readers)
+        return fault_read(self, name)
 
     seen_tasks: list[object] = []
     act = CoactiveLearner.act
@@ -74,6 +87,7 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
         return act(self, task, ctx)
 
     monkeypatch.setattr(LabeledInstruction, "__getattribute__", tripwire)
+    monkeypatch.setattr(Fault, "__getattribute__", fault_tripwire)
     monkeypatch.setattr(CoactiveLearner, "act", spy)
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(
@@ -97,3 +111,7 @@ def test_coactive_training_never_reads_gold_from_learner_code(tmp_path, monkeypa
     # The harness does read gold (users, oracle, metrics) - the tripwire works.
     assert any(m.startswith("coactive_torch.feedback") for m in readers)
     assert "coactive_torch.learning.evaluate" in readers
+    # Which module was at fault is the harness's too: the loop tallies it, no learner code sees it.
+    assert "coactive_torch.learning.loop" in fault_readers
+    leaked = sorted(m for m in fault_readers if m.startswith(LEARNER_MODULES))
+    assert not leaked, f"fault labels read by learner code: {leaked}"

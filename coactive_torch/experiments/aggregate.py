@@ -6,7 +6,7 @@ import csv
 import json
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -22,8 +22,11 @@ CSV_FIELDS = (
     "end_success",
     "ndcg@1",
     "ndcg@3",
+    "attribution_accuracy",
 )
 METRICS = ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
+ATTRIBUTION_KEYS = ("attribution_accuracy",)
+"""Per-run numbers about credit assignment (NaN for a run without decomposed corrections)."""
 RANGES = {
     "ied": (0.0, 100.0),
     "ied_raw": (0.0, math.inf),
@@ -41,14 +44,17 @@ class RunResult:
     Attributes:
         variant: Experiment name.
         seed: Its seed.
-        final: Final test metrics (:data:`METRICS`) and ``corrections``.
+        final: Final test metrics (:data:`METRICS`), ``corrections`` and
+            :data:`ATTRIBUTION_KEYS`.
         history: Evaluation records (step, corrections, metrics) over training.
+        confusion: ``counts[fault][blamed]`` of the run's decomposed corrections (empty if none).
     """
 
     variant: str
     seed: int
     final: dict
     history: list[dict]
+    confusion: dict = field(default_factory=dict)
 
 
 def load_runs(runs_dir: Path) -> list[RunResult]:
@@ -58,9 +64,15 @@ def load_runs(runs_dir: Path) -> list[RunResult]:
         r = json.loads(f.read_text())
         final = {k: float(r[k]) for k in METRICS}
         final["corrections"] = int(r["corrections"])
+        for k in ATTRIBUTION_KEYS:
+            final[k] = float(r[k]) if r.get(k) is not None else float("nan")
         out.append(
             RunResult(
-                variant=r["name"], seed=int(r["seed"]), final=final, history=r.get("history", [])
+                variant=r["name"],
+                seed=int(r["seed"]),
+                final=final,
+                history=r.get("history", []),
+                confusion=r.get("attribution_confusion") or {},
             )
         )
     return out
@@ -73,8 +85,15 @@ def write_csv(runs: Iterable[RunResult], path: Path) -> None:
         w = csv.writer(f)
         w.writerow(CSV_FIELDS)
         for r in sorted(runs, key=lambda r: (r.variant, r.seed)):
+            extra = [r.final.get(k, float("nan")) for k in ATTRIBUTION_KEYS]
             w.writerow(
-                [r.variant, r.seed, r.final["corrections"], *(f"{r.final[m]:.6g}" for m in METRICS)]
+                [
+                    r.variant,
+                    r.seed,
+                    r.final["corrections"],
+                    *(f"{r.final[m]:.6g}" for m in METRICS),
+                    *(f"{x:.6g}" if math.isfinite(x) else "" for x in extra),
+                ]
             )
 
 
@@ -102,7 +121,19 @@ def by_variant(runs: Iterable[RunResult]) -> dict[str, list[RunResult]]:
 
 def summary(runs: Sequence[RunResult]) -> dict[str, tuple[float, float]]:
     """Metric → (mean, CI half-width) over seeds."""
-    return {m: mean_ci([r.final[m] for r in runs]) for m in (*METRICS, "corrections")}
+    keys = (*METRICS, "corrections", *ATTRIBUTION_KEYS)
+    return {m: mean_ci([r.final.get(m, float("nan")) for r in runs]) for m in keys}
+
+
+def confusion(runs: Iterable[RunResult]) -> dict[str, dict[str, int]]:
+    """``counts[fault][blamed]`` summed over ``runs`` (empty if none has any)."""
+    out: dict[str, dict[str, int]] = {}
+    for r in runs:
+        for fault, row in r.confusion.items():
+            for blame, n in row.items():
+                out.setdefault(fault, {}).setdefault(blame, 0)
+                out[fault][blame] += int(n)
+    return out
 
 
 def curve(

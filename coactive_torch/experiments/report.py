@@ -6,7 +6,7 @@ import math
 from collections.abc import Sequence
 from pathlib import Path
 
-from coactive_torch.experiments.aggregate import RunResult, by_variant, summary
+from coactive_torch.experiments.aggregate import RunResult, by_variant, confusion, summary
 from coactive_torch.experiments.variants import (
     ABLATIONS,
     ATTRIBUTION,
@@ -26,6 +26,7 @@ COLUMNS = (
     ("ndcg@1", "nDCG@1 ↑", 3),
     ("ndcg@3", "nDCG@3 ↑", 3),
     ("corrections", "feedback", 0),
+    ("attribution_accuracy", "F right ↑", 2),
 )
 
 
@@ -58,6 +59,35 @@ def table(
         cells = [labels.get(v, v), str(len(groups[v])), *(fmt(*s[k], d) for k, _, d in COLUMNS)]
         cells += (extra or {}).get(v, [""] * len(extra_head))
         lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def confusion_tables(
+    groups: dict[str, list[RunResult]], variants: Sequence[str], labels: dict[str, str]
+) -> list[str]:
+    """Per variant, its corrections by the module at fault (rows) and the one F blamed."""
+    from coactive_torch.metrics.attribution import LABELS as MODULES
+
+    lines = [
+        "Which module was at fault (rows; known to the harness only) against the one F blamed "
+        "(columns), over every decomposed correction of every seed; "
+        "`learning/fault.py` and `metrics/attribution.py` define both.",
+        "",
+    ]
+    for v in variants:
+        counts = confusion(groups.get(v, []))
+        if not counts:
+            continue
+        lines += [
+            f"**{labels.get(v, v)}**",
+            "",
+            "| at fault ↓ blamed → | " + " | ".join(MODULES) + " |",
+            "|" + "---|" * (len(MODULES) + 1),
+        ]
+        for fault in MODULES:
+            row = counts.get(fault, {})
+            lines.append(f"| {fault} | " + " | ".join(str(row.get(b, 0)) for b in MODULES) + " |")
+        lines.append("")
     return lines
 
 
@@ -192,6 +222,7 @@ def write_results(
         "",
         *table(groups, ATTRIBUTION, ATTRIBUTION_LABELS),
         "",
+        *confusion_tables(groups, ATTRIBUTION, ATTRIBUTION_LABELS),
         "## Quality bars",
         "",
         "| bar | met | numbers |",

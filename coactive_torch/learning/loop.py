@@ -24,10 +24,12 @@ from coactive_torch.feedback.hidden_utility import HiddenUtility
 from coactive_torch.feedback.types import Correction
 from coactive_torch.learning.checkpoint import load_checkpoint, restore, save_checkpoint
 from coactive_torch.learning.evaluate import evaluate
+from coactive_torch.learning.fault import Fault, fault_of
 from coactive_torch.learning.learner import CoactiveLearner, UpdateReport
 from coactive_torch.learning.logger import Logger
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.learning.update import parameter_norm
+from coactive_torch.metrics.attribution import AttributionTally, blamed
 from coactive_torch.metrics.regret import RegretTracker
 from coactive_torch.planning.cost.features import FEATURE_NAMES
 from coactive_torch.planning.planner import (
@@ -74,6 +76,8 @@ class LoopState:
         regret: Running REG_T.
         blame: Counts of corrections each module was updated from.
         agreement: Network predictions that matched the consistency outcome / outcomes seen.
+        attribution: Per correction, the modules at fault (``learning.fault``, known to the
+            harness only) against the ones F blamed (``metrics.attribution``).
     """
 
     step: int = 0
@@ -82,6 +86,7 @@ class LoopState:
     regret: RegretTracker = field(default_factory=RegretTracker)
     blame: dict[str, int] = field(default_factory=lambda: {"lang": 0, "plan": 0, "decomposed": 0})
     agreement: list[int] = field(default_factory=lambda: [0, 0])
+    attribution: AttributionTally = field(default_factory=AttributionTally)
 
     def state_dict(self) -> dict:
         """The loop's progress as a checkpointable dict."""
@@ -92,6 +97,7 @@ class LoopState:
             "regret": self.regret.state_dict(),
             "blame": dict(self.blame),
             "agreement": list(self.agreement),
+            "attribution": self.attribution.state_dict(),
         }
 
     def load_state_dict(self, s: dict) -> None:
@@ -102,6 +108,7 @@ class LoopState:
         self.regret.load_state_dict(s["regret"])
         self.blame = {k: int(v) for k, v in s["blame"].items()}
         self.agreement = [int(v) for v in s["agreement"]]
+        self.attribution.load_state_dict(s["attribution"])
 
 
 def schedule(num_instructions: int, passes: int, seed: int) -> list[int]:
@@ -251,7 +258,7 @@ class Trainer:
         restore(ck, "loop", self.state.load_state_dict)
         self.last_checkpoint = ck.path
 
-    def _log_update(self, report: UpdateReport) -> None:
+    def _log_update(self, report: UpdateReport, fault: Fault) -> None:
         s = self.state.step
         for m, w in report.weights.items():
             self.logger.scalar(f"attribution/weight_{m}", w, s)
@@ -276,6 +283,10 @@ class Trainer:
             self.logger.scalar("attribution/network_loss", dec.network_loss, s)
             for k, v in dec.learned.items():
                 self.logger.scalar(f"attribution/learned_{k}", v, s)
+            tally = self.state.attribution
+            right = tally.add(fault.label, blamed(dec.weights))
+            self.logger.scalar("attribution/right", float(right), s)
+            self.logger.scalar("attribution/accuracy", tally.accuracy, s)
         self._log_theta(s)
 
     def _log_theta(self, step: int) -> None:
@@ -373,8 +384,15 @@ class Trainer:
         if feedback is None:
             return
         self.state.corrections += 1
+        # The answer key is read before the learner sees the feedback, and never handed to it.
+        fault = fault_of(
+            shown_sequence=inter.sequence,
+            shown=inter.trajectory,
+            optimal=optimal,
+            utility=utility,
+        )
         report = self.learner.learn(inter, feedback)
-        self._log_update(report)
+        self._log_update(report, fault)
         every = self.config.image_every
         if isinstance(feedback, Correction) and every and (self.state.corrections - 1) % every == 0:
             self.logger.image(

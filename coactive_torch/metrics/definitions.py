@@ -25,6 +25,13 @@ DEFINITIONS: dict[str, str] = {
         "candidates, gain 2^rel - 1; averaged over segments with >= 2 candidates."
     ),
     "ndcg@3": "As ndcg@1 with the top 3 positions.",
+    "attribution_accuracy": (
+        "Fraction of a run's decomposed corrections for which credit assignment F blamed exactly "
+        "the module(s) at fault. At fault (known to the harness only): grounding when the shown "
+        "action sequence is not the gold one; planning when a rightly grounded action's segment is "
+        "worth less than y*'s to the user's hidden utility by more than 0.05. Blamed: each "
+        "module whose final update weight is at least a third of the total (none when no weight)."
+    ),
     "regret": (
         "REG_T: mean over interactions of U*(x, y*) - U*(x, y), the hidden utility of the expert's "
         "trajectory minus that of the trajectory shown (>= 0 when the expert is optimal)."
