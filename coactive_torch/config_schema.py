@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 import re
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -25,8 +25,9 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from coactive_torch.errors import DataError
+from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.learning.run_identity import config_digest
+from coactive_torch.learning.targets import allowed_targets, check_targets
 
 # Hydra reads these annotations at runtime: Optional/List spellings, not PEP 604 unions.
 # ruff: noqa: UP045
@@ -156,9 +157,24 @@ class EvalConfig:
     trusted_targets: list[str] = field(default_factory=list)
 
 
+@dataclass
+class ServeConfig:
+    """``python -m coactive_torch.serve`` (``conf/serve.yaml``)."""
+
+    checkpoint: Optional[str] = MISSING
+    store: str = MISSING
+    host: str = MISSING
+    port: int = MISSING
+    token: Optional[str] = MISSING
+    checkpoint_dir: Optional[str] = MISSING
+    checkpoint_every: int = MISSING
+    trusted_targets: list[str] = field(default_factory=list)
+
+
 SCHEMAS: dict[tuple[str | None, str], type] = {
     (None, "train_schema"): TrainConfig,
     (None, "eval_schema"): EvalConfig,
+    (None, "serve_schema"): ServeConfig,
     ("learning", "learning_schema"): LearningSchema,
     ("planner", "planner_schema"): PlannerSchema,
     ("attribution", "attribution_schema"): AttributionSchema,
@@ -299,10 +315,59 @@ RANGES[TrainConfig] = (
     ("feedback.noise.adversarial", _real(0.0, 1.0)),
     ("persona.theta", _weights),
 )
+RANGES[ServeConfig] = (
+    ("store", lambda v: "" if isinstance(v, str) and v.strip() else f"must be set, got {v!r}"),
+    ("host", lambda v: "" if isinstance(v, str) and v.strip() else f"must be set, got {v!r}"),
+    ("port", _integer(0, 65535)),
+    ("checkpoint_every", _integer(0)),
+)
 RANGES[EvalConfig] = (
     ("split", _one_of("train", "test")),
     ("limit", _integer(1, none=True)),
 )
+
+
+def checkpoint_config(
+    meta: dict, *, source: str, trusted_targets: Sequence[str] = ()
+) -> dict[str, Any]:
+    """A checkpoint's saved config, verified as data before anything is built from it.
+
+    Raises:
+        CheckpointError: the metadata holds no config.
+        DataError: a ``_target_`` outside the allow-list (checked first: nothing the file
+            names is imported before), or a config the training schema refuses.
+    """
+    cfg = meta.get("config")
+    if not isinstance(cfg, dict):
+        raise CheckpointError(f"{source}: metadata has no config (cannot rebuild the modules)")
+    check_targets(cfg, allowed=allowed_targets(trusted_targets), source=f"{source}: config")
+    # A saved config is resolved already: an interpolation in it could only be an edit.
+    where = _first_interpolation(cfg)
+    if where is not None:
+        raise DataError(f"{source}: config", where, "interpolations are not allowed here")
+    try:
+        node = OmegaConf.create(cfg)
+    except (OmegaConfBaseException, OverflowError, ValueError, TypeError, RecursionError) as exc:
+        raise DataError(f"{source}: config", "<config>", str(exc).splitlines()[0]) from None
+    check_config(node, TrainConfig, source=f"{source}: config")
+    return cfg
+
+
+def _first_interpolation(node: Any, path: str = "") -> str | None:
+    if isinstance(node, str):
+        return (path or "<config>") if "${" in node else None
+    items = (
+        node.items()
+        if isinstance(node, dict)
+        else enumerate(node)
+        if isinstance(node, list)
+        else ()
+    )
+    for key, value in items:
+        found = _first_interpolation(value, f"{path}.{key}" if path else str(key))
+        if found is not None:
+            return found
+    return None
 
 
 def _config_digest(*, _root_: DictConfig) -> str:

@@ -12,64 +12,18 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
 import hydra
 import torch
-from omegaconf import DictConfig, OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+from omegaconf import DictConfig
 
-from coactive_torch.config_schema import EvalConfig, HydraApp, TrainConfig, check_config
+from coactive_torch.config_schema import EvalConfig, HydraApp, check_config, checkpoint_config
 from coactive_torch.errors import CheckpointError, DataError
 from coactive_torch.learning.evaluate import METRIC_KEYS
-from coactive_torch.learning.targets import allowed_targets, check_targets
 from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR
 
 CONF_DIR = str(PACKAGED_CONF_DIR)
 APP = HydraApp()
-
-
-def checkpoint_config(
-    meta: dict, *, source: str, trusted_targets: Sequence[str] = ()
-) -> dict[str, Any]:
-    """A checkpoint's saved config, verified as data before anything is built from it.
-
-    Raises:
-        CheckpointError: the metadata holds no config.
-        DataError: a ``_target_`` outside the allow-list (checked first: nothing the file
-            names is imported before), or a config the training schema refuses.
-    """
-    cfg = meta.get("config")
-    if not isinstance(cfg, dict):
-        raise CheckpointError(f"{source}: metadata has no config (cannot rebuild the modules)")
-    check_targets(cfg, allowed=allowed_targets(trusted_targets), source=f"{source}: config")
-    # A saved config is resolved already: an interpolation in it could only be an edit.
-    where = _first_interpolation(cfg)
-    if where is not None:
-        raise DataError(f"{source}: config", where, "interpolations are not allowed here")
-    try:
-        node = OmegaConf.create(cfg)
-    except (OmegaConfBaseException, OverflowError, ValueError, TypeError, RecursionError) as exc:
-        raise DataError(f"{source}: config", "<config>", str(exc).splitlines()[0]) from None
-    check_config(node, TrainConfig, source=f"{source}: config")
-    return cfg
-
-
-def _first_interpolation(node: Any, path: str = "") -> str | None:
-    if isinstance(node, str):
-        return (path or "<config>") if "${" in node else None
-    items = (
-        node.items()
-        if isinstance(node, dict)
-        else enumerate(node)
-        if isinstance(node, list)
-        else ()
-    )
-    for key, value in items:
-        found = _first_interpolation(value, f"{path}.{key}" if path else str(key))
-        if found is not None:
-            return found
-    return None
 
 
 def evaluate_checkpoint(

@@ -169,7 +169,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("feedback", "attribution"),
     ("learning",),
     ("experiments", "config_schema"),
-    ("train", "eval"),
+    ("train", "eval", "serve"),
 )
 """The layers of ``docs/design.md``'s picture, bottom first.
 
