@@ -12,6 +12,7 @@ from coactive_torch.feedback.edit_requests import MAX_EDITS, apply_edits
 from coactive_torch.feedback.store import FeedbackStore, trajectory_from_json
 from coactive_torch.serve.http_api import MAX_BODY
 from tests.serve_helpers import Client, running_server, store_file
+from tests.test_replay import replayed_state, same_state
 
 
 @pytest.fixture(scope="module")
@@ -218,3 +219,12 @@ def test_two_clients_interleaved_corrections_all_stored_once(served, instruction
     assert sorted(r.theta_version for r in mine) == every
     # Stored in the order they were applied: θ versions rise with the event numbers.
     assert [r.theta_version for r in stored] == sorted(r.theta_version for r in stored)
+
+
+def test_replaying_the_store_into_a_fresh_learner_gives_the_servers_theta(served, dataset):
+    """Last in this file: the store then holds every test's shows, corrections and accepts."""
+    _, service, store = served
+    with service.session.lock:
+        live = service.session.learner.state_dict()
+    assert service.session.theta_version > 50
+    assert not same_state(live, replayed_state(store, dataset))

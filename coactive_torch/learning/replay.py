@@ -124,11 +124,16 @@ def replay(
 def learner_origin(resolved: dict, checkpoint_sha256: str | None) -> str:
     """What learner state a store's events apply to: a checkpoint's checksum, or a config's.
 
-    A fresh learner is named by its config's run identity (``learning.run_identity``): the
-    same config builds the same learner.
+    A fresh learner is named by the digest of the config keys that build it
+    (:data:`LEARNER_KEYS`): the same keys build the same learner, whatever the run is called.
     """
     from coactive_torch.learning.run_identity import config_digest
 
     if checkpoint_sha256 is not None:
         return f"checkpoint:{checkpoint_sha256}"
-    return f"config:{config_digest(resolved, length=64)}"
+    parts = {k: resolved.get(k) for k in LEARNER_KEYS}
+    return f"config:{config_digest(parts, length=64)}"
+
+
+LEARNER_KEYS = ("grounding", "planner", "attribution", "learning", "seed", "data")
+"""The config keys a fresh learner is built from."""

@@ -39,10 +39,16 @@ def serve(cfg: DictConfig, train_config: dict | None, *, logger: logging.Logger)
     """Open the service ``cfg`` describes and serve until SIGTERM or Ctrl-C."""
     from coactive_torch.serve.http_api import ApiServer
     from coactive_torch.serve.service import open_service
-    from coactive_torch.serve.token import resolve_token
+    from coactive_torch.serve.token import is_loopback, resolve_token
 
     torch.set_num_threads(1)
     plain = OmegaConf.to_container(cfg, resolve=True)
+    if plain["token"] is None and not is_loopback(plain["host"]):
+        # Refused before the learner is built: a mistake here should cost no waiting.
+        raise ValueError(
+            f"token: binding to {plain['host']!r} (not loopback) needs an explicit token=...; "
+            "the server will not make one up for a network address"
+        )
     service = open_service(plain, train_config=train_config, logger=logger)
     try:
         token, made = resolve_token(

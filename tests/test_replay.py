@@ -1,0 +1,81 @@
+"""Replay: a fresh learner replaying a store ends with the server's θ, bit for bit.
+
+Replay equals live is checked on the API tests' store (``test_serve_api.py``, after two people's
+interleaved corrections) and after a kill -9 and restart (``test_serve_app.py``); here, a
+learner that shows other trajectories gets the stored edits again.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import pytest
+import torch
+from omegaconf import OmegaConf
+
+from coactive_torch.data.instructions import Task
+from coactive_torch.feedback.store import FeedbackStore, trajectory_from_json
+from coactive_torch.learning.factory import build
+from coactive_torch.learning.replay import replay
+from coactive_torch.planning.cost.features import FEATURE_NAMES
+from tests.serve_helpers import configs, running_server, store_file
+
+
+def same_state(a, b, where="") -> list[str]:
+    """Keys where two (nested) state dicts differ."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        keys = set(a) | set(b)
+        return [
+            d for k in sorted(keys, key=str) for d in same_state(a.get(k), b.get(k), f"{where}.{k}")
+        ]
+    if isinstance(a, torch.Tensor) and isinstance(b, torch.Tensor):
+        return [] if a.dtype == b.dtype and torch.equal(a, b) else [where]
+    return [] if a == b else [where]
+
+
+def replayed_state(store: str, dataset) -> dict:
+    """The learner state a fresh learner of the default config reaches replaying ``store``."""
+    _, train = configs(store)
+    run = build(OmegaConf.create(train), dataset)
+    reader = FeedbackStore(url=store)
+    try:
+        replay(run.learner, dataset, reader.events(), logger=logging.getLogger("t"))
+    finally:
+        reader.close()
+    return run.learner.state_dict()
+
+
+@pytest.mark.slow
+def test_a_different_shown_trajectory_gets_the_stored_edits_again(tmp_path, dataset):
+    """Replayed onto another learner (here: one that already learned), the edits carry over."""
+    store = store_file(tmp_path)
+    ins = next(i for i in dataset.train if i.task.id == "tr_002")
+    edits = [{"op": "drag_stop", "stop": 0, "delta": [0.4, 0.0]}]
+    with running_server(store, dataset) as (_server, service):
+        shown = service.session.show(ins.task.scene_id, ins.task.text)
+        service.session.correct(shown["id"], edits)
+    _, train = configs(store)
+    run = build(OmegaConf.create(train), dataset)
+    # Another θ_plan (reach alone counts), so the replaying learner shows another trajectory.
+    theta = run.learner.planner.cost.theta
+    with torch.no_grad():
+        theta.zero_()
+        theta[FEATURE_NAMES.index("goal_reach")] = 5.0
+    reader = FeedbackStore(url=store)
+    events = list(reader.events())
+    reader.close()
+    seen = []
+    state = replay(
+        run.learner,
+        dataset,
+        events,
+        on_update=lambda ev, report: seen.append(report),
+        logger=logging.getLogger("t"),
+    )
+    assert state.corrections == 1 and len(seen) == 1
+    assert state.reapplied == 1 and state.same_shown == 0
+    inter = run.learner.act(
+        Task(events[0].record.task_id, ins.task.scene_id, ins.task.text),
+        dataset.context(ins.task.scene_id),
+    )
+    assert inter.trajectory != trajectory_from_json(events[0].record.trajectory)

@@ -1,0 +1,170 @@
+"""``python -m coactive_torch.serve``: config checks, the printed line, SIGTERM, kill -9, restart.
+
+The subprocess tests are slow (each start loads the scenes and builds the learner); the config
+refusals run in-process and are fast.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+
+from coactive_torch.config_schema import ServeConfig, check_config
+from coactive_torch.errors import DataError
+from coactive_torch.feedback.store import FeedbackStore
+from coactive_torch.learning.checkpoint import load_checkpoint
+from coactive_torch.world.paths import CONF_DIR
+from tests.serve_helpers import Client
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def serve_config(*overrides: str):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        return compose(config_name="serve", overrides=list(overrides))
+
+
+@pytest.mark.parametrize(
+    ("override", "field"),
+    [("port=70000", "port"), ("checkpoint_every=-1", "checkpoint_every"), ("+tokn=x", "tokn")],
+)
+def test_bad_serve_config_names_the_key(override, field):
+    with pytest.raises(DataError, match=field):
+        check_config(serve_config(override), ServeConfig, source="<command line>")
+
+
+def test_a_network_address_without_a_token_refuses_to_start(tmp_path):
+    from coactive_torch.serve.app import serve
+
+    cfg = serve_config("host=0.0.0.0", f"store={tmp_path / 'fb.sqlite'}")
+    with pytest.raises(ValueError, match="explicit token"):
+        serve(cfg, None, logger=__import__("logging").getLogger("t"))
+    assert not (tmp_path / "fb.sqlite").exists()  # refused before anything was opened
+
+
+def test_a_made_token_is_kept_0600_and_reused(tmp_path):
+    from coactive_torch.serve.token import resolve_token
+
+    f = tmp_path / "fb.sqlite.token"
+    token, made = resolve_token(None, host="127.0.0.1", token_file=f)
+    assert made and len(token) >= 16 and f.stat().st_mode & 0o777 == 0o600
+    assert resolve_token(None, host="localhost", token_file=f) == (token, True)
+    assert resolve_token("given-token-0123456789", host="10.0.0.8", token_file=f) == (
+        "given-token-0123456789",
+        False,
+    )
+    with pytest.raises(ValueError, match="token"):
+        resolve_token("short", host="127.0.0.1", token_file=f)
+
+
+class Server:
+    """A ``python -m coactive_torch.serve`` subprocess."""
+
+    def __init__(self, cwd: Path, *args: str) -> None:
+        env = {**os.environ, "PYTHONPATH": str(REPO), "PYTHONUNBUFFERED": "1"}
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "coactive_torch.serve", "port=0", *args],
+            cwd=cwd,
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        self.stderr: list[str] = []
+        line = self.proc.stdout.readline()
+        m = re.fullmatch(r"serving http://127\.0\.0\.1:(\d+)/\n", line)
+        if m is None:
+            self.proc.kill()
+            raise AssertionError(f"unexpected first line {line!r}: {self.proc.stderr.read()}")
+        self.port = int(m.group(1))
+        threading.Thread(target=self._drain, daemon=True).start()
+
+    def _drain(self) -> None:
+        for line in self.proc.stderr:
+            self.stderr.append(line)
+
+    def token(self) -> str | None:
+        for _ in range(50):
+            for line in self.stderr:
+                m = re.search(r"#token=([A-Za-z0-9_-]+)", line)
+                if m:
+                    return m.group(1)
+            time.sleep(0.1)
+        return None
+
+
+@pytest.mark.slow
+def test_kill_9_mid_stream_then_restart_keeps_every_acknowledged_correction(tmp_path, dataset):
+    store = tmp_path / "fb.sqlite"
+    ins = next(i for i in dataset.train if i.task.id == "tr_002")
+    first = Server(tmp_path, f"store={store}", "checkpoint_every=4")
+    token = first.token()
+    assert token and (tmp_path / "fb.sqlite.token").read_text().strip() == token
+    client = Client(first.port, token=token)
+    acknowledged: list[int] = []
+    stop = threading.Event()
+
+    def person() -> None:
+        body = {"scene": "bedroom_01", "text": ins.task.text}
+        status, cur = client.post("/api/interactions", body)
+        n = 0
+        while not stop.is_set():
+            n += 1
+            edits = [{"op": "drag_stop", "stop": 0, "delta": [0.3 * (-1) ** n, 0.02 * n]}]
+            try:
+                status, out = client.post(
+                    f"/api/interactions/{cur['id']}/correction", {"edits": edits}
+                )
+            except OSError:
+                return  # the server died under this request: not acknowledged
+            if status != 200:
+                return
+            acknowledged.append(out["theta_version"])
+            cur = out["next"]
+
+    t = threading.Thread(target=person)
+    t.start()
+    while len(acknowledged) < 9:
+        time.sleep(0.01)
+    first.proc.send_signal(signal.SIGKILL)
+    stop.set()
+    t.join()
+    first.proc.wait()
+    assert first.proc.returncode == -signal.SIGKILL
+
+    reader = FeedbackStore(url=str(store))
+    versions = [e.record.theta_version for e in reader.events() if e.kind == "correction"]
+    reader.close()
+    assert set(acknowledged) <= set(versions)
+    assert versions == list(range(1, len(versions) + 1))
+
+    second = Server(tmp_path, f"store={store}", "checkpoint_every=4")
+    c2 = Client(second.port, token=token)  # the kept token still works
+    status, health = c2.get("/api/health")
+    assert health["theta_version"] == len(versions) and health["corrections"] == len(versions)
+    status, cur = c2.post("/api/interactions", {"scene": "bedroom_01", "text": ins.task.text})
+    edits = [{"op": "drag_stop", "stop": 0, "delta": [0.25, 0.1]}]
+    status, out = c2.post(f"/api/interactions/{cur['id']}/correction", {"edits": edits})
+    assert status == 200 and out["theta_version"] == len(versions) + 1
+    second.proc.send_signal(signal.SIGTERM)
+    assert second.proc.wait(timeout=60) == 0
+    ck = load_checkpoint(tmp_path / "fb.sqlite.checkpoints")
+    assert ck.state["serve"]["theta_version"] == len(versions) + 1
+
+    # The restarted server's θ is the θ of one uninterrupted learner replaying the store.
+    from tests.test_replay import replayed_state
+
+    state = replayed_state(str(store), dataset)
+    for part in ("grounder", "planner", "attributor"):
+        for key, value in ck.state["learner"][part].items():
+            assert torch.equal(value, state[part][key]), (part, key)
