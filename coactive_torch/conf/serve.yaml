@@ -20,3 +20,7 @@ hydra:
   output_subdir: null
   job:
     chdir: false
+  job_logging:            # log lines go to stderr: stdout carries only the "serving" line
+    handlers:
+      console:
+        stream: ext://sys.stderr
