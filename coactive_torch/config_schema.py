@@ -128,6 +128,14 @@ class PersonaSchema:
 
 
 @dataclass
+class ReplaySection:
+    """``+exp=replay``: learn from a feedback store's corrections (``learning.replay_run``)."""
+
+    store: str = MISSING
+    checkpoint: Optional[str] = MISSING
+
+
+@dataclass
 class TrainConfig:
     """``python -m coactive_torch.train`` (``conf/config.yaml``)."""
 
@@ -145,6 +153,7 @@ class TrainConfig:
     resume: bool = MISSING
     checkpoint_dir: str = MISSING
     trusted_targets: list[str] = field(default_factory=list)
+    replay: Optional[ReplaySection] = None
 
 
 @dataclass

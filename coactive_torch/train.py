@@ -8,6 +8,7 @@ Examples::
     python -m coactive_torch.train +exp=ablation_nolang    # an experiment from
     coactive_torch/conf/exp/ python -m coactive_torch.train feedback=boolean seed=3 # swap one part
     python -m coactive_torch.train resume=true             # continue from the last checkpoint
+    python -m coactive_torch.train +exp=replay replay.store=lab.sqlite  # learn from a store
 
 The run directory (Hydra's output dir) receives ``tb/`` (TensorBoard event files, with the
 run's hparams and final metrics for the HParams tab: :func:`run_hparams`) and
@@ -32,6 +33,7 @@ from omegaconf import DictConfig, OmegaConf
 from coactive_torch.atomic_io import atomic_write_json
 from coactive_torch.config_schema import HydraApp, TrainConfig, check_config
 from coactive_torch.errors import CheckpointError, DataError
+from coactive_torch.feedback.store.database import StoreError
 from coactive_torch.gc_tuning import tuned_collector
 from coactive_torch.learning.evaluate import METRIC_KEYS
 from coactive_torch.world.paths import CONF_DIR as PACKAGED_CONF_DIR
@@ -152,6 +154,8 @@ def run_training(
         stop_after=t["stop_after"],
     )
     meta = {"config": resolved, "name": resolved["name"]}
+    if resolved.get("replay") is not None:
+        return _replay_run(run, resolved, run_dir, ckpt_dir, meta, owns_dataset, t0)
     # A resumed run writes a fresh run directory; its TensorBoard curves continue at the resumed
     # step.
     logger = instantiate(resolved["logger"], log_dir=run_dir / "tb")
@@ -215,6 +219,24 @@ def run_training(
     return result
 
 
+def _replay_run(run, resolved, run_dir, ckpt_dir, meta, owns_dataset, t0) -> dict:
+    """``+exp=replay``: the stored corrections are the user (``learning.replay_run``)."""
+    from coactive_torch.learning.replay_run import replay_training
+
+    logger = instantiate(resolved["logger"], log_dir=run_dir / "tb")
+    try:
+        result = replay_training(
+            run=run, resolved=resolved, checkpoint_dir=ckpt_dir, logger=logger, meta=meta
+        )
+    finally:
+        logger.close()
+        if owns_dataset:
+            run.dataset.close()
+    result.update({"run_dir": str(run_dir), "wall_s": time.perf_counter() - t0})
+    atomic_write_json(run_dir / "result.json", result)
+    return result
+
+
 def _check_splits(dataset, resolved: dict) -> None:
     """Refuse a run with nothing to train or evaluate on (its metrics would be NaN)."""
     files = resolved["data"].get("instruction_files") or "the shipped instructions"
@@ -254,7 +276,7 @@ def _hydra_main(cfg: DictConfig) -> None:
         multirun = hc.mode.name == "MULTIRUN"
         with tuned_collector(stay_frozen=multirun):
             result = run_training(cfg, run_dir, share_data=multirun, source="<command line>")
-    except (DataError, CheckpointError) as exc:
+    except (DataError, CheckpointError, StoreError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         sys.exit(2)
     summary = {k: v for k, v in result.items() if k != "history"}

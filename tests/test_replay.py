@@ -7,7 +7,12 @@ learner that shows other trajectories gets the stored edits again.
 
 from __future__ import annotations
 
+import json
 import logging
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 import torch
@@ -15,6 +20,7 @@ from omegaconf import OmegaConf
 
 from coactive_torch.data.instructions import Task
 from coactive_torch.feedback.store import FeedbackStore, trajectory_from_json
+from coactive_torch.learning.checkpoint import load_checkpoint
 from coactive_torch.learning.factory import build
 from coactive_torch.learning.replay import replay
 from coactive_torch.planning.cost.features import FEATURE_NAMES
@@ -79,3 +85,45 @@ def test_a_different_shown_trajectory_gets_the_stored_edits_again(tmp_path, data
         dataset.context(ins.task.scene_id),
     )
     assert inter.trajectory != trajectory_from_json(events[0].record.trajectory)
+
+
+@pytest.mark.slow
+def test_train_plus_exp_replay_reproduces_the_servers_theta(tmp_path, dataset):
+    """``python -m coactive_torch.train +exp=replay`` on a served store ends at the server's θ."""
+    store = store_file(tmp_path)
+    ins = next(i for i in dataset.train if i.task.id == "tr_002")
+    with running_server(store, dataset) as (_server, service):
+        s = service.session
+        a = s.show(ins.task.scene_id, ins.task.text)
+        stale = s.show(ins.task.scene_id, ins.task.text)
+        for n in range(4):
+            a = s.correct(a["id"], [{"op": "drag_stop", "stop": 0, "delta": [0.3, 0.1 * n]}])[
+                "next"
+            ]
+        s.correct(stale["id"], [{"op": "drag_stop", "stop": 0, "delta": [-0.3, 0.2]}])
+        live = s.learner.state_dict()
+    repo = Path(__file__).resolve().parents[1]
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "coactive_torch.train",
+            "+exp=replay",
+            f"replay.store={store}",
+            "train.test_limit=1",
+            f"checkpoint_dir={tmp_path / 'ck'}",
+            f"hydra.run.dir={tmp_path / 'run'}",
+        ],
+        cwd=tmp_path,
+        env={**os.environ, "PYTHONPATH": str(repo)},
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    result = json.loads(proc.stdout.strip().splitlines()[-1])
+    # Every shown trajectory reproduced (5 nexts and the 2 first), so no edit re-applied.
+    assert result["corrections"] == 5 and result["replay"]["same_shown"] == 7
+    assert result["replay"]["reapplied"] == 0 and not result["replay"]["skipped"]
+    ck = load_checkpoint(tmp_path / "ck")
+    assert not same_state(live, ck.state["learner"])

@@ -51,6 +51,10 @@ def run_identity(resolved: Mapping[str, Any]) -> dict[str, Any]:
     """``resolved`` (a resolved config as plain data) without :data:`VOLATILE_KEYS`."""
     tree = copy.deepcopy(dict(resolved))
     tree.pop("hydra", None)
+    if tree.get("replay") is None:
+        # Absent and null are the same run (no replay): configs from before the key existed
+        # keep their identity.
+        tree.pop("replay", None)
     for key in VOLATILE_KEYS:
         _drop(tree, key)
     return tree

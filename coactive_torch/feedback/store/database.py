@@ -15,7 +15,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from sqlalchemy import create_engine, event, func, insert, select, union_all
+from sqlalchemy import create_engine, event, func, insert, inspect, select, union_all
 from sqlalchemy.engine import Connection, Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, SQLAlchemyError
 
@@ -55,6 +55,8 @@ class FeedbackStore:
         origin: What learner state the events apply to (e.g. the starting checkpoint's
             checksum). A new store records it; an existing one must have recorded the same,
             so events are never replayed onto another learner. ``None``: not checked.
+        create: Make the store if it does not exist (else: a missing store is an error, for
+            readers such as export and replay).
         logger: Where opening and schema messages go.
 
     Raises:
@@ -63,7 +65,12 @@ class FeedbackStore:
     """
 
     def __init__(
-        self, *, url: str, origin: str | None = None, logger: logging.Logger | None = None
+        self,
+        *,
+        url: str,
+        origin: str | None = None,
+        create: bool = True,
+        logger: logging.Logger | None = None,
     ) -> None:
         self.url = store_url(url)
         self.log = logger or logging.getLogger(__name__)
@@ -81,15 +88,19 @@ class FeedbackStore:
         if self.is_sqlite:
             event.listen(self.engine, "connect", _sqlite_pragmas)
         self._lock = threading.Lock()
+        if not create and self.path is not None and not self.path.is_file():
+            raise StoreError(f"{self.name}: no such store ({self.path} does not exist)")
         try:
-            self._open(origin)
+            self._open(origin, create)
         except SQLAlchemyError as exc:
             self.engine.dispose()
             raise StoreError(f"{self.name}: cannot open ({type(exc).__name__}: {exc})") from None
         self.log.info("feedback store %s: %d events", self.name, self._next_event - 1)
 
     # ---------------------------------------------------------------- open
-    def _open(self, origin: str | None) -> None:
+    def _open(self, origin: str | None, create: bool) -> None:
+        if not create and not inspect(self.engine).has_table("store_meta"):
+            raise StoreError(f"{self.name}: not a feedback store (no store_meta table)")
         if self.path is not None:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         t.METADATA.create_all(self.engine)
