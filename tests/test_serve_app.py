@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 
 import pytest
+import torch
 from hydra import compose, initialize_config_dir
 
 from coactive_torch.config_schema import ServeConfig, check_config
@@ -164,3 +165,49 @@ def test_kill_9_mid_stream_then_restart_keeps_every_acknowledged_correction(tmp_
     from tests.test_replay import replayed_state, same_state
 
     assert not same_state(ck.state["learner"], replayed_state(str(store), dataset))
+
+
+@pytest.mark.slow
+def test_a_server_started_from_a_training_checkpoint_binds_its_store_to_it(tmp_path, dataset):
+    import logging
+
+    from omegaconf import OmegaConf
+
+    from coactive_torch.feedback.store.database import StoreError
+    from coactive_torch.learning.checkpoint import save_checkpoint
+    from coactive_torch.learning.factory import build
+    from coactive_torch.learning.replay import learner_origin
+    from coactive_torch.serve.service import open_service
+    from tests.serve_helpers import configs
+
+    store = str(tmp_path / "fb.sqlite")
+    serve, train = configs(store)
+    run = build(OmegaConf.create(train), dataset)
+    with torch.no_grad():
+        run.learner.planner.cost.theta.mul_(1.5)  # a trained learner differs from a fresh one
+    base = save_checkpoint(
+        tmp_path / "train_ck",
+        3,
+        {"learner": run.learner.state_dict()},
+        {"config": train, "dataset_fingerprint": dataset.fingerprint()},
+    )
+    serve["checkpoint"] = str(tmp_path / "train_ck")
+    service = open_service(serve, dataset=dataset, logger=logging.getLogger("t"))
+    try:
+        s = service.session
+        assert same_theta(s.learner.planner, run.learner.planner)
+        ins = next(i for i in dataset.train if i.task.id == "tr_002")
+        shown = s.show(ins.task.scene_id, ins.task.text)
+        s.correct(shown["id"], [{"op": "drag_stop", "stop": 0, "delta": [0.3, 0.0]}])
+    finally:
+        service.close()
+    sha = load_checkpoint(base).meta["sha256"]
+    reopened = FeedbackStore(url=store, origin=learner_origin(train, sha))
+    assert reopened.origin == f"checkpoint:{sha}"
+    reopened.close()
+    with pytest.raises(StoreError, match="not to this one"):
+        FeedbackStore(url=store, origin=learner_origin(train, None))
+
+
+def same_theta(a, b) -> bool:
+    return all(torch.equal(x, y) for x, y in zip(a.parameters(), b.parameters(), strict=True))
