@@ -143,6 +143,8 @@ def test_kill_9_mid_stream_then_restart_keeps_every_acknowledged_correction(tmp_
     assert first.proc.returncode == -signal.SIGKILL
 
     reader = FeedbackStore(url=str(store))
+    with reader.engine.connect() as conn:
+        assert conn.exec_driver_sql("PRAGMA integrity_check").scalar() == "ok"
     versions = [e.record.theta_version for e in reader.events() if e.kind == "correction"]
     reader.close()
     assert set(acknowledged) <= set(versions)
@@ -158,8 +160,19 @@ def test_kill_9_mid_stream_then_restart_keeps_every_acknowledged_correction(tmp_
     assert status == 200 and out["theta_version"] == len(versions) + 1
     second.proc.send_signal(signal.SIGTERM)
     assert second.proc.wait(timeout=60) == 0
+    assert second.proc.stdout.read() == ""  # the serving line was the only one
     ck = load_checkpoint(tmp_path / "fb.sqlite.checkpoints")
     assert ck.state["serve"]["theta_version"] == len(versions) + 1
+    # Shown before that checkpoint and never answered: its plan is gone, said so plainly.
+    third = Server(tmp_path, f"store={store}")
+    try:
+        c3 = Client(third.port, token=token)
+        status, err = c3.post(f"/api/interactions/{out['next']['id']}/correction", {"edits": edits})
+        assert status == 409 and "restarted" in err["error"]
+        assert c3.get("/api/health")[1]["theta_version"] == len(versions) + 1
+    finally:
+        third.proc.send_signal(signal.SIGTERM)
+        assert third.proc.wait(timeout=60) == 0
 
     # The restarted server's θ is the θ of one uninterrupted learner replaying the store.
     from tests.test_replay import replayed_state, same_state
