@@ -221,6 +221,28 @@ def test_two_clients_interleaved_corrections_all_stored_once(served, instruction
     assert [r.theta_version for r in stored] == sorted(r.theta_version for r in stored)
 
 
+def test_every_edit_previews_as_the_edit_functions_make_it(served, instruction):
+    server, service, _ = served
+    c = Client(server.server_address[1])
+    shown = show(c, instruction)
+    inner = next(j for j in range(1, len(shown["waypoints"])) if j not in shown["stop_indices"])
+    n = len(shown["stops"])
+    x0, x1, y0, y1 = service.dataset.scenes[instruction.task.scene_id].bounds
+    edits = [
+        {"op": "drag_waypoint", "index": inner, "delta": [0.2, -0.1]},
+        {"op": "insert_stop", "after": 0, "at": [(x0 + x1) / 2, (y0 + y1) / 2]},
+        {"op": "remove_stop", "stop": n},
+        {"op": "drag_stop", "stop": 0, "delta": [0.1, 0.1]},
+    ]
+    for k in range(1, len(edits) + 1):
+        status, view = c.post(f"/api/interactions/{shown['id']}/preview", {"edits": edits[:k]})
+        assert status == 200, view
+        assert len(view["stops"]) == {1: n, 2: n + 1, 3: n, 4: n}[k]
+    assert view["waypoints"][inner] != shown["waypoints"][inner]
+    assert len(view["gripper"]) == len(view["waypoints"])
+    assert c.post(f"/api/interactions/{shown['id']}/accept")[0] == 200
+
+
 def test_replaying_the_store_into_a_fresh_learner_gives_the_servers_theta(served, dataset):
     """Last in this file: the store then holds every test's shows, corrections and accepts."""
     _, service, store = served

@@ -175,7 +175,7 @@ class InteractionSession:
         )
         self._record(lambda: self.store.add_shown(rec))
         self.open[iid] = inter
-        return interaction_view(iid, inter, self.theta_version)
+        return interaction_view(iid, inter, self.theta_version, self.learner.robot)
 
     def _open_interaction(self, iid: str) -> Interaction:
         inter = self.open.get(iid)
@@ -200,7 +200,7 @@ class InteractionSession:
             edited = apply_edits(inter.trajectory, edits, inter.ctx.scene)
         except EditError as exc:
             raise ApiError(400, str(exc)) from None
-        return trajectory_view(edited)
+        return trajectory_view(edited, self.learner.robot)
 
     def correct(self, iid: str, edits: Any) -> dict[str, Any]:
         """Learn from a person's edits of interaction ``iid``; then show the next trajectory."""
@@ -246,7 +246,7 @@ class InteractionSession:
             **dec,
             "updated": dec["applied"],
             "theta_version": self.theta_version,
-            "corrected": trajectory_view(corrected),
+            "corrected": trajectory_view(corrected, self.learner.robot),
             "next": nxt,
         }
 

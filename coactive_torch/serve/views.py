@@ -6,6 +6,7 @@ import math
 from typing import Any
 
 from coactive_torch.learning.learner import Interaction, UpdateReport
+from coactive_torch.world.robot import FOOTPRINT_RADIUS, RobotModel
 from coactive_torch.world.scene import Scene
 from coactive_torch.world.trajectory import Trajectory
 
@@ -48,24 +49,35 @@ def scene_view(scene: Scene, instructions: list[str]) -> dict[str, Any]:
     }
 
 
-def trajectory_view(trajectory: Trajectory) -> dict[str, Any]:
-    """The base path: every waypoint's (x, y), and the stops' (x, y) and waypoint indices."""
-    xy = trajectory.q[:, 0:2].detach().double().tolist()
+def trajectory_view(trajectory: Trajectory, robot: RobotModel) -> dict[str, Any]:
+    """The paths seen from above.
+
+    Every waypoint's base (x, y) and gripper (x, y, z) (forward kinematics), and each stop's
+    base (x, y), heading and waypoint index.
+    """
+    q = trajectory.q.detach()
+    xy = q[:, 0:2].double().tolist()
+    gripper = robot.fk(q).gripper.detach().double().tolist()
     return {
         "waypoints": xy,
+        "gripper": gripper,
         "stops": [xy[k] for k in trajectory.keyframes],
+        "stop_yaws": [float(q[k, 2]) for k in trajectory.keyframes],
         "stop_indices": list(trajectory.keyframes),
+        "robot_radius": FOOTPRINT_RADIUS,
     }
 
 
-def interaction_view(iid: str, inter: Interaction, theta_version: int) -> dict[str, Any]:
+def interaction_view(
+    iid: str, inter: Interaction, theta_version: int, robot: RobotModel
+) -> dict[str, Any]:
     """An interaction as the API returns it."""
     return {
         "id": iid,
         "scene": inter.task.scene_id,
         "text": inter.task.text,
         "sequence": [str(a) for a in inter.sequence],
-        **trajectory_view(inter.trajectory),
+        **trajectory_view(inter.trajectory, robot),
         "theta_version": theta_version,
     }
 

@@ -74,6 +74,18 @@ function polygon(points, fill, stroke) {
 
 function path(t, colour, dashed) {
   const T = transform();
+  // The gripper's path (thin) under the base path, and the robot's footprint at each stop.
+  ctx.save();
+  ctx.strokeStyle = colour; ctx.globalAlpha = 0.45; ctx.lineWidth = 1;
+  ctx.beginPath();
+  t.gripper.forEach(([x, y], i) => { const [cx, cy] = T.toCanvas(x, y); i ? ctx.lineTo(cx, cy) : ctx.moveTo(cx, cy); });
+  ctx.stroke();
+  t.stops.forEach(([x, y], i) => {
+    const [cx, cy] = T.toCanvas(x, y), r = t.robot_radius * T.s, yaw = t.stop_yaws[i];
+    ctx.beginPath(); ctx.arc(cx, cy, r, 0, 2 * Math.PI); ctx.stroke();
+    ctx.beginPath(); ctx.moveTo(cx, cy); ctx.lineTo(cx + r * Math.cos(yaw), cy - r * Math.sin(yaw)); ctx.stroke();
+  });
+  ctx.restore();
   ctx.save();
   ctx.strokeStyle = colour;
   ctx.lineWidth = 2;
