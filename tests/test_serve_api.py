@@ -57,6 +57,8 @@ def test_reads_need_no_token(served):
     status, err = anon.get("/api/scenes/no_such_room")
     assert status == 404 and "no_such_room" in err["error"]
     assert anon.get("/static/../session.py")[0] == 404
+    status, err = anon.request("DELETE", "/api/health")
+    assert status == 405 and err["error"].startswith("method:")
 
 
 def test_writes_need_the_token(served, instruction):

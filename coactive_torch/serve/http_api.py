@@ -161,6 +161,18 @@ class Handler(BaseHTTPRequestHandler):
             self.server.log.exception("request %s failed", path)
             self._error(500, f"internal error: {type(exc).__name__}: {exc}")
 
+    def _not_allowed(self) -> None:
+        self.send_response(405)
+        body = json.dumps({"error": f"method: {self.command} is not allowed (GET or POST)"})
+        self.send_header("Allow", "GET, POST")
+        self.send_header("Content-Type", "application/json")
+        self.send_header("Content-Length", str(len(body)))
+        self.close_connection = True
+        self.end_headers()
+        self.wfile.write(body.encode())
+
+    do_PUT = do_DELETE = do_PATCH = _not_allowed
+
     def _body(self) -> bytes:
         length = self.headers.get("Content-Length")
         if length is None:

@@ -212,7 +212,14 @@ class InteractionSession:
             except EditError as exc:
                 raise ApiError(400, str(exc)) from None
             t0 = time.perf_counter()
-            report = self.learner.learn(inter, Correction(corrected))
+            try:
+                report = self.learner.learn(inter, Correction(corrected))
+            except Exception as exc:
+                # θ may be half updated and nothing is stored: refuse writes until a restart
+                # rebuilds the learner from checkpoint + store.
+                self.failed = f"learning from a correction failed ({type(exc).__name__}: {exc})"
+                self.log.exception("correction of %s failed", iid)
+                raise
             self.theta_version += 1
             dec = decomposition_view(report)
             rec = CorrectionRecord(
