@@ -177,6 +177,7 @@ class ServeConfig:
     token: Optional[str] = MISSING
     checkpoint_dir: Optional[str] = MISSING
     checkpoint_every: int = MISSING
+    reopen_hours: float = MISSING
     trusted_targets: list[str] = field(default_factory=list)
 
 
@@ -329,6 +330,7 @@ RANGES[ServeConfig] = (
     ("host", lambda v: "" if isinstance(v, str) and v.strip() else f"must be set, got {v!r}"),
     ("port", _integer(0, 65535)),
     ("checkpoint_every", _integer(0)),
+    ("reopen_hours", _real(0.0)),
 )
 RANGES[EvalConfig] = (
     ("split", _one_of("train", "test")),

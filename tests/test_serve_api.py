@@ -245,6 +245,39 @@ def test_every_edit_previews_as_the_edit_functions_make_it(served, instruction):
     assert c.post(f"/api/interactions/{shown['id']}/accept")[0] == 200
 
 
+def test_an_interaction_not_held_after_a_restart_is_refused_plainly(served, tmp_path):
+    import logging
+
+    from coactive_torch.feedback.store import ShownRecord, trajectory_to_json
+    from coactive_torch.serve.session import ApiError, InteractionSession
+
+    _, service, _ = served
+    other = FeedbackStore(url=str(tmp_path / "old.sqlite"))
+    traj = service.session.learner.planner.plan((), service.dataset.context("bedroom_01"))
+    other.add_shown(
+        ShownRecord(
+            id="00ff",
+            scene="bedroom_01",
+            text="go",
+            task_id="web-x",
+            sequence=[],
+            trajectory=trajectory_to_json(traj.trajectory),
+            theta_version=0,
+            created=0.0,
+        )
+    )
+    session = InteractionSession(
+        learner=service.session.learner,
+        dataset=service.dataset,
+        store=other,
+        logger=logging.getLogger("t"),
+    )
+    with pytest.raises(ApiError, match="restarted") as err:
+        session.correct("00ff", [{"op": "remove_stop", "stop": 0}])
+    assert err.value.status == 409
+    other.close()
+
+
 def test_replaying_the_store_into_a_fresh_learner_gives_the_servers_theta(served, dataset):
     """Last in this file: the store then holds every test's shows, corrections and accepts."""
     _, service, store = served

@@ -163,21 +163,26 @@ def test_kill_9_mid_stream_then_restart_keeps_every_acknowledged_correction(tmp_
     assert second.proc.stdout.read() == ""  # the serving line was the only one
     ck = load_checkpoint(tmp_path / "fb.sqlite.checkpoints")
     assert ck.state["serve"]["theta_version"] == len(versions) + 1
-    # Shown before that checkpoint and never answered: its plan is gone, said so plainly.
+    # Shown before that checkpoint and never answered: the restart goes back to an older
+    # checkpoint and replays, so that trajectory can still be corrected.
     third = Server(tmp_path, f"store={store}")
     try:
         c3 = Client(third.port, token=token)
-        status, err = c3.post(f"/api/interactions/{out['next']['id']}/correction", {"edits": edits})
-        assert status == 409 and "restarted" in err["error"]
-        assert c3.get("/api/health")[1]["theta_version"] == len(versions) + 1
+        status, out3 = c3.post(
+            f"/api/interactions/{out['next']['id']}/correction", {"edits": edits}
+        )
+        assert status == 200, out3
+        assert out3["theta_version"] == len(versions) + 2
     finally:
         third.proc.send_signal(signal.SIGTERM)
         assert third.proc.wait(timeout=60) == 0
 
-    # The restarted server's θ is the θ of one uninterrupted learner replaying the store.
+    # The restarted servers' θ is the θ of one uninterrupted learner replaying the store.
     from tests.test_replay import replayed_state, same_state
 
-    assert not same_state(ck.state["learner"], replayed_state(str(store), dataset))
+    final = load_checkpoint(tmp_path / "fb.sqlite.checkpoints")
+    assert final.state["serve"]["theta_version"] == len(versions) + 2
+    assert not same_state(final.state["learner"], replayed_state(str(store), dataset))
 
 
 @pytest.mark.slow
@@ -224,3 +229,28 @@ def test_a_server_started_from_a_training_checkpoint_binds_its_store_to_it(tmp_p
 
 def same_theta(a, b) -> bool:
     return all(torch.equal(x, y) for x, y in zip(a.parameters(), b.parameters(), strict=True))
+
+
+def test_a_restart_goes_back_to_a_checkpoint_before_every_recent_unanswered_trajectory(tmp_path):
+    from dataclasses import replace
+
+    from coactive_torch.learning.checkpoint import save_checkpoint
+    from coactive_torch.serve.service import restart_point
+    from tests.test_feedback_store import correction, shown
+
+    store = FeedbackStore(url=str(tmp_path / "fb.sqlite"))
+    ck_dir = tmp_path / "ck"
+    assert restart_point(ck_dir, store, 24.0) is None  # nothing saved yet: the base learner
+    now = time.time()
+    for i in range(1, 7):
+        store.add_shown(replace(shown(i), created=now))
+    store.add_correction(correction(1, 1))  # event 7
+    store.add_correction(correction(2, 2))  # event 8; 3..6 stay open
+    store.add_correction(correction(4, 3))  # event 9
+    for event in (2, 5, 9):
+        save_checkpoint(ck_dir, event, {"serve": {"last_event": event}}, {"last_event": event})
+    # Interaction 3 (event 3) is the oldest unanswered one: the checkpoint at event 2.
+    assert restart_point(ck_dir, store, 24.0).state["serve"]["last_event"] == 2
+    # Not waited for: the newest.
+    assert restart_point(ck_dir, store, 0.0).state["serve"]["last_event"] == 9
+    store.close()

@@ -12,6 +12,8 @@ token: null               # null = made once, printed once, kept in STORE.token 
 checkpoint_dir: null      # the server's own checkpoints; null = STORE.checkpoints/ beside a
                           # SQLite store (required for any other URL)
 checkpoint_every: 10      # checkpoint the learner every N corrections (and on shutdown)
+reopen_hours: 24          # after a restart, trajectories shown this recently and not yet answered
+                          # can still be corrected (the restart replays from an older checkpoint)
 trusted_targets: []       # _target_ names of your own classes the checkpoint may build
 
 hydra:

@@ -9,6 +9,7 @@ continues with every acknowledged correction learned.
 
 from __future__ import annotations
 
+import json
 import logging
 import time
 from collections.abc import Mapping
@@ -104,6 +105,33 @@ def open_service(
         raise
 
 
+def restart_point(ck_dir: Path, store: FeedbackStore, reopen_hours: float):
+    """The server checkpoint to restart from, or ``None`` (start from the base learner).
+
+    The newest checkpoint, unless a trajectory shown in the last ``reopen_hours`` hours is
+    still unanswered: then the newest one taken before it was shown, so the replay shows it
+    again (exactly as it was shown) and the person's correction can still be learned. Every
+    checkpoint the server saved is kept, so one taken before it exists unless the store is
+    older than the checkpoints.
+    """
+    found = []
+    for meta_file in sorted(ck_dir.glob("step_*.json")):
+        try:
+            event = json.loads(meta_file.read_text(encoding="utf-8")).get("last_event")
+        except (OSError, ValueError):
+            continue  # load_checkpoint below reports a damaged file if it is the one chosen
+        if isinstance(event, int):
+            found.append((event, meta_file))
+    if not found:
+        return load_checkpoint(ck_dir) if (ck_dir / "latest.json").is_file() else None
+    since = time.time() - 3600.0 * reopen_hours
+    pending = store.open_events(since=since) if reopen_hours > 0 else []
+    before = [(e, f) for e, f in found if not pending or e < pending[0]]
+    if not before:
+        return None
+    return load_checkpoint(max(before)[1])
+
+
 def _open(cfg, resolved, base, dataset, owns, trusted, logger) -> Service:
     run = build(resolved, dataset, trusted_targets=trusted, source="serve: learner config")
     learner = run.learner
@@ -129,8 +157,8 @@ def _open(cfg, resolved, base, dataset, owns, trusted, logger) -> Service:
             else ck_dir / "token"
         )
         theta_version, last_event = 0, 0
-        if (ck_dir / "latest.json").is_file():
-            ck = load_checkpoint(ck_dir)
+        ck = restart_point(ck_dir, store, float(cfg.get("reopen_hours") or 0.0))
+        if ck is not None:
             if ck.meta.get("origin") != origin or ck.meta.get("store") != store.name:
                 raise CheckpointError(
                     f"{ck.path}: a checkpoint of another server (store {ck.meta.get('store')}, "
@@ -140,6 +168,8 @@ def _open(cfg, resolved, base, dataset, owns, trusted, logger) -> Service:
             theta_version = int(ck.state["serve"]["theta_version"])
             last_event = int(ck.state["serve"]["last_event"])
             logger.info("restored %s: θ version %d, event %d", ck.path, theta_version, last_event)
+        elif (ck_dir / "latest.json").is_file():
+            logger.info("an unanswered trajectory predates every checkpoint: replaying it all")
         state = replay(learner, dataset, store.events(after=last_event), logger=logger)
         theta_version += state.corrections
         last_event = max(last_event, state.last_event)
@@ -148,16 +178,19 @@ def _open(cfg, resolved, base, dataset, owns, trusted, logger) -> Service:
 
         meta = {"config": resolved, "dataset_fingerprint": fingerprint, "origin": origin}
         meta["store"] = store.name
+        ck_dir.mkdir(parents=True, exist_ok=True)
 
         def save(version: int, event: int) -> None:
+            # Named by event, not θ version: a checkpoint taken after more trajectories were shown
+            # (at the same θ) must not replace the one a restart may need to go back to.
             save_checkpoint(
                 ck_dir,
-                version,
+                event,
                 {
                     "learner": learner.state_dict(),
                     "serve": {"theta_version": version, "last_event": event},
                 },
-                {**meta, "saved_at": time.strftime("%Y-%m-%dT%H:%M:%S")},
+                {**meta, "last_event": event, "saved_at": time.strftime("%Y-%m-%dT%H:%M:%S")},
             )
 
         session = InteractionSession(

@@ -188,8 +188,8 @@ class InteractionSession:
             raise ApiError(409, f"id: interaction {iid} was already answered ({answer})")
         raise ApiError(
             409,
-            f"id: interaction {iid} was shown before the server restarted from its checkpoint "
-            "(its plan is no longer held); ask for a new trajectory",
+            f"id: interaction {iid} was shown before the server restarted, longer ago than "
+            "reopen_hours (its plan is no longer held); ask for a new trajectory",
         )
 
     def preview(self, iid: str, edits: Any) -> dict[str, Any]:

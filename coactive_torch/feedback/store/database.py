@@ -242,6 +242,18 @@ class FeedbackStore:
                     return kind
         return None
 
+    def open_events(self, *, since: float) -> list[int]:
+        """Event numbers of interactions shown at or after ``since`` and not answered yet."""
+        answered = select(t.corrections.c.interaction).union(select(t.accepts.c.interaction))
+        q = (
+            select(t.interactions.c.event)
+            .where(t.interactions.c.created >= since)
+            .where(t.interactions.c.id.not_in(answered))
+            .order_by(t.interactions.c.event)
+        )
+        with self.engine.connect() as conn:
+            return [int(r[0]) for r in conn.execute(q)]
+
     def counts(self) -> dict[str, int]:
         """Rows per table and the last event number."""
         with self.engine.connect() as conn:
