@@ -251,6 +251,14 @@ def _weights(v: Any) -> str:
     return ""
 
 
+def _replay_store(v: Any) -> str:
+    if v is None:  # no replay configured
+        return ""
+    if isinstance(v, str) and v.strip() and v != MISSING:
+        return ""
+    return f"must name a feedback store (a SQLite file or a SQLAlchemy URL), got {v!r}"
+
+
 RANGES: dict[type, tuple[tuple[str, Callable[[Any], str]], ...]] = {}
 """Per schema: (dotted key, check) where a check returns "" or what is wrong with the value."""
 
@@ -324,6 +332,7 @@ RANGES[TrainConfig] = (
     ("feedback.noise.fraction", _real(0.0, 1.0)),
     ("feedback.noise.adversarial", _real(0.0, 1.0)),
     ("persona.theta", _weights),
+    ("replay.store", _replay_store),
 )
 RANGES[ServeConfig] = (
     ("store", lambda v: "" if isinstance(v, str) and v.strip() else f"must be set, got {v!r}"),

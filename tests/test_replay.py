@@ -127,3 +127,48 @@ def test_train_plus_exp_replay_reproduces_the_servers_theta(tmp_path, dataset):
     assert result["replay"]["reapplied"] == 0 and not result["replay"]["skipped"]
     ck = load_checkpoint(tmp_path / "ck")
     assert not same_state(live, ck.state["learner"])
+
+
+def replay_cfg(tmp_path, *overrides):
+    from hydra import compose, initialize_config_dir
+
+    from coactive_torch.world.paths import CONF_DIR
+
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        return compose(
+            config_name="config",
+            overrides=[
+                "+exp=replay",
+                "train.test_limit=1",
+                "train.progress=false",
+                f"checkpoint_dir={tmp_path / 'ck'}",
+                *overrides,
+            ],
+        )
+
+
+def test_the_replay_experiment_needs_a_store(tmp_path):
+    from coactive_torch.errors import DataError
+    from coactive_torch.train import run_training
+
+    with pytest.raises(DataError, match=r"replay\.store"):
+        run_training(replay_cfg(tmp_path), tmp_path / "run")
+
+
+@pytest.mark.slow
+def test_the_replay_experiment_trains_on_an_empty_store_and_refuses_a_missing_one(
+    tmp_path, dataset
+):
+    from coactive_torch.feedback.store.database import StoreError
+    from coactive_torch.train import run_training
+
+    missing = replay_cfg(tmp_path, f"replay.store={tmp_path / 'none.sqlite'}")
+    with pytest.raises(StoreError, match="no such store"):
+        run_training(missing, tmp_path / "run", dataset=dataset)
+    store = store_file(tmp_path)
+    FeedbackStore(url=store).close()  # an empty store: nothing to learn, the plumbing runs
+    result = run_training(
+        replay_cfg(tmp_path, f"replay.store={store}"), tmp_path / "run", dataset=dataset
+    )
+    assert result["corrections"] == 0 and result["replay"]["store"].endswith("feedback.sqlite")
+    assert Path(result["checkpoint"]).exists() and (tmp_path / "run" / "result.json").exists()

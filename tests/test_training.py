@@ -22,7 +22,8 @@ from coactive_torch.train import run_training
 from coactive_torch.world.paths import CONF_DIR
 
 CONF = str(CONF_DIR)
-EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "exp").glob("*.yaml"))
+# The replay experiment needs a feedback store to replay: tests/test_replay.py trains it.
+EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "exp").glob("*.yaml") if p.stem != "replay")
 TINY = [
     "train.passes=1",
     "train.train_limit=2",
