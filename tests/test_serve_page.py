@@ -82,6 +82,15 @@ def test_a_drag_in_the_browser_is_learned_and_stored(tmp_path, dataset):
             drag_first_stop(-40)
             SCREENSHOT.parent.mkdir(exist_ok=True)
             page.screenshot(path=str(SCREENSHOT))
+            # Undo takes the edit back (the robot's trajectory alone again); then accept it.
+            page.click("#undo")
+            page.wait_for_selector("canvas[data-edits='0']")
+            assert page.is_disabled("#submit") and not page.is_disabled("#accept")
+            accepted_id = page.get_attribute("canvas", "data-interaction")
+            page.click("#accept")
+            page.wait_for_function(
+                "document.getElementById('status').textContent.startsWith('accepted')"
+            )
             assert not errors, errors
         finally:
             browser.close()
@@ -89,9 +98,11 @@ def test_a_drag_in_the_browser_is_learned_and_stored(tmp_path, dataset):
     assert not torch.equal(before, after)
     reader = FeedbackStore(url=store)
     try:
-        corr = [e.record for e in reader.events() if e.kind == "correction"]
+        events = list(reader.events())
+        corr = [e.record for e in events if e.kind == "correction"]
     finally:
         reader.close()
     assert len(corr) == 1 and corr[0].interaction == shown_id
     assert corr[0].edits[0]["op"] == "drag_stop" and corr[0].edits[0]["stop"] == 0
     assert corr[0].edits[0]["delta"][0] > 0.1 and corr[0].update["applied"] is True
+    assert [e.record.interaction for e in events if e.kind == "accept"] == [accepted_id]
