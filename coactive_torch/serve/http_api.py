@@ -131,6 +131,9 @@ class Handler(BaseHTTPRequestHandler):
                 self._error(404, f"path: no such resource {path!r}")
         except ApiError as exc:
             self._error(exc.status, str(exc))
+        except Exception as exc:  # an unforeseen failure must still answer, not hang the client
+            self.server.log.exception("request %s failed", path)
+            self._error(500, f"internal error: {type(exc).__name__}: {exc}")
 
     def do_POST(self) -> None:
         """Interactions, corrections, accepts, previews."""

@@ -33,7 +33,7 @@ class StoreError(RuntimeError):
 
 
 class AlreadyAnswered(StoreError):
-    """The interaction was already corrected or accepted."""
+    """The interaction was already corrected or accepted (or was never shown)."""
 
 
 def store_url(store: str) -> str:
@@ -92,6 +92,9 @@ class FeedbackStore:
             raise StoreError(f"{self.name}: no such store ({self.path} does not exist)")
         try:
             self._open(origin, create)
+        except StoreError:
+            self.engine.dispose()
+            raise
         except SQLAlchemyError as exc:
             self.engine.dispose()
             raise StoreError(f"{self.name}: cannot open ({type(exc).__name__}: {exc})") from None
