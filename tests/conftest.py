@@ -99,6 +99,7 @@ LONGEST_FIRST = (
     "test_training.py",
     "test_learner.py",
     "test_run_safety.py",
+    "test_serve_api.py",
     "test_tensorboard.py",
     "test_resume.py",
     "test_planning_collision.py",
