@@ -272,10 +272,24 @@ def test_an_interaction_not_held_after_a_restart_is_refused_plainly(served, tmp_
         store=other,
         logger=logging.getLogger("t"),
     )
-    with pytest.raises(ApiError, match="restarted") as err:
+    with pytest.raises(ApiError, match="no longer held") as err:
         session.correct("00ff", [{"op": "remove_stop", "stop": 0}])
     assert err.value.status == 409
     other.close()
+
+
+def test_the_oldest_unanswered_interactions_are_let_go(served, instruction, monkeypatch):
+    import coactive_torch.serve.session as session_module
+
+    server, service, _ = served
+    c = Client(server.server_address[1])
+    monkeypatch.setattr(session_module, "MAX_OPEN", 1)
+    assert service.session.open  # earlier tests left trajectories unanswered
+    first, second = show(c, instruction), show(c, instruction)
+    edits = [{"op": "drag_stop", "stop": 0, "delta": [0.2, 0.0]}]
+    status, err = c.post(f"/api/interactions/{first['id']}/correction", {"edits": edits})
+    assert status == 409 and "no longer held" in err["error"]
+    assert c.post(f"/api/interactions/{second['id']}/accept")[0] == 200
 
 
 def test_replaying_the_store_into_a_fresh_learner_gives_the_servers_theta(served, dataset):

@@ -17,6 +17,7 @@ import logging
 import secrets
 import threading
 import time
+from collections import OrderedDict
 from collections.abc import Callable
 from typing import Any
 
@@ -39,6 +40,10 @@ from coactive_torch.serve.views import (
     scene_view,
     trajectory_view,
 )
+
+MAX_OPEN = 2000
+"""Unanswered interactions held in memory (each holds its plan's candidates); beyond this the
+oldest is let go: an abandoned tab must not grow the server without bound."""
 
 
 class ApiError(Exception):
@@ -90,7 +95,7 @@ class InteractionSession:
         self.dataset = dataset
         self.store = store
         self.log = logger
-        self.open: dict[str, Interaction] = dict(open_interactions or {})
+        self.open: OrderedDict[str, Interaction] = OrderedDict(open_interactions or {})
         self.theta_version = int(theta_version)
         self.last_event = int(last_event)
         self._checkpoint = checkpoint
@@ -175,6 +180,8 @@ class InteractionSession:
         )
         self._record(lambda: self.store.add_shown(rec))
         self.open[iid] = inter
+        while len(self.open) > MAX_OPEN:
+            self.open.popitem(last=False)
         return interaction_view(iid, inter, self.theta_version, self.learner.robot)
 
     def _open_interaction(self, iid: str) -> Interaction:
@@ -188,8 +195,9 @@ class InteractionSession:
             raise ApiError(409, f"id: interaction {iid} was already answered ({answer})")
         raise ApiError(
             409,
-            f"id: interaction {iid} was shown before the server restarted, longer ago than "
-            "reopen_hours (its plan is no longer held); ask for a new trajectory",
+            f"id: interaction {iid} is no longer held (shown before the server restarted, longer "
+            f"ago than reopen_hours, or among the oldest of over {MAX_OPEN} unanswered); ask for "
+            "a new trajectory",
         )
 
     def preview(self, iid: str, edits: Any) -> dict[str, Any]:
