@@ -172,6 +172,15 @@ class HiddenUtility:
         g[[0, *trajectory.keyframes]] = 0.0
         return g
 
+    def segment_path_costs(self, trajectory: Trajectory) -> torch.Tensor:
+        """``(S,)``: θ*·ψ of each segment of ``trajectory``.
+
+        Float64, no gradient; segments are memoised as in :meth:`values`.
+        """
+        with torch.no_grad():
+            psi = self.features(trajectory, self.ctx, cache=self._segment_cache)
+        return (psi.double() * self.theta_star).sum(-1)
+
     def task_cost(self, trajectory: Trajectory) -> float:
         """W_TASK · A(stops, gold)."""
         return W_TASK * self.alignment(trajectory).cost

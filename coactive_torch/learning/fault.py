@@ -18,7 +18,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import torch
 
 from coactive_torch.feedback.hidden_utility import W_TASK, HiddenUtility, match_cost
 from coactive_torch.world.domain import Action
@@ -71,12 +70,10 @@ def segment_values(utility: HiddenUtility, trajectory: Trajectory, goal_steps: d
         goal_steps: Segment index → gold step index.
     """
     stops = utility.stops(trajectory)
-    with torch.no_grad():
-        psi = utility.features(trajectory, utility.ctx).double()
-    if len(stops) != psi.shape[0]:
-        raise ValueError(f"{len(stops)} stops but {psi.shape[0]} segments")
+    path = utility.segment_path_costs(trajectory)  # the user scored these segments already
+    if len(stops) != path.shape[0]:
+        raise ValueError(f"{len(stops)} stops but {path.shape[0]} segments")
     gold = utility.instruction.gold
-    path = (psi * utility.theta_star).sum(-1)
     out: list[float | None] = [None] * len(stops)
     for s, g in goal_steps.items():
         step = gold[g]

@@ -258,7 +258,7 @@ class Trainer:
         restore(ck, "loop", self.state.load_state_dict)
         self.last_checkpoint = ck.path
 
-    def _log_update(self, report: UpdateReport, fault: Fault) -> None:
+    def _log_update(self, report: UpdateReport, fault: Fault | None) -> None:
         s = self.state.step
         for m, w in report.weights.items():
             self.logger.scalar(f"attribution/weight_{m}", w, s)
@@ -283,6 +283,7 @@ class Trainer:
             self.logger.scalar("attribution/network_loss", dec.network_loss, s)
             for k, v in dec.learned.items():
                 self.logger.scalar(f"attribution/learned_{k}", v, s)
+            assert fault is not None, "a decomposition without a correction"
             tally = self.state.attribution
             right = tally.add(fault.label, blamed(dec.weights))
             self.logger.scalar("attribution/right", float(right), s)
@@ -384,12 +385,17 @@ class Trainer:
         if feedback is None:
             return
         self.state.corrections += 1
-        # The answer key is read before the learner sees the feedback, and never handed to it.
-        fault = fault_of(
-            shown_sequence=inter.sequence,
-            shown=inter.trajectory,
-            optimal=optimal,
-            utility=utility,
+        # The answer key is read before the learner sees the feedback, and never handed to it;
+        # only corrections are decomposed, so only they are labelled.
+        fault = (
+            fault_of(
+                shown_sequence=inter.sequence,
+                shown=inter.trajectory,
+                optimal=optimal,
+                utility=utility,
+            )
+            if isinstance(feedback, Correction)
+            else None
         )
         report = self.learner.learn(inter, feedback)
         self._log_update(report, fault)
