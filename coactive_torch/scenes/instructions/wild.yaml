@@ -1,6 +1,6 @@
 # wild.yaml: gold goals annotated by tools/annotate_goals.py; this file is the source of truth.
 #
-# The wild set: held-out crowd-style phrasing over the shipped scenes (issue 17, point 5):
+# The wild set: held-out crowd-style phrasing over the shipped scenes:
 # typos, unknown synonyms, relations, conditionals, plurals, nouns used as verbs, negation,
 # landmark-less goals, verbs a parser may read as nouns, chatty and terse requests, and
 # out-of-vocabulary requests whose gold is empty (the right answer is to do nothing).
@@ -10,7 +10,7 @@
 # Tags name the classes (coactive_torch/data/instructions.py, TAGS); notes give judgement calls.
 # Load it with data.instruction_files / --instructions; it is not part of the default dataset.
 split: test
-description: "Held-out crowd phrasing (issue 17): never trained on or tuned against."
+description: "Held-out crowd phrasing: never trained on or tuned against."
 instructions:
   - id: wi_001
     scene: bedroom_01
