@@ -184,6 +184,33 @@ def test_annotate_goals_passes_an_empty_gold_through(data_dir, tmp_path):
     report.dataset.close()
 
 
+def test_annotate_goals_reads_the_scenes_folders_own_categories(data_dir, tmp_path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "annotate_goals", Path(__file__).parents[1] / "tools" / "annotate_goals.py"
+    )
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    # A category only this folder knows: the shipped vocabulary would refuse the scene.
+    cats = data_dir / "categories.yaml"
+    mug = next(line for line in cats.read_text().splitlines() if line.startswith("  mug:"))
+    cats.write_text(cats.read_text().replace(mug, mug + "\n" + mug.replace("mug:", "teacup:")))
+    scene = data_dir / "living_room_01.yaml"
+    scene.write_text(
+        scene.read_text().replace("{id: mug_1, category: mug,", "{id: mug_1, category: teacup,")
+    )
+    draft = tmp_path / "draft.yaml"
+    draft.write_text(
+        "split: test\ninstructions:\n"
+        '  - {id: t1, scene: living_room_01, text: "grab the cup", gold: ["PICK(mug_1)"]}\n'
+    )
+    out = tmp_path / "out.yaml"
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert tool.main([str(draft), "--out", str(out), "--scenes", str(data_dir)]) == 0
+    assert "PICK(mug_1)" in out.read_text()
+
+
 def test_unknown_scene_and_bad_goal(data_dir):
     (data_dir / "instructions" / "train.yaml").write_text(
         GOOD_INSTRUCTIONS.replace("scene: living_room_01", "scene: attic_9")

@@ -26,6 +26,7 @@ import yaml
 from coactive_torch.data.annotation import annotate_goals
 from coactive_torch.data.instructions import load_instruction_file
 from coactive_torch.errors import DataError
+from coactive_torch.world.categories import load_vocabulary
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.paths import SCENES_DIR
 from coactive_torch.world.scene_io import load_scene
@@ -52,6 +53,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     doc = read_yaml(args.draft)
+    # The scenes folder's own categories (as `data check` and training read them), else ours.
+    categories = Path(args.scenes) / "categories.yaml"
+    vocab = load_vocabulary(categories if categories.exists() else None)
     contexts: dict[str, SceneContext] = {}
     lines = [f"# {Path(args.out).name}: {HEADER}"]
     for line in Path(args.draft).read_text().splitlines():
@@ -67,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
     for ins, raw in zip(items, doc["instructions"], strict=True):
         sid = ins.task.scene_id
         if sid not in contexts:
-            contexts[sid] = SceneContext(load_scene(Path(args.scenes) / f"{sid}.yaml"))
+            contexts[sid] = SceneContext(load_scene(Path(args.scenes) / f"{sid}.yaml", vocab))
         ctx = contexts[sid]
         try:
             seq = list(ctx.domain.complete(list(ins.gold_sequence)))
