@@ -27,6 +27,7 @@ import hmac
 import json
 import logging
 import re
+from collections.abc import Callable
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
 from typing import Any
@@ -113,56 +114,58 @@ class Handler(BaseHTTPRequestHandler):
     # ---------------------------------------------------------------- routes
     def do_GET(self) -> None:
         """Health, scenes, the page."""
-        path = self.path.split("?", 1)[0].split("#", 1)[0]
+        self._answer(self.path.split("?", 1)[0].split("#", 1)[0], self._get)
+
+    def do_POST(self) -> None:
+        """Interactions, corrections, accepts, previews."""
+        self._answer(self.path.split("?", 1)[0], self._post)
+
+    def _answer(self, path: str, route: Callable[[str], None]) -> None:
+        """Run ``route(path)``; a refusal or an unforeseen failure still answers, as JSON."""
         try:
-            s = self.server.session
-            if path in ("/", "/index.html"):
-                self._send(200, static_file("index.html"), STATIC["index.html"])
-            elif path.startswith("/static/") and path[len("/static/") :] in STATIC:
-                name = path[len("/static/") :]
-                self._send(200, static_file(name), STATIC[name])
-            elif path == "/api/health":
-                self._json(200, s.health())
-            elif path == "/api/scenes":
-                self._json(200, {"scenes": s.scenes()})
-            elif m := SCENE.fullmatch(path):
-                self._json(200, s.scene(m.group(1)))
-            else:
-                self._error(404, f"path: no such resource {path!r}")
+            route(path)
         except ApiError as exc:
             self._error(exc.status, str(exc))
         except Exception as exc:  # an unforeseen failure must still answer, not hang the client
             self.server.log.exception("request %s failed", path)
             self._error(500, f"internal error: {type(exc).__name__}: {exc}")
 
-    def do_POST(self) -> None:
-        """Interactions, corrections, accepts, previews."""
-        path = self.path.split("?", 1)[0]
-        try:
-            body = self._body()
-            self._authorise()
-            s = self.server.session
-            if path == "/api/interactions":
-                payload = self._object(body)
-                self._json(200, s.show(payload.get("scene"), payload.get("text")))
-                return
-            m = ACTION.fullmatch(path)
-            if m is None:
-                raise ApiError(404, f"path: no such resource {path!r}")
-            iid, action = m.groups()
-            payload = self._object(body) if body.strip() or action != "accept" else {}
-            if action == "accept":
-                self._json(200, s.accept(iid))
-            else:
-                if "edits" not in payload:
-                    raise ApiError(400, "edits: missing (a list of edits)")
-                run = s.correct if action == "correction" else s.preview
-                self._json(200, run(iid, payload["edits"]))
-        except ApiError as exc:
-            self._error(exc.status, str(exc))
-        except Exception as exc:  # an unforeseen failure must still answer, not hang the client
-            self.server.log.exception("request %s failed", path)
-            self._error(500, f"internal error: {type(exc).__name__}: {exc}")
+    def _get(self, path: str) -> None:
+        s = self.server.session
+        if path in ("/", "/index.html"):
+            self._send(200, static_file("index.html"), STATIC["index.html"])
+        elif path.startswith("/static/") and path[len("/static/") :] in STATIC:
+            name = path[len("/static/") :]
+            self._send(200, static_file(name), STATIC[name])
+        elif path == "/api/health":
+            self._json(200, s.health())
+        elif path == "/api/scenes":
+            self._json(200, {"scenes": s.scenes()})
+        elif m := SCENE.fullmatch(path):
+            self._json(200, s.scene(m.group(1)))
+        else:
+            self._error(404, f"path: no such resource {path!r}")
+
+    def _post(self, path: str) -> None:
+        body = self._body()
+        self._authorise()
+        s = self.server.session
+        if path == "/api/interactions":
+            payload = self._object(body)
+            self._json(200, s.show(payload.get("scene"), payload.get("text")))
+            return
+        m = ACTION.fullmatch(path)
+        if m is None:
+            raise ApiError(404, f"path: no such resource {path!r}")
+        iid, action = m.groups()
+        payload = self._object(body) if body.strip() or action != "accept" else {}
+        if action == "accept":
+            self._json(200, s.accept(iid))
+        else:
+            if "edits" not in payload:
+                raise ApiError(400, "edits: missing (a list of edits)")
+            run = s.correct if action == "correction" else s.preview
+            self._json(200, run(iid, payload["edits"]))
 
     def _not_allowed(self) -> None:
         self.send_response(405)
