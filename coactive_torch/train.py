@@ -215,6 +215,12 @@ def run_training(
             # (null without any); the confusion matrix is counts[fault][blamed].
             "attribution_accuracy": _finite_or_none(trainer.state.attribution.accuracy),
             "attribution_confusion": trainer.state.attribution.state_dict(),
+            # The same over the corrections on items tagged ambiguous (a close same-category
+            # twin: data.ambiguity), where either module's fault explains the correction.
+            "attribution_accuracy_ambiguous": _finite_or_none(
+                trainer.state.attribution_ambiguous.accuracy
+            ),
+            "attribution_confusion_ambiguous": trainer.state.attribution_ambiguous.state_dict(),
             "history": trainer.state.history,
             "wall_s": time.perf_counter()
             - t0,  # how long the run took (not a result: never compared)

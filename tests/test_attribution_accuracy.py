@@ -9,8 +9,10 @@ import torch
 
 from coactive_torch.feedback.edits import replace_stop
 from coactive_torch.feedback.hidden_utility import HiddenUtility
+from coactive_torch.learning.checkpoint import load_checkpoint, save_checkpoint
 from coactive_torch.learning.factory import make_planner
 from coactive_torch.learning.fault import Fault, fault_of, matched_steps
+from coactive_torch.learning.loop import LoopState
 from coactive_torch.learning.oracle import Oracle
 from coactive_torch.metrics.attribution import LABELS, AttributionTally, blamed
 from coactive_torch.planning.cost.features import FEATURE_NAMES
@@ -48,6 +50,54 @@ def test_the_tally_counts_rightly_blamed_corrections_and_round_trips():
     assert again.counts == tally.counts and set(again.counts) == set(LABELS)
     with pytest.raises(ValueError, match="labels must be in"):
         tally.add("language", "lang")
+
+
+# (fault, blame, on an ambiguous item): F is right on every plain correction and on one of three
+# ambiguous ones, so the overall accuracy (4 of 6) and the ambiguous one (1 of 3) differ.
+CORRECTIONS = [
+    ("lang", "lang", False),
+    ("plan", "plan", False),
+    ("both", "both", False),
+    ("lang", "plan", True),  # the twin's spot read as a planning preference
+    ("plan", "lang", True),  # another stand side read as the twin
+    ("lang", "lang", True),
+]
+
+
+def test_the_ambiguous_tally_counts_only_corrections_on_ambiguous_items():
+    state = LoopState()
+    rights = [state.tally_attribution(f, b, amb) for f, b, amb in CORRECTIONS]
+    assert rights == [f == b for f, b, _ in CORRECTIONS]
+    assert state.attribution.total == 6 and state.attribution_ambiguous.total == 3
+    assert state.attribution.accuracy == pytest.approx(4 / 6)
+    assert state.attribution_ambiguous.accuracy == pytest.approx(1 / 3)
+    hard = state.attribution_ambiguous.counts
+    assert hard["lang"] == {"lang": 1, "plan": 1, "both": 0, "neither": 0}
+    assert hard["plan"]["lang"] == 1 and hard["both"]["both"] == 0  # the plain "both" is not here
+    # Without an ambiguous correction the ambiguous accuracy is undefined (null in results).
+    plain = LoopState()
+    for f, b, amb in CORRECTIONS:
+        if not amb:
+            plain.tally_attribution(f, b, amb)
+    assert plain.attribution.accuracy == 1.0 and math.isnan(plain.attribution_ambiguous.accuracy)
+
+
+def test_the_loop_state_with_both_tallies_survives_a_checkpoint(tmp_path):
+    state = LoopState(step=6, corrections=6)
+    for f, b, amb in CORRECTIONS:
+        state.tally_attribution(f, b, amb)
+    path = save_checkpoint(tmp_path, 6, {"loop": state.state_dict()}, {})
+    again = LoopState()
+    again.load_state_dict(load_checkpoint(path).state["loop"])
+    assert again.state_dict() == state.state_dict()
+    assert again.attribution_ambiguous.counts == state.attribution_ambiguous.counts
+    assert again.attribution_ambiguous.counts != again.attribution.counts
+    # A loop state saved before the ambiguous tally existed restores with an empty one.
+    old = state.state_dict()
+    del old["attribution_ambiguous"]
+    again.load_state_dict(old)
+    assert again.attribution.counts == state.attribution.counts
+    assert again.attribution_ambiguous.total == 0
 
 
 def test_right_actions_are_paired_in_order():

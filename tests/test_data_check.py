@@ -265,7 +265,7 @@ def test_repository_dataset_checks_clean():
     assert summary["scenes"] >= 16
     assert all(summary["room_types"].get(r, 0) >= 5 for r in ("kitchen", "bedroom", "living_room"))
     n_wild = len(load_instruction_file(files[2]))
-    assert summary["instructions"] == {"train": 60, "test": 30 + n_wild}
+    assert summary["instructions"] == {"train": 78, "test": 30 + n_wild}
     assert len(summary["test_only_scenes"]) >= 3
 
 

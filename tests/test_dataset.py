@@ -13,7 +13,8 @@ def words(text: str) -> list[str]:
 
 
 def test_split_sizes_and_unique_ids(dataset):
-    assert len(dataset.train) == 60 and len(dataset.test) == 30
+    # 60 instructions of every kind and 18 ambiguous ones (tests/test_ambiguous_data.py).
+    assert len(dataset.train) == 78 and len(dataset.test) == 30
     ids = [i.id for i in dataset.train + dataset.test]
     assert len(set(ids)) == len(ids)
 

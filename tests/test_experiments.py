@@ -225,3 +225,32 @@ def test_per_run_benchmark_times_a_fresh_run_and_results_print_it(tmp_path, tiny
     assert "CPU cores" in md and "tools/bench_run.py" in md
     with pytest.raises(RuntimeError, match="failed"):
         bench_run(variant="no_such_experiment", repeats=1)
+
+
+def test_the_ambiguous_attribution_accuracy_reaches_the_csv_and_the_tables(tmp_path):
+    """A run's ``attribution_accuracy_ambiguous`` goes into ``runs.csv`` and the report's table;
+    a run without ambiguous corrections (null) or from before the key leaves the cell empty."""
+    from coactive_torch.experiments.aggregate import load_runs, summary, write_csv
+    from coactive_torch.experiments.report import table
+
+    base = {"ied": 70.0, "ied_raw": 1.0, "end_m": 0.8, "end_success": 0.6, "ndcg@1": 0.8}
+    base |= {"ndcg@3": 0.85, "corrections": 10, "attribution_accuracy": 0.5, "name": "coactive"}
+    for seed, extra in (
+        (0, {"attribution_accuracy_ambiguous": 0.25}),
+        (1, {"attribution_accuracy_ambiguous": None}),
+        (2, {}),  # a result.json written before the ambiguous tally
+    ):
+        run = tmp_path / "runs" / f"coactive_seed{seed}"
+        run.mkdir(parents=True)
+        (run / "result.json").write_text(json.dumps({**base, "seed": seed, **extra}))
+    runs = load_runs(tmp_path / "runs")
+    write_csv(runs, tmp_path / "runs.csv")
+    with open(tmp_path / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert tuple(rows[0].keys()) == CSV_FIELDS
+    assert [r["attribution_accuracy_ambiguous"] for r in rows] == ["0.25", "", ""]
+    assert [r["attribution_accuracy"] for r in rows] == ["0.5", "0.5", "0.5"]
+    assert summary(runs)["attribution_accuracy_ambiguous"] == (0.25, 0.0)
+    head, _, row = table({"coactive": runs}, ["coactive"], {"coactive": "Co-active"})
+    assert "F right, ambiguous ↑" in head and "F right ↑" in head
+    assert row.rstrip(" |").endswith("0.50 ± 0.00 | 0.25 ± 0.00")

@@ -1,9 +1,10 @@
 """Gold labels never reach the learner on the co-active path.
 
 Two guarantees: the types (a co-active user can only hand back a trajectory; the learner
-is only ever given a Task), and behaviour (a tripwire on every gold field, and on the
-harness's fault labels for attribution accuracy, records which code reads them during a
-co-active training run; nothing in the learner's modules may).
+is only ever given a Task), and behaviour (a tripwire on every gold field, on the
+instruction tags (which say which items are ambiguous), on the harness's fault labels and on
+the attribution tallies records which code reads them during a co-active training run;
+nothing in the learner's modules may).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from coactive_torch.feedback.types import Correction
 from coactive_torch.learning.fault import Fault
 from coactive_torch.learning.learner import CoactiveLearner
 from coactive_torch.memo import caching
+from coactive_torch.metrics.attribution import AttributionTally
 from coactive_torch.train import run_training
 from coactive_torch.world.paths import CONF_DIR
 from coactive_torch.world.trajectory import Trajectory
@@ -34,6 +36,8 @@ LEARNER_MODULES = (
     "coactive_torch.learning.update",
 )
 GOLD_FIELDS = {"gold", "gold_sequence", "final_goal"}
+LABEL_FIELDS = {"tags"}
+"""What an instruction is an example of (``ambiguous`` among them): the harness's, like gold."""
 
 
 def test_a_correction_is_a_trajectory_and_nothing_else():
@@ -60,6 +64,7 @@ def test_coactive_training_never_reads_gold_from_learner_code(
     tmp_path, monkeypatch, dataset, persona
 ):
     readers: set[str] = set()
+    tag_readers: set[str] = set()
     original = LabeledInstruction.__getattribute__
 
     def callers(into: set[str]) -> None:
@@ -74,6 +79,8 @@ def test_coactive_training_never_reads_gold_from_learner_code(
     def tripwire(self, name):
         if name in GOLD_FIELDS:
             callers(readers)
+        if name in LABEL_FIELDS:
+            callers(tag_readers)
         return original(self, name)
 
     fault_readers: set[str] = set()
@@ -83,6 +90,14 @@ def test_coactive_training_never_reads_gold_from_learner_code(
         if not name.startswith("__"):
             callers(fault_readers)
         return fault_read(self, name)
+
+    tally_readers: set[str] = set()
+    tally_read = AttributionTally.__getattribute__
+
+    def tally_tripwire(self, name):
+        if not name.startswith("__"):
+            callers(tally_readers)
+        return tally_read(self, name)
 
     seen_tasks: list[object] = []
     act = CoactiveLearner.act
@@ -97,8 +112,12 @@ def test_coactive_training_never_reads_gold_from_learner_code(
         fed.append(feedback)
         return learn(self, interaction, feedback)
 
+    # Ambiguous items first, so that the two interactions are on them and their tag matters.
+    train = sorted(dataset.train, key=lambda i: "ambiguous" not in i.tags)
+    assert "ambiguous" in train[0].tags and "ambiguous" in train[1].tags
     monkeypatch.setattr(LabeledInstruction, "__getattribute__", tripwire)
     monkeypatch.setattr(Fault, "__getattribute__", fault_tripwire)
+    monkeypatch.setattr(AttributionTally, "__getattribute__", tally_tripwire)
     monkeypatch.setattr(CoactiveLearner, "act", spy)
     monkeypatch.setattr(CoactiveLearner, "learn", spy_learn)
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
@@ -116,7 +135,9 @@ def test_coactive_training_never_reads_gold_from_learner_code(
     # Caches off: an evaluation another test of this process remembered would not read gold,
     # and the tripwire below must see the harness read it.
     with caching(False):
-        result = run_training(cfg, tmp_path / "run", dataset=dataset)
+        result = run_training(
+            cfg, tmp_path / "run", dataset=dataclasses.replace(dataset, train=train)
+        )
     assert result["corrections"] >= 1
     seen_feedback = {type(f) for f in fed}
     assert seen_feedback <= {Correction}, seen_feedback
@@ -130,3 +151,10 @@ def test_coactive_training_never_reads_gold_from_learner_code(
     assert "coactive_torch.learning.loop" in fault_readers
     leaked = sorted(m for m in fault_readers if m.startswith(LEARNER_MODULES))
     assert not leaked, f"fault labels read by learner code: {leaked}"
+    # So are the tags (the loop reads "ambiguous" to tally) and the tallies themselves.
+    assert "coactive_torch.learning.loop" in tag_readers
+    leaked = sorted(m for m in tag_readers if m.startswith(LEARNER_MODULES))
+    assert not leaked, f"instruction tags read by learner code: {leaked}"
+    assert "coactive_torch.learning.loop" in tally_readers
+    leaked = sorted(m for m in tally_readers if m.startswith(LEARNER_MODULES))
+    assert not leaked, f"attribution tallies read by learner code: {leaked}"

@@ -82,6 +82,35 @@ def test_smoke_run_logs_metrics_attribution_and_pictures(tmp_path, dataset):
         assert t in tags, t
     assert any(t.startswith("attribution/") for t in tags)
     assert "correction/before_after" in ev.Tags()["images"]
+    assert_ambiguous_accuracy(result)
+    assert_ambiguous_accuracy(json.loads((tmp_path / "run" / "result.json").read_text()))
+
+
+def assert_ambiguous_accuracy(result: dict) -> None:
+    """``attribution_accuracy_ambiguous``: null (no ambiguous correction) or in [0, 1]."""
+    value = result["attribution_accuracy_ambiguous"]
+    assert value is None or (isinstance(value, float) and 0.0 <= value <= 1.0), value
+    counted = sum(sum(row.values()) for row in result["attribution_confusion_ambiguous"].values())
+    assert (value is None) == (counted == 0)
+
+
+def test_a_run_on_ambiguous_items_reports_attribution_accuracy_on_them(tmp_path, dataset):
+    """Trained on ambiguous items only, every decomposed correction is counted in both tallies."""
+    import dataclasses
+
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    train = [i for i in dataset.train if "ambiguous" in i.tags]
+    cfg = make_cfg(tmp_path, "+exp=smoke", "train.train_limit=3", "train.image_every=0")
+    result = run_training(cfg, tmp_path / "run", dataset=dataclasses.replace(dataset, train=train))
+    assert result["attribution_confusion_ambiguous"] == result["attribution_confusion"]
+    assert result["attribution_accuracy_ambiguous"] == result["attribution_accuracy"]
+    assert_ambiguous_accuracy(result)
+    # Seed 0 corrects all three (the result depends on config and seed alone).
+    assert result["attribution_accuracy_ambiguous"] is not None
+    ev = EventAccumulator(str(tmp_path / "run" / "tb"))
+    ev.Reload()
+    assert "attribution/accuracy_ambiguous" in ev.Tags()["scalars"]
 
 
 # Two full smoke trainings; tests/test_determinism.py's fast check covers same-seed identity.
@@ -211,6 +240,7 @@ def test_train_command_prints_json_last_line(tmp_path):
     last = json.loads(res.stdout.strip().splitlines()[-1])
     for k in (*METRIC_KEYS, "checkpoint", "run_dir"):
         assert k in last
+    assert_ambiguous_accuracy(last)
     assert Path(last["checkpoint"]).exists() and last["run_dir"] == str(tmp_path / "run")
 
 

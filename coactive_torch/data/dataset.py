@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from coactive_torch.data.ambiguity import AMBIGUITY_RADIUS, AMBIGUOUS_TAG, is_ambiguous, twins
 from coactive_torch.data.instructions import LabeledInstruction, load_instruction_file
 from coactive_torch.errors import DataError
 from coactive_torch.world.action_sites import footprint_owner
@@ -88,7 +89,8 @@ def validate_instruction(ins: LabeledInstruction, ctx: SceneContext) -> None:
     """Check an instruction against its scene.
 
     Every named object exists; the gold sequence is executable under the domain's
-    preconditions; every goal is where the action happens.
+    preconditions; an ``ambiguous`` one acts on an object with a twin close by
+    (``data.ambiguity``); every goal is where the action happens.
 
     Raises:
         DataError: naming the instruction's file, field and the problem.
@@ -109,6 +111,14 @@ def validate_instruction(ins: LabeledInstruction, ctx: SceneContext) -> None:
             file,
             f"{where}.gold[{v.step}].action",
             f"{v.action} violates a precondition: {v.reason}{fix}",
+        )
+    if is_ambiguous(ins) and not twins(ins, scene):
+        named = sorted({o for step in ins.gold for o in step.action.objects})
+        raise DataError(
+            file,
+            f"{where}.tags",
+            f"tagged {AMBIGUOUS_TAG!r} but no object it acts on ({', '.join(named) or 'none'}) has "
+            f"another of its category within {AMBIGUITY_RADIUS} m in scene {scene.id!r}",
         )
     x0, x1, y0, y1 = scene.bounds
     for k, step in enumerate(ins.gold):

@@ -27,6 +27,7 @@ TAGS = frozenset(
         "missing_step",  # the domain must insert a step (OPEN before PLACE in a closed fridge)
         "sequencing",  # explicit then / after that / first ... then
         "chatty",  # polite filler, hedges, sloppy spelling
+        "ambiguous",  # the object acted on has a twin of its category within 0.6 m (data/ambiguity)
         # The wild set's classes (scenes/instructions/wild.yaml: held-out crowd phrasing)
         "typo",  # misspelt, doubled or dropped letters (swich of the lamp)
         "unknown_synonym",  # a word other than a known category's name (telly, hob)

@@ -23,10 +23,12 @@ CSV_FIELDS = (
     "ndcg@1",
     "ndcg@3",
     "attribution_accuracy",
+    "attribution_accuracy_ambiguous",
 )
 METRICS = ("ied", "ied_raw", "end_m", "end_success", "ndcg@1", "ndcg@3")
-ATTRIBUTION_KEYS = ("attribution_accuracy",)
-"""Per-run numbers about credit assignment (NaN for a run without decomposed corrections)."""
+ATTRIBUTION_KEYS = ("attribution_accuracy", "attribution_accuracy_ambiguous")
+"""Per-run numbers about credit assignment (NaN for a run without decomposed corrections; the
+ambiguous one also for a run without any on items tagged ``ambiguous``)."""
 RANGES = {
     "ied": (0.0, 100.0),
     "ied_raw": (0.0, math.inf),

@@ -27,6 +27,7 @@ COLUMNS = (
     ("ndcg@3", "nDCG@3 ↑", 3),
     ("corrections", "feedback", 0),
     ("attribution_accuracy", "F right ↑", 2),
+    ("attribution_accuracy_ambiguous", "F right, ambiguous ↑", 2),
 )
 
 

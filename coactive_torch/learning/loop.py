@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from coactive_torch.data.ambiguity import is_ambiguous
 from coactive_torch.data.dataset import Dataset
 from coactive_torch.feedback.base import Query, SimulatedUser
 from coactive_torch.feedback.hidden_utility import HiddenUtility
@@ -78,6 +79,8 @@ class LoopState:
         agreement: Network predictions that matched the consistency outcome / outcomes seen.
         attribution: Per correction, the modules at fault (``learning.fault``, known to the
             harness only) against the ones F blamed (``metrics.attribution``).
+        attribution_ambiguous: The same, over the corrections made on instructions tagged
+            ``ambiguous`` only (``data.ambiguity``: a close twin of the object acted on).
     """
 
     step: int = 0
@@ -87,6 +90,22 @@ class LoopState:
     blame: dict[str, int] = field(default_factory=lambda: {"lang": 0, "plan": 0, "decomposed": 0})
     agreement: list[int] = field(default_factory=lambda: [0, 0])
     attribution: AttributionTally = field(default_factory=AttributionTally)
+    attribution_ambiguous: AttributionTally = field(default_factory=AttributionTally)
+
+    def tally_attribution(self, fault: str, blame: str, ambiguous: bool) -> bool:
+        """Count one decomposed correction; returns whether F blamed rightly.
+
+        Args:
+            fault: The modules at fault (``learning.fault``: ``lang``, ``plan``, ``both``,
+                ``neither``).
+            blame: The modules F blamed (``metrics.attribution.blamed``).
+            ambiguous: The correction was made on an instruction tagged ``ambiguous``; it is
+                then counted in :attr:`attribution_ambiguous` too.
+        """
+        right = self.attribution.add(fault, blame)
+        if ambiguous:
+            self.attribution_ambiguous.add(fault, blame)
+        return right
 
     def state_dict(self) -> dict:
         """The loop's progress as a checkpointable dict."""
@@ -98,6 +117,7 @@ class LoopState:
             "blame": dict(self.blame),
             "agreement": list(self.agreement),
             "attribution": self.attribution.state_dict(),
+            "attribution_ambiguous": self.attribution_ambiguous.state_dict(),
         }
 
     def load_state_dict(self, s: dict) -> None:
@@ -109,6 +129,11 @@ class LoopState:
         self.blame = {k: int(v) for k, v in s["blame"].items()}
         self.agreement = [int(v) for v in s["agreement"]]
         self.attribution.load_state_dict(s["attribution"])
+        # A checkpoint from before the ambiguous tally was trained on data without the tag
+        # (files carrying an unknown tag do not load), so its tally is rightly empty.
+        self.attribution_ambiguous = AttributionTally()
+        if "attribution_ambiguous" in s:
+            self.attribution_ambiguous.load_state_dict(s["attribution_ambiguous"])
 
 
 def schedule(num_instructions: int, passes: int, seed: int) -> list[int]:
@@ -258,7 +283,8 @@ class Trainer:
         restore(ck, "loop", self.state.load_state_dict)
         self.last_checkpoint = ck.path
 
-    def _log_update(self, report: UpdateReport, fault: Fault | None) -> None:
+    def _log_update(self, report: UpdateReport, fault: Fault | None, ambiguous: bool) -> None:
+        """Log F's weights and blame; tally its attribution (``ambiguous``: on a tagged item)."""
         s = self.state.step
         for m, w in report.weights.items():
             self.logger.scalar(f"attribution/weight_{m}", w, s)
@@ -284,10 +310,13 @@ class Trainer:
             for k, v in dec.learned.items():
                 self.logger.scalar(f"attribution/learned_{k}", v, s)
             assert fault is not None, "a decomposition without a correction"
-            tally = self.state.attribution
-            right = tally.add(fault.label, blamed(dec.weights))
+            right = self.state.tally_attribution(fault.label, blamed(dec.weights), ambiguous)
             self.logger.scalar("attribution/right", float(right), s)
-            self.logger.scalar("attribution/accuracy", tally.accuracy, s)
+            self.logger.scalar("attribution/accuracy", self.state.attribution.accuracy, s)
+            if ambiguous:
+                self.logger.scalar(
+                    "attribution/accuracy_ambiguous", self.state.attribution_ambiguous.accuracy, s
+                )
         self._log_theta(s)
 
     def _log_theta(self, step: int) -> None:
@@ -398,7 +427,8 @@ class Trainer:
             else None
         )
         report = self.learner.learn(inter, feedback)
-        self._log_update(report, fault)
+        # The tag is the harness's too: read here, beside the fault label, never passed on.
+        self._log_update(report, fault, is_ambiguous(ins))
         every = self.config.image_every
         if isinstance(feedback, Correction) and every and (self.state.corrections - 1) % every == 0:
             self.logger.image(

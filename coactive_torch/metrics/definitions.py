@@ -32,6 +32,12 @@ DEFINITIONS: dict[str, str] = {
         "worth less than y*'s to the user's hidden utility by more than 0.05. Blamed: each "
         "module whose final update weight is at least a third of the total (none when no weight)."
     ),
+    "attribution_accuracy_ambiguous": (
+        "attribution_accuracy over the corrections made on training instructions tagged "
+        "ambiguous only: the object acted on has another of its category within 0.6 m, so a "
+        "correction toward it may be a wrong referent (grounding) or another standing or placing "
+        "spot (planning). Empty when a run made no such correction."
+    ),
     "regret": (
         "REG_T: mean over interactions of U*(x, y*) - U*(x, y), the hidden utility of the expert's "
         "trajectory minus that of the trajectory shown (>= 0 when the expert is optimal)."

@@ -1,4 +1,7 @@
 # train.yaml: gold goals annotated by tools/annotate_goals.py; this file is the source of truth.
+# Items tagged ambiguous (tr_amb_*) act on an object with a twin of its category within 0.6 m
+# (coactive_torch/data/ambiguity.py; each note names the twin): a correction toward the twin is
+# either a wrong referent (grounding) or another standing or placing spot (planning).
 split: train
 instructions:
   - id: tr_001
@@ -532,3 +535,165 @@ instructions:
     tags: [navigation, synonym, attribute]
     gold:
       - {action: "NAVIGATE(trash_can_2)", goal: [0.92, 3.55]}
+  - id: tr_amb_01
+    scene: kitchen_01
+    text: "head for the mug by the banana"
+    tags: [navigation, spatial_relation, synonym, ambiguous]
+    note: "mug_2 (blue) stands 0.3 m from mug_1 on the island"
+    gold:
+      - {action: "NAVIGATE(mug_1)", goal: [1.92, 1.58]}
+  - id: tr_amb_02
+    scene: kitchen_01
+    text: "pick up the mug next to the white cup"
+    tags: [spatial_relation, attribute, multi_step, ambiguous]
+    note: "mug_1 (red) stands 0.3 m from mug_2 on the island"
+    gold:
+      - {action: "NAVIGATE(mug_2)", goal: [2.24, 1.58]}
+      - {action: "PICK(mug_2)", goal: [2.3, 2.15, 0.955]}
+  - id: tr_amb_03
+    scene: kitchen_02
+    text: "take the white mug off the counter and leave it in the sink"
+    tags: [attribute, multi_step, ambiguous]
+    note: "mug_1 (red) stands 0.3 m from mug_2 on counter_3"
+    gold:
+      - {action: "NAVIGATE(mug_2)", goal: [5.567, 3.98]}
+      - {action: "PICK(mug_2)", goal: [5.8, 4.55, 0.955]}
+      - {action: "NAVIGATE(sink_1)", goal: [4.217, 3.98]}
+      - {action: "PLACE(mug_2,in,sink_1)", goal: [4.35, 4.65, 0.45]}
+  - id: tr_amb_04
+    scene: kitchen_02
+    text: "wander over to the red mug"
+    tags: [navigation, attribute, paraphrase, ambiguous]
+    note: "mug_2 (white) stands 0.3 m from mug_1 on counter_3"
+    gold:
+      - {action: "NAVIGATE(mug_1)", goal: [5.5, 3.98]}
+  - id: tr_amb_05
+    scene: kitchen_02
+    text: "I want the blue bowl from the cabinet washed, so leave it in the sink"
+    tags: [attribute, paraphrase, multi_step, ambiguous]
+    note: "bowl_1 (white) sits 0.3 m from bowl_2 in cabinet_1"
+    gold:
+      - {action: "NAVIGATE(bowl_2)", goal: [4.98, 2.9]}
+      - {action: "PICK(bowl_2)", goal: [5.7, 2.9, 0.485]}
+      - {action: "NAVIGATE(sink_1)", goal: [4.217, 3.98]}
+      - {action: "PLACE(bowl_2,in,sink_1)", goal: [4.35, 4.65, 0.45]}
+  - id: tr_amb_06
+    scene: kitchen_04
+    text: "set the blue bowl down on the dining table"
+    tags: [attribute, multi_step, ambiguous]
+    note: "bowl_1 (yellow) sits 0.35 m from bowl_2 on cabinet_1"
+    gold:
+      - {action: "NAVIGATE(bowl_2)", goal: [2.55, 1.02]}
+      - {action: "PICK(bowl_2)", goal: [2.55, 0.4, 0.935]}
+      - {action: "NAVIGATE(dining_table_1)", goal: [2.43, 3.21]}
+      - {action: "PLACE(bowl_2,on,dining_table_1)", goal: [3.31, 3.21, 0.83]}
+  - id: tr_amb_07
+    scene: kitchen_04
+    text: "wash the red apple: into the sink with it"
+    tags: [attribute, paraphrase, multi_step, ambiguous]
+    note: "apple_2 (green) lies 0.15 m from apple_1 on the dining table"
+    gold:
+      - {action: "NAVIGATE(apple_1)", goal: [2.43, 2.95]}
+      - {action: "PICK(apple_1)", goal: [3.0, 2.95, 0.79]}
+      - {action: "NAVIGATE(sink_1)", goal: [1.02, 1.967]}
+      - {action: "PLACE(apple_1,in,sink_1)", goal: [0.35, 2.1, 0.45]}
+  - id: tr_amb_08
+    scene: kitchen_04
+    text: "stand by the yellow bowl for a moment"
+    tags: [navigation, attribute, chatty, ambiguous]
+    note: "bowl_2 (blue) sits 0.35 m from bowl_1 on cabinet_1"
+    gold:
+      - {action: "NAVIGATE(bowl_1)", goal: [2.267, 1.02]}
+  - id: tr_amb_09
+    scene: kitchen_05
+    text: "grab the mug nearest the coffee maker and bring it to the island"
+    tags: [spatial_relation, synonym, multi_step, ambiguous]
+    note: "mug_2 (white) stands 0.2 m from mug_1 on counter_1"
+    gold:
+      - {action: "NAVIGATE(mug_1)", goal: [2.3, 5.98]}
+      - {action: "PICK(mug_1)", goal: [2.3, 6.55, 0.955]}
+      - {action: "NAVIGATE(kitchen_island_1)", goal: [4.92, 4.6]}
+      - {action: "PLACE(mug_1,on,kitchen_island_1)", goal: [4.16, 4.61, 1.0]}
+  - id: tr_amb_10
+    scene: kitchen_05
+    text: "the banana is off, drop it in the green bin"
+    tags: [attribute, synonym, paraphrase, multi_step, ambiguous]
+    note: "trash_can_2 (blue) stands 0.55 m from trash_can_1"
+    gold:
+      - {action: "NAVIGATE(banana_1)", goal: [4.167, 3.68]}
+      - {action: "PICK(banana_1)", goal: [4.2, 4.3, 0.945]}
+      - {action: "NAVIGATE(trash_can_1)", goal: [0.92, 3.0]}
+      - {action: "PLACE(banana_1,in,trash_can_1)", goal: [0.3, 3.0, 0.325]}
+  - id: tr_amb_11
+    scene: kitchen_05
+    text: "fetch the red box from the tall cabinet and put it on the counter by the sink"
+    tags: [attribute, missing_step, spatial_relation, multi_step, ambiguous]
+    note: "box_2 (yellow) sits 0.4 m from box_1 in cabinet_1"
+    gold:
+      - {action: "NAVIGATE(box_1)", goal: [1.3, 5.98]}
+      - {action: "OPEN(cabinet_1)", goal: [1.3, 6.37, 1.26]}
+      - {action: "PICK(box_1)", goal: [1.1, 6.7, 1.15]}
+      - {action: "NAVIGATE(counter_1)", goal: [2.51, 5.98]}
+      - {action: "PLACE(box_1,on,counter_1)", goal: [2.51, 6.69, 0.98]}
+  - id: tr_amb_12
+    scene: living_room_02
+    text: "carry the blue book from the bookshelf over to the side table"
+    tags: [attribute, multi_step, ambiguous]
+    note: "book_2 (green) lies 0.4 m from book_3 on the bookshelf"
+    gold:
+      - {action: "NAVIGATE(book_3)", goal: [5.8, 4.73]}
+      - {action: "PICK(book_3)", goal: [5.8, 5.3, 1.02]}
+      - {action: "NAVIGATE(side_table_1)", goal: [5.4, 1.22]}
+      - {action: "PLACE(book_3,on,side_table_1)", goal: [5.51, 0.51, 0.63]}
+  - id: tr_amb_13
+    scene: living_room_02
+    text: "please move next to the red mug on the coffee table"
+    tags: [navigation, attribute, spatial_relation, chatty, ambiguous]
+    note: "mug_2 (blue) stands 0.6 m from mug_1 on the coffee table"
+    gold:
+      - {action: "NAVIGATE(mug_1)", goal: [1.98, 3.3]}
+  - id: tr_amb_14
+    scene: living_room_04
+    text: "bring the book next to the clock down to the coffee table"
+    tags: [spatial_relation, multi_step, ambiguous]
+    note: "book_1 (red) lies 0.4 m from book_2 on the bookshelf"
+    gold:
+      - {action: "NAVIGATE(book_2)", goal: [1.5, 0.82]}
+      - {action: "PICK(book_2)", goal: [1.5, 0.25, 1.12]}
+      - {action: "NAVIGATE(coffee_table_1)", goal: [2.52, 4.7]}
+      - {action: "PLACE(book_2,on,coffee_table_1)", goal: [1.81, 5.01, 0.5]}
+  - id: tr_amb_15
+    scene: living_room_04
+    text: "clear the white bowl off the dining table into the cabinet"
+    tags: [attribute, missing_step, paraphrase, multi_step, ambiguous]
+    note: "bowl_1 (red) sits 0.45 m from bowl_2 on the dining table"
+    gold:
+      - {action: "NAVIGATE(bowl_2)", goal: [5.28, 5.725]}
+      - {action: "PICK(bowl_2)", goal: [5.95, 5.75, 0.8]}
+      - {action: "NAVIGATE(cabinet_1)", goal: [7.08, 3.74]}
+      - {action: "OPEN(cabinet_1)", goal: [7.47, 3.6, 0.51]}
+      - {action: "PLACE(bowl_2,in,cabinet_1)", goal: [7.75, 3.6, 0.425]}
+  - id: tr_amb_16
+    scene: living_room_04
+    text: "red bowl, go there"
+    tags: [navigation, attribute, paraphrase, ambiguous]
+    note: "bowl_2 (white) sits 0.45 m from bowl_1 on the dining table"
+    gold:
+      - {action: "NAVIGATE(bowl_1)", goal: [5.28, 5.275]}
+  - id: tr_amb_17
+    scene: bedroom_01
+    text: "tuck my phone into the blue box on the dresser"
+    tags: [attribute, synonym, multi_step, ambiguous]
+    note: "box_1 (red) stands 0.35 m from box_2 on the dresser"
+    gold:
+      - {action: "NAVIGATE(phone_1)", goal: [0.655, 4.15]}
+      - {action: "PICK(phone_1)", goal: [1.3, 4.15, 0.555]}
+      - {action: "NAVIGATE(box_2)", goal: [0.92, 1.6]}
+      - {action: "PLACE(phone_1,in,box_2)", goal: [0.3, 1.7, 0.95]}
+  - id: tr_amb_18
+    scene: bedroom_01
+    text: "could you go stand at the box closest to the keys"
+    tags: [navigation, spatial_relation, chatty, ambiguous]
+    note: "box_2 (blue) stands 0.35 m from box_1 on the dresser"
+    gold:
+      - {action: "NAVIGATE(box_1)", goal: [0.92, 1.3]}
