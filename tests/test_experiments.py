@@ -28,8 +28,11 @@ def test_mean_ci_matches_a_hand_computed_t_interval():
 def test_sweep_command_is_a_hydra_multirun_on_joblib(tmp_path):
     cmd = sweep_command(variants=["coactive", "boolean"], seeds=[0, 1], out=tmp_path, jobs=2)
     assert cmd[1:4] == ["-m", "coactive_torch.train", "--multirun"]
-    assert "+exp=boolean,coactive" in cmd and "seed=0,1" in cmd  # the longer runs first
+    # Seed-major (Hydra sweeps the product in override order), co-active first within a seed,
+    # and one joblib batch per seed: a worker runs a seed's variants one after another.
+    assert cmd.index("seed=0,1") < cmd.index("+exp=coactive,boolean")
     assert "hydra/launcher=joblib" in cmd and "hydra.launcher.n_jobs=2" in cmd
+    assert "hydra.launcher.batch_size=2" in cmd
     assert (
         f"planner.pool_store={tmp_path.resolve() / 'pool_store'}" in cmd
     )  # the workers share pools
@@ -184,15 +187,15 @@ def test_missing_study_facts_render_as_not_recorded(tmp_path):
     assert rel_to("/elsewhere/b.png", tmp_path) == "/elsewhere/b.png"
 
 
-def test_sweep_starts_the_long_runs_first():
-    assert set(V.TYPICAL_S) == set(V.ALL)
+def test_a_seeds_runs_follow_each_other_coactive_first():
+    assert set(V.SHARING_ORDER) == set(V.ALL)
     order = V.sweep_order(V.ALL)
-    assert sorted(order) == sorted(V.ALL)
-    assert [V.TYPICAL_S[v] for v in order] == sorted(V.TYPICAL_S.values(), reverse=True)
-    assert V.sweep_order(["expert", "my_new_variant", "boolean"]) == [
-        "my_new_variant",
+    assert order == list(V.SHARING_ORDER) and order[0] == "coactive"
+    assert V.sweep_order(["expert", "my_new_variant", "boolean", "learned_only"]) == [
+        "learned_only",
         "boolean",
         "expert",
+        "my_new_variant",
     ]
 
 

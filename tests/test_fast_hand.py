@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 import torch
 
+from coactive_torch.feedback import coactive as coactive_module
 from coactive_torch.feedback.base import Query
 from coactive_torch.feedback.coactive import CoactiveUser
 from coactive_torch.feedback.hidden_utility import HiddenUtility
@@ -113,9 +114,7 @@ def test_remembered_stops_are_the_stops_built_again(queries):
             slow = CoactiveUser().candidate_edits(q)
         same_edits(shared.candidate_edits(q), slow)  # fills the memo
         same_edits(shared.candidate_edits(q), slow)  # answered from it
-    assert len(shared._stops) > 0
-    member = shared.with_pointing(HAND)
-    assert member._stops is shared._stops
+    assert len(coactive_module._STOPS) > 0
 
 
 def test_a_reweighted_utility_is_a_fresh_one(queries):

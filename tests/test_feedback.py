@@ -19,6 +19,7 @@ from coactive_torch.feedback.random_user import RandomUser
 from coactive_torch.feedback.types import Correction, Demonstration, Judgement
 from coactive_torch.learning.factory import make_planner
 from coactive_torch.learning.oracle import Oracle
+from coactive_torch.memo import caching
 from coactive_torch.planning.planner import trajectory_features
 from coactive_torch.world.paths import CONF_DIR
 from coactive_torch.world.robot import default_robot
@@ -229,19 +230,26 @@ def test_stop_on_the_wrong_side_of_the_bed_is_dropped_where_it_belongs(setup, da
     assert float((fb.trajectory.q[-1, :2] - gold).norm()) < 1e-4
 
 
-def test_coactive_answers_are_remembered_only_for_the_same_trajectory_and_utility(setup):
+def test_coactive_answers_are_remembered_by_the_content_of_what_they_depend_on(setup):
     q = make_query(setup, wrong_object(setup[4], setup[5].scene))
     user = CoactiveUser(informativeness=0.8)
     first = user.respond(q, np.random.default_rng(0))
     assert user.respond(q, np.random.default_rng(1)) is first
-    fresh = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))
-    assert torch.equal(fresh.trajectory.q, first.trajectory.q)
-    # Another shown trajectory, or the same one judged by another utility object, is answered anew.
+    # Another user with the same settings, and an equal utility built anew (another run of a
+    # sweep worker), get the remembered answer; it is what computing it afresh gives.
+    robot, _planner, theta, _oracle, ins, ctx = setup
+    equal = dataclasses.replace(
+        q, utility=HiddenUtility(ins, ctx, theta.clone(), trajectory_features, robot)
+    )
+    assert CoactiveUser(informativeness=0.8).respond(equal, np.random.default_rng(0)) is first
+    with caching(False):
+        fresh = CoactiveUser(informativeness=0.8).respond(q, np.random.default_rng(0))
+    assert fresh is not first and torch.equal(fresh.trajectory.q, first.trajectory.q)
+    # Another shown trajectory, another θ* or other settings are answered anew.
     moved = dataclasses.replace(q, shown=first.trajectory)
     assert user.respond(moved, np.random.default_rng(0)) is not first
-    robot, _planner, theta, _oracle, ins, ctx = setup
-    other = dataclasses.replace(
-        q, utility=HiddenUtility(ins, ctx, theta, trajectory_features, robot)
+    other_taste = dataclasses.replace(
+        q, utility=HiddenUtility(ins, ctx, theta * 1.5, trajectory_features, robot)
     )
-    again = user.respond(other, np.random.default_rng(0))
-    assert again is not first and torch.equal(again.trajectory.q, first.trajectory.q)
+    assert user.respond(other_taste, np.random.default_rng(0)) is not first
+    assert CoactiveUser(informativeness=0.5).respond(q, np.random.default_rng(0)) is not first

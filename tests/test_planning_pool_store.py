@@ -118,6 +118,34 @@ def test_store_keys_separate_seeds_and_scenes(ctx, fresh_ws, tmp_path, living_ro
     )
 
 
+def test_runs_with_other_seeds_read_the_same_pools_unless_the_planner_seed_follows(
+    ctx, fresh_ws, tmp_path
+):
+    """The default planner seed is fixed: every run seed plans from one sample of candidates."""
+    from hydra import compose, initialize_config_dir
+
+    from coactive_torch.learning.factory import make_planner
+    from coactive_torch.world.paths import CONF_DIR
+
+    def planner_of(*overrides):
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            cfg = compose("config", overrides=list(overrides))
+        kw = {k: v for k, v in cfg.planner.items() if not str(k).startswith("_")}
+        kw["pool_store"] = str(tmp_path / "pools")
+        return make_planner(**kw)
+
+    first = planner_of("seed=3")
+    first.plan(_seq()[:1], ctx)
+    fresh_ws.clear_caches()
+    again = planner_of("seed=8")
+    again.plan(_seq()[:1], ctx)
+    assert again.pool_store.hits == 1 and again.pool_store.misses == 0
+    fresh_ws.clear_caches()
+    resampled = planner_of("seed=8", "planner.seed=${seed}")
+    resampled.plan(_seq()[:1], ctx)
+    assert resampled.pool_store.hits == 0 and resampled.pool_store.misses == 1
+
+
 def test_unreadable_or_foreign_files_are_misses_and_get_replaced(ctx, fresh_ws, tmp_path, caplog):
     store = PoolStore(tmp_path / "pools")
     first = _planner(store).plan(_seq()[:1], ctx)

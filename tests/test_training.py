@@ -108,9 +108,20 @@ def test_a_run_on_ambiguous_items_reports_attribution_accuracy_on_them(tmp_path,
     assert_ambiguous_accuracy(result)
     # Seed 0 corrects all three (the result depends on config and seed alone).
     assert result["attribution_accuracy_ambiguous"] is not None
-    ev = EventAccumulator(str(tmp_path / "run" / "tb"))
+    ev = EventAccumulator(str(tmp_path / "run" / "tb"), size_guidance={"tensors": 0})
     ev.Reload()
     assert "attribution/accuracy_ambiguous" in ev.Tags()["scalars"]
+    # The confusion matrix as text at every evaluation; the last one is the result's counts.
+    for tag, key in (
+        ("attribution/confusion/text_summary", "attribution_confusion"),
+        ("attribution/confusion_ambiguous/text_summary", "attribution_confusion_ambiguous"),
+    ):
+        last = ev.Tensors(tag)[-1]
+        assert last.step == result["steps"]
+        text = last.tensor_proto.string_val[0].decode()
+        for fault, row in result[key].items():
+            line = next(x for x in text.splitlines() if x.startswith(f"| {fault} |"))
+            assert line == f"| {fault} | " + " | ".join(str(n) for n in row.values()) + " |"
 
 
 # Two full smoke trainings; tests/test_determinism.py's fast check covers same-seed identity.

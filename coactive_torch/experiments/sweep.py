@@ -44,14 +44,16 @@ def sweep_command(
         "-m",
         "coactive_torch.train",
         "--multirun",
-        f"+exp={','.join(sweep_order(variants))}",
+        # Seed first: Hydra's sweep is the product of the overrides in their order, so a seed's
+        # runs are consecutive (in ``sweep_order``), one joblib batch below.
         f"seed={','.join(str(s) for s in seeds)}",
+        f"+exp={','.join(sweep_order(variants))}",
         f"hydra.sweep.dir={out / 'runs'}",
         "hydra.sweep.subdir=${name}_seed${seed}",
         f"checkpoint_dir={out / 'checkpoints'}/${{name}}/seed${{seed}}",
         "train.progress=false",
-        # Pools are a function of (code, scene, seed, key): a pool one worker generated is read,
-        # not generated again, by every other run of the study (results are unchanged).
+        # Pools are a function of (code, scene, planner seed, key): a pool one worker generated
+        # is read, not generated again, by every other run of the study (results are unchanged).
         f"planner.pool_store={out / POOL_STORE}",
     ]
     # The study reads metrics, not pictures: no TensorBoard images of corrections (~0.25 s
@@ -59,7 +61,15 @@ def sweep_command(
     if not any(o.startswith("train.image_every=") for o in extra):
         cmd.append("train.image_every=0")
     if launcher == "joblib":
-        cmd += ["hydra/launcher=joblib", f"hydra.launcher.n_jobs={jobs}"]
+        # One batch per seed: a worker runs all of a seed's variants one after another, so its
+        # process-wide memos serve the variants that repeat each other (``sweep_order``). The
+        # batches are of equal size; with fewer seeds than a multiple of ``jobs`` a worker idles
+        # at the end for up to one seed's runs.
+        cmd += [
+            "hydra/launcher=joblib",
+            f"hydra.launcher.n_jobs={jobs}",
+            f"hydra.launcher.batch_size={len(variants)}",
+        ]
     elif launcher == "submitit_local":
         cmd += [
             "hydra/launcher=submitit_local",

@@ -23,33 +23,33 @@ ALL = (
     "learned_only",
 )
 
-TYPICAL_S = {
-    "boolean": 39,
-    "random": 22,
-    "noise10": 19,
-    "noise15": 19,
-    "coactive": 18,
-    "heuristic_only": 16,
-    "ablation_noplan": 15,
-    "learned_only": 14,
-    "ablation_nolang": 13,
-    "expert": 12,
-    "baseline": 1.5,
-}
-"""Typical seconds per run of each variant in a sweep worker.
+SHARING_ORDER = (
+    "coactive",
+    "heuristic_only",
+    "learned_only",
+    "noise10",
+    "noise15",
+    "ablation_noplan",
+    "ablation_nolang",
+    "boolean",
+    "random",
+    "expert",
+    "baseline",
+)
+"""The order in which one seed's runs follow each other in a sweep worker.
 
-Measured with 2 cores busy; a worker's later runs reuse its scene contexts, and a baseline run
-replays remembered pools, groundings and evaluations. The sweep starts the long ones first.
+The co-active variants differ only in what the learner does with a correction (attribution)
+or in a few of the corrections (noise): for long stretches they show the same trajectories
+and get the same answers, which the worker's process-wide memos (groundings, evaluations,
+the simulated user's ranked edits) then compute once. Co-active comes first because the
+others repeat most of it.
 """
 
 
 def sweep_order(variants: tuple[str, ...] | list[str]) -> list[str]:
-    """``variants`` longest first (unknown ones first of all), so no long run is left for the end.
-
-    With parallel workers the study ends when its last run does; starting with the long runs
-    leaves short ones to fill the workers' tails (longest-processing-time-first scheduling).
-    """
-    return sorted(variants, key=lambda v: -TYPICAL_S.get(v, float("inf")))
+    """``variants`` in :data:`SHARING_ORDER`; variants it does not name come after, as given."""
+    rank = {v: i for i, v in enumerate(SHARING_ORDER)}
+    return sorted(variants, key=lambda v: rank.get(v, len(rank)))
 
 
 LABELS = {

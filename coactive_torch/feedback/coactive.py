@@ -58,10 +58,31 @@ __all__ = ["STOP_TOLERANCE", "CoactiveUser", "Edit", "free_base", "stop_configs"
 
 STOP_TOLERANCE = {"stop": 0.25, "reach": 0.08}
 """A stop closer than this to its goal (m) is left alone: base stops / gripper stops."""
-ANSWER_MEMO = 512
-"""Answers remembered per user (shown trajectory → ranked edits; cleared when full)."""
-STOP_MEMO = 2048
-"""Stops built at a step's exact goal remembered per user (cleared when full)."""
+ANSWER_MEMO = 4096
+"""Ranked answers remembered per process (cleared when full)."""
+STOP_MEMO = 4096
+"""Stops built at a step's exact goal remembered per process (cleared when full)."""
+
+_ANSWERS = OwnedMemo(
+    ANSWER_MEMO,
+    name=f"{__name__}._ANSWERS",
+    key="the user's class and settings, the hidden utility's content (instruction, scene "
+    "context, robot, θ*, feature functions) and the shown trajectory's content",
+)
+"""A user's ranked edits, owned by the scene context.
+
+Which edits a user considers and how they rank them is a function of the settings, U* and
+the shown trajectory alone. Runs that differ only in what the learner does with a correction
+(the attribution variants, the noise variants before their first adversarial answer) show
+the same trajectories for long stretches: a sweep worker answers each once.
+"""
+_STOPS = OwnedMemo(
+    STOP_MEMO,
+    name=f"{__name__}._STOPS",
+    key="the robot, the gold action, the goal, the configuration the stop starts from, the "
+    "object's position, whether the hand holds something and the gripper column kept",
+)
+"""The waypoints of a stop built at a goal (IK), owned by the scene context."""
 
 
 def _bits(x) -> tuple[str, bytes]:
@@ -114,26 +135,15 @@ class CoactiveUser(SimulatedUser):
         self.waypoint_step = waypoint_step
         self.min_gain = min_gain
         self.pointing = pointing
-        self._answers = OwnedMemo(ANSWER_MEMO)
-        # The waypoints of a stop built at a step's exact goal (IK) are a function of the scene,
-        # the step, the goal and the configuration it starts from: the next ranking (a later
-        # shown trajectory, or the edited one a second edit is chosen on) mostly asks again.
-        self._stops = OwnedMemo(STOP_MEMO)
 
     def with_pointing(self, pointing: Pointing) -> CoactiveUser:
-        """The same user with another hand (a fresh answer memo).
-
-        The memo of stops built at exact goals is shared: it is a function of its key alone
-        (the panel's members build the same stops for the same shown trajectory).
-        """
-        user = CoactiveUser(
+        """The same user with another hand (the ranking does not depend on the hand)."""
+        return CoactiveUser(
             informativeness=self.informativeness,
             waypoint_step=self.waypoint_step,
             min_gain=self.min_gain,
             pointing=pointing,
         )
-        user._stops = self._stops
-        return user
 
     # --------------------------------------------------------------- options
     def candidate_edits(self, query: Query, *, skip: tuple | None = None) -> list[Edit]:
@@ -187,11 +197,13 @@ class CoactiveUser(SimulatedUser):
             )
             if not caching_enabled():
                 return build(goal)
-            found, value = self._stops.get(key, query.ctx)
+            # The next ranking (a later shown trajectory, the edited one a second edit is
+            # chosen on, another run in the worker) mostly asks for the same stops again.
+            found, value = _STOPS.get(key, query.ctx)
             if found and value[0] is query.robot:
                 return value[1]
             cfgs = build(goal)
-            self._stops.put(key, query.ctx, (query.robot, cfgs))
+            _STOPS.put(key, query.ctx, (query.robot, cfgs))
             return cfgs
 
         def at_goal(kind, part, step, prev, obj_xy, holding) -> tuple[torch.Tensor, Intent]:
@@ -360,16 +372,28 @@ class CoactiveUser(SimulatedUser):
     def respond(self, query: Query, rng: np.random.Generator) -> Feedback:
         """Return the improved trajectory.
 
-        Which edit is best is a function of the hidden utility and the shown trajectory
-        alone, and a learner often shows the same trajectory again on a later pass: the
-        ranked edits are remembered per utility and shown trajectory. The hand's noise is
-        drawn from ``rng`` afterwards, outside the memo, so the answer is the same with or
-        without it; exact pointing draws nothing.
+        Which edit is best is a function of the settings, the hidden utility and the shown
+        trajectory alone, and a learner often shows the same trajectory again on a later
+        pass (or another run of the worker did): the ranked edits are remembered by their
+        content (:data:`_ANSWERS`). The hand's noise is drawn from ``rng`` afterwards,
+        outside the memo, so the answer is the same with or without it; exact pointing
+        draws nothing.
         """
-        key = (id(query.utility), query.shown.content_key())
-        ranked, exact = self._answers.get_or_compute(
-            key, query.utility, lambda: self._ranked_answer(query)
+        key = (
+            type(self),
+            self.informativeness,
+            self.waypoint_step,
+            self.min_gain,
+            query.utility.content_key(),
+            id(query.robot),
+            query.shown.content_key(),
         )
+        found, value = _ANSWERS.get(key, query.ctx)
+        if found and value[0] is query.robot and value[1] is query.utility.robot:
+            ranked, exact = value[2]
+        else:
+            ranked, exact = self._ranked_answer(query)
+            _ANSWERS.put(key, query.ctx, (query.robot, query.utility.robot, (ranked, exact)))
         if self.pointing.exact or not ranked:
             return exact
         return Correction(trajectory=self._by_hand(query, ranked, rng).detach())

@@ -22,6 +22,7 @@ import numpy as np
 import torch
 
 from coactive_torch.data.instructions import LabeledInstruction
+from coactive_torch.memo import tensor_key
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.robot import RobotModel
 from coactive_torch.world.stops import ACTION_KIND, Stop, align_in_order, read_stops
@@ -148,6 +149,27 @@ class HiddenUtility:
         # member scored).
         self._task_costs: dict[tuple, float] = {}
         self._psi: dict[tuple, torch.Tensor] = {}
+
+    def content_key(self) -> tuple:
+        """A key equal for utilities that judge every trajectory alike (computed once).
+
+        The instruction (by value: its text, scene and gold steps), the scene context and the
+        robot (by identity: memos keyed by this are owned by the context and check the robot),
+        θ* (by bits) and the feature functions (by identity).
+        """
+        key = self.__dict__.get("_content_key")
+        if key is None:
+            key = (
+                self.instruction,
+                id(self.ctx),
+                id(self.robot),
+                tensor_key(self.theta_star),
+                self.features,
+                self.gradient,
+                self.features_many,
+            )
+            self._content_key = key
+        return key
 
     def reweighted(self, theta_star: torch.Tensor) -> HiddenUtility:
         """The same instruction, scene and features judged with ``theta_star`` (F,).

@@ -33,7 +33,7 @@ from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.cost.plan_cost import PlanCost
 from coactive_torch.planning.planner import TrajectoryPlanner
 from coactive_torch.world.paths import SCENES_DIR
-from coactive_torch.world.robot import RobotModel
+from coactive_torch.world.robot import RobotModel, default_robot
 
 
 def make_planner(
@@ -160,7 +160,9 @@ def build(
         cfg = OmegaConf.to_container(cfg, resolve=True)
     check_targets(cfg, allowed=allowed_targets(trusted_targets), source=source)
     dataset = dataset or load_data(cfg)
-    robot = RobotModel()
+    # The shared model (kinematics alone, no state): the process-wide memos keyed by the robot
+    # (the user's answers and stops, y*'s utilities) then serve a sweep worker's next runs.
+    robot = default_robot()
     grounder = instantiate(cfg["grounding"])
     planner = instantiate(cfg["planner"])
     attributor = instantiate(cfg["attribution"])

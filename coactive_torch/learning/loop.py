@@ -244,6 +244,15 @@ class Trainer:
             metrics = evaluate(self.learner, self.dataset, self.test, self.oracle)
         rec = {"step": self.state.step, "corrections": self.state.corrections, **metrics}
         self.state.history.append(rec)
+        # F's confusion so far (the harness's fault labels against its blame), beside the curves.
+        self.logger.text(
+            "attribution/confusion", self.state.attribution.markdown(), self.state.step
+        )
+        self.logger.text(
+            "attribution/confusion_ambiguous",
+            self.state.attribution_ambiguous.markdown(),
+            self.state.step,
+        )
         for k, v in metrics.items():
             if k != "n" and math.isfinite(v):
                 self.logger.scalar(f"test/{k}", v, self.state.step)

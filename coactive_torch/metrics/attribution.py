@@ -68,3 +68,16 @@ class AttributionTally:
     def load_state_dict(self, state: Mapping[str, Mapping[str, int]]) -> None:
         """Restore counts saved by :meth:`state_dict`."""
         self.counts = {f: {b: int(state[f][b]) for b in LABELS} for f in LABELS}
+
+    def markdown(self) -> str:
+        """The confusion matrix as a Markdown table (rows: fault, columns: blame) and the accuracy."""
+        head = "| fault \\ blamed | " + " | ".join(LABELS) + " |"
+        rule = "|---" * (len(LABELS) + 1) + "|"
+        rows = [
+            f"| {f} | " + " | ".join(str(self.counts[f][b]) for b in LABELS) + " |" for f in LABELS
+        ]
+        acc = self.accuracy
+        tail = (
+            f"accuracy {acc:.3f} over {self.total} corrections" if self.total else "no corrections"
+        )
+        return "\n".join([head, rule, *rows, "", tail])

@@ -9,7 +9,9 @@ candidates: 8             # candidates generated per base-moving segment
 arm_candidates: 5         # candidates generated per arm-only segment
 base_planners: [RRTConnect, BITstar]
 arm_planners: [RRTConnect, BITstar]
-seed: ${seed}             # every OMPL solve's seed derives from it
+seed: 0                   # every OMPL solve's seed derives from it. Fixed, not the run's seed:
+                          # candidate pools are one seeded sample per query, shared by every run
+                          # (planner.seed=${seed} resamples them per run)
 initial_weights: null     # null = the engineering default (length, clearance, smoothness)
 pool_store: null          # a directory shared by runs/workers: candidate pools generated once, read by all
-                          # (keyed by code, scene and seed; see coactive_torch/planning/candidates/pool_store.py)
+                          # (keyed by code, scene and planner seed; see coactive_torch/planning/candidates/pool_store.py)
