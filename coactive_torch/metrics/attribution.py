@@ -70,7 +70,7 @@ class AttributionTally:
         self.counts = {f: {b: int(state[f][b]) for b in LABELS} for f in LABELS}
 
     def markdown(self) -> str:
-        """The confusion matrix as a Markdown table (rows: fault, columns: blame) and the accuracy."""
+        """F's confusion matrix as Markdown (rows: fault, columns: blame), then the accuracy."""
         head = "| fault \\ blamed | " + " | ".join(LABELS) + " |"
         rule = "|---" * (len(LABELS) + 1) + "|"
         rows = [
