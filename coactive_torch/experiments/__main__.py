@@ -23,6 +23,7 @@ import sys
 import time
 from pathlib import Path
 
+from coactive_torch.experiments import precision as P
 from coactive_torch.experiments import variants as V
 from coactive_torch.experiments.aggregate import load_runs, write_csv
 from coactive_torch.experiments.plots import learning_curve
@@ -126,9 +127,25 @@ def report(
         if notes_file.exists()
         else []
     )
+    # The pointing-precision study, where one was run into this folder (its own command).
+    sections = []
+    levels = P.load_levels(out)
+    if levels:
+        precision_info = out / P.FOLDER / "study.json"
+        precision_wall = (
+            float(json.loads(precision_info.read_text()).get("wall_s", float("nan")))
+            if precision_info.exists()
+            else float("nan")
+        )
+        sections.append(
+            P.summary_markdown(
+                levels, figure=rel(out / P.FOLDER / "precision.png"), wall_s=precision_wall
+            )
+        )
     write_results(
         results_md,
         runs,
+        sections=sections,
         command=command,
         commit=commit,
         date=dt.date.today().isoformat(),
@@ -201,6 +218,24 @@ def main(argv: list[str] | None = None) -> int:
     st.add_argument(
         "overrides", nargs="*", help="extra Hydra overrides for every run (e.g. train.passes=3)"
     )
+    pr = sub.add_parser(
+        "precision",
+        help="the pointing-precision study: σ of a click × {heuristic, learned, combined} F",
+    )
+    pr.add_argument("--seeds", type=int, default=10, help="seeds per level and variant")
+    pr.add_argument("--jobs", type=int, default=2, help="parallel runs (joblib launcher)")
+    pr.add_argument("--launcher", default="joblib", choices=LAUNCHERS)
+    pr.add_argument("--out", default="results", help="study folder; runs go to OUT/precision/")
+    pr.add_argument(
+        "--sigmas",
+        type=int,
+        nargs="+",
+        default=list(P.SIGMAS_CM),
+        metavar="CM",
+        help=f"base-stop σ levels in cm (default {' '.join(map(str, P.SIGMAS_CM))})",
+    )
+    pr.add_argument("--tiny", action="store_true", help="a seconds-long check of the plumbing")
+    pr.add_argument("overrides", nargs="*", help="extra Hydra overrides for every run")
     rp = sub.add_parser("report", help="re-aggregate an existing study folder")
     rp.add_argument("--out", default="results")
     rp.add_argument("--results-md", default=None)
@@ -209,7 +244,7 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     results_md = (
         Path(args.results_md)
-        if args.results_md
+        if getattr(args, "results_md", None)
         else (
             REPO_ROOT / "RESULTS.md"
             if out.resolve() == (REPO_ROOT / "results").resolve()
@@ -223,6 +258,8 @@ def main(argv: list[str] | None = None) -> int:
         and results_md.resolve() == (REPO_ROOT / "RESULTS.md").resolve()
     )
     readme = REPO_ROOT / "README.md" if main_study and not getattr(args, "tiny", False) else None
+    if args.command == "precision":
+        return _precision(args, out)
     if args.command == "report":
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
         info = report(
@@ -280,6 +317,35 @@ def main(argv: list[str] | None = None) -> int:
         bench=bench,
     )
     (out / "study.json").write_text(json.dumps(info, indent=2))
+    print(json.dumps(info))
+    return 0
+
+
+def _precision(args: argparse.Namespace, out: Path) -> int:
+    """Run the pointing-precision study's levels one after another, then aggregate them."""
+    if any(s < 0 for s in args.sigmas):
+        raise SystemExit(f"error: --sigmas must be ≥ 0 cm, got {args.sigmas}")
+    extra = (TINY if args.tiny else []) + list(args.overrides)
+    cmds = P.precision_commands(
+        seeds=list(range(args.seeds)),
+        out=out,
+        jobs=args.jobs,
+        launcher=args.launcher,
+        extra=extra,
+        sigmas_cm=args.sigmas,
+    )
+    shutil.rmtree(out / P.FOLDER, ignore_errors=True)  # a study from scratch, pools included
+    t0 = time.perf_counter()
+    for sigma, cmd in cmds:
+        print(f"sweep (σ {sigma} cm): {' '.join(shlex.quote(c) for c in cmd)}", file=sys.stderr)
+        code = run_sweep(cmd, P.level_dir(out, sigma) / "sweep.log")
+        if code != 0:
+            log = P.level_dir(out, sigma) / "sweep.log"
+            print(f"error: the σ {sigma} cm sweep failed (exit {code}); see {log}", file=sys.stderr)
+            return code
+    wall = time.perf_counter() - t0
+    shutil.rmtree(out / P.FOLDER / "pool_store", ignore_errors=True)
+    info = P.write_outputs(out, wall_s=wall, sigmas_cm=args.sigmas)
     print(json.dumps(info))
     return 0
 

@@ -172,10 +172,12 @@ def write_results(
     machine: str,
     notes: Sequence[str] = (),
     bench: dict | None = None,
+    sections: Sequence[str] = (),
 ) -> Path:
     """Write RESULTS.md (figure and CSV paths relative to it).
 
-    ``bench``: :func:`~.bench.bench_run`'s figures.
+    ``bench``: :func:`~.bench.bench_run`'s figures. ``sections``: Markdown of other studies
+    (the pointing-precision study), placed before the reading of the numbers.
     """
     groups = by_variant(runs)
     paper = {
@@ -231,6 +233,8 @@ def write_results(
     ]
     for bar, ok, nums in quality_bars(groups):
         lines.append(f"| {bar} | {'yes' if ok else 'no' if ok is False else 'n/a'} | {nums} |")
+    for section in sections:
+        lines += ["", *section.strip().splitlines()]
     lines += ["", *notes, "", "## Metric definitions", ""]
     for k, v in DEFINITIONS.items():
         lines.append(f"* **{k}** — {v}")

@@ -22,6 +22,7 @@ def sweep_command(
     jobs: int,
     launcher: str = "joblib",
     extra: Sequence[str] = (),
+    pool_store: Path | None = None,
 ) -> list[str]:
     """The ``python -m coactive_torch.train --multirun ...`` command line of a study.
 
@@ -35,6 +36,7 @@ def sweep_command(
             submitit), ``slurm`` (``coactive_torch/conf/hydra/launcher/slurm.yaml``) or ``basic``
             (sequential).
         extra: More overrides (e.g. smaller sizes for a quick check).
+        pool_store: The candidate-pool directory (default ``out/pool_store``).
     """
     if launcher not in LAUNCHERS:
         raise ValueError(f"launcher must be one of {LAUNCHERS}, got {launcher!r}")
@@ -54,7 +56,7 @@ def sweep_command(
         "train.progress=false",
         # Pools are a function of (code, scene, planner seed, key): a pool one worker generated
         # is read, not generated again, by every other run of the study (results are unchanged).
-        f"planner.pool_store={out / POOL_STORE}",
+        f"planner.pool_store={Path(pool_store).resolve() if pool_store else out / POOL_STORE}",
     ]
     # The study reads metrics, not pictures: no TensorBoard images of corrections (~0.25 s
     # each to render) unless an override asks for them.
