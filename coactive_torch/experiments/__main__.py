@@ -131,15 +131,14 @@ def report(
     sections = []
     levels = P.load_levels(out)
     if levels:
-        precision_info = out / P.FOLDER / "study.json"
-        precision_wall = (
-            float(json.loads(precision_info.read_text()).get("wall_s", float("nan")))
-            if precision_info.exists()
-            else float("nan")
-        )
+        info_file = out / P.FOLDER / "study.json"
+        done = json.loads(info_file.read_text()) if info_file.exists() else {}
         sections.append(
             P.summary_markdown(
-                levels, figure=rel(out / P.FOLDER / "precision.png"), wall_s=precision_wall
+                levels,
+                figure=rel(out / P.FOLDER / "precision.png"),
+                wall_s=float(done.get("wall_s", float("nan"))),
+                command=done.get("command", "python -m coactive_torch.experiments precision"),
             )
         )
     write_results(
@@ -259,7 +258,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     readme = REPO_ROOT / "README.md" if main_study and not getattr(args, "tiny", False) else None
     if args.command == "precision":
-        return _precision(args, out)
+        return _precision(args, out, argv)
     if args.command == "report":
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
         info = report(
@@ -321,7 +320,7 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _precision(args: argparse.Namespace, out: Path) -> int:
+def _precision(args: argparse.Namespace, out: Path, argv: list[str] | None) -> int:
     """Run the pointing-precision study's levels one after another, then aggregate them."""
     if any(s < 0 for s in args.sigmas):
         raise SystemExit(f"error: --sigmas must be ≥ 0 cm, got {args.sigmas}")
@@ -345,7 +344,10 @@ def _precision(args: argparse.Namespace, out: Path) -> int:
             return code
     wall = time.perf_counter() - t0
     shutil.rmtree(out / P.FOLDER / "pool_store", ignore_errors=True)
-    info = P.write_outputs(out, wall_s=wall, sigmas_cm=args.sigmas)
+    shown = "python -m coactive_torch.experiments " + " ".join(
+        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
+    )
+    info = P.write_outputs(out, wall_s=wall, sigmas_cm=args.sigmas, command=shown)
     print(json.dumps(info))
     return 0
 

@@ -169,7 +169,13 @@ def plot(levels: Sequence[LevelRuns], path: Path) -> Path:
     return save_figure(fig, path)
 
 
-def summary_markdown(levels: Sequence[LevelRuns], *, figure: str, wall_s: float) -> str:
+def summary_markdown(
+    levels: Sequence[LevelRuns],
+    *,
+    figure: str,
+    wall_s: float,
+    command: str = "python -m coactive_torch.experiments precision",
+) -> str:
     """The study's table (σ × F: mean ± 95 % CI) with its figure, as a Markdown section."""
     head = ["σ base (cm)", "attribution", "seeds", *(label for _, label, _ in METRICS)]
     lines = [
@@ -177,7 +183,7 @@ def summary_markdown(levels: Sequence[LevelRuns], *, figure: str, wall_s: float)
         "",
         f"One annotator (`persona={PERSONA}`) whose clicks scatter by σ around the intended spot "
         f"(σ_gripper = σ / 3; the hand's other habits as the persona has them), by "
-        f"`python -m coactive_torch.experiments precision`"
+        f"`{command}`"
         f"{f' in {wall_s / 60:.1f} min' if math.isfinite(wall_s) else ''}. "
         "Mean ± 95 % CI over seeds.",
         "",
@@ -200,7 +206,13 @@ def summary_markdown(levels: Sequence[LevelRuns], *, figure: str, wall_s: float)
     return "\n".join(lines) + "\n"
 
 
-def write_outputs(out: Path, *, wall_s: float, sigmas_cm: Sequence[int] = SIGMAS_CM) -> dict:
+def write_outputs(
+    out: Path,
+    *,
+    wall_s: float,
+    sigmas_cm: Sequence[int] = SIGMAS_CM,
+    command: str = "python -m coactive_torch.experiments precision",
+) -> dict:
     """Aggregate the finished levels into ``precision/``: CSV, figure and summary."""
     folder = Path(out) / FOLDER
     levels = load_levels(out, sigmas_cm)
@@ -208,12 +220,13 @@ def write_outputs(out: Path, *, wall_s: float, sigmas_cm: Sequence[int] = SIGMAS
         raise SystemExit(f"error: no finished runs under {folder}")
     write_csv(levels, folder / "runs.csv")
     fig = plot(levels, folder / "precision.png")
-    text = summary_markdown(levels, figure=fig.name, wall_s=wall_s)
+    text = summary_markdown(levels, figure=fig.name, wall_s=wall_s, command=command)
     (folder / "summary.md").write_text(text)
     info = {
         "levels_cm": [lv.sigma_cm for lv in levels],
         "runs": sum(len(lv.runs) for lv in levels),
         "wall_s": round(wall_s, 1),
+        "command": command,
         "csv": str(folder / "runs.csv"),
         "figure": str(fig),
     }
