@@ -180,6 +180,13 @@ def report(
     return info
 
 
+def _shown_command(argv: list[str] | None) -> str:
+    """The command line as the user typed it (for RESULTS.md and study.json)."""
+    return "python -m coactive_torch.experiments " + " ".join(
+        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
+    )
+
+
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
     parser = argparse.ArgumentParser(
@@ -281,9 +288,7 @@ def main(argv: list[str] | None = None) -> int:
         launcher=args.launcher,
         extra=extra,
     )
-    shown = "python -m coactive_torch.experiments " + " ".join(
-        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
-    )
+    shown = _shown_command(argv)
     print(f"sweep: {' '.join(shlex.quote(c) for c in cmd)}", file=sys.stderr)
     commit = _commit()  # the code the runs use, before anything is edited during the sweep
     # The measured wall time is a study from scratch: no pools from an earlier study. Its runs and
@@ -344,9 +349,7 @@ def _precision(args: argparse.Namespace, out: Path, argv: list[str] | None) -> i
             return code
     wall = time.perf_counter() - t0
     shutil.rmtree(out / P.FOLDER / "pool_store", ignore_errors=True)
-    shown = "python -m coactive_torch.experiments " + " ".join(
-        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
-    )
+    shown = _shown_command(argv)
     info = P.write_outputs(out, wall_s=wall, sigmas_cm=args.sigmas, command=shown)
     print(json.dumps(info))
     return 0
