@@ -83,21 +83,20 @@ def test_coactive_training_never_reads_gold_from_learner_code(
             callers(tag_readers)
         return original(self, name)
 
-    fault_readers: set[str] = set()
-    fault_read = Fault.__getattribute__
+    def any_read(cls) -> tuple[set[str], object]:
+        # A tripwire on every attribute of ``cls`` and the modules it caught reading one.
+        readers: set[str] = set()
+        read = cls.__getattribute__
 
-    def fault_tripwire(self, name):
-        if not name.startswith("__"):
-            callers(fault_readers)
-        return fault_read(self, name)
+        def tripwire(self, name):
+            if not name.startswith("__"):
+                callers(readers)
+            return read(self, name)
 
-    tally_readers: set[str] = set()
-    tally_read = AttributionTally.__getattribute__
+        return readers, tripwire
 
-    def tally_tripwire(self, name):
-        if not name.startswith("__"):
-            callers(tally_readers)
-        return tally_read(self, name)
+    fault_readers, fault_tripwire = any_read(Fault)
+    tally_readers, tally_tripwire = any_read(AttributionTally)
 
     seen_tasks: list[object] = []
     act = CoactiveLearner.act
