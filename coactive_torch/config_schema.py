@@ -69,6 +69,7 @@ class LearningSchema:
     boolean_weight: float = MISSING
     average: bool = MISSING
     k: int = MISSING
+    lang_target: str = MISSING
 
 
 @dataclass
@@ -364,6 +365,7 @@ RANGES[TrainConfig] = (
     ("train.test_limit", _integer(1, none=True)),
     ("train.stop_after", _integer(1, none=True)),
     ("learning.mode", _one_of("online", "batch")),
+    ("learning.lang_target", _one_of("literal", "completion")),
     ("learning.batch_size", _integer(1)),
     ("learning.lr_lang", _real(0.0)),
     ("learning.lr_plan", _real(0.0)),

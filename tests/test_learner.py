@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import torch
@@ -69,7 +71,7 @@ def test_language_update_raises_the_corrected_sequence(run, dataset):
     learner = run.learner
     inter, fb, dec = first_blaming(run, dataset, "lang")
     g = learner.grounder
-    target = dec.lang_target
+    target = learner.language_target(inter, dec.lang_target)
 
     def margin():
         return float(
@@ -251,3 +253,49 @@ def test_batched_segment_distances_equal_one_call_each():
         assert many.shape == (7,) and many.dtype == torch.float64
         assert [float(d) for d in many] == [segment_distance(p, target) for p in pool]
         assert segment_distance(pool[0], pool[0]) == 0.0
+
+
+def test_language_target_completes_a_partial_correction_and_keeps_a_cut(run, dataset):
+    """A correction that shows the first steps of a task is completed by the grounder's best
+    reading beginning with them; one that cuts the shown plan short stays literal."""
+    learner = run.learner
+    ins = next(i for i in dataset.train if len(i.gold_sequence) >= 4)
+    ctx = dataset.context(ins.task.scene_id)
+    inter = learner.act(ins.task, ctx)
+    shown = inter.sequence
+    assert len(shown) >= 2
+    first = shown[:1]
+    # The person cut the plan down to its first step: the rest is unwanted.
+    assert learner.language_target(inter, first) == first
+    # The empty shown plan extended by one step: the best reading beginning with that step.
+    empty_shown = dataclasses.replace(
+        inter, grounding=dataclasses.replace(inter.grounding, candidates=(_empty_grounding(),))
+    )
+    assert empty_shown.sequence == ()
+    completed = learner.language_target(empty_shown, first)
+    assert completed[:1] == first and len(completed) > 1
+    assert completed == learner.grounder.completion(ins.task, ctx, first)
+    # A prefix no reading begins with stays literal, as does every target in literal mode.
+    nowhere = (shown[0].__class__("NAVIGATE", ("no_such_object",)),)
+    assert learner.language_target(empty_shown, nowhere) == nowhere
+    learner.lang_target = "literal"
+    assert learner.language_target(empty_shown, first) == first
+
+
+def _empty_grounding():
+    from coactive_torch.language.model import Grounding
+
+    return Grounding((), 0.0)
+
+
+def test_an_unknown_language_target_mode_is_refused(run):
+    from coactive_torch.learning.learner import CoactiveLearner
+
+    with pytest.raises(ValueError, match=r"lang_target.*'partial'"):
+        CoactiveLearner(
+            grounder=run.learner.grounder,
+            planner=run.learner.planner,
+            attributor=run.learner.attributor,
+            robot=run.learner.robot,
+            lang_target="partial",
+        )

@@ -152,6 +152,39 @@ GLOBAL_SCALE = 0.25
 """Step scale of the shared global weights relative to per-entry weights."""
 
 
+GLOBAL_RADIUS = 4.0
+"""Default of how far learning may move a global weight from its prior, in weight units."""
+
+NEVER_POSITIVE = frozenset({"rule_skip"})
+"""Globals with a zero prior that learning may lower but never raise above 0.
+
+Skipping a word is always added ``rule_skip``; a positive value would make every skip a gain.
+"""
+
+
+def global_bounds(radius: float | None = GLOBAL_RADIUS) -> tuple[np.ndarray, np.ndarray]:
+    """(G,) lower and upper bounds of the effective global weights ``w[:G]``.
+
+    Learning may re-weight the seed grammar's preferences but not invert them: a weight with a
+    positive prior stays ≥ 0, one with a negative prior stays ≤ 0 (a relation's likelihood
+    cannot come to count against the object it describes, a skipped content word cannot come
+    to earn score), and none moves more than ``radius`` from its prior. Weights with a zero
+    prior may take either sign (:data:`NEVER_POSITIVE` excepted). ``radius=None`` keeps only
+    the signs. Noisy or partial targets then cannot drive the shared weights without bound
+    (the weights of single words, ``w[G:]``, are unbounded).
+    """
+    r = np.inf if radius is None else float(radius)
+    if r < 0:
+        raise ValueError(f"radius must be >= 0 or None, got {radius!r}")
+    w0 = initial_theta()[:G]
+    lo = np.where(w0 > 0, np.maximum(0.0, w0 - r), w0 - r)
+    hi = np.where(w0 < 0, np.minimum(0.0, w0 + r), w0 + r)
+    for name in NEVER_POSITIVE:
+        hi[_GIDX[name]] = 0.0
+    lo[_GIDX["pad"]] = hi[_GIDX["pad"]] = 0.0
+    return lo, hi
+
+
 def theta_scale() -> np.ndarray:
     """(G + H,) float64 scale ``s`` of the parametrisation ``w = w0 + s ⊙ θ``."""
     s = np.ones(G + HASH_SIZE, dtype=np.float64)

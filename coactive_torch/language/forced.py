@@ -91,6 +91,38 @@ def forced(
     return res[0], res[1], sf
 
 
+def completion(
+    grounder: Any, task: Task, ctx: SceneContext, prefix: tuple[Action, ...]
+) -> tuple[Action, ...] | None:
+    """The best reading of the instruction that begins with ``prefix`` (or ``None``).
+
+    Among the widened decode's candidates (:data:`FORCED_PARSE`, :data:`FORCED_DECODE`), the
+    highest-scoring one whose sequence starts with ``prefix``, preferring readings that break
+    no precondition; ``prefix`` itself competes when some derivation yields it exactly.
+    """
+    if not prefix:
+        return None
+    with torch.no_grad():
+        theta = grounder._weights_np()
+        parsed = grounder._lex(task.text)
+        sf = grounder.scene_features(ctx.scene)
+        cache: dict = {}
+        roots = grounder._parse(parsed, sf, theta, cache, FORCED_PARSE)
+        if not roots or not sf.n:
+            return None
+        n = len(prefix)
+        found = [
+            c
+            for c in grounder.decoder.decode(
+                roots, sf, ctx.domain, theta, cache=cache, config=FORCED_DECODE
+            )
+            if c.sequence[:n] == prefix
+        ]
+    if not found:
+        return None
+    return min(found, key=lambda c: (bool(c.violations), -c.score)).sequence
+
+
 def derivable(grounder: Any, task: Task, ctx: SceneContext, sequence: Sequence[Action]) -> bool:
     """Whether some derivation in the widened beam yields ``sequence`` exactly (no fallback)."""
     _, offset, _ = forced(grounder, task, ctx, tuple(sequence))

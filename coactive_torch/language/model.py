@@ -154,6 +154,10 @@ class LanguageGrounder(nn.Module):
         abstain: Act on nothing that is not understood or breaks a precondition (``False``: the
             best-scoring reading is acted on, whatever it is; ``understood`` is still reported).
         denominal: Read a noun in a verb's place as *put the object in/on what it names*.
+        global_radius: How far an update may move a global weight from its prior (weight
+            units; ``None``: no limit). See :meth:`project_parameters_`.
+        keep_signs: Keep every global weight on its prior's side of 0 (see
+            :func:`~coactive_torch.language.features.global_bounds`).
 
     Attributes:
         theta: (G + H,) float64 parameter θ_lang, all zeros at the start: the deviation of
@@ -174,6 +178,8 @@ class LanguageGrounder(nn.Module):
         wordnet_dir: str | None = None,
         abstain: bool = True,
         denominal: bool = True,
+        global_radius: float | None = lex_features.GLOBAL_RADIUS,
+        keep_signs: bool = True,
     ) -> None:
         super().__init__()
         self.vocab = vocab or load_vocabulary()
@@ -198,6 +204,20 @@ class LanguageGrounder(nn.Module):
         self.register_buffer(
             "scale", torch.from_numpy(lex_features.theta_scale()[: lex_features.G].copy())
         )
+        self.global_radius = None if global_radius is None else float(global_radius)
+        self.keep_signs = bool(keep_signs)
+        lo, hi = lex_features.global_bounds(self.global_radius)
+        if not self.keep_signs:
+            w0 = lex_features.initial_theta()[: lex_features.G]
+            r = np.inf if self.global_radius is None else self.global_radius
+            lo, hi = w0 - r, w0 + r
+        # Bounds of θ[:G] itself (w = prior + scale ⊙ θ, scale > 0 except on the padding slot).
+        s = lex_features.theta_scale()[: lex_features.G]
+        w0 = lex_features.initial_theta()[: lex_features.G]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t_lo = np.where(s > 0, (lo - w0) / s, 0.0)
+            t_hi = np.where(s > 0, (hi - w0) / s, 0.0)
+        self._theta_bounds = (torch.from_numpy(t_lo), torch.from_numpy(t_hi))
         self._wbuf: tuple[tuple, np.ndarray] | None = None  # (stamp, effective weights)
         self._content: tuple[tuple, bytes] | None = None  # (stamp, digest)
         self.parser = ChartParser(lex_features.RULE_FEATURE, parse or ParseConfig())
@@ -233,6 +253,23 @@ class LanguageGrounder(nn.Module):
                 f"{len(lex_features.GLOBAL_NAMES)} globals and {lex_features.HASH_SIZE} hashed "
                 "slots)"
             )
+
+    def project_parameters_(self) -> None:
+        """Π: clamp the global weights into their box (in place); a no-op inside it.
+
+        The co-active update is a projected perceptron step θ ← Π(θ + η Δθ). Its targets come
+        from inverse-mapped corrections, which are often partial (an edit that adds the first
+        steps of a longer task) or wrong (a click near another object); derivations of such
+        targets skip words or read a relation backwards, and unprojected steps compound into
+        weights that skip everything. The box (:func:`~.features.global_bounds`) is convex, so
+        the averaged θ stays inside it.
+        """
+        lo, hi = self._theta_bounds
+        g = lex_features.G
+        with torch.no_grad():
+            head = self.theta[:g]
+            if bool(((head < lo) | (head > hi)).any()):
+                head.copy_(torch.maximum(torch.minimum(head, hi), lo))
 
     def weights(self) -> torch.Tensor:
         """Effective weights ``w``: (P,), differentiable in θ_lang.
@@ -555,6 +592,12 @@ class LanguageGrounder(nn.Module):
     ) -> tuple[Candidate, float, SceneFeatures]:
         """The best candidate yielding ``target`` (or the best partial match) and its offset."""
         return forcing.forced(self, task, ctx, target)
+
+    def completion(
+        self, task: Task, ctx: SceneContext, prefix: Sequence[Action]
+    ) -> tuple[Action, ...] | None:
+        """The best reading that begins with ``prefix`` (see :func:`~.forced.completion`)."""
+        return forcing.completion(self, task, ctx, tuple(prefix))
 
     def derivable(self, task: Task, ctx: SceneContext, sequence: Sequence[Action]) -> bool:
         """Whether some derivation in the widened beam yields ``sequence`` exactly (no fallback)."""

@@ -138,6 +138,7 @@ def train_supervised(
                         updates += 1
                         with torch.no_grad():
                             theta.add_(grad, alpha=lr)
+                        grounder.project_parameters_()
             if average:
                 total += theta.detach()
                 steps += 1

@@ -77,6 +77,10 @@ class UpdateReport:
     applied: bool = False
 
 
+LANG_TARGETS = ("literal", "completion")
+"""The ways a correction's inferred sequence becomes the language target."""
+
+
 class CoactiveLearner:
     """Language grounder + trajectory planner + attributor, updated from feedback.
 
@@ -96,6 +100,11 @@ class CoactiveLearner:
         average: Keep the running average of θ over feedback events (the averaged
             perceptron, Collins 2002; Freund & Schapire 1999) and evaluate with it
             (:meth:`evaluation`); interactions during training always use the current θ.
+        lang_target: What a correction's language target ȳ_lang is. ``literal``: the
+            sequence F inferred from the corrected trajectory. ``completion``: a correction
+            shows how the robot should begin, not necessarily all it should do (one edit
+            adds the first stops of a longer task), so ȳ_lang is the grounder's best
+            reading that begins with the inferred sequence (:meth:`language_target`).
     """
 
     def __init__(
@@ -114,9 +123,16 @@ class CoactiveLearner:
         boolean_weight: float = 0.3,
         k: int = 5,
         average: bool = False,
+        lang_target: str = "literal",
     ) -> None:
         if mode not in ("online", "batch"):
             raise ValueError(f"learning mode must be 'online' or 'batch', got {mode!r}")
+        if lang_target not in LANG_TARGETS:
+            raise ValueError(
+                f"learning.lang_target must be one of {', '.join(LANG_TARGETS)}, "
+                f"got {lang_target!r}"
+            )
+        self.lang_target = lang_target
         self.grounder = grounder
         self.planner = planner
         self.attributor = attributor
@@ -210,6 +226,27 @@ class CoactiveLearner:
             g, lambda: g.utility(task, ctx, better), lambda: g.utility(task, ctx, worse)
         )
 
+    def language_target(
+        self, interaction: Interaction, inferred: tuple[Action, ...]
+    ) -> tuple[Action, ...]:
+        """ȳ_lang for a correction whose trajectory decodes to ``inferred``.
+
+        With ``lang_target=completion``: the grounder's best reading that begins with
+        ``inferred`` — unless the person cut the shown plan short (``inferred`` is a strict
+        prefix of it, or empty), which says the rest is unwanted; then ``inferred`` itself,
+        as it is when no reading begins with it or the grounder cannot complete.
+        This is training from partial annotations (Tsuboi et al., COLING 2008) with a max over
+        the consistent completions in place of their sum; the literal partial sequence would
+        reward readings that ignore the rest of the instruction.
+        """
+        shown = tuple(interaction.sequence)
+        cut_short = len(inferred) < len(shown) and shown[: len(inferred)] == inferred
+        complete = getattr(self.grounder, "completion", None)
+        if self.lang_target != "completion" or cut_short or not callable(complete):
+            return inferred
+        best = complete(interaction.task, interaction.ctx, inferred)
+        return inferred if best is None else tuple(best)
+
     def _plan_delta(self, psi_better: torch.Tensor, psi_worse: torch.Tensor) -> Delta:
         """Δθ_plan for feature sums ψ(ȳ) (F,) and ψ(y) (F,): autograd through U = −C(ψ; θ)."""
         cost = self.planner.cost
@@ -279,7 +316,11 @@ class CoactiveLearner:
         if dec.lang_target is not None and dec.weights.get("lang", 0.0) > 0:
             self._stage(
                 "lang",
-                self._lang_delta(interaction, dec.lang_target, interaction.sequence),
+                self._lang_delta(
+                    interaction,
+                    self.language_target(interaction, dec.lang_target),
+                    interaction.sequence,
+                ),
                 dec.weights["lang"],
                 report,
             )

@@ -12,3 +12,4 @@ update_lang: true
 update_plan: true
 boolean_weight: 0.3       # weight of a boolean judgement's pseudo-correction
 average: true             # evaluate with the running average of θ (averaged perceptron)
+lang_target: completion  # ȳ_lang: the best reading that begins with the corrected sequence (literal: that sequence)
