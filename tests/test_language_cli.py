@@ -71,6 +71,9 @@ def test_ground_text_may_start_with_a_dash(capsys):
     assert main(["ground", "--scene", "living_room_01", "-k", "2", "--- mug pls"]) == 0
     out = capsys.readouterr().out
     assert "text: '--- mug pls'" in out and " 2. " in out and " 3. " not in out
+    # After the conventional "--", the text is the text, whatever it starts with.
+    assert main(["ground", "--scene", "living_room_01", "--", "-put the mug away"]) == 0
+    assert "text: '-put the mug away'" in capsys.readouterr().out
 
 
 def test_ground_command_refuses_bad_checkpoints_and_counts(tmp_path, capsys):

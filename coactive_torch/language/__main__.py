@@ -200,6 +200,8 @@ def _text_first(argv: list[str], options: set[str]) -> list[str]:
         if skip:
             skip = False
             continue
+        if word == "--":
+            break  # the conventional end of options: argparse takes what follows as positional
         name = word.split("=", 1)[0]
         if name in options:
             skip = "=" not in word and name not in ("--explain", "-h", "--help")
