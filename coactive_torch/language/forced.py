@@ -31,6 +31,16 @@ FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
 FORCED_DECODE = DecodeConfig(objects=3, options=64, beam=64, complete=128)
 
 
+def _widened_parse(grounder: Any, task: Task, ctx: SceneContext):
+    """θ (effective weights), scene features, the widened parse's roots and its decode cache."""
+    theta = grounder._weights_np()
+    parsed = grounder._lex(task.text)
+    sf = grounder.scene_features(ctx.scene)
+    cache: dict = {}
+    roots = grounder._parse(parsed, sf, theta, cache, FORCED_PARSE)
+    return theta, sf, roots, cache
+
+
 def forced_many(
     grounder: Any, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
 ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
@@ -40,11 +50,7 @@ def forced_many(
     all targets.
     """
     with torch.no_grad():
-        theta = grounder._weights_np()
-        parsed = grounder._lex(task.text)
-        sf = grounder.scene_features(ctx.scene)
-        cache: dict = {}
-        roots = grounder._parse(parsed, sf, theta, cache, FORCED_PARSE)
+        theta, sf, roots, cache = _widened_parse(grounder, task, ctx)
         free: list[Candidate] | None = None
         out: list[tuple[Candidate, float]] = []
         for target in targets:
@@ -103,11 +109,7 @@ def completion(
     if not prefix:
         return None
     with torch.no_grad():
-        theta = grounder._weights_np()
-        parsed = grounder._lex(task.text)
-        sf = grounder.scene_features(ctx.scene)
-        cache: dict = {}
-        roots = grounder._parse(parsed, sf, theta, cache, FORCED_PARSE)
+        theta, sf, roots, cache = _widened_parse(grounder, task, ctx)
         if not roots or not sf.n:
             return None
         n = len(prefix)
