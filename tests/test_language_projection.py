@@ -77,6 +77,9 @@ def test_signs_only_and_no_bounds_options():
     assert w["skip"] == pytest.approx(PRIOR["skip"] + 50.0)
     with pytest.raises(ValueError, match="radius"):
         lex_features.global_bounds(-1.0)
+    for bad in (-1.0, float("nan")):
+        with pytest.raises(ValueError, match="global_radius must be >= 0 or null"):
+            LanguageGrounder(global_radius=bad)
 
 
 def test_bounds_are_a_box_around_the_priors():

@@ -204,6 +204,8 @@ class LanguageGrounder(nn.Module):
         self.register_buffer(
             "scale", torch.from_numpy(lex_features.theta_scale()[: lex_features.G].copy())
         )
+        if global_radius is not None and not float(global_radius) >= 0:
+            raise ValueError(f"global_radius must be >= 0 or null, got {global_radius!r}")
         self.global_radius = None if global_radius is None else float(global_radius)
         self.keep_signs = bool(keep_signs)
         lo, hi = lex_features.global_bounds(self.global_radius)
