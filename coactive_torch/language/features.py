@@ -162,7 +162,9 @@ Skipping a word is always added ``rule_skip``; a positive value would make every
 """
 
 
-def global_bounds(radius: float | None = GLOBAL_RADIUS) -> tuple[np.ndarray, np.ndarray]:
+def global_bounds(
+    radius: float | None = GLOBAL_RADIUS, *, keep_signs: bool = True
+) -> tuple[np.ndarray, np.ndarray]:
     """(G,) lower and upper bounds of the effective global weights ``w[:G]``.
 
     Learning may re-weight the seed grammar's preferences but not invert them: a weight with a
@@ -170,17 +172,20 @@ def global_bounds(radius: float | None = GLOBAL_RADIUS) -> tuple[np.ndarray, np.
     cannot come to count against the object it describes, a skipped content word cannot come
     to earn score), and none moves more than ``radius`` from its prior. Weights with a zero
     prior may take either sign (:data:`NEVER_POSITIVE` excepted). ``radius=None`` keeps only
-    the signs. Noisy or partial targets then cannot drive the shared weights without bound
-    (the weights of single words, ``w[G:]``, are unbounded).
+    the signs; ``keep_signs=False`` keeps only the radius. Noisy or partial targets then
+    cannot drive the shared weights without bound (the weights of single words, ``w[G:]``,
+    are unbounded).
     """
     r = np.inf if radius is None else float(radius)
-    if r < 0:
+    if not r >= 0:
         raise ValueError(f"radius must be >= 0 or None, got {radius!r}")
     w0 = initial_theta()[:G]
-    lo = np.where(w0 > 0, np.maximum(0.0, w0 - r), w0 - r)
-    hi = np.where(w0 < 0, np.minimum(0.0, w0 + r), w0 + r)
-    for name in NEVER_POSITIVE:
-        hi[_GIDX[name]] = 0.0
+    lo, hi = w0 - r, w0 + r
+    if keep_signs:
+        lo = np.where(w0 > 0, np.maximum(0.0, lo), lo)
+        hi = np.where(w0 < 0, np.minimum(0.0, hi), hi)
+        for name in NEVER_POSITIVE:
+            hi[_GIDX[name]] = 0.0
     lo[_GIDX["pad"]] = hi[_GIDX["pad"]] = 0.0
     return lo, hi
 

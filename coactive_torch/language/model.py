@@ -208,11 +208,7 @@ class LanguageGrounder(nn.Module):
             raise ValueError(f"global_radius must be >= 0 or null, got {global_radius!r}")
         self.global_radius = None if global_radius is None else float(global_radius)
         self.keep_signs = bool(keep_signs)
-        lo, hi = lex_features.global_bounds(self.global_radius)
-        if not self.keep_signs:
-            w0 = lex_features.initial_theta()[: lex_features.G]
-            r = np.inf if self.global_radius is None else self.global_radius
-            lo, hi = w0 - r, w0 + r
+        lo, hi = lex_features.global_bounds(self.global_radius, keep_signs=self.keep_signs)
         # Bounds of θ[:G] itself (w = prior + scale ⊙ θ, scale > 0 except on the padding slot).
         s = lex_features.theta_scale()[: lex_features.G]
         w0 = lex_features.initial_theta()[: lex_features.G]
