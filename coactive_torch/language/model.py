@@ -49,8 +49,7 @@ from coactive_torch.language.lexical import Parsed, analyse
 from coactive_torch.language.lexical_prior import LexicalPrior
 from coactive_torch.language.lexicon import FRAME_NAMES, LATERAL_SENSES, Lexicon
 from coactive_torch.language.semantics import FRAMES, PARTICLE_FRAMES, RELATIONS, Ref, Word
-from coactive_torch.language.wordnet import DEFAULT_DIR as DEFAULT_WORDNET_DIR
-from coactive_torch.language.wordnet import WordNet
+from coactive_torch.language.tables import ANALYSES, lexical_tables
 from coactive_torch.memo import OwnedMemo
 from coactive_torch.world.categories import Vocabulary, load_vocabulary
 from coactive_torch.world.context import SceneContext
@@ -186,14 +185,17 @@ class LanguageGrounder(nn.Module):
         self.lexicon = Lexicon(self.vocab)
         if lexical_prior not in (None, "wordnet"):
             raise ValueError(f"lexical_prior must be 'wordnet' or null, got {lexical_prior!r}")
-        self.prior_knowledge: LexicalPrior | None = (
-            LexicalPrior(WordNet(wordnet_dir or DEFAULT_WORDNET_DIR))
-            if lexical_prior == "wordnet"
-            else None
-        )
-        self._frame_verbs = _frame_verbs(self.lexicon)
         self.abstain = bool(abstain)
         self.denominal = bool(denominal)
+        # θ-independent lookups, shared by every grounder of this vocabulary, prior and switch.
+        self._shared = lexical_tables(
+            self.vocab,
+            lexical_prior=lexical_prior,
+            wordnet_dir=wordnet_dir,
+            denominal=self.denominal,
+        )
+        self.prior_knowledge: LexicalPrior | None = self._shared.prior
+        self._frame_verbs = _frame_verbs(self.lexicon)
         # θ_lang: deviations from the seed grammar's priors, all starting at 0.
         self.theta = nn.Parameter(
             torch.zeros(lex_features.G + lex_features.HASH_SIZE, dtype=torch.float64)
@@ -221,9 +223,9 @@ class LanguageGrounder(nn.Module):
         self.parser = ChartParser(lex_features.RULE_FEATURE, parse or ParseConfig())
         self.refs = ReferenceModel(self.sense_table)
         self.decoder = Decoder(self.refs, self.sense_table, decode or DecodeConfig())
-        self._tables: dict[tuple, SenseTable] = {}
-        self._scenes: dict[str, SceneFeatures] = {}
-        self._lexical: dict[str, Parsed] = {}
+        self._tables = self._shared.senses
+        self._scenes = self._shared.scenes
+        self._lexical = self._shared.analyses
         self._categories = list(self.vocab.categories)
 
     # ------------------------------------------------------------ persistence
@@ -411,7 +413,7 @@ class LanguageGrounder(nn.Module):
         if cached is not None:
             return cached
         parsed = analyse(self.lexicon, text, prior=self.prior_knowledge, denominal=self.denominal)
-        if len(self._lexical) > 4096:
+        if len(self._lexical) > ANALYSES:
             self._lexical.clear()
         self._lexical[text] = parsed
         return parsed
