@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from typing import Any
-
-import torch
 
 
 def first_non_finite(obj: Any, path: str = "state") -> str | None:
     """The path of the first NaN or infinite number in ``obj`` (tensors included), or None."""
-    if isinstance(obj, torch.Tensor):
+    torch = sys.modules.get("torch")  # a tensor exists only where torch was imported
+    if torch is not None and isinstance(obj, torch.Tensor):
         if obj.is_floating_point() and not bool(torch.isfinite(obj).all()):
             return path
         return None

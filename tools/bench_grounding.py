@@ -1,7 +1,7 @@
 """Benchmark: time to ground one instruction with the (untrained) language grounder.
 
 Usage:
-    python tools/bench_grounding.py [--repeats 3] [--utility]
+    python tools/bench_grounding.py [--repeats 3] [--utility] [--shell N]
 
 Grounds every instruction of ``scenes/instructions/{train,test}.yaml`` (only the task
 text and scene are used) ``--repeats`` times on one thread, after one warm-up pass that
@@ -9,12 +9,16 @@ builds each scene's features once (object tensors, spatial relation matrices), a
 prints the median and 95th percentile of the wall-clock time per ``ground`` call. The
 last line is one JSON object ``{"median_ms": …, "p95_ms": …, ...}``; ``cpu_*`` keys give
 the same statistics in thread CPU time (robust to other processes on the machine).
+``--shell N`` also runs ``python -m coactive_torch.language ground`` N times from the shell
+(interpreter start, imports, scene loading and one grounding) and reports the median seconds
+as ``shell_ground_s``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -46,6 +50,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=3, help="timed passes over all instructions")
     parser.add_argument(
         "--utility", action="store_true", help="also time utility() of the best sequence"
+    )
+    parser.add_argument(
+        "--shell", type=int, default=0, metavar="N", help="time N ground commands from the shell"
     )
     args = parser.parse_args(argv)
     torch.set_num_threads(1)
@@ -97,6 +104,16 @@ def main(argv: list[str] | None = None) -> int:
             {"utility_grad_median_ms": round(umed, 3), "utility_grad_p95_ms": round(up95, 3)}
         )
         print(f"utility()+grad: median {umed:7.2f} ms   p95 {up95:7.2f} ms")
+    if args.shell > 0:
+        command = [sys.executable, "-m", "coactive_torch.language", "ground"]
+        command += ["--scene", "kitchen_01", "put the mug in the sink"]
+        runs = []
+        for _ in range(args.shell):
+            w0 = time.perf_counter()
+            subprocess.run(command, check=True, capture_output=True, cwd=REPO)
+            runs.append(time.perf_counter() - w0)
+        out["shell_ground_s"] = round(float(np.median(runs)), 3)
+        print(f"ground from the shell: median {out['shell_ground_s']:.2f} s over {len(runs)} runs")
     print(json.dumps(out))
     return 0
 

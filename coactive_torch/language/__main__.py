@@ -30,13 +30,26 @@ from coactive_torch.checks import positive_int
 from coactive_torch.errors import CheckpointError, DataError
 
 
-def _load_grounder(checkpoint: str | None, lexical_prior: str = "wordnet"):
+def _load_grounder(
+    checkpoint: str | None, lexical_prior: str = "wordnet", *, trainable: bool = True
+):
+    """The grounder a command works with.
+
+    Without a checkpoint, a command that only grounds (``trainable=False``) gets the numpy
+    :class:`~coactive_torch.language.core.SeedGrounder`, the same groundings as an untrained
+    ``LanguageGrounder`` without importing torch.
+    """
+    prior = None if lexical_prior == "none" else lexical_prior
+    if not checkpoint and not trainable:
+        from coactive_torch.language.core import SeedGrounder
+
+        return SeedGrounder(lexical_prior=prior)
     import torch
 
     from coactive_torch.checks import first_non_finite
     from coactive_torch.language.model import LanguageGrounder
 
-    grounder = LanguageGrounder(lexical_prior=None if lexical_prior == "none" else lexical_prior)
+    grounder = LanguageGrounder(lexical_prior=prior)
     if checkpoint:
         try:
             state = torch.load(checkpoint, map_location="cpu", weights_only=True)
@@ -70,7 +83,7 @@ def _ground(args: argparse.Namespace) -> int:
     path = resolve_scene_path(args.scene, args.scenes)
     vocab_file = path.parent / "categories.yaml"
     scene = load_scene(path, load_vocabulary(vocab_file if vocab_file.exists() else None))
-    grounder = _load_grounder(args.checkpoint, args.lexical_prior)
+    grounder = _load_grounder(args.checkpoint, args.lexical_prior, trainable=False)
     ctx = SceneContext(scene)
     task = Task("cli", scene.id, args.text)
     result = grounder.ground(task, ctx, k=args.k)

@@ -15,8 +15,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import torch
-
 from coactive_torch.data.instructions import Task
 from coactive_torch.language.chart import ParseConfig
 from coactive_torch.language.decode import Candidate, DecodeConfig
@@ -49,7 +47,7 @@ def forced_many(
     Otherwise the best partial match and its (constant) penalty. One widened parse is shared by
     all targets.
     """
-    with torch.no_grad():
+    with grounder.no_grad():
         theta, sf, roots, cache = _widened_parse(grounder, task, ctx)
         free: list[Candidate] | None = None
         out: list[tuple[Candidate, float]] = []
@@ -108,7 +106,7 @@ def completion(
     """
     if not prefix:
         return None
-    with torch.no_grad():
+    with grounder.no_grad():
         theta, sf, roots, cache = _widened_parse(grounder, task, ctx)
         if not roots or not sf.n:
             return None

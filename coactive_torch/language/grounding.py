@@ -22,15 +22,16 @@ a sum of
 Everything per scene that does not depend on θ (attribute matrices, relation matrices,
 category indices, affordances) is built once in :class:`SceneFeatures`. The same code
 runs on numpy (fast path of ``ground``) and on torch (``utility``, differentiable) through
-the tiny :class:`Ops` adapters, so both give the same numbers.
+the tiny :class:`Ops` adapters (the torch one in :mod:`.torch_ops`), so both give the same
+numbers.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
-import torch
 
 from coactive_torch.language import features as lex_features
 from coactive_torch.language.lexicon import LATERAL_SENSES, Lexicon
@@ -41,6 +42,9 @@ from coactive_torch.language.spatial import (
     relation_matrices,
 )
 from coactive_torch.world.scene import Scene
+
+if TYPE_CHECKING:
+    import torch
 
 AFFORDANCES = (
     "pickable",
@@ -124,6 +128,8 @@ class SceneFeatures:
         """A per-scene numpy array as a float64/int64 torch tensor (cached, shared memory)."""
         t = self._torch.get(name)
         if t is None:
+            import torch  # only the differentiable path needs it (grounding alone runs on numpy)
+
             t = torch.from_numpy(np.ascontiguousarray(getattr(self, name)))
             self._torch[name] = t
         return t
@@ -176,54 +182,7 @@ class Ops:
         return np.zeros(n)
 
 
-class TorchOps(Ops):
-    """The same operations on torch tensors (differentiable in θ)."""
-
-    def const(self, a: np.ndarray, name: str | None = None, sf: SceneFeatures | None = None):
-        """``a`` as a tensor (the scene's tensor ``name`` when ``sf`` is given)."""
-        if name is not None and sf is not None:
-            return sf.tensor(name)
-        return torch.from_numpy(np.ascontiguousarray(a))
-
-    def dot_rows(self, theta, idx: np.ndarray, val: np.ndarray):
-        """Per row, the dot product of ``theta[idx]`` with ``val``."""
-        return (theta[torch.from_numpy(idx)] * torch.from_numpy(val)).sum(-1)
-
-    def max(self, x, axis: int):
-        """Maximum of ``x`` along ``axis``."""
-        return x.max(dim=axis).values
-
-    def gather(self, x, idx: np.ndarray):
-        """Entries ``x[idx]``."""
-        return x[torch.from_numpy(idx)]
-
-    def log(self, x):
-        """Natural logarithm of ``x``."""
-        return torch.log(x)
-
-    def softmax(self, x):
-        """Softmax of the vector ``x``."""
-        return torch.softmax(x, dim=0)
-
-    def log_softmax(self, x):
-        """Log-softmax of the vector ``x``."""
-        return torch.log_softmax(x, dim=0)
-
-    def logsumexp(self, x, axis: int):
-        """Log-sum-exp of ``x`` along ``axis``."""
-        return torch.logsumexp(x, dim=axis)
-
-    def matvec(self, m, v):
-        """Matrix-vector product ``m @ v``."""
-        return m @ v
-
-    def zeros(self, n: int):
-        """A float64 zero vector of length ``n``."""
-        return torch.zeros(n, dtype=torch.float64)
-
-
 NUMPY_OPS = Ops()
-TORCH_OPS = TorchOps()
 
 
 class ReferenceModel:

@@ -6,8 +6,6 @@ import importlib
 from typing import Any
 
 from coactive_torch.metrics.definitions import DEFINITIONS
-from coactive_torch.metrics.ranking import ndcg_at_k
-from coactive_torch.metrics.regret import RegretTracker
 from coactive_torch.metrics.sequence import edit_distance, ied
 
 __all__ = [
@@ -22,9 +20,18 @@ __all__ = [
 ]
 
 
+_HOME = {
+    "END_TOLERANCE": "spatial",
+    "end_distance": "spatial",
+    "end_success": "spatial",
+    "ndcg_at_k": "ranking",
+    "RegretTracker": "regret",
+}
+
+
 def __getattr__(name: str) -> Any:
-    # END reads where the robot's gripper is (its kinematics): imported on first use, so what
-    # needs only the sequence metrics (the grounder) does not load the robot.
-    if name in ("END_TOLERANCE", "end_distance", "end_success"):
-        return getattr(importlib.import_module("coactive_torch.metrics.spatial"), name)
+    # END reads where the robot's gripper is (its kinematics), nDCG and regret work on tensors:
+    # imported on first use, so what needs only the sequence metrics (the grounder) loads no torch.
+    if name in _HOME:
+        return getattr(importlib.import_module(f"coactive_torch.metrics.{_HOME[name]}"), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
