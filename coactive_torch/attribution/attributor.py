@@ -7,9 +7,10 @@ Steps, for one correction ȳ_N of a shown trajectory y_N planned from y_lang:
    target.
 2. **Planning targets** (φ_plan): every segment whose action kept its target but whose
    waypoints or stop the user moved is mapped into the planner's output space — re-planned
-   with OMPL through the user's correction, or the closest candidate already generated,
-   whichever is closer to it; if that is closer than the chosen candidate, (chosen, target)
-   is a planning pair (y_plan segment, ȳ_plan segment) — comparable features, no edit artefacts.
+   with OMPL through the user's correction, the chosen candidate driven along it, or the
+   closest candidate already generated, whichever is closest to it; if that is closer than
+   the chosen candidate, (chosen, target) is a planning pair (y_plan segment, ȳ_plan
+   segment) — comparable features, no edit artefacts.
 3. **Consistency check** (the paper's §4: apply ȳ_i alone, re-run what follows):
    * language: plan ȳ_lang with the current planner; keep ȳ_lang only if the result is
      closer to what the user changed in ȳ_N than y_N was, by ``lang_margin`` (relative;
@@ -51,6 +52,8 @@ from coactive_torch.world.stops import read_stops
 from coactive_torch.world.trajectory import Trajectory
 
 MODES = ("heuristic", "learned", "combined")
+MIN_SEGMENT_CHANGE = 0.005
+""":func:`segment_distance` (m) from the shown segment below which a segment counts as unchanged."""
 STOP_MOVED = 0.1
 """Displacement (m) of a corrected segment's final base position that counts as a moved stop."""
 
@@ -90,8 +93,9 @@ class PlanTarget:
         corrected: Index j of the matching segment in ȳ_N.
         q: (T_seg, 9) the target segment.
         features: (F,) its features (computed as the planner's candidates' are).
-        source: ``replanned`` (OMPL re-planned through the correction) or ``pool`` (the
-            closest candidate the planner had already generated).
+        source: ``replanned`` (OMPL re-planned through the correction), ``deformed`` (the
+            chosen candidate driven along the corrected path) or ``pool`` (the closest
+            candidate the planner had already generated).
         mask: (F,) bool, the features the correction speaks to (:func:`edit_scope`); the
             update and the consistency check use ψ(target) − ψ(chosen) on these only.
     """
@@ -350,10 +354,11 @@ class Attributor:
 
         The corrected segment itself is a person's rough edit (drags leave kinks a planner
         would never produce). Its image in the planner's output space is whichever is
-        closer to it (:func:`segment_distance`): the segment re-planned with OMPL through
-        the correction (``planner.replan_through``, PlanIt's waypoint re-planning; skipped
-        when ``planner`` is None) or the closest candidate already generated. A target is
-        kept only if it is closer to the correction than the chosen candidate. With
+        closest to it (:func:`segment_distance`): the segment re-planned with OMPL through
+        the correction (``planner.replan_through``, PlanIt's waypoint re-planning), the chosen
+        candidate driven along it (``planner.deform_through``, for drags too small to re-plan;
+        both skipped when ``planner`` is None) or the closest candidate already generated. A
+        target is kept only if it is closer to the correction than the chosen candidate. With
         ``scoped``, each target carries the features its edit speaks to (:func:`edit_scope`).
         """
         shown: Trajectory = interaction.trajectory
@@ -368,7 +373,7 @@ class Attributor:
             ):
                 continue
             target = corrected.segment(j)
-            if segment_distance(shown.segment(i), target) <= 0.02:
+            if segment_distance(shown.segment(i), target) <= MIN_SEGMENT_CHANGE:
                 continue
             seg = segments[i]
             d_chosen = segment_distance(seg.candidates[seg.chosen], target)
@@ -385,12 +390,14 @@ class Attributor:
                 d_pool = segment_distances(pool_q[reached], target)
                 c = int(reached[int(torch.argmin(d_pool))])  # the first of equally close ones
                 best = (float(d_pool.min()), PlanTarget(i, j, pool_q[c], pool_f[c], "pool", mask))
-            if planner is not None and hasattr(planner, "replan_through"):
-                rc = planner.replan_through(interaction.plan, i, target, interaction.ctx)
+            for source, method in (("replanned", "replan_through"), ("deformed", "deform_through")):
+                if planner is None or not hasattr(planner, method):
+                    continue
+                rc = getattr(planner, method)(interaction.plan, i, target, interaction.ctx)
                 if rc is not None and rc.reached:
                     d = segment_distance(rc.q, target)
                     if best is None or d < best[0]:
-                        best = (d, PlanTarget(i, j, rc.q, rc.features, "replanned", mask))
+                        best = (d, PlanTarget(i, j, rc.q, rc.features, source, mask))
             if best is None or best[0] >= d_chosen - 1e-6:
                 continue
             # A target that differs only outside its scope teaches nothing: not a planning pair.

@@ -402,6 +402,21 @@ class TrajectoryPlanner(nn.Module):
 
         return replan_through(self, plan, index, corrected_segment, ctx)
 
+    def deform_through(
+        self, plan: PlanResult, index: int, corrected_segment: torch.Tensor, ctx: SceneContext
+    ):
+        """Segment ``index`` of ``plan``'s chosen candidate bent through a small correction.
+
+        See :mod:`.candidates.deform`: the base path's waypoint nearest the user's farthest
+        deviation moved onto it, its neighbours following a smooth bump, start and stop kept.
+        Returns a :class:`~.candidates.replan.ReplannedCandidate` or ``None``.
+        """
+        from coactive_torch.planning.candidates.deform import (
+            deform_through,  # imported on first use
+        )
+
+        return deform_through(self, plan, index, corrected_segment, ctx)
+
     def project_parameters_(self) -> None:
         """Keep θ_plan feasible after an update.
 
