@@ -29,11 +29,11 @@ from coactive_torch.planning.candidates.replan import (
     MOVED,
     ReplannedCandidate,
     carried_reference,
+    checked_candidate,
     farthest_deviation,
 )
 from coactive_torch.planning.candidates.resample import interpolate_yaw
 from coactive_torch.planning.config import PlannerConfig
-from coactive_torch.planning.cost.features import segment_features
 from coactive_torch.planning.validity.base import make_base_validity
 from coactive_torch.planning.workspace import workspace_for
 from coactive_torch.world.context import SceneContext
@@ -130,16 +130,12 @@ def deform_through(
     navigate = goal.action.name == "NAVIGATE"
     reach = None if navigate else chosen[sl["base"].stop - 1 : sl["reach"].stop, ARM]
     final = goal.travel_arm if reach is None else chosen[-1, ARM]
-    wp = _assemble(cfg, start, goal, retract, base_path, reach, final)
-    q = torch.tensor(wp, dtype=torch.float32)
-    prev = plan.segments[index - 1].goal.exempt if index > 0 else frozenset()
-    exempt = goal.exempt | prev
-    for w in q.double().numpy():
-        if ws.in_collision(w, ignore=exempt):
-            return None
-    with torch.no_grad():
-        focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=q.dtype)
-        feats = segment_features(q, ws.tensors(q.dtype), focus=focus)
+    checked = checked_candidate(
+        ws, plan, index, _assemble(cfg, start, goal, retract, base_path, reach, final)
+    )
+    if checked is None:
+        return None
+    q, feats = checked
     return ReplannedCandidate(
         q, feats, bool(sp.reached[sp.chosen]), torch.tensor(via_xy), False, "deformed"
     )

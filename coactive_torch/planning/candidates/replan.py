@@ -348,6 +348,28 @@ def _moved_end(
     )
 
 
+def checked_candidate(
+    ws: PlanningWorkspace, plan, index: int, waypoints: np.ndarray
+) -> tuple[torch.Tensor, torch.Tensor] | None:
+    """``(q (T_seg, 9) float32, features (F,))`` of a made-up candidate for segment ``index``.
+
+    Checked like any candidate, in pybullet itself, with the action's and the previous action's
+    exemptions (``None`` if a waypoint collides); its features are computed as the pool's
+    (``segment_features`` with the segment's focus).
+    """
+    goal: SegmentGoal = plan.segments[index].goal
+    q = torch.tensor(waypoints, dtype=torch.float32)
+    prev = plan.segments[index - 1].goal.exempt if index > 0 else frozenset()
+    exempt = goal.exempt | prev
+    for w in q.double().numpy():
+        if ws.in_collision(w, ignore=exempt):
+            return None
+    with torch.no_grad():
+        focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=q.dtype)
+        feats = segment_features(q, ws.tensors(q.dtype), focus=focus)
+    return q, feats
+
+
 # ---------------------------------------------------------------------- main
 def replan_through(
     planner, plan, index: int, corrected_segment: torch.Tensor, ctx: SceneContext
@@ -516,17 +538,10 @@ def replan_through(
         if reach is None:
             return None  # IK reaches from the new stop, but no arm motion gets there
     wp = _assemble(cfg, start, goal, retract, base_path, reach, final)
-    q = torch.tensor(wp, dtype=torch.float32)
-
-    # --- checked like any candidate, in pybullet itself
-    prev = plan.segments[index - 1].goal.exempt if index > 0 else frozenset()
-    exempt = goal.exempt | prev
-    for w in q.double().numpy():
-        if ws.in_collision(w, ignore=exempt):
-            return None
-    with torch.no_grad():
-        focus = None if goal.focus is None else torch.as_tensor(goal.focus, dtype=q.dtype)
-        feats = segment_features(q, ws.tensors(q.dtype), focus=focus)
+    checked = checked_candidate(ws, plan, index, wp)
+    if checked is None:
+        return None
+    q, feats = checked
     reached = bool(
         end.reached and a_exact and (reach is not None or goal.action.name == "NAVIGATE")
     )
