@@ -99,6 +99,7 @@ class AttributionSchema:
     lang_margin: float = MISSING
     check: bool = MISSING
     replan: bool = MISSING
+    deform: bool = MISSING
     scope_features: bool = MISSING
 
 

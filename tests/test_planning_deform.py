@@ -89,3 +89,4 @@ def test_the_deformed_segment_is_the_planning_target_of_a_small_drag(ctx, planne
     targets = Attributor.plan_targets(inf, interaction, corrected, planner)
     assert [t.source for t in targets] == ["deformed"]
     assert Attributor.plan_targets(inf, interaction, corrected, None) == []
+    assert Attributor.plan_targets(inf, interaction, corrected, planner, deform=False) == []

@@ -190,6 +190,8 @@ class Attributor:
         check: Whether to run the consistency check at all (off = keep every inferred target).
         replan: Map planning corrections by re-planning through them with OMPL
             (``TrajectoryPlanner.replan_through``); off = only onto already generated candidates.
+        deform: Also map them by driving the chosen candidate along the corrected path
+            (``TrajectoryPlanner.deform_through``: drags too small to re-plan).
         scope_features: Learn from a planning correction only on the features its edit
             speaks to (stop or path, :func:`edit_scope`); off = the whole ψ difference.
     """
@@ -204,6 +206,7 @@ class Attributor:
         lang_margin: float = 0.05,
         check: bool = True,
         replan: bool = True,
+        deform: bool = True,
         scope_features: bool = True,
     ) -> None:
         if mode not in MODES:
@@ -213,6 +216,7 @@ class Attributor:
         self.lang_margin = lang_margin
         self.check = check
         self.replan = replan
+        self.deform = deform
         self.scope_features = scope_features
 
     # ------------------------------------------------------------- features
@@ -285,8 +289,10 @@ class Attributor:
             inf,
             interaction,
             corrected,
-            planner if self.replan else None,
+            planner if self.replan or self.deform else None,
             scoped=self.scope_features,
+            replan=self.replan,
+            deform=self.deform,
         )
         feats = self.deviation_features(
             inf, shown, corrected, interaction.parse_margin, interaction.plan.margin
@@ -348,7 +354,14 @@ class Attributor:
 
     @staticmethod
     def plan_targets(
-        inf: Inference, interaction, corrected: Trajectory, planner=None, *, scoped: bool = True
+        inf: Inference,
+        interaction,
+        corrected: Trajectory,
+        planner=None,
+        *,
+        scoped: bool = True,
+        replan: bool = True,
+        deform: bool = True,
     ) -> list[PlanTarget]:
         """φ_plan: the planner's own version of each same-target segment the user changed.
 
@@ -390,8 +403,11 @@ class Attributor:
                 d_pool = segment_distances(pool_q[reached], target)
                 c = int(reached[int(torch.argmin(d_pool))])  # the first of equally close ones
                 best = (float(d_pool.min()), PlanTarget(i, j, pool_q[c], pool_f[c], "pool", mask))
-            for source, method in (("replanned", "replan_through"), ("deformed", "deform_through")):
-                if planner is None or not hasattr(planner, method):
+            for source, method, wanted in (
+                ("replanned", "replan_through", replan),
+                ("deformed", "deform_through", deform),
+            ):
+                if not wanted or planner is None or not hasattr(planner, method):
                     continue
                 rc = getattr(planner, method)(interaction.plan, i, target, interaction.ctx)
                 if rc is not None and rc.reached:

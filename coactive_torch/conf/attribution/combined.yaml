@@ -10,4 +10,5 @@ seed: ${seed}
 lang_margin: 0.05         # relative improvement ȳ_lang must show in the consistency check
 check: true               # run the consistency check
 replan: true              # map planning corrections by re-planning through them (OMPL)
+deform: true              # ... and by driving the chosen candidate along small path edits
 scope_features: true      # learn from a planning correction only on the features its edit speaks to
