@@ -30,6 +30,7 @@ from coactive_torch.planning.candidates.replan import (
     ReplannedCandidate,
     carried_reference,
     checked_candidate,
+    corrected_input,
     farthest_deviation,
 )
 from coactive_torch.planning.candidates.resample import interpolate_yaw
@@ -37,7 +38,7 @@ from coactive_torch.planning.config import PlannerConfig
 from coactive_torch.planning.validity.base import make_base_validity
 from coactive_torch.planning.workspace import workspace_for
 from coactive_torch.world.context import SceneContext
-from coactive_torch.world.robot import ARM, BASE, N_DOF
+from coactive_torch.world.robot import ARM, BASE
 
 MIN_DEVIATION = 0.02
 """Farthest deviation (m) of the corrected path below which there is nothing to deform."""
@@ -78,13 +79,7 @@ def deform_through(
         IndexError: if ``index`` is not a segment of ``plan``.
         ValueError: if ``corrected_segment`` is not a finite (T, 9) tensor.
     """
-    if not 0 <= index < len(plan.segments):
-        raise IndexError(f"segment {index} out of range ({len(plan.segments)} segments)")
-    corr = torch.as_tensor(corrected_segment).detach().double()
-    if corr.ndim != 2 or corr.shape[1] != N_DOF or not bool(torch.isfinite(corr).all()):
-        raise ValueError(
-            f"corrected_segment must be a finite (T, {N_DOF}) tensor, got {tuple(corr.shape)}"
-        )
+    corr = corrected_input(plan, index, corrected_segment)
     cfg: PlannerConfig = planner.config
     sp = plan.segments[index]
     goal = sp.goal

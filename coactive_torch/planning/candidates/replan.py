@@ -370,6 +370,28 @@ def checked_candidate(
     return q, feats
 
 
+def corrected_input(plan, index: int, corrected_segment) -> torch.Tensor:
+    """``corrected_segment`` as a float64 (T, 9) tensor, after checking it and ``index``.
+
+    Raises:
+        IndexError: if ``index`` is not a segment of ``plan``.
+        ValueError: if ``corrected_segment`` is not a finite (T, 9) tensor with T ≥ 1.
+    """
+    if not 0 <= index < len(plan.segments):
+        raise IndexError(f"segment {index} out of range ({len(plan.segments)} segments)")
+    corr = torch.as_tensor(corrected_segment).detach().double()
+    if (
+        corr.ndim != 2
+        or corr.shape[1] != N_DOF
+        or corr.shape[0] < 1
+        or not bool(torch.isfinite(corr).all())
+    ):
+        raise ValueError(
+            f"corrected_segment must be a finite (T, {N_DOF}) tensor, got {tuple(corr.shape)}"
+        )
+    return corr
+
+
 # ---------------------------------------------------------------------- main
 def replan_through(
     planner, plan, index: int, corrected_segment: torch.Tensor, ctx: SceneContext
@@ -393,18 +415,7 @@ def replan_through(
         IndexError: if ``index`` is not a segment of ``plan``.
         ValueError: if ``corrected_segment`` is not a finite (T, 9) tensor.
     """
-    if not 0 <= index < len(plan.segments):
-        raise IndexError(f"segment {index} out of range ({len(plan.segments)} segments)")
-    corr = torch.as_tensor(corrected_segment).detach().double()
-    if (
-        corr.ndim != 2
-        or corr.shape[1] != N_DOF
-        or corr.shape[0] < 1
-        or not bool(torch.isfinite(corr).all())
-    ):
-        raise ValueError(
-            f"corrected_segment must be a finite (T, {N_DOF}) tensor, got {tuple(corr.shape)}"
-        )
+    corr = corrected_input(plan, index, corrected_segment)
     cfg: PlannerConfig = planner.config
     sp = plan.segments[index]
     goal: SegmentGoal = sp.goal
