@@ -7,7 +7,10 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 from coactive_torch.language import LanguageGrounder, SeedGrounder
+from coactive_torch.language.core import GroundingCore
 from coactive_torch.memo import caching
 
 
@@ -64,3 +67,12 @@ def test_the_ground_command_imports_no_torch():
     assert out[-1] == "[]"
     answer = json.loads(out[-2])
     assert answer["understood"] and answer["candidates"][0]["sequence"][-1].startswith("PLACE(")
+
+
+def test_a_grounder_without_weights_cannot_be_built():
+    class NoWeights(GroundingCore):
+        def content_key(self) -> bytes:
+            return b""
+
+    with pytest.raises(TypeError, match="_weights_np"):
+        NoWeights()

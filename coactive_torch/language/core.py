@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from contextlib import AbstractContextManager, nullcontext
 from dataclasses import dataclass, field
@@ -129,7 +130,7 @@ class GroundingResult:
         return self.candidates[0].score - self.candidates[1].score
 
 
-class GroundingCore:
+class GroundingCore(ABC):
     """The grounding pipeline over the effective weights a subclass provides.
 
     Subclasses call :meth:`_init_core` and provide :meth:`_weights_np` (the effective weights
@@ -176,13 +177,13 @@ class GroundingCore:
         self._lexical = self._shared.analyses
         self._categories = list(self.vocab.categories)
 
+    @abstractmethod
     def _weights_np(self) -> np.ndarray:
         """The effective weights ``w: (P,)`` as read-only numpy."""
-        raise NotImplementedError
 
+    @abstractmethod
     def content_key(self) -> bytes:
         """A digest of everything ``ground`` reads besides its arguments."""
-        raise NotImplementedError
 
     def no_grad(self) -> AbstractContextManager:
         """Where weights are tensors: a block that records no graph (numpy: nothing to do)."""
