@@ -5,9 +5,12 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import subprocess
 import sys
+import time
 
+import joblib
 import numpy as np
 import pytest
 
@@ -45,6 +48,32 @@ def test_sweep_command_is_a_hydra_multirun_on_joblib(tmp_path):
         variants=["coactive"], seeds=[0], out=tmp_path, jobs=1, extra=["train.image_every=10"]
     )
     assert [o for o in asked if o.startswith("train.image_every=")] == ["train.image_every=10"]
+
+
+def _task_pid(seed: int, variant: str) -> tuple[int, str, int]:
+    time.sleep(0.02)
+    return seed, variant, os.getpid()
+
+
+def test_joblib_runs_each_seeds_variants_in_one_worker(tmp_path):
+    # The launcher settings the sweep passes, given to joblib itself: every seed's runs must land
+    # in one worker process, where the variants after co-active reuse its memos.
+    variants, seeds, jobs = ["coactive", "heuristic_only", "boolean"], list(range(4)), 2
+    cmd = sweep_command(variants=variants, seeds=seeds, out=tmp_path, jobs=jobs)
+    opt = {
+        o.split("=", 1)[0].removeprefix("hydra.launcher."): o.split("=", 1)[1]
+        for o in cmd
+        if o.startswith("hydra.launcher.")
+    }
+    tasks = [(s, v) for s in seeds for v in variants]  # Hydra's seed-major order
+    out = joblib.Parallel(
+        n_jobs=int(opt["n_jobs"]),
+        backend="loky",
+        batch_size=int(opt["batch_size"]),
+        pre_dispatch=opt["pre_dispatch"],
+    )(joblib.delayed(_task_pid)(s, v) for s, v in tasks)
+    pids = {s: {pid for seed, _, pid in out if seed == s} for s in seeds}
+    assert all(len(p) == 1 for p in pids.values()), pids
 
 
 @pytest.fixture(scope="module")
@@ -94,6 +123,15 @@ def test_tiny_study_writes_csv_tables_and_plots(tiny_study):
             in (run / ".hydra" / "config.yaml").read_text()
         )
     assert not (out / "pool_store").exists()
+    # Each seed's runs ran in one worker process (a TensorBoard event file's name ends in its
+    # writer's pid).
+    pids: dict[str, set[str]] = {}
+    for run in (out / "runs").glob("*_seed*"):
+        seed = run.name.rsplit("_seed", 1)[1]
+        pids.setdefault(seed, set()).update(
+            ev.name.split(".")[-2] for ev in (run / "tb").glob("events.out.tfevents.*")
+        )
+    assert set(pids) == {"0", "1"} and all(len(p) == 1 for p in pids.values()), pids
     md = (out / "RESULTS.md").read_text()
     for heading in (
         "Table 1 analogue",

@@ -67,10 +67,15 @@ def sweep_command(
         # process-wide memos serve the variants that repeat each other (``sweep_order``). The
         # batches are of equal size; with fewer seeds than a multiple of ``jobs`` a worker idles
         # at the end for up to one seed's runs.
+        # joblib first dispatches a ``pre_dispatch``-long slice of the jobs, cut into ``n_jobs``
+        # batches: its default (2 × n_jobs jobs) would split the first seed between the workers
+        # and shift every later batch off the seed boundaries. One seed per worker in that slice
+        # keeps them aligned (and the last seed whole when the seeds are a multiple of ``jobs``).
         cmd += [
             "hydra/launcher=joblib",
             f"hydra.launcher.n_jobs={jobs}",
             f"hydra.launcher.batch_size={len(variants)}",
+            f"hydra.launcher.pre_dispatch={jobs * len(variants)}",
         ]
     elif launcher == "submitit_local":
         cmd += [
