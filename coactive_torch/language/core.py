@@ -35,6 +35,7 @@ from coactive_torch.language import explain as explanations
 from coactive_torch.language import features as lex_features
 from coactive_torch.language import forced as forcing
 from coactive_torch.language.chart import ChartParser, Item, LexItem, ParseConfig
+from coactive_torch.language.conditions import conditional_roots, find_construction
 from coactive_torch.language.decode import Candidate, DecodeConfig, Decoder, Recipe, sense_scores
 from coactive_torch.language.grounding import NUMPY_OPS, ReferenceModel, SceneFeatures, SenseTable
 from coactive_torch.language.lexical import Parsed, analyse
@@ -348,9 +349,28 @@ class GroundingCore(ABC):
                 bonuses[ref] = v
             return v
 
+        lexical = self._with_bonus(parsed.lexical, theta)
+        construction = find_construction(parsed.tokens, parsed.sentence_ends)
+        if construction is not None:
+            # The subject and the request are parsed as sentences of their own (the condition's
+            # other words in neither); a reading must have both (see conditions.py).
+            spans = [s for s in (construction.subject, construction.request) if s is not None]
+            roots = self.parser.parse(
+                len(parsed.tokens),
+                lexical,
+                parsed.skips,
+                theta,
+                bonus,
+                clause_starts=parsed.clause_starts | {s[0] for s in spans},
+                sentence_ends=construction.hidden,
+                config=config,
+            )
+            found = conditional_roots(roots, construction, parsed.tokens)
+            if found:
+                return found
         return self.parser.parse(
             len(parsed.tokens),
-            self._with_bonus(parsed.lexical, theta),
+            lexical,
             parsed.skips,
             theta,
             bonus,
@@ -410,7 +430,10 @@ class GroundingCore(ABC):
         if self.abstain:
             cands = sorted(cands, key=lambda c: bool(c.violations))  # stable: by score within
         unknown = explanations.unknown_words(self, parsed, sf, cands[0])
-        understood = bool(cands[0].sequence) and not unknown and not cands[0].violations
+        # A condition that does not hold is understood: the empty plan is the answer.
+        understood = (bool(cands[0].sequence) or cands[0].note is not None) and not (
+            unknown or cands[0].violations
+        )
         broken = None
         if not understood and self.abstain:
             cands = sorted(cands, key=lambda c: bool(c.sequence))  # the empty plan first

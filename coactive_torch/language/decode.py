@@ -27,6 +27,7 @@ import numpy as np
 
 from coactive_torch.language import features as lex_features
 from coactive_torch.language.chart import Item
+from coactive_torch.language.conditions import STATE_ACTIONS, STATE_AFFORDANCE, state_word
 from coactive_torch.language.grounding import NUMPY_OPS, Ops, ReferenceModel, SceneFeatures
 from coactive_torch.language.rewrites import interleave, redundant_steps, with_implicit_picks
 from coactive_torch.language.semantics import (
@@ -37,6 +38,7 @@ from coactive_torch.language.semantics import (
     PP,
     RELATIONS,
     Clause,
+    Condition,
     Prt,
     Ref,
 )
@@ -161,6 +163,8 @@ class Choice:
     refs: tuple[tuple[Ref, int], ...]
     score: float
     afford: int
+    note: str | None = None
+    """For a condition: why it does not hold (``None`` if it holds)."""
 
 
 @dataclass
@@ -187,6 +191,8 @@ class Candidate:
     violations: list[Violation]
     inserted: int
     recipe: Recipe
+    note: str | None = None
+    """Why a conditional request does nothing (its condition does not hold), else ``None``."""
 
 
 @dataclass
@@ -199,6 +205,8 @@ class _State:
     afford: int = 0
     group: tuple[int, ...] = ()  # objects of the latest coordinated group (for "them")
     group_of: object = None
+    suppressed: int = 0  # clauses ahead whose actions a failed condition cancels
+    note: str | None = None  # why a condition cancelled its clauses
 
 
 class Decoder:
@@ -278,6 +286,68 @@ class Decoder:
         out = []
         for o, fs in feats.items():
             out.append((o, float(sum(theta[f] for f in fs)), tuple(fs)))
+        return out
+
+    # ------------------------------------------------------------------ conditions
+    def _condition_options(
+        self,
+        cond: Condition,
+        st: _State,
+        sf: SceneFeatures,
+        theta: np.ndarray,
+        cache: dict,
+        forced: Sequence[int] | None,
+        allowed_actions: frozenset[Action] | None,
+    ) -> list[Choice]:
+        """Each object the condition may be about, with whether its state is as asked.
+
+        Only objects that can be in the state (a switch for on/off, a door for open/closed) are
+        considered. For ``make sure`` the choice acts to make the state hold, unless it does.
+        """
+        need = sf.afford[STATE_AFFORDANCE[cond.state]]
+        ref = cond.ref
+        if ref.pronoun:
+            cands = self._pronoun_objects(st.mentions, st.holding, (), sf, theta, forced)
+        else:
+            cands = [
+                (o, sc, ())
+                for o, sc in self._ref_objects(
+                    ref, sf, theta, cache, self.config.objects, forced, need
+                )
+            ]
+        out: list[Choice] = []
+        for o, sc, fs in cands:
+            if not need[o]:
+                continue  # a mug is neither on nor off
+            now = bool(sf.scene.objects[o].state.get(cond.state, False))
+            actions: tuple[Action, ...] = ()
+            note = None
+            if cond.scope == 0:
+                if now == cond.value:
+                    note = f"{sf.ids[o]} is already {state_word(cond.state, now)}"
+                else:
+                    actions = (Action(STATE_ACTIONS[(cond.state, cond.value)], (sf.ids[o],)),)
+                    if allowed_actions is not None and actions[0] not in allowed_actions:
+                        continue
+            elif now != cond.value:
+                note = f"{sf.ids[o]} is {state_word(cond.state, now)}, so nothing is to be done"
+            refs = () if ref.pronoun else ((ref, o),)
+            out.append(
+                Choice(
+                    cond,
+                    "condition",
+                    (o,),
+                    None,
+                    actions,
+                    tuple(fs),
+                    (1.0,) * len(fs),
+                    (),
+                    refs,
+                    float(sc),
+                    0,
+                    note,
+                )
+            )
         return out
 
     # ------------------------------------------------------------------ clauses
@@ -594,8 +664,13 @@ class Decoder:
                     key = (clause, _pronoun_context(st)) if has_pron else clause
                     opts = options.get(key)
                     if opts is None:
-                        opts = options[key] = self._options(
-                            clause, st, sf, theta, cache, forced, allowed_actions, cfg.options
+                        fill = self._condition_options if isinstance(clause, Condition) else None
+                        opts = options[key] = (
+                            fill(clause, st, sf, theta, cache, forced, allowed_actions)
+                            if fill is not None
+                            else self._options(
+                                clause, st, sf, theta, cache, forced, allowed_actions, cfg.options
+                            )
                         )
                     for ch in opts:
                         new = self._advance(st, ch, sf, target)
@@ -646,7 +721,7 @@ class Decoder:
             if redundant:
                 rec.idx.append(lex_features.g("dom_redundant"))
                 rec.val.append(float(redundant))
-            cand = Candidate(seq, st.raw, score, root, st.choices, viol, inserted, rec)
+            cand = Candidate(seq, st.raw, score, root, st.choices, viol, inserted, rec, st.note)
             if seq not in out or score > out[seq].score:
                 out[seq] = cand
         return sorted(out.values(), key=lambda c: -c.score)
@@ -654,8 +729,21 @@ class Decoder:
     def _advance(
         self, st: _State, ch: Choice, sf: SceneFeatures, target: Sequence[Action] | None
     ) -> _State | None:
+        raw, suppressed, note = st.raw, st.suppressed, st.note
+        acted = ch.actions
+        if isinstance(ch.clause, Condition):
+            if ch.note is not None:
+                note = ch.note
+                if ch.clause.scope > 0:
+                    suppressed = ch.clause.scope
+                elif ch.clause.scope < 0:  # the request came first: cancel what it named
+                    cancelled = {id(c) for c in st.choices[ch.clause.scope :]}
+                    raw = tuple(a for c in st.choices if id(c) not in cancelled for a in c.actions)
+        elif suppressed:
+            suppressed -= 1
+            acted = ()
         holding = st.holding
-        for a in ch.actions:
+        for a in acted:
             if a.name in ("PICK", "POUR"):
                 holding = sf.index[a.args[0]]
             elif a.name == "PLACE":
@@ -668,12 +756,14 @@ class Decoder:
         return _State(
             score=st.score + ch.score,
             choices=(*st.choices, ch),
-            raw=st.raw + ch.actions,
+            raw=raw + acted,
             mentions=st.mentions + tuple(o for o in ch.objects if o >= 0),
             holding=holding,
             afford=st.afford + ch.afford,
             group=group,
             group_of=group_of,
+            suppressed=suppressed,
+            note=note,
         )
 
 

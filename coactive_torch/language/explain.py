@@ -17,7 +17,7 @@ from coactive_torch.language.forced import forced
 from coactive_torch.language.grounding import NUMPY_OPS, SceneFeatures
 from coactive_torch.language.lexical import Parsed
 from coactive_torch.language.lexicon import EMPTY_WORDS
-from coactive_torch.language.semantics import FRAMES
+from coactive_torch.language.semantics import FRAMES, Condition
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
 
@@ -58,6 +58,18 @@ def explain(
             )
     clauses = []
     for ch in cand.choices:
+        if isinstance(ch.clause, Condition):
+            c = ch.clause
+            clauses.append(
+                {
+                    "condition": f"{c.state} is {c.value}",
+                    "object": sf.ids[ch.objects[0]],
+                    "holds": ch.note is None,
+                    "actions": [str(a) for a in ch.actions],
+                    "score": ch.score,
+                }
+            )
+            continue
         clauses.append(
             {
                 "verb": ch.clause.verb.key,
@@ -156,6 +168,8 @@ def unknown_words(
     # A seed verb read in a sense the lexicon does not give it ("close" as go-to) is a guess;
     # verbs outside the lexicon are left to syntax, particles and the domain.
     for ch in best.choices:
+        if isinstance(ch.clause, Condition):
+            continue  # its noun phrase is judged with the others above
         verb = ch.clause.verb
         frames = FRAMES.get(ch.clause.syntax, ())
         if not verb.seed or ch.frame in verb.seed or ch.frame not in frames:
@@ -179,7 +193,7 @@ def reason(
 
     An empty instruction, no known words, an understood reading refused because it breaks a
     precondition (``broken``), words not understood (named: an object the scene lacks, or a
-    word nothing ties to a meaning), no parse.
+    word nothing ties to a meaning), no parse, a condition that does not hold.
     """
     if not parsed.tokens:
         return "empty instruction"
@@ -198,4 +212,4 @@ def reason(
             "no interpretation beats the empty sequence (no parse, or every reading is "
             "impossible here)"
         )
-    return None
+    return best.note  # a condition that does not hold (None otherwise)

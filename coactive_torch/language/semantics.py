@@ -207,10 +207,35 @@ class Clause:
 
 
 @meaning
-class Plan:
-    """A sentence meaning: clauses in execution order."""
+class Condition:
+    """A clause about an object's state (:mod:`~coactive_torch.language.conditions`).
 
-    clauses: tuple[Clause, ...]
+    Attributes:
+        ref: The object whose state it names.
+        state: ``on`` or ``open``.
+        value: Whether the state should hold.
+        scope: The clauses it guards: the next ``scope`` (> 0) or the previous ``-scope`` (< 0);
+            0 for ``make sure``, which acts to make the state hold.
+    """
+
+    ref: Ref
+    state: str
+    value: bool
+    scope: int
+
+    @property
+    def args(self) -> tuple[Ref]:
+        """Its only argument (as a clause's), for pronoun bookkeeping."""
+        return (self.ref,)
+
+    group = None  # never distributed over a coordination
+
+
+@meaning
+class Plan:
+    """A sentence meaning: clauses (and conditions) in execution order."""
+
+    clauses: tuple[Clause | Condition, ...]
 
 
 class Fn(ABC):
