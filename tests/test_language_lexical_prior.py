@@ -150,6 +150,7 @@ def test_prior_weights_are_learned_like_the_rest(grounder, kitchen):  # noqa: F8
     [
         ("feed the cat", "not understood: 'cat'"),  # a thing nothing relates to the scene
         ("water the plant", "no 'plant' in scene"),  # a category the scene lacks
+        ("pick up the green mug", "no 'green mug' in scene"),  # the mugs are blue and red
         ("turn off the lamp", "cannot be done here: lamp_1 is already off"),
         ("close the fridge", "cannot be done here: fridge_1 is already closed"),
     ],
@@ -163,6 +164,11 @@ def test_not_understood_requests_get_the_empty_plan_and_a_reason(
     r = grounder.ground(task(text), kitchen)
     assert not r.understood and r.best.sequence == () and reason in r.reason
     assert r.best.violations == ()
+
+
+def test_an_attribute_the_object_has_is_understood(grounder, kitchen):  # noqa: F811
+    r = grounder.ground(task("pick up the red mug"), kitchen)
+    assert r.understood and r.best.sequence[-1] == seq("PICK(mug_2)")[0]
 
 
 def test_filler_words_read_as_nouns_are_no_reason_to_abstain(grounder, kitchen):  # noqa: F811

@@ -134,7 +134,9 @@ def unknown_words(
     A noun naming a thing (a seed category, or a word whose WordNet sense is a physical object)
     whose chosen object's category is not at least twice as likely as chance: nothing seed,
     learned or in the lexical prior ties it to that object (a seed noun so flagged names
-    something the scene lacks), and a seed verb read in a sense its entry does not give it. Verbs
+    something the scene lacks); an attribute the chosen object has another value of (``green
+    pillow`` for a white one: the scene lacks it); and a seed verb read in a sense its entry does
+    not give it. Verbs
     outside the lexicon are not judged: syntax, particles and the domain constrain their frames
     far more than their words do. For the empty plan: the words outside the lexicon that name
     things.
@@ -165,6 +167,19 @@ def unknown_words(
             p = float(np.exp(grounder.refs.noun(w, sf, theta, NUMPY_OPS)[o])) / n_categories
             if _guessed(p, n_categories) and (w.seed or _names_a_thing(grounder, w.key)):
                 out.setdefault(typed(w), bool(w.seed))
+        # "the green pillow" where the pillow is white: a colour (or material, size) the chosen
+        # object has another value of names something the scene lacks, unless learning has
+        # taught the word another meaning.
+        for w in ref.adjs:
+            if not w.seed or w.seed[0] not in sf.adj_senses:
+                continue
+            a = sf.adj_senses.index(w.seed[0])
+            if not sf.attr_conflict[o, a]:
+                continue
+            idx, val = grounder.sense_table(w, "N/N")
+            if float(NUMPY_OPS.softmax((theta[idx] * val).sum(-1))[a]) >= 0.5:
+                head = " ".join(typed(n) for n in ref.nouns)
+                out.setdefault(f"{typed(w)} {head}".strip(), True)
     # A seed verb read in a sense the lexicon does not give it ("close" as go-to) is a guess;
     # verbs outside the lexicon are left to syntax, particles and the domain.
     for ch in best.choices:
