@@ -112,3 +112,15 @@ def test_ground_says_what_it_did_not_understand_and_exits_0(capsys):
     res = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert res["understood"] is True and res["unknown_words"] == []
     assert res["candidates"][0]["sequence"][-1].startswith("OPEN(fridge")
+
+
+def test_ground_answers_a_condition_that_does_not_hold_with_its_reason(capsys):
+    # living_room_03: the tv is off.
+    assert main(["ground", "if the tv is on, turn it off", "--scene", "living_room_03"]) == 0
+    res = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert res["understood"] is True and res["unknown_words"] == []
+    assert res["candidates"][0]["sequence"] == []
+    assert "tv_1 is off" in res["reason"]
+    assert main(["ground", "if the tv is off, turn it on", "--scene", "living_room_03"]) == 0
+    res = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert res["understood"] is True and res["candidates"][0]["sequence"][-1] == "TURN_ON(tv_1)"
