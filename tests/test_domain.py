@@ -127,3 +127,32 @@ def test_effects_track_holding_and_state(kitchen):
     assert final.holding is None
     assert final.location["milk_1"] == ("in", "fridge_1")
     assert "fridge_1" not in final.open and "lamp_1" in final.on
+
+
+def test_remembered_completions_and_checks_equal_fresh_ones_in_any_order(kitchen):
+    import random
+
+    from coactive_torch.memo import caching
+
+    ids = [o.id for o in kitchen.objects]
+    rng = random.Random(0)
+
+    def random_action() -> Action:
+        name = rng.choice(["NAVIGATE", "PICK", "PLACE", "OPEN", "CLOSE", "TURN_ON", "TURN_OFF"])
+        if name == "PLACE":
+            return Action(
+                name, (rng.choice(ids), rng.choice(["on", "in", "near"]), rng.choice(ids))
+            )
+        return Action(name, (rng.choice(ids),))
+
+    sequences = [tuple(random_action() for _ in range(rng.randint(0, 4))) for _ in range(60)]
+    sequences += sequences[::3]  # asked again, after others
+    with caching(False):
+        fresh = [(Domain(kitchen).complete(s), Domain(kitchen).check(s)) for s in sequences]
+    shared = Domain(kitchen)
+    for order in (range(len(sequences)), reversed(range(len(sequences)))):
+        for i in order:
+            done, violations = shared.complete(sequences[i]), shared.check(sequences[i])
+            assert done == fresh[i][0] and violations == fresh[i][1], sequences[i]
+            violations.clear()  # a caller may change the list it gets; the memo is unaffected
+    assert len(shared._checked) > 0  # the memo was used

@@ -13,7 +13,11 @@ import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
+from coactive_torch.memo import BoundedCache
 from coactive_torch.world.scene import Scene
+
+SEQUENCE_MEMO = 4096
+"""Completed and checked sequences a domain remembers."""
 
 ARITY: Mapping[str, int] = {
     "NAVIGATE": 1,
@@ -156,6 +160,11 @@ class Domain:
 
     def __init__(self, scene: Scene) -> None:
         self.scene = scene
+        # Completions and checks from the scene's initial state, by the action sequence: pure
+        # functions of the (frozen) scene and the sequence, which the decoder asks for again
+        # for every candidate of every grounding. Owned by the domain (its scene context's).
+        self._completed = BoundedCache(SEQUENCE_MEMO)
+        self._checked = BoundedCache(SEQUENCE_MEMO)
 
     # ------------------------------------------------------------ relations
     def _support_chain(self, state: SymbolicState, oid: str) -> list[str]:
@@ -291,6 +300,12 @@ class Domain:
         self, sequence: Sequence[Action], state: SymbolicState | None = None
     ) -> list[Violation]:
         """Every precondition violation along ``sequence`` (empty = executable)."""
+        if state is None:
+            key = tuple(sequence)
+            return list(self._checked.get_or_compute(key, lambda: tuple(self._check(key, None))))
+        return self._check(sequence, state)
+
+    def _check(self, sequence: Sequence[Action], state: SymbolicState | None) -> list[Violation]:
         state = state or SymbolicState.initial(self.scene)
         out: list[Violation] = []
         for i, action in enumerate(sequence):
@@ -314,6 +329,14 @@ class Domain:
         completed recursively, e.g. NAVIGATE before OPEN); actions whose violations cannot
         be fixed are kept unchanged so :meth:`check` still reports them.
         """
+        if state is None:
+            key = tuple(sequence)
+            return self._completed.get_or_compute(key, lambda: self._complete(key, None))
+        return self._complete(sequence, state)
+
+    def _complete(
+        self, sequence: Sequence[Action], state: SymbolicState | None
+    ) -> tuple[Action, ...]:
         state = state or SymbolicState.initial(self.scene)
         out: list[Action] = []
         for action in sequence:
