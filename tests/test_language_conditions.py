@@ -73,6 +73,13 @@ def test_a_condition_that_holds_lets_the_request_act(grounder, ctx):
     assert seq == ["NAVIGATE(lamp_1)", "TURN_OFF(lamp_1)"]
 
 
+def test_the_explanation_shows_the_condition_and_knows_its_words(grounder, ctx):
+    e = grounder.explain(Task("t", SCENE, "if the tv is off, turn it on"), ctx)
+    assert e["rules"][0] == "condition" and "if" not in e["unknown_words"]
+    (cond,) = [c for c in e["clauses"] if "condition" in c]
+    assert cond["object"] == "tv_1" and cond["holds"] is True
+
+
 def test_a_condition_that_fails_is_an_understood_empty_plan_with_the_reason(grounder, ctx):
     for text in ("if the tv is on, turn it off", "turn the tv on if it's on"):
         seq, r = _ground(grounder, ctx, text)

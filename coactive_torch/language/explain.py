@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from coactive_torch.data.instructions import Task
+from coactive_torch.language.conditions import find_construction
 from coactive_torch.language.decode import Candidate
 from coactive_torch.language.forced import forced
 from coactive_torch.language.grounding import NUMPY_OPS, SceneFeatures
@@ -43,6 +44,12 @@ def explain(
     theta = grounder._weights_np()
     parsed = grounder._lex(task.text)
     surfaces = [t.surface for t in parsed.tokens]
+    construction = find_construction(parsed.tokens, parsed.sentence_ends)
+    read = (
+        construction.hidden
+        if cand.root is not None and cand.root.rule == "condition" and construction is not None
+        else frozenset()
+    )
     cache: dict = {}
     entries = []
     if cand.root is not None:
@@ -100,7 +107,10 @@ def explain(
         "text": task.text,
         "scene": ctx.scene.id,
         "tokens": [{"surface": t.surface, "lemma": t.lemma} for t in parsed.tokens],
-        "unknown_words": sorted({lx.word.key for lx in parsed.lexical if lx.word.induced}),
+        # Words outside the lexicon, but for those a construction reads (``if``, ``make sure``).
+        "unknown_words": sorted(
+            {lx.word.key for lx in parsed.lexical if lx.word.induced and lx.start not in read}
+        ),
         "derivation": cand.root.tree(surfaces) if cand.root is not None else "",
         "rules": cand.root.rules() if cand.root is not None else [],
         "lexical_entries": entries,
