@@ -12,9 +12,8 @@ own (``if the mug is on the table`` is no condition). The subject is a noun phra
 chart as it parses any other (or a pronoun, resolved like any other); the request is parsed on
 its own. Both become one root whose plan starts (or ends) with a :class:`Condition`, which the
 decoder grounds against the scene's state: the guarded clauses act only if it holds, and a
-request whose condition does not hold is the empty plan with the reason (*the lamp is already
-on*). Conditional requests in the style of Misra et al., "Tell me Dave" (IJRR 2016), whose
-instructions condition on the environment's state.
+request whose condition does not hold is the empty plan with the reason (*tv_1 is off, so
+nothing is to be done*; for ``make sure``: *lamp_1 is already on*).
 
 Not handled: several sentences, more than one ``if``, and an ``otherwise`` branch (those are read
 as plain requests).
@@ -49,15 +48,6 @@ STATE_ACTIONS = {
 STATE_AFFORDANCE = {"on": "switchable", "open": "openable"}
 """Which objects can be in the state."""
 _COPULA = frozenset({"be"})
-
-
-def state_word(state: str, holds: bool) -> str:
-    """``on``/``off``, ``open``/``closed``."""
-    return {("on", True): "on", ("on", False): "off", ("open", True): "open"}.get(
-        (state, holds), "closed"
-    )
-
-
 _ADVERBS = frozenset({"still", "already", "currently", "now", "really", "definitely"})
 _NEGATIONS = frozenset({"not", "n't", "never"})
 _PHRASE_STARTS = frozenset(
@@ -65,6 +55,13 @@ _PHRASE_STARTS = frozenset(
 )
 _PRONOUNS = frozenset({"it", "that", "this", "they", "them"})
 _ACHIEVE = (("make", "sure"), ("ensure",))
+
+
+def state_word(state: str, holds: bool) -> str:
+    """``on``/``off``, ``open``/``closed``."""
+    return {("on", True): "on", ("on", False): "off", ("open", True): "open"}.get(
+        (state, holds), "closed"
+    )
 
 
 @dataclass(frozen=True)
