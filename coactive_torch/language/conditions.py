@@ -172,13 +172,13 @@ def conditional_roots(
     a reading that skipped one of them is no reading of the construction.
     """
     pronoun = is_pronoun(tokens, c.subject)
+
+    def inside(k: Item, span: tuple[int, int]) -> bool:
+        return span[0] <= k.start and k.end <= span[1]
+
     out: list[Item] = []
     for root in roots:
         kids = root.kids if root.rule == "discourse" else (root,)
-
-        def inside(k: Item, span: tuple[int, int]) -> bool:
-            return span[0] <= k.start and k.end <= span[1]
-
         subjects = [k for k in kids if not pronoun and inside(k, c.subject)]
         request = [k for k in kids if c.request is not None and inside(k, c.request)]
         if len(subjects) != (0 if pronoun else 1) or len(request) != (0 if c.achieve else 1):

@@ -35,7 +35,7 @@ from coactive_torch.language import explain as explanations
 from coactive_torch.language import features as lex_features
 from coactive_torch.language import forced as forcing
 from coactive_torch.language.chart import ChartParser, Item, LexItem, ParseConfig
-from coactive_torch.language.conditions import conditional_roots, find_construction
+from coactive_torch.language.conditions import conditional_roots
 from coactive_torch.language.decode import Candidate, DecodeConfig, Decoder, Recipe, sense_scores
 from coactive_torch.language.grounding import NUMPY_OPS, ReferenceModel, SceneFeatures, SenseTable
 from coactive_torch.language.lexical import Parsed, analyse
@@ -350,34 +350,30 @@ class GroundingCore(ABC):
             return v
 
         lexical = self._with_bonus(parsed.lexical, theta)
-        construction = find_construction(parsed.tokens, parsed.sentence_ends)
-        if construction is not None:
-            # The subject and the request are parsed as sentences of their own (the condition's
-            # other words in neither); a reading must have both (see conditions.py).
-            spans = [s for s in (construction.subject, construction.request) if s is not None]
-            roots = self.parser.parse(
+
+        def chart(starts: frozenset[int], ends: frozenset[int]) -> list[Item]:
+            return self.parser.parse(
                 len(parsed.tokens),
                 lexical,
                 parsed.skips,
                 theta,
                 bonus,
-                clause_starts=parsed.clause_starts | {s[0] for s in spans},
-                sentence_ends=construction.hidden,
+                clause_starts=starts,
+                sentence_ends=ends,
                 config=config,
             )
-            found = conditional_roots(roots, construction, parsed.tokens)
+
+        c = parsed.construction
+        if c is not None:
+            # The subject and the request are parsed as sentences of their own (the condition's
+            # other words in neither); a reading must have both (see conditions.py).
+            starts = {s[0] for s in (c.subject, c.request) if s is not None}
+            found = conditional_roots(
+                chart(parsed.clause_starts | starts, c.hidden), c, parsed.tokens
+            )
             if found:
                 return found
-        return self.parser.parse(
-            len(parsed.tokens),
-            lexical,
-            parsed.skips,
-            theta,
-            bonus,
-            clause_starts=parsed.clause_starts,
-            sentence_ends=parsed.sentence_ends,
-            config=config,
-        )
+        return chart(parsed.clause_starts, parsed.sentence_ends)
 
     def _empty(self, theta: np.ndarray) -> Candidate:
         rec = Recipe([lex_features.g("empty_plan")], [1.0])

@@ -737,8 +737,8 @@ class Decoder:
                 if ch.clause.scope > 0:
                     suppressed = ch.clause.scope
                 elif ch.clause.scope < 0:  # the request came first: cancel what it named
-                    cancelled = {id(c) for c in st.choices[ch.clause.scope :]}
-                    raw = tuple(a for c in st.choices if id(c) not in cancelled for a in c.actions)
+                    kept = st.choices[: len(st.choices) + ch.clause.scope]
+                    raw = tuple(a for c in kept for a in c.actions)
         elif suppressed:
             suppressed -= 1
             acted = ()

@@ -12,7 +12,6 @@ from typing import Any
 import numpy as np
 
 from coactive_torch.data.instructions import Task
-from coactive_torch.language.conditions import find_construction
 from coactive_torch.language.decode import Candidate
 from coactive_torch.language.forced import forced
 from coactive_torch.language.grounding import NUMPY_OPS, SceneFeatures
@@ -44,10 +43,9 @@ def explain(
     theta = grounder._weights_np()
     parsed = grounder._lex(task.text)
     surfaces = [t.surface for t in parsed.tokens]
-    construction = find_construction(parsed.tokens, parsed.sentence_ends)
     read = (
-        construction.hidden
-        if cand.root is not None and cand.root.rule == "condition" and construction is not None
+        parsed.construction.hidden
+        if cand.root is not None and cand.root.rule == "condition" and parsed.construction
         else frozenset()
     )
     cache: dict = {}

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from coactive_torch.language import features as lex_features
 from coactive_torch.language.chart import LexItem
+from coactive_torch.language.conditions import Construction, find_construction
 from coactive_torch.language.induction import (
     ANYTHING,
     CLASS_STARTS,
@@ -85,6 +86,8 @@ class Parsed:
         known: Whether some word is in the seed lexicon (or semantically empty).
         clause_starts: Token positions where a clause may begin.
         sentence_ends: Positions that end a sentence (see :func:`_sentence_ends`).
+        construction: Where a request on an object's state lies, if it is one
+            (:func:`~coactive_torch.language.conditions.find_construction`).
     """
 
     tokens: list[Token]
@@ -93,6 +96,7 @@ class Parsed:
     known: bool
     clause_starts: frozenset[int]
     sentence_ends: frozenset[int]
+    construction: Construction | None = None
 
 
 def _respelled(
@@ -235,4 +239,6 @@ def analyse(
             clause_starts.add(t.index)
         at_boundary = t.lemma in CLAUSE_BOUNDARY or (at_boundary and t.lemma in EMPTY_WORDS)
     ends = frozenset(_sentence_ends(tokens))
-    return Parsed(tokens, items, skips, known, frozenset(clause_starts), ends)
+    return Parsed(
+        tokens, items, skips, known, frozenset(clause_starts), ends, find_construction(tokens, ends)
+    )
