@@ -233,3 +233,37 @@ def test_grounding_memo_is_keyed_by_content_and_shared_by_equal_grounders(kitche
         and fresh.best.score == changed.best.score
         and fresh.best.sequence == changed.best.sequence
     )
+
+
+def test_completion_and_utilities_share_a_widened_parse_that_changes_no_result(
+    kitchen,  # noqa: F811
+):
+    from coactive_torch.memo import caching
+
+    t = task("pick up the blue mug and put it in the sink")
+    other = task("go to the couch")
+
+    def answers(g, order):
+        out = {}
+        for what in order:
+            if what == "completion":
+                out[what] = g.completion(t, kitchen, seq("NAVIGATE(mug_1)"))
+            elif what == "utilities":
+                seqs = [seq("NAVIGATE(mug_1) PICK(mug_1)"), seq("NAVIGATE(sofa_1)"), ()]
+                out[what] = [float(u) for u in g.utilities(t, kitchen, seqs).detach()]
+            else:
+                out[what] = float(g.utility(other, kitchen, seq("NAVIGATE(sofa_1)")).detach())
+        return out
+
+    with caching(False):
+        alone = {w: answers(LanguageGrounder(), [w])[w] for w in ("completion", "utilities", "x")}
+    g = LanguageGrounder()
+    for order in (["completion", "utilities", "x"], ["utilities", "x", "completion"]):
+        assert answers(g, order) == alone
+    shared = g._last_widened
+    assert answers(g, ["utilities"]) == {"utilities": alone["utilities"]}
+    assert g._last_widened is shared  # the same text and θ: the parse was reused
+    with torch.no_grad():
+        g.theta[lex_features.h("S|sink|noun|sink")] = 2.0  # a write: the next call parses anew
+    g.utilities(t, kitchen, [()])
+    assert g._last_widened is not shared

@@ -60,6 +60,11 @@ PRONOUN_SLACK = 5.0
 """Allowance for pronoun features (not in the chart's optimistic bound) when skipping roots."""
 
 
+def _best_first(entry: tuple) -> float:
+    """Sort key of a beam entry ``(score, state, choice)``: best first."""
+    return -entry[0]
+
+
 @dataclass
 class DecodeConfig:
     """Beam sizes of the decoder.
@@ -658,7 +663,8 @@ class Decoder:
                     (isinstance(a, Ref) and a.pronoun) or (isinstance(a, PP) and a.ref.pronoun)
                     for a in clause.args
                 )
-                nxt: list[_State] = []
+                # (score, state, choice): only the states that enter the beam are built
+                nxt: list[tuple[float, _State, Choice]] = []
                 for st in beam:
                     # a clause's options depend on the state only through its pronouns' context
                     key = (clause, _pronoun_context(st)) if has_pron else clause
@@ -672,12 +678,10 @@ class Decoder:
                                 clause, st, sf, theta, cache, forced, allowed_actions, cfg.options
                             )
                         )
-                    for ch in opts:
-                        new = self._advance(st, ch, sf, target)
-                        if new is not None:
-                            nxt.append(new)
-                nxt.sort(key=lambda s: -s.score)
-                beam = nxt[: cfg.beam]
+                    base = st.score
+                    nxt.extend((base + ch.score, st, ch) for ch in opts)
+                nxt.sort(key=_best_first)  # stable: ties keep the order of states and choices
+                beam = [self._advance(st, ch, sf) for _, st, ch in nxt[: cfg.beam]]
                 if not beam:
                     break
             for st in beam:
@@ -726,9 +730,7 @@ class Decoder:
                 out[seq] = cand
         return sorted(out.values(), key=lambda c: -c.score)
 
-    def _advance(
-        self, st: _State, ch: Choice, sf: SceneFeatures, target: Sequence[Action] | None
-    ) -> _State | None:
+    def _advance(self, st: _State, ch: Choice, sf: SceneFeatures) -> _State:
         raw, suppressed, note = st.raw, st.suppressed, st.note
         acted = ch.actions
         if isinstance(ch.clause, Condition):
