@@ -293,6 +293,40 @@ class Decoder:
             out.append((o, float(sum(theta[f] for f in fs)), tuple(fs)))
         return out
 
+    def _implicit_objects(
+        self,
+        mentions: Sequence[int],
+        used: Sequence[int],
+        sf: SceneFeatures,
+        theta: np.ndarray,
+        forced: Sequence[int] | None,
+    ) -> list[tuple[int, float, tuple[int, ...]]]:
+        """The containers a left-out goal (``put it inside``) may be, with their features.
+
+        Every container but the theme and those that throw away what they hold (an unnamed
+        "inside" never means the trash): one of the last three mentioned scores
+        ``implicit_mentioned``, the one nearest the theme ``implicit_nearest``. A scene without
+        such a container gives none, so the reading fails and the request is refused.
+        """
+        recent = _recent(mentions)
+        cands = [
+            o
+            for o in range(sf.n)
+            if sf.afford["container"][o] and not sf.disposal[o] and o not in used
+        ]
+        nearest = None
+        if used and cands:
+            nearest = min(cands, key=lambda o: (float(sf.distances[used[0], o]), o))
+        out = []
+        for o in cands if forced is None else [o for o in cands if o in forced]:
+            fs = [lex_features.g("implicit_place")]
+            if o in recent:
+                fs.append(lex_features.g("implicit_mentioned"))
+            if o == nearest:
+                fs.append(lex_features.g("implicit_nearest"))
+            out.append((o, float(sum(theta[f] for f in fs)), tuple(fs)))
+        return out
+
     # ------------------------------------------------------------------ conditions
     def _condition_options(
         self,
@@ -387,6 +421,11 @@ class Decoder:
 
         def objects_for(ref: Ref, used: tuple[int, ...], need: np.ndarray | None) -> list[tuple]:
             """(object, score, pronoun features, is-pronoun, members-or-None) candidates."""
+            if ref.implicit:
+                return [
+                    (o, sc, fs, True, None)
+                    for o, sc, fs in self._implicit_objects(st.mentions, used, sf, theta, forced)
+                ]
             if ref.pronoun:
                 return [
                     (o, sc, fs, True, None)
@@ -769,12 +808,20 @@ class Decoder:
         )
 
 
-def _pronoun_context(st: _State) -> tuple:
-    """What pronoun resolution reads from a state: recent mentions, held object, group."""
+def _recent(mentions: Sequence[int], k: int = 3) -> tuple[int, ...]:
+    """The last ``k`` distinct objects mentioned, latest first."""
     recent: list[int] = []
-    for o in reversed(st.mentions):
+    for o in reversed(mentions):
         if o not in recent:
             recent.append(o)
-            if len(recent) == 3:
+            if len(recent) == k:
                 break
-    return (tuple(recent), st.holding, st.group)
+    return tuple(recent)
+
+
+def _pronoun_context(st: _State) -> tuple:
+    """What pronoun (and left-out goal) resolution reads from a state.
+
+    The recent mentions, the held object, the group.
+    """
+    return (_recent(st.mentions), st.holding, st.group)

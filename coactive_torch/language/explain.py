@@ -134,6 +134,14 @@ def _names_a_thing(grounder: Any, key: str) -> bool:
     return prior is not None and prior.names_a_thing(key)
 
 
+def _names_a_compound_head(grounder: Any, lemma: str) -> bool:
+    """Whether ``lemma`` names a thing and is no adverb (*box*, *fan*; not *down*, *still*)."""
+    prior = grounder.prior_knowledge
+    return (
+        prior is not None and prior.names_a_thing(lemma) and not prior.wordnet.offsets(lemma, "r")
+    )
+
+
 def unknown_words(
     grounder: Any, parsed: Parsed, sf: SceneFeatures, best: Candidate
 ) -> tuple[tuple[str, bool], ...]:
@@ -168,8 +176,29 @@ def unknown_words(
         return tuple(out.items())
     theta = grounder._weights_np()
     n_categories = max(len(grounder._categories), 1)
+    read = {i for lx in best.root.lexical() for i in range(lx.start, lx.end)}
+    known = {i for lx in parsed.lexical if lx.word.seed for i in range(lx.start, lx.end)}
+    seed_nouns = {lx.start for lx in parsed.lexical if lx.word.seed and lx.word.cls == "noun"}
+    tokens = parsed.tokens
     for ref, o in best.recipe.refs:
         for w in ref.nouns:
+            # "the toy box" read as "the toy" with "box" skipped: a noun compound's head is its
+            # last noun, so a thing-naming word skipped right after the head is the real head.
+            after = w.span[1]
+            if (
+                after < len(tokens)
+                and after not in read
+                and (
+                    after in seed_nouns
+                    or (
+                        after not in known
+                        and not tokens[after].is_punct
+                        and tokens[after].lemma not in EMPTY_WORDS
+                        and _names_a_compound_head(grounder, tokens[after].lemma)
+                    )
+                )
+            ):
+                out.setdefault(f"{typed(w)} {tokens[after].surface}", False)
             if w.cls == "any":
                 continue
             p = float(np.exp(grounder.refs.noun(w, sf, theta, NUMPY_OPS)[o])) / n_categories

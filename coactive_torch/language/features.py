@@ -100,6 +100,9 @@ GLOBAL_FEATURES: dict[str, tuple[float, str]] = {
     "pron_group": (3.0, "plural pronoun (them) resolved to a whole coordinated group"),
     "pron_none": (-2.0, "pronoun with no antecedent resolved to some object"),
     "pron_other": (-4.0, "pronoun resolved to an object that is no antecedent"),
+    "implicit_place": (0.0, "a container the words leave out ('put it inside') is filled in"),
+    "implicit_mentioned": (2.0, "the left-out container is one mentioned earlier"),
+    "implicit_nearest": (1.0, "the left-out container is the one nearest the object"),
     # --- domain ------------------------------------------------------------------
     "clause": (-1.0, "per clause (verb application): prefers readings with fewer clauses"),
     "dom_violation": (-6.0, "per precondition the completed sequence still violates"),

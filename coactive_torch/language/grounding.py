@@ -72,6 +72,7 @@ class SceneFeatures:
         ids: Object ids in scene order (index = object index).
         cat_index: (N,) index of each object's category in ``lexicon.vocab.categories``.
         afford: Affordance name → (N,) bool.
+        disposal: (N,) bool, the objects whose category throws away what is put in it.
         adj_senses: The A adjective senses (attribute values, then ``@left``, ``@right``).
         attr_match, attr_conflict, lateral: (N, A) adjective-sense evidence per object.
         relations: (len(RELATIONS), N, N) spatial relation degrees.
@@ -89,6 +90,7 @@ class SceneFeatures:
         self.cat_index = np.array([ci.get(o.category.key, 0) for o in objs], dtype=np.int64)
         self.afford = {a: np.array([o.is_(a) for o in objs], dtype=bool) for a in AFFORDANCES}
         self.afford["receptacle_or_support"] = self.afford["surface"] | self.afford["container"]
+        self.disposal = np.array([o.category.disposal for o in objs], dtype=bool)
         senses = list(lexicon.attribute_values) + list(LATERAL_SENSES)
         self.adj_senses: tuple[str, ...] = tuple(senses)
         a_n = len(senses)

@@ -171,6 +171,8 @@ def analyse(
             nxt += 1
         next_starts = starts[nxt] if nxt < len(tokens) else frozenset()
         for cat, cls in candidate_categories(t, next_starts, any(prt_at[t.index + 1 :])):
+            if cls == "noun" and prior is not None and not prior.may_be_noun(t.lemma):
+                continue
             w = Word(t.lemma, cls, (t.index, t.index + 1))
             items.append(
                 LexItem(
@@ -209,7 +211,13 @@ def analyse(
             continue
         unknown = [t.index not in covered for t in (a, b)]
         open_class = [t.index not in covered or t.index in content for t in (a, b)]
-        if any(unknown) and all(open_class) and a.lemma.isalpha() and b.lemma.isalpha():
+        if (
+            any(unknown)
+            and all(open_class)
+            and a.lemma.isalpha()
+            and b.lemma.isalpha()
+            and (prior is None or prior.may_be_noun(b.lemma))
+        ):
             key = f"{a.lemma}_{b.lemma}"
             w = Word(key, "noun", (a.index, b.index + 1))
             items.append(

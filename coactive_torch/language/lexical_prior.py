@@ -73,6 +73,7 @@ class LexicalPrior:
         self._spellings: dict[tuple, tuple[tuple[str, int], ...]] = {}
         self._words: dict[str, bool] = {}
         self._things: dict[str, bool] = {}
+        self._nouns: dict[str, bool] = {}
 
     def key(self) -> str:
         """What the prior's answers depend on (for content digests)."""
@@ -146,13 +147,28 @@ class LexicalPrior:
 
         *cat*, *garbage*, *bookcase* name things; *way*, *reason*, *sec* do not: a request about
         a thing no scene object is known to be is not understood, while a filler word the
-        parser read as a noun is no reason to refuse.
+        parser read as a noun is no reason to refuse. A compound WordNet lacks is judged by
+        its head, its last word (*ceiling fan*: a fan).
         """
         v = self._things.get(word)
         if v is None:
             first = self.wordnet.offsets(word, "n")[:1]
-            v = bool(first) and PHYSICAL_OBJECT in self._up("n", first[0], THING_DEPTH)
+            if first:
+                v = PHYSICAL_OBJECT in self._up("n", first[0], THING_DEPTH)
+            else:
+                head = word.rsplit("_", 1)
+                v = len(head) == 2 and bool(head[1]) and self.names_a_thing(head[1])
             self._things[word] = v
+        return v
+
+    def may_be_noun(self, word: str) -> bool:
+        """Whether ``word`` may be a noun: WordNet gives it a noun sense, or does not know it.
+
+        *away*, *quickly*, *gently* are English words of other parts of speech only.
+        """
+        v = self._nouns.get(word)
+        if v is None:
+            v = self._nouns[word] = bool(self.wordnet.offsets(word, "n")) or not self.is_word(word)
         return v
 
     # ------------------------------------------------------------ spelling

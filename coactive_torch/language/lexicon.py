@@ -74,7 +74,7 @@ FUNCTION_WORDS: dict[str, list[tuple[str, str, tuple[str, ...]]]] = {
     "on top of": [(c, "rel", ("on",)) for c in REL],
     "in": [(c, "rel", ("in",)) for c in REL],
     "into": [(c, "rel", ("in",)) for c in REL],
-    "inside": [(c, "rel", ("in",)) for c in REL],
+    "inside": [(c, "rel", ("in",)) for c in REL] + [("PP", "rel", ("in",))],
     "inside of": [(c, "rel", ("in",)) for c in REL],
     "to": [("PP/NP", "rel", ("on", "in", "near"))],
     "near": [(c, "rel", ("near",)) for c in REL],

@@ -140,6 +140,8 @@ class Ref:
         count: How many objects the phrase denotes (``the two mugs``).
         origin: The place the theme came from (``put the milk back``).
         span: Token span of the phrase.
+        implicit: A container the words leave out (``drop them inside``): one mentioned
+            earlier, else one at hand (see ``Decoder._implicit_objects``).
     """
 
     nouns: tuple[Word, ...] = ()
@@ -151,6 +153,7 @@ class Ref:
     count: int = 1
     origin: bool = False
     span: tuple[int, int] = (0, 0)
+    implicit: bool = False
 
     def words(self) -> list[Word]:
         """Every entry inside the phrase, landmarks included."""
@@ -578,8 +581,10 @@ def lexical_semantics(cat: str, word: Word) -> object:
         return Ref(nouns=(word,), span=word.span)
     if cat == "NP":
         return Ref(pronoun=True, det=word.key, plural=word.seed == ("them",), span=word.span)
-    if cat == "PP":  # "back": to where the theme came from
-        return PP(word, Ref(pronoun=True, origin=True, span=word.span))
+    if cat == "PP":
+        if word.seed == ("back",):  # to where the theme came from
+            return PP(word, Ref(pronoun=True, origin=True, span=word.span))
+        return PP(word, Ref(pronoun=True, implicit=True, span=word.span))  # "inside": of what?
     if cat == "NP/N":
         return Det(word)
     if cat == "N/N":

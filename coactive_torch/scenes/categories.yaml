@@ -15,6 +15,8 @@
 #                what a screen faces, where a door opens); people-aware goals use it
 #   collides:    false for fixtures set in a wall (windows, doors): drawn and groundable,
 #                but the wall already blocks the robot there (default true)
+#   disposal:    true if what is put in it is thrown away (a trash can): "put it inside"
+#                never means it (default false)
 #   name:        the canonical English noun (the seed lexicon knows only this word)
 categories:
   # --- furniture -------------------------------------------------------------
@@ -38,7 +40,7 @@ categories:
   plant:         {kind: furniture, affordances: [receptacle], fragile: true, name: plant}
   window:        {kind: furniture, affordances: [], has_front: true, collides: false, name: window}
   door:          {kind: furniture, affordances: [], has_front: true, collides: false, name: door}
-  trash_can:     {kind: furniture, affordances: [container], name: trash can}
+  trash_can:     {kind: furniture, affordances: [container], disposal: true, name: trash can}
   # --- appliances ------------------------------------------------------------
   tv:            {kind: appliance, affordances: [switchable], has_front: true, fragile: true, name: tv}
   lamp:          {kind: appliance, affordances: [switchable], fragile: true, name: lamp}

@@ -13,7 +13,7 @@ AFFORDANCES = frozenset(
 )
 KINDS = frozenset({"furniture", "appliance", "item"})
 VOCABULARY_FIELDS = {"categories", "attributes", "activities", "postures", "room_types"}
-CATEGORY_FIELDS = {"kind", "affordances", "fragile", "has_front", "collides", "name"}
+CATEGORY_FIELDS = {"kind", "affordances", "fragile", "has_front", "collides", "disposal", "name"}
 
 
 @dataclass(frozen=True)
@@ -27,6 +27,8 @@ class Category:
         fragile: Default fragility of objects of this category.
         has_front: Whether the object's local +x axis is a meaningful front.
         collides: False for wall fixtures (window, door) that get no collision body.
+        disposal: What is put in it is thrown away (a trash can): an unnamed "inside" never
+            means it.
         name: Canonical English noun phrase (``coffee table``); the seed lexicon's word.
     """
 
@@ -37,6 +39,7 @@ class Category:
     has_front: bool
     collides: bool
     name: str
+    disposal: bool = False
 
     def can(self, affordance: str) -> bool:
         """Whether this category has ``affordance``."""
@@ -119,6 +122,7 @@ def load_vocabulary(path: str | Path | None = None) -> Vocabulary:
             fragile=r.boolean(spec.get("fragile", False), f"{field}.fragile"),
             has_front=r.boolean(spec.get("has_front", False), f"{field}.has_front"),
             collides=r.boolean(spec.get("collides", True), f"{field}.collides"),
+            disposal=r.boolean(spec.get("disposal", False), f"{field}.disposal"),
             name=r.text(spec.get("name", key.replace("_", " ")), f"{field}.name", non_empty=True),
         )
     attrs_raw = r.optional_mapping(raw.get("attributes"), "attributes")
