@@ -362,6 +362,7 @@ def edit_vocabulary(data_dir: Path, old: str, new: str) -> Path:
     ("old", "new", "field", "problem"),
     [
         ("collides: false", 'collides: "no"', "categories.window.collides", "got 'no'"),
+        ("disposal: true", "disposal: maybe", "categories.trash_can.disposal", "got 'maybe'"),
         ("fragile: true, name: plant", "fragile: 1, name: plant", "categories.plant.fragile", ""),
         (
             "affordances: [surface], has_front: true,  name: sofa",
