@@ -56,6 +56,15 @@ THEME_NEEDS = {
     "turn_off": "switchable",
 }
 GOAL_NEEDS = {"place": "receptacle_or_support", "pour": "receptacle"}
+FRAME_STATE = {
+    "turn_on": ("on", True),
+    "turn_off": ("on", False),
+    "open": ("open", True),
+    "close": ("open", False),
+}
+"""The state a frame's action brings about."""
+EVERY_MARGIN = 2.0
+"""A plural phrase means every object scoring within this of its best referent (log terms)."""
 PRONOUN_SLACK = 5.0
 """Allowance for pronoun features (not in the chart's optimistic bound) when skipping roots."""
 
@@ -170,6 +179,8 @@ class Choice:
     afford: int
     note: str | None = None
     """For a condition: why it does not hold (``None`` if it holds)."""
+    members: tuple[int, ...] | None = None
+    """The objects a group, counted or plural theme stands for (``them`` may refer to them)."""
 
 
 @dataclass
@@ -262,6 +273,37 @@ class Decoder:
         out = [(int(o), float(s[o])) for o in picked]
         cache[key] = out
         return out
+
+    def _every(
+        self,
+        ref: Ref,
+        sf: SceneFeatures,
+        theta: np.ndarray,
+        cache: dict,
+        need: np.ndarray | None,
+        result: tuple[str, bool] | None = None,
+    ) -> list[tuple[int, float]]:
+        """Every object a plural or quantified phrase fits: ``(object, score)``, best first.
+
+        The objects the slot's affordance admits that score within :data:`EVERY_MARGIN` of the
+        best (in log terms); a single one reads as the singular phrase (``the keys``). With
+        ``result`` (the state the verb brings about, ``("on", False)`` for turning off), those
+        already in it are left out: *turn off all the lamps* means the ones that are on.
+        """
+        s = self.refs.scores(ref, sf, theta, NUMPY_OPS, cache)
+        admitted = [
+            o
+            for o in range(sf.n)
+            if (need is None or need[o])
+            and (
+                result is None or bool(sf.scene.objects[o].state.get(result[0], False)) != result[1]
+            )
+        ]
+        if not admitted:
+            return []
+        top = max(float(s[o]) for o in admitted)
+        fit = [(o, float(s[o])) for o in admitted if float(s[o]) >= top - EVERY_MARGIN]
+        return sorted(fit, key=lambda t: -t[1])
 
     def _pronoun_objects(
         self,
@@ -453,6 +495,11 @@ class Decoder:
             key = THEME_NEEDS.get(frame)
             if key not in theme_cache:
                 need = af[key] if key else None
+                every = (
+                    self._every(np_arg, sf, theta, cache, need, FRAME_STATE.get(frame))
+                    if np_arg.every and np_arg.count == 1 and not np_arg.pronoun
+                    else []
+                )
                 if (
                     np_arg.count > 1 and not np_arg.pronoun
                 ):  # "the two mugs": the best `count` objects
@@ -473,6 +520,16 @@ class Decoder:
                         if len(best) == np_arg.count
                         else []
                     )
+                elif len(every) > 1:  # "the pillows", "every mug": all it fits
+                    cands = [
+                        (
+                            every[0][0],
+                            sum(sc for _, sc in every),
+                            (),
+                            False,
+                            tuple(o for o, _ in every),
+                        )
+                    ]
                 else:
                     cands = objects_for(np_arg, (), need)
                 if group is not None:  # "them" = the whole group; stands for its first member here
@@ -627,6 +684,7 @@ class Decoder:
                     tuple(refs),
                     score,
                     bad,
+                    members=members,
                 )
             )
         return out
@@ -794,6 +852,8 @@ class Decoder:
         if g is not None and ch.objects:
             group = (*group, ch.objects[0]) if g == group_of else (ch.objects[0],)
             group_of = g
+        elif ch.members is not None and len(ch.members) > 1:  # "take the pillows ... them"
+            group, group_of = ch.members, ch.clause
         return _State(
             score=st.score + ch.score,
             choices=(*st.choices, ch),

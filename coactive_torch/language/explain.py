@@ -198,7 +198,9 @@ def unknown_words(
                     )
                 )
             ):
-                out.setdefault(f"{typed(w)} {tokens[after].surface}", False)
+                # A seed head names a category the scene lacks ("no 'toy box' in scene").
+                out.setdefault(f"{typed(w)} {tokens[after].surface}", after in seed_nouns)
+                continue  # the phrase's head is the skipped word, not this one
             if w.cls == "any":
                 continue
             p = float(np.exp(grounder.refs.noun(w, sf, theta, NUMPY_OPS)[o])) / n_categories

@@ -50,6 +50,11 @@ CLAUSE_BOUNDARY = frozenset(
 """Tokens after which a new clause may begin (for the topic / verbless rules)."""
 
 
+def is_plural(token: Token) -> bool:
+    """Whether ``token`` is typed in the plural (``pillows``, ``boxes``; its lemma differs)."""
+    return token.surface != token.lemma and token.surface.endswith("s") and token.lemma.isalpha()
+
+
 def _sentence_ends(tokens: Sequence[Token]) -> list[int]:
     """Positions that end a sentence.
 
@@ -143,7 +148,8 @@ def analyse(
         covered.update(range(i, j))
         if e.cls in ("noun", "verb", "adj"):
             content.update(range(i, j))
-        w = Word(e.key, e.cls, (i, j), e.seed)
+        # A plural seed noun means every object it fits; an induced one would fit them all.
+        w = Word(e.key, e.cls, (i, j), e.seed, e.cls == "noun" and is_plural(tokens[j - 1]))
         items.append(
             LexItem(i, j, e.cat, w, lex_features.lexical_features(e.key, e.cat, e.cls, True))
         )

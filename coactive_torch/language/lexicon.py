@@ -64,7 +64,9 @@ FUNCTION_WORDS: dict[str, list[tuple[str, str, tuple[str, ...]]]] = {
     "your": [("NP/N", "det", ("the",))],
     "it": [("NP", "pron", ("it",))],
     "them": [("NP", "pron", ("them",))],
-    "both": [("NP", "pron", ("them",))],
+    "both": [("NP", "pron", ("them",)), ("NP/N", "det", ("every",))],
+    "every": [("NP/N", "det", ("every",))],
+    "each": [("NP/N", "det", ("every",))],
     "there": [("NP", "pron", ("it",))],
     "some": [("NP/N", "det", ("a",)), ("NP", "pron", ("it",))],
     "one": [("N", "any", ("any",))],
@@ -140,6 +142,7 @@ EMPTY_WORDS: frozenset[str] = frozenset(
     [
         "please",
         "pls",
+        "all",  # "all the pillows": the plural noun says every one
         "can",
         "could",
         "would",

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import operator
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 
 # Spatial relation senses a relation word can take (see spatial.py for the geometry).
 RELATIONS: tuple[str, ...] = ("on", "in", "near", "left", "right", "front", "behind", "with")
@@ -105,12 +105,14 @@ class Word:
         span: (start, end) token span.
         seed: Seed senses (category key, attribute value, relations, frames); empty
             for an induced entry, whose senses are all candidates of its class.
+        plural: A noun typed in the plural (``pillows``).
     """
 
     key: str
     cls: str
     span: tuple[int, int]
     seed: tuple[str, ...] = ()
+    plural: bool = False
 
     @property
     def induced(self) -> bool:
@@ -142,6 +144,7 @@ class Ref:
         span: Token span of the phrase.
         implicit: A container the words leave out (``drop them inside``): one mentioned
             earlier, else one at hand (see ``Decoder._implicit_objects``).
+        every: Every object the description fits (``the pillows``, ``every mug``), not one.
     """
 
     nouns: tuple[Word, ...] = ()
@@ -154,6 +157,7 @@ class Ref:
     origin: bool = False
     span: tuple[int, int] = (0, 0)
     implicit: bool = False
+    every: bool = False
 
     def words(self) -> list[Word]:
         """Every entry inside the phrase, landmarks included."""
@@ -251,23 +255,18 @@ class Fn(ABC):
 
 @meaning
 class Det(Fn):
-    """``the`` ⊢ NP/N."""
+    """``the`` ⊢ NP/N (``every``, ``each``, ``both``: every object the phrase fits)."""
 
     word: Word
 
     def apply(self, arg: object) -> object | None:
         """Give a bare noun phrase this determiner (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
-            return Ref(
-                arg.nouns,
-                arg.adjs,
-                arg.mods,
-                self.word.key,
-                False,
-                arg.plural,
-                arg.count,
-                False,
-                (self.word.span[0], arg.span[1]),
+            return replace(
+                arg,
+                det=self.word.key,
+                every=arg.every or self.word.seed == ("every",),
+                span=(self.word.span[0], arg.span[1]),
             )
         return None
 
@@ -281,29 +280,12 @@ class Adj(Fn):
     def apply(self, arg: object) -> object | None:
         """Add this adjective (a count, for a number word) to a bare noun phrase; else None."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
+            span = (self.word.span[0], arg.span[1])
             if self.word.cls == "num":  # "two": a count, not an attribute
-                return Ref(
-                    arg.nouns,
-                    arg.adjs,
-                    arg.mods,
-                    None,
-                    False,
-                    True,
-                    int(self.word.seed[0]),
-                    False,
-                    (self.word.span[0], arg.span[1]),
+                return replace(
+                    arg, plural=True, count=int(self.word.seed[0]), every=False, span=span
                 )
-            return Ref(
-                arg.nouns,
-                (self.word, *arg.adjs),
-                arg.mods,
-                None,
-                False,
-                arg.plural,
-                arg.count,
-                False,
-                (self.word.span[0], arg.span[1]),
-            )
+            return replace(arg, adjs=(self.word, *arg.adjs), span=span)
         return None
 
 
@@ -316,17 +298,7 @@ class PostAdj(Fn):
     def apply(self, arg: object) -> object | None:
         """Add this adjective to a bare noun phrase (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
-            return Ref(
-                arg.nouns,
-                (*arg.adjs, self.word),
-                arg.mods,
-                None,
-                False,
-                arg.plural,
-                arg.count,
-                False,
-                (arg.span[0], self.word.span[1]),
-            )
+            return replace(arg, adjs=(*arg.adjs, self.word), span=(arg.span[0], self.word.span[1]))
         return None
 
 
@@ -339,16 +311,8 @@ class PostMod(Fn):
     def apply(self, arg: object) -> object | None:
         """Add this modifier to a bare noun phrase (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
-            return Ref(
-                arg.nouns,
-                arg.adjs,
-                (*arg.mods, self.mod),
-                None,
-                False,
-                arg.plural,
-                arg.count,
-                False,
-                (arg.span[0], self.mod.landmark.span[1]),
+            return replace(
+                arg, mods=(*arg.mods, self.mod), span=(arg.span[0], self.mod.landmark.span[1])
             )
         return None
 
@@ -578,7 +542,7 @@ def lexical_semantics(cat: str, word: Word) -> object:
     if cat == "N":
         if cls == "any":
             return Ref(span=word.span)
-        return Ref(nouns=(word,), span=word.span)
+        return Ref(nouns=(word,), span=word.span, every=word.plural)
     if cat == "NP":
         return Ref(pronoun=True, det=word.key, plural=word.seed == ("them",), span=word.span)
     if cat == "PP":
