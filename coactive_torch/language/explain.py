@@ -137,9 +137,7 @@ def _names_a_thing(grounder: Any, key: str) -> bool:
 def _names_a_compound_head(grounder: Any, lemma: str) -> bool:
     """Whether ``lemma`` names a thing and is no adverb (*box*, *fan*; not *down*, *still*)."""
     prior = grounder.prior_knowledge
-    return (
-        prior is not None and prior.names_a_thing(lemma) and not prior.wordnet.offsets(lemma, "r")
-    )
+    return prior is not None and prior.names_a_thing(lemma) and not prior.is_adverb(lemma)
 
 
 def unknown_words(
@@ -163,8 +161,8 @@ def unknown_words(
         return " ".join(surfaces[w.span[0] : w.span[1]])
 
     out: dict[str, bool] = {}
+    known = {i for lx in parsed.lexical if lx.word.seed for i in range(lx.start, lx.end)}
     if best.root is None:
-        known = {i for lx in parsed.lexical if lx.word.seed for i in range(lx.start, lx.end)}
         for t in parsed.tokens:
             if (
                 t.index not in known
@@ -177,7 +175,6 @@ def unknown_words(
     theta = grounder._weights_np()
     n_categories = max(len(grounder._categories), 1)
     read = {i for lx in best.root.lexical() for i in range(lx.start, lx.end)}
-    known = {i for lx in parsed.lexical if lx.word.seed for i in range(lx.start, lx.end)}
     seed_nouns = {lx.start for lx in parsed.lexical if lx.word.seed and lx.word.cls == "noun"}
     tokens = parsed.tokens
     for ref, o in best.recipe.refs:

@@ -171,6 +171,10 @@ class LexicalPrior:
             v = self._nouns[word] = bool(self.wordnet.offsets(word, "n")) or not self.is_word(word)
         return v
 
+    def is_adverb(self, word: str) -> bool:
+        """Whether WordNet gives ``word`` an adverb sense (*down*, *still*)."""
+        return bool(self.wordnet.offsets(word, "r"))
+
     # ------------------------------------------------------------ spelling
     def is_word(self, lemma: str) -> bool:
         """Whether ``lemma`` is an English word (a WordNet lemma)."""
