@@ -131,8 +131,8 @@ def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path,
 
     A tiny co-active run alone in a fresh process with every cache off equals the same run in
     this test's process — which has run other tests before — after another variant with another
-    seed and one with the same seed, sharing a pool store: on every evaluation, regret,
-    corrections, θ and checkpoint bytes.
+    seed and two with the same seed (one the heuristic-attribution variant), sharing a pool
+    store: on every evaluation, regret, corrections, θ and checkpoint bytes.
     """
     target = ["+exp=coactive", "seed=0", *TINY]
     store = [f"planner.pool_store={tmp_path / 'pools'}"]
@@ -152,12 +152,18 @@ def test_a_run_is_the_same_in_a_fresh_process_and_after_other_variants(tmp_path,
             "overrides": ["+exp=ablation_noplan", "seed=0", *TINY, "train.passes=1", *store],
             "out": str(tmp_path / "noplan"),
         },
+        {
+            # Shown what the target is shown first: its readings of corrections and its widened
+            # parses are the target's, remembered.
+            "overrides": ["+exp=heuristic_only", "seed=0", *TINY, "train.passes=1", *store],
+            "out": str(tmp_path / "heuristic"),
+        },
         {"overrides": [*target, *store], "out": str(tmp_path / "warm")},
     ]
     w = list(_sequence().run_records(warm, dataset=dataset, stay_frozen=False))
     (a,) = _records(alone)
-    assert len(w) == 3 and a["corrections"] > 0
-    assert w[2] == a
+    assert len(w) == 4 and a["corrections"] > 0
+    assert w[3] == a
     assert (
         w[0]["pt_sha256"] != a["pt_sha256"]
     )  # the comparison can fail: another variant and seed differ

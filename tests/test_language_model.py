@@ -11,7 +11,7 @@ from test_language_fixtures import kitchen, seq, task  # noqa: F401  (fixture)
 
 from coactive_torch.data.instructions import GoldStep, LabeledInstruction
 from coactive_torch.errors import CheckpointError
-from coactive_torch.language import LanguageGrounder
+from coactive_torch.language import LanguageGrounder, forced
 from coactive_torch.language import features as lex_features
 from coactive_torch.language.chart import ParseConfig
 from coactive_torch.language.grounding import NUMPY_OPS
@@ -257,13 +257,16 @@ def test_completion_and_utilities_share_a_widened_parse_that_changes_no_result(
 
     with caching(False):
         alone = {w: answers(LanguageGrounder(), [w])[w] for w in ("completion", "utilities", "x")}
+    forced._WIDENED.clear()
     g = LanguageGrounder()
     for order in (["completion", "utilities", "x"], ["utilities", "x", "completion"]):
         assert answers(g, order) == alone
-    shared = g._last_widened
-    assert answers(g, ["utilities"]) == {"utilities": alone["utilities"]}
-    assert g._last_widened is shared  # the same text and θ: the parse was reused
+    held = len(forced._WIDENED)
+    assert held == 2  # one parse per instruction, shared by completion and utilities
+    # Another grounder with the same content is answered from the same parses.
+    assert answers(LanguageGrounder(), ["x", "utilities", "completion"]) == alone
+    assert len(forced._WIDENED) == held
     with torch.no_grad():
         g.theta[lex_features.h("S|sink|noun|sink")] = 2.0  # a write: the next call parses anew
     g.utilities(t, kitchen, [()])
-    assert g._last_widened is not shared
+    assert len(forced._WIDENED) == held + 1

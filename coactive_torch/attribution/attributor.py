@@ -26,6 +26,7 @@ Steps, for one correction ȳ_N of a shown trajectory y_N planned from y_lang:
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass, field
 
@@ -40,6 +41,7 @@ from coactive_torch.attribution.distance import (
 )
 from coactive_torch.attribution.inverse import Inference, infer_sequence
 from coactive_torch.attribution.network import AttributionNetwork, DeviationFeatures
+from coactive_torch.memo import OwnedMemo
 from coactive_torch.planning.candidates.replan import carried_reference, farthest_deviation
 from coactive_torch.planning.cost.features import (
     NUM_FEATURES,
@@ -56,6 +58,60 @@ MIN_SEGMENT_CHANGE = 0.005
 """:func:`segment_distance` (m) from the shown segment below which a segment counts as unchanged."""
 STOP_MOVED = 0.1
 """Displacement (m) of a corrected segment's final base position that counts as a moved stop."""
+READING_MEMO = 1024
+"""Readings of corrections (φ's inference and planning targets) remembered per process."""
+_READINGS = OwnedMemo(
+    READING_MEMO,
+    name=f"{__name__}._READINGS",
+    key="the shown plan's content, the correction, θ_plan, the planner settings and F's switches",
+)
+"""φ's reading of a correction (inference, planning targets) by everything it reads.
+
+It reads neither the attribution mode nor the network: the attribution variants of a sweep
+worker, shown the same trajectories and corrections, map each correction once.
+"""
+
+
+def _bytes(t: torch.Tensor) -> bytes:
+    return t.detach().contiguous().cpu().numpy().tobytes()
+
+
+def _reading_key(
+    interaction, corrected: Trajectory, planner, robot, switches: tuple
+) -> tuple | None:
+    """Key of :meth:`Attributor.read`'s result, or ``None`` for a planner without settings.
+
+    A plan is a function of its sequence, the scene, θ_plan and the planner's settings; its
+    tensors are digested too, so a plan made any other way keys apart.
+    """
+    config = getattr(planner, "config", None) if planner is not None else None
+    if planner is not None and config is None:
+        return None
+    h = hashlib.blake2b(digest_size=20)
+    plan, shown = interaction.plan, interaction.trajectory
+    for traj in (shown, corrected):
+        h.update(repr((traj.keyframes, str(traj.q.dtype), tuple(traj.q.shape))).encode())
+        h.update(_bytes(traj.q))
+    h.update(_bytes(plan.start))
+    for seg in plan.segments:
+        pool_q, pool_f, pool_reached = candidate_pool(seg)
+        h.update(repr((seg.action, seg.chosen, seg.fallback, tuple(pool_q.shape))).encode())
+        for t in (seg.candidates, seg.features, seg.reached, pool_q, pool_f, pool_reached):
+            h.update(_bytes(t))
+    if planner is not None:
+        for name, t in planner.state_dict().items():
+            h.update(name.encode())
+            h.update(_bytes(t))
+    return (
+        tuple(interaction.sequence),
+        plan.sequence,
+        h.digest(),
+        type(planner),
+        config,
+        type(robot),
+        getattr(robot, "dtype", None),
+        switches,
+    )
 
 
 def candidate_pool(seg) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -278,21 +334,8 @@ class Attributor:
         """
         shown: Trajectory = interaction.trajectory
         ctx = interaction.ctx
-        inf = infer_sequence(
-            shown_sequence=interaction.sequence,
-            shown=shown,
-            corrected=corrected,
-            ctx=ctx,
-            robot=robot,
-        )
-        pairs = self.plan_targets(
-            inf,
-            interaction,
-            corrected,
-            planner if self.replan or self.deform else None,
-            scoped=self.scope_features,
-            replan=self.replan,
-            deform=self.deform,
+        inf, pairs = self.read(
+            interaction=interaction, corrected=corrected, planner=planner, robot=robot
         )
         feats = self.deviation_features(
             inf, shown, corrected, interaction.parse_margin, interaction.plan.margin
@@ -344,6 +387,42 @@ class Attributor:
         for m in ("lang", "plan"):
             dec.weights[m] = active[m] / top if m in active else 0.0
         return dec
+
+    def read(
+        self, *, interaction, corrected: Trajectory, planner, robot
+    ) -> tuple[Inference, list[PlanTarget]]:
+        """φ's reading of a correction: the inference and the planning targets.
+
+        Memoised in :data:`_READINGS` (the reading reads neither the mode nor the network).
+        """
+        planner = planner if self.replan or self.deform else None
+        switches = (self.scope_features, self.replan, self.deform)
+        ctx = interaction.ctx
+
+        def compute() -> tuple[Inference, list[PlanTarget]]:
+            inf = infer_sequence(
+                shown_sequence=interaction.sequence,
+                shown=interaction.trajectory,
+                corrected=corrected,
+                ctx=ctx,
+                robot=robot,
+            )
+            pairs = self.plan_targets(
+                inf,
+                interaction,
+                corrected,
+                planner,
+                scoped=self.scope_features,
+                replan=self.replan,
+                deform=self.deform,
+            )
+            return inf, pairs
+
+        key = _reading_key(interaction, corrected, planner, robot, switches)
+        if key is None:
+            return compute()
+        inf, pairs = _READINGS.get_or_compute(key, ctx, compute)
+        return inf, list(pairs)
 
     def _weight(self, dec: Decomposition, module: str) -> float:
         """Module responsibility before the consistency gate: heuristic, learned or their mean."""

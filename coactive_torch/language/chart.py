@@ -227,6 +227,9 @@ class ChartParser:
         rf = self.rule_feature
         rule_w = {r: float(theta[i]) for r, i in rf.items()}
         skip_w = [float(sum(theta[i] for i in fs)) for fs in skip_feats]
+        weight = theta.item
+        w_skip_rule = rule_w["skip"]
+        skip_own = [(*fs, rf["skip"]) for fs in skip_feats]
         chart: dict[tuple[int, int], list[Item]] = {}
         by_span: dict[tuple[int, int], list[LexItem]] = {}
         for lx in lexical:
@@ -271,7 +274,8 @@ class ChartParser:
                         sem = lexical_meanings[(lx.cat, lx.word)] = sm.lexical_semantics(
                             lx.cat, lx.word
                         )
-                    lin = float(sum(theta[f] for f in lx.feats))
+                    # Python floats added in order: the same sum as numpy scalars', bit for bit.
+                    lin = float(sum(map(weight, lx.feats)))
                     bonus = ref_bonus(sem) if isinstance(sem, sm.Ref) else lx.bonus
                     add(cell, Item(cat, sem, i, j, lx.feats, lin, bonus, "lex", (), lx))
                 for k in range(i + 1, j):
@@ -309,19 +313,16 @@ class ChartParser:
                                             )
                 # X ∅ → X: skip token j-1 after a constituent over (i, j-1).
                 if length > 1:
+                    own_skip, w_skip = skip_own[j - 1], skip_w[j - 1]
                     for L in chart.get((i, j - 1), ()):
-                        it = Item(
-                            L.cat,
-                            L.sem,
-                            i,
-                            j,
-                            skip_feats[j - 1] + (rf["skip"],),
-                            L.lin + skip_w[j - 1] + rule_w["skip"],
-                            L.bonus,
-                            "skip",
-                            (L,),
-                        )
-                        add(cell, it)
+                        # ``add(cell, Item(...))`` inlined: the item is built only if it enters.
+                        lin = L.lin + w_skip + w_skip_rule
+                        key = (L.cat, L.sem)
+                        old = cell.get(key)
+                        if old is None or lin + L.bonus > old.score:
+                            cell[key] = Item(
+                                L.cat, L.sem, i, j, own_skip, lin, L.bonus, "skip", (L,)
+                            )
                 # Unary rules.
                 for it in list(cell.values()):
                     if it.cat == N and isinstance(it.sem, sm.Ref):

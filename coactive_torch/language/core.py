@@ -61,6 +61,19 @@ _GROUNDINGS = OwnedMemo(
 Shared by every grounder in the process: the runs of a sweep worker start from the same θ_lang, some
 never change it, and a run that repeats another's updates repeats its groundings.
 """
+SCORE_MEMO = 64
+"""Per-θ noun-phrase score memos remembered per process (cleared when full)."""
+_SCORES = OwnedMemo(
+    SCORE_MEMO,
+    name=f"{__name__}._SCORES",
+    key="a grounder's scene features and its content digest (θ_lang, priors, vocabulary, beams)",
+)
+"""The memo of noun-phrase scores and referents each parse and decode fills, per θ and scene.
+
+Every instruction grounded in one scene under one θ (an evaluation's, a correction's widened
+parse after the grounding it corrects) scores its phrases in it: a phrase's scores are a
+function of the phrase, the scene's features and θ alone.
+"""
 
 
 def _frame_verbs(lexicon: Lexicon) -> dict[str, str]:
@@ -301,6 +314,13 @@ class GroundingCore(ABC):
             self._scenes[scene.id] = sf
         return sf
 
+    def score_cache(self, sf: SceneFeatures) -> dict:
+        """The noun-phrase score memo of ``sf`` under the current θ (see :data:`_SCORES`).
+
+        A new dict whenever caching is off.
+        """
+        return _SCORES.get_or_compute((id(sf), self.content_key()), sf, dict)
+
     # ------------------------------------------------------------ lexical
     def _lex(self, text: str) -> Parsed:
         """The lexical analysis of ``text`` (:func:`~.lexical.analyse`), cached per text."""
@@ -336,17 +356,16 @@ class GroundingCore(ABC):
         if not parsed.tokens:
             return []
 
-        bonuses: dict[Ref, float] = {}  # the chart asks again for every derivation of a phrase
-
         def bonus(ref: Ref) -> float:
-            v = bonuses.get(ref)
+            # The chart asks again for every derivation of a phrase.
+            key = ("<bonus>", ref)
+            v = cache.get(key)
             if v is None:
-                v = (
+                v = cache[key] = (
                     0.0
                     if ref.pronoun or sf.n == 0
                     else float(self.refs.scores(ref, sf, theta, NUMPY_OPS, cache).max())
                 )
-                bonuses[ref] = v
             return v
 
         lexical = self._with_bonus(parsed.lexical, theta)
@@ -385,7 +404,7 @@ class GroundingCore(ABC):
         theta = self._weights_np()
         parsed = self._lex(task.text)
         sf = self.scene_features(ctx.scene)
-        cache: dict = {}
+        cache = self.score_cache(sf)
         roots = self._parse(parsed, sf, theta, cache)
         cands = (
             self.decoder.decode(roots, sf, ctx.domain, theta, cache=cache) if roots and sf.n else []

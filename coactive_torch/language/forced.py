@@ -13,7 +13,7 @@ argument; the grounder's methods delegate to them.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -22,7 +22,7 @@ from coactive_torch.data.instructions import Task
 from coactive_torch.language.chart import ParseConfig
 from coactive_torch.language.decode import Candidate, DecodeConfig
 from coactive_torch.language.grounding import SceneFeatures
-from coactive_torch.memo import caching_enabled
+from coactive_torch.memo import OwnedMemo
 from coactive_torch.metrics.sequence import edit_distance
 from coactive_torch.world.context import SceneContext
 from coactive_torch.world.domain import Action
@@ -31,56 +31,65 @@ FALLBACK_PENALTY = 10.0
 """Score offset per edit of the fallback (best partial match) utility."""
 FORCED_PARSE = ParseConfig(cell_beam=32, cat_beam=8, s_beam=16, roots=24)
 FORCED_DECODE = DecodeConfig(objects=3, options=64, beam=64, complete=128)
+WIDENED_MEMO = 64
+"""Widened parses remembered per process (cleared when full)."""
+_WIDENED = OwnedMemo(
+    WIDENED_MEMO,
+    name=f"{__name__}._WIDENED",
+    key="text, scene and the grounder's content digest (θ_lang, priors, vocabulary, beams)",
+)
+"""Widened parses (and the decodes made from them) by text, scene and the grounder's content.
+
+A correction asks for a completion and then for the utilities of two sequences of the same
+instruction under the same θ, and the runs of a sweep worker that repeat each other's updates
+(the attribution variants) ask the same questions under the same θ: each is answered from one
+parse. Everything an entry holds is a function of its key.
+"""
 
 
 @dataclass
 class _Widened:
-    """One instruction's widened parse under one θ, and its unconstrained decode once made.
+    """One instruction's widened parse under one θ, and the decodes made from it.
 
     Attributes:
-        key: ``(text, id(scene), grounder content key)``; the entry holds the scene, so the id
-            cannot be reused while it lives.
-        scene: The scene parsed against.
         theta: (P,) the effective weights the parse used.
         sf: The scene's features.
         roots: The widened parse's root items.
         cache: The decoder's per-θ memo of noun-phrase scores.
         free: The unconstrained widened decode (without the empty plan), or ``None`` before it
             is needed.
+        exact: Target sequence → the forced decode's candidates that yield it exactly.
     """
 
-    key: tuple
-    scene: object
     theta: np.ndarray
     sf: SceneFeatures
     roots: list
     cache: dict
     free: list[Candidate] | None = None
+    exact: dict[tuple[Action, ...], list[Candidate]] = field(default_factory=dict)
 
 
 def _widened_parse(grounder: Any, task: Task, ctx: SceneContext) -> _Widened:
-    """The widened parse of ``task`` under the grounder's current θ.
+    """The widened parse of ``task`` under the grounder's current θ (memoised in :data:`_WIDENED`).
 
-    A correction asks for a completion and then for the utilities of two sequences of the same
-    instruction under the same θ: the grounder keeps its latest widened parse (an owned,
-    one-entry memo keyed by the text, the scene and its content digest, which changes with
-    every write to θ), so the two share one parse and one unconstrained decode. Off under
+    The key holds the grounder's content digest, which changes with every write to θ. Off under
     ``COACTIVE_TORCH_CACHES=off``.
     """
     content = getattr(grounder, "content_key", None)
-    key = (task.text, id(ctx.scene), content()) if content is not None else None
-    last = getattr(grounder, "_last_widened", None)
-    if key is not None and caching_enabled() and last is not None and last.key == key:
-        return last
-    theta = grounder._weights_np()
-    parsed = grounder._lex(task.text)
-    sf = grounder.scene_features(ctx.scene)
-    cache: dict = {}
-    roots = grounder._parse(parsed, sf, theta, cache, FORCED_PARSE)
-    widened = _Widened(key, ctx.scene, theta, sf, roots, cache)
-    if key is not None and caching_enabled():
-        grounder._last_widened = widened
-    return widened
+
+    def parse() -> _Widened:
+        theta = grounder._weights_np()
+        parsed = grounder._lex(task.text)
+        sf = grounder.scene_features(ctx.scene)
+        cache = grounder.score_cache(sf)
+        roots = grounder._parse(parsed, sf, theta, cache, FORCED_PARSE)
+        return _Widened(theta, sf, roots, cache)
+
+    if content is None:
+        return parse()
+    # The entry is owned by the scene, so the id in the key cannot be reused while it lives.
+    key = (task.text, id(ctx.scene), content())
+    return _WIDENED.get_or_compute(key, ctx.scene, parse)
 
 
 def _free_decode(grounder: Any, w: _Widened, ctx: SceneContext) -> list[Candidate]:
@@ -96,6 +105,32 @@ def _free_decode(grounder: Any, w: _Widened, ctx: SceneContext) -> list[Candidat
     return list(w.free)
 
 
+def _exact_decode(
+    grounder: Any, w: _Widened, ctx: SceneContext, target: tuple[Action, ...]
+) -> list[Candidate]:
+    """The forced widened decode's candidates that yield ``target`` exactly, best first."""
+    found = w.exact.get(target)
+    if found is None:
+        found = w.exact[target] = (
+            [
+                c
+                for c in grounder.decoder.decode(
+                    w.roots,
+                    w.sf,
+                    ctx.domain,
+                    w.theta,
+                    target=target,
+                    cache=w.cache,
+                    config=FORCED_DECODE,
+                )
+                if c.sequence == target
+            ]
+            if w.roots and w.sf.n
+            else []
+        )
+    return found
+
+
 def forced_many(
     grounder: Any, task: Task, ctx: SceneContext, targets: Sequence[tuple[Action, ...]]
 ) -> tuple[list[tuple[Candidate, float]], SceneFeatures]:
@@ -106,37 +141,22 @@ def forced_many(
     """
     with grounder.no_grad():
         w = _widened_parse(grounder, task, ctx)
-        theta, sf, roots, cache = w.theta, w.sf, w.roots, w.cache
         free: list[Candidate] | None = None
         out: list[tuple[Candidate, float]] = []
         for target in targets:
             if not target:
-                out.append((grounder._empty(theta), 0.0))
+                out.append((grounder._empty(w.theta), 0.0))
                 continue
-            exact = []
-            if roots and sf.n:
-                exact = [
-                    c
-                    for c in grounder.decoder.decode(
-                        roots,
-                        sf,
-                        ctx.domain,
-                        theta,
-                        target=target,
-                        cache=cache,
-                        config=FORCED_DECODE,
-                    )
-                    if c.sequence == target
-                ]
+            exact = _exact_decode(grounder, w, ctx, target)
             if exact:
                 out.append((exact[0], 0.0))
                 continue
             if free is None:
                 free = _free_decode(grounder, w, ctx)
-                free.append(grounder._empty(theta))
+                free.append(grounder._empty(w.theta))
             best = min(free, key=lambda c: (edit_distance(c.sequence, target), -c.score))
             out.append((best, -FALLBACK_PENALTY * edit_distance(best.sequence, target)))
-    return out, sf
+    return out, w.sf
 
 
 def forced(
