@@ -101,6 +101,7 @@ class AttributionSchema:
     replan: bool = MISSING
     deform: bool = MISSING
     scope_features: bool = MISSING
+    network_gate: bool = False  # absent from configs saved before the switch existed
 
 
 @dataclass

@@ -299,3 +299,50 @@ def test_an_unknown_language_target_mode_is_refused(run):
             robot=run.learner.robot,
             lang_target="partial",
         )
+
+
+def test_the_network_gate_passes_a_failed_check_only_when_the_network_says_so(run, dataset):
+    """``network_gate``: a target the check failed is learned from iff the network gives > 0.5.
+
+    The check alone gates without it, and in heuristic mode (which has no network).
+    """
+    att = run.learner.attributor
+    found = None
+    for _ins, inter, fb in corrections(run, dataset, limit=40):
+        dec = att.decompose(
+            interaction=inter,
+            corrected=fb.trajectory,
+            planner=run.learner.planner,
+            robot=run.learner.robot,
+            plan_step=1.0,
+            train_network=False,
+        )
+        failed = [m for m, ok in dec.consistent.items() if not ok]
+        if failed:
+            found = (inter, fb, failed[0])
+            break
+    assert found is not None, "no correction in the scan failed its consistency check"
+    inter, fb, module = found
+
+    def weight(mode: str, gate: bool, bias: float) -> tuple[float, tuple[str, ...]]:
+        att.mode, att.network_gate = mode, gate
+        with torch.no_grad():
+            att.network.net[-1].bias.fill_(bias)  # sigmoid ≈ 1 (or ≈ 0) whatever the input
+            att.network.net[-1].weight.zero_()
+        dec = att.decompose(
+            interaction=inter,
+            corrected=fb.trajectory,
+            planner=run.learner.planner,
+            robot=run.learner.robot,
+            plan_step=1.0,
+            train_network=False,
+        )
+        assert dec.consistent[module] is False
+        return dec.weights[module], dec.overruled
+
+    for mode in ("learned", "combined"):
+        w, overruled = weight(mode, True, 10.0)
+        assert w > 0 and module in overruled
+        assert weight(mode, True, -10.0) == (0.0, ())
+        assert weight(mode, False, 10.0) == (0.0, ())
+    assert weight("heuristic", True, 10.0) == (0.0, ())

@@ -58,6 +58,9 @@ MIN_SEGMENT_CHANGE = 0.005
 """:func:`segment_distance` (m) from the shown segment below which a segment counts as unchanged."""
 STOP_MOVED = 0.1
 """Displacement (m) of a corrected segment's final base position that counts as a moved stop."""
+NETWORK_GATE = 0.5
+"""With ``network_gate``, the network probability above which a module whose target failed the
+consistency check is updated all the same."""
 READING_MEMO = 1024
 """Readings of corrections (φ's inference and planning targets) remembered per process."""
 _READINGS = OwnedMemo(
@@ -216,6 +219,8 @@ class Decomposition:
         heuristic: Module → heuristic responsibility.
         learned: Module → network responsibility (before its training step).
         consistent: Module → consistency outcome (only modules with a target).
+        overruled: Modules whose target failed the check but that the network passed
+            (``network_gate``).
         weights: Module → final update weight w_i (0 = no update).
         distances: ``behaviour`` D(y_N, ȳ_N); ``before``/``lang`` the edit distance of y_N / of
             the re-planned ȳ_lang to the user's edits; ``plan_before``/``plan_after``.
@@ -229,6 +234,7 @@ class Decomposition:
     heuristic: dict[str, float]
     learned: dict[str, float]
     consistent: dict[str, bool] = field(default_factory=dict)
+    overruled: tuple[str, ...] = ()
     weights: dict[str, float] = field(default_factory=dict)
     distances: dict[str, float] = field(default_factory=dict)
     network_loss: float = 0.0
@@ -250,6 +256,11 @@ class Attributor:
             (``TrajectoryPlanner.deform_through``: drags too small to re-plan).
         scope_features: Learn from a planning correction only on the features its edit
             speaks to (stop or path, :func:`edit_scope`); off = the whole ψ difference.
+        network_gate: In ``learned`` and ``combined`` mode, also update a module whose target
+            failed the consistency check when the network, trained on the check's outcomes,
+            gives it more than :data:`NETWORK_GATE`: one check is one tentative step judged on
+            one noisy correction, the network's prediction what the check said of corrections
+            like it. Off = the check alone gates.
     """
 
     def __init__(
@@ -264,6 +275,7 @@ class Attributor:
         replan: bool = True,
         deform: bool = True,
         scope_features: bool = True,
+        network_gate: bool = False,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
@@ -274,6 +286,7 @@ class Attributor:
         self.replan = replan
         self.deform = deform
         self.scope_features = scope_features
+        self.network_gate = network_gate
 
     # ------------------------------------------------------------- features
     @staticmethod
@@ -369,7 +382,7 @@ class Attributor:
         if pairs:
             # Judge the step the update will take if the check passes: η_plan times the weight
             # it will have after normalisation (below), given the language check's outcome.
-            rivals = [raw["lang"]] if dec.consistent.get("lang", False) else []
+            rivals = [raw["lang"]] if self._passes(dec, "lang") else []
             nominal = raw["plan"] / max([raw["plan"], *rivals]) if raw["plan"] > 0 else 0.0
             dec.consistent["plan"] = (
                 self._plan_consistent(dec, interaction, corrected, planner, plan_step * nominal)
@@ -378,9 +391,8 @@ class Attributor:
             )
         if train_network:
             dec.network_loss = self.network.train_step(feats, dec.consistent)
-        active = {
-            m: raw[m] for m in ("lang", "plan") if dec.consistent.get(m, False) and raw[m] > 0
-        }
+        active = {m: raw[m] for m in ("lang", "plan") if self._passes(dec, m) and raw[m] > 0}
+        dec.overruled = tuple(m for m in active if not dec.consistent[m])
         # Responsibility splits a correction between modules; it does not shrink it: the most
         # responsible module takes the full step (a perceptron's smaller steps only learn slower).
         top = max(active.values(), default=1.0)
@@ -423,6 +435,14 @@ class Attributor:
             return compute()
         inf, pairs = _READINGS.get_or_compute(key, ctx, compute)
         return inf, list(pairs)
+
+    def _passes(self, dec: Decomposition, module: str) -> bool:
+        """Whether ``module`` has a target that may be learned from (the check, or the network)."""
+        if module not in dec.consistent:
+            return False
+        if dec.consistent[module]:
+            return True
+        return self.network_gate and self.mode != "heuristic" and dec.learned[module] > NETWORK_GATE
 
     def _weight(self, dec: Decomposition, module: str) -> float:
         """Module responsibility before the consistency gate: heuristic, learned or their mean."""

@@ -12,3 +12,4 @@ check: true               # run the consistency check
 replan: true              # map planning corrections by re-planning through them (OMPL)
 deform: true              # ... and by driving the chosen candidate along small path edits
 scope_features: true      # learn from a planning correction only on the features its edit speaks to
+network_gate: false       # also learn from a target the check failed when the network passes it
