@@ -307,9 +307,9 @@ def test_the_network_gate_passes_a_failed_check_only_when_the_network_says_so(ru
     The check alone gates without it, and in heuristic mode (which has no network).
     """
     att = run.learner.attributor
-    found = None
-    for _ins, inter, fb in corrections(run, dataset, limit=40):
-        dec = att.decompose(
+
+    def decompose(inter, fb):
+        return att.decompose(
             interaction=inter,
             corrected=fb.trajectory,
             planner=run.learner.planner,
@@ -317,6 +317,10 @@ def test_the_network_gate_passes_a_failed_check_only_when_the_network_says_so(ru
             plan_step=1.0,
             train_network=False,
         )
+
+    found = None
+    for _ins, inter, fb in corrections(run, dataset, limit=40):
+        dec = decompose(inter, fb)
         failed = [m for m, ok in dec.consistent.items() if not ok]
         if failed:
             found = (inter, fb, failed[0])
@@ -329,14 +333,7 @@ def test_the_network_gate_passes_a_failed_check_only_when_the_network_says_so(ru
         with torch.no_grad():
             att.network.net[-1].bias.fill_(bias)  # sigmoid ≈ 1 (or ≈ 0) whatever the input
             att.network.net[-1].weight.zero_()
-        dec = att.decompose(
-            interaction=inter,
-            corrected=fb.trajectory,
-            planner=run.learner.planner,
-            robot=run.learner.robot,
-            plan_step=1.0,
-            train_network=False,
-        )
+        dec = decompose(inter, fb)
         assert dec.consistent[module] is False
         return dec.weights[module], dec.overruled
 
