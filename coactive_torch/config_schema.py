@@ -102,6 +102,7 @@ class AttributionSchema:
     deform: bool = MISSING
     scope_features: bool = MISSING
     network_gate: bool = False  # absent from configs saved before the switch existed
+    gate_modules: list[str] = field(default_factory=lambda: ["lang", "plan"])
 
 
 @dataclass

@@ -343,3 +343,16 @@ def test_the_network_gate_passes_a_failed_check_only_when_the_network_says_so(ru
         assert weight(mode, True, -10.0) == (0.0, ())
         assert weight(mode, False, 10.0) == (0.0, ())
     assert weight("heuristic", True, 10.0) == (0.0, ())
+    # The gate passes only the modules it is allowed to.
+    other = "plan" if module == "lang" else "lang"
+    att.gate_modules = (other,)
+    assert weight("combined", True, 10.0) == (0.0, ())
+    att.gate_modules = (module,)
+    assert weight("combined", True, 10.0)[0] > 0
+
+
+def test_the_network_gate_refuses_an_unknown_module():
+    from coactive_torch.attribution.attributor import Attributor
+
+    with pytest.raises(ValueError, match=r"gate_modules.*'grounding'"):
+        Attributor(network_gate=True, gate_modules=("plan", "grounding"))

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -261,6 +262,7 @@ class Attributor:
             gives it more than :data:`NETWORK_GATE`: one check is one tentative step judged on
             one noisy correction, the network's prediction what the check said of corrections
             like it. Off = the check alone gates.
+        gate_modules: The modules the network gate may pass (``lang``, ``plan``).
     """
 
     def __init__(
@@ -276,9 +278,16 @@ class Attributor:
         deform: bool = True,
         scope_features: bool = True,
         network_gate: bool = False,
+        gate_modules: Sequence[str] = ("lang", "plan"),
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
+        unknown = [m for m in gate_modules if m not in ("lang", "plan")]
+        if unknown:
+            raise ValueError(
+                "attribution.gate_modules may name 'lang' and 'plan' only, "
+                f"got {list(gate_modules)!r}"
+            )
         self.mode = mode
         self.network = AttributionNetwork(hidden=hidden, lr=lr, seed=seed)
         self.lang_margin = lang_margin
@@ -287,6 +296,7 @@ class Attributor:
         self.deform = deform
         self.scope_features = scope_features
         self.network_gate = network_gate
+        self.gate_modules = tuple(gate_modules)
 
     # ------------------------------------------------------------- features
     @staticmethod
@@ -442,7 +452,12 @@ class Attributor:
             return False
         if dec.consistent[module]:
             return True
-        return self.network_gate and self.mode != "heuristic" and dec.learned[module] > NETWORK_GATE
+        return (
+            self.network_gate
+            and self.mode != "heuristic"
+            and module in self.gate_modules
+            and dec.learned[module] > NETWORK_GATE
+        )
 
     def _weight(self, dec: Decomposition, module: str) -> float:
         """Module responsibility before the consistency gate: heuristic, learned or their mean."""

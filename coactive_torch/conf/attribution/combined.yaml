@@ -13,3 +13,4 @@ replan: true              # map planning corrections by re-planning through them
 deform: true              # ... and by driving the chosen candidate along small path edits
 scope_features: true      # learn from a planning correction only on the features its edit speaks to
 network_gate: false       # also learn from a target the check failed when the network passes it
+gate_modules: [lang, plan] # the modules the network gate may pass
