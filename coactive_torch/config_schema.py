@@ -103,6 +103,7 @@ class AttributionSchema:
     scope_features: bool = MISSING
     network_gate: bool = False  # absent from configs saved before the switch existed
     gate_modules: list[str] = field(default_factory=lambda: ["lang", "plan"])
+    reread_rejected: bool = False  # absent from configs saved before the switch existed
 
 
 @dataclass

@@ -158,3 +158,36 @@ def test_base_stop_dragged_to_another_object_still_retargets(kitchen, robot):
     )
     assert inf.sequence is not None and inf.same_target == [False]
     assert [e.kind for e in inf.edits] == ["substitute"]
+
+
+def test_a_retarget_the_task_cannot_execute_is_read_as_a_moved_stop(kitchen, robot):
+    # Dragged toward the sink, the stop before OPEN(fridge_1) would make it OPEN(sink_1), which
+    # the domain rejects: with ``reread_rejected`` the same drag says "stand elsewhere at the
+    # fridge"; without it the correction has no reading at all.
+    from coactive_torch.world.action_sites import approach_poses
+
+    seq = acts("NAVIGATE(fridge_1)", "OPEN(fridge_1)")
+    shown = handmade_trajectory(kitchen, robot, seq)
+    have = shown.q[shown.keyframes[0], :2].numpy()
+    want = np.array(
+        approach_poses(kitchen.scene, kitchen.scene.object("sink_1"), kitchen.grid)[0].xy
+    )
+    corrected = drag_stop(shown, 0, torch.as_tensor(0.8 * (want - have), dtype=shown.q.dtype))
+    plain, reread = (
+        infer_sequence(
+            shown_sequence=seq,
+            shown=shown,
+            corrected=corrected,
+            ctx=kitchen,
+            robot=robot,
+            reread_rejected=flag,
+        )
+        for flag in (False, True)
+    )
+    assert plain.sequence is None and [e.kind for e in plain.edits] == ["substitute", "reject"]
+    assert plain.same_target == [False, False]
+    assert reread.sequence is None and not reread.changes_language
+    assert [e.kind for e in reread.edits] == ["move", "reject"]
+    assert "sink_1" in reread.edits[0].detail and "read as a moved stop" in reread.edits[0].detail
+    assert reread.same_target == [True, True]
+    assert reread.stop_pairs == plain.stop_pairs == [(0, 0), (1, 1)]

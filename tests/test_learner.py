@@ -356,3 +356,36 @@ def test_the_network_gate_refuses_an_unknown_module():
 
     with pytest.raises(ValueError, match=r"gate_modules.*'grounding'"):
         Attributor(network_gate=True, gate_modules=("plan", "grounding"))
+
+
+def test_reread_rejected_reaches_the_inverse_mapping_and_keys_the_reading_memo(
+    run, dataset, monkeypatch
+):
+    """Each value of the switch gets its own reading: the memo never hands one to the other."""
+    from coactive_torch.attribution import attributor as attributor_module
+
+    att = run.learner.attributor
+    seen: list[bool] = []
+    real = attributor_module.infer_sequence
+
+    def recording(**kwargs):
+        seen.append(kwargs["reread_rejected"])
+        return real(**kwargs)
+
+    monkeypatch.setattr(attributor_module, "infer_sequence", recording)
+    _ins, inter, fb = next(iter(corrections(run, dataset, limit=10)))
+    attributor_module._READINGS.clear()  # earlier tests may have read this correction
+    try:
+        for flag in (False, True, False, True):
+            att.reread_rejected = flag
+            att.read(
+                interaction=inter,
+                corrected=fb.trajectory,
+                planner=run.learner.planner,
+                robot=run.learner.robot,
+            )
+    finally:
+        att.reread_rejected = False
+    # Computed once per value, with that value; the repeats come from the memo (or, with
+    # caches off, are computed again with their own value).
+    assert seen in ([False, True], [False, True, False, True])

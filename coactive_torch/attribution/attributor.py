@@ -263,6 +263,9 @@ class Attributor:
             one noisy correction, the network's prediction what the check said of corrections
             like it. Off = the check alone gates.
         gate_modules: The modules the network gate may pass (``lang``, ``plan``).
+        reread_rejected: φ reads a re-targeting the domain rejects as moved stops of the same
+            targets, so the correction becomes a planning edit
+            (:func:`~.inverse.infer_sequence`); off = it has no reading.
     """
 
     def __init__(
@@ -279,6 +282,7 @@ class Attributor:
         scope_features: bool = True,
         network_gate: bool = False,
         gate_modules: Sequence[str] = ("lang", "plan"),
+        reread_rejected: bool = False,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
@@ -297,6 +301,7 @@ class Attributor:
         self.scope_features = scope_features
         self.network_gate = network_gate
         self.gate_modules = tuple(gate_modules)
+        self.reread_rejected = reread_rejected
 
     # ------------------------------------------------------------- features
     @staticmethod
@@ -418,7 +423,7 @@ class Attributor:
         Memoised in :data:`_READINGS` (the reading reads neither the mode nor the network).
         """
         planner = planner if self.replan or self.deform else None
-        switches = (self.scope_features, self.replan, self.deform)
+        switches = (self.scope_features, self.replan, self.deform, self.reread_rejected)
         ctx = interaction.ctx
 
         def compute() -> tuple[Inference, list[PlanTarget]]:
@@ -428,6 +433,7 @@ class Attributor:
                 corrected=corrected,
                 ctx=ctx,
                 robot=robot,
+                reread_rejected=self.reread_rejected,
             )
             pairs = self.plan_targets(
                 inf,

@@ -14,7 +14,9 @@ scene graph, the domain and the geometry of the stops:
 * a stop the user removed → an **extra step** dropped.
 
 The result is completed and checked by the domain; inference that leaves the sequence
-unexecutable is discarded.
+unexecutable is discarded; optionally (``reread_rejected``) a discarded reading that only
+re-targeted stops is read the other way a drag can be meant: the stops moved at the same
+targets (a planning edit).
 """
 
 from __future__ import annotations
@@ -279,6 +281,7 @@ def infer_sequence(
     corrected: Trajectory,
     ctx: SceneContext,
     robot: RobotModel,
+    reread_rejected: bool = False,
 ) -> Inference:
     """Infer ȳ_lang from (y_lang, y_N, ȳ_N) through the scene graph and the domain.
 
@@ -288,6 +291,8 @@ def infer_sequence(
         corrected: ȳ_N.
         ctx: The scene.
         robot: Kinematics (to read the gripper's position at each stop).
+        reread_rejected: Read a re-targeting the domain rejects as moved stops of the same
+            targets (:func:`_read_as_moved_stops`); off = such a correction has no reading.
     """
     scene, domain = ctx.scene, ctx.domain
     seq = list(shown_sequence)
@@ -391,9 +396,38 @@ def infer_sequence(
     completed = domain.complete(result)
     if domain.check(completed):
         inf.edits.append(InferredEdit("reject", -1, "inferred sequence is not executable"))
+        if (
+            reread_rejected
+            and not converted
+            and all(e.kind in _RETARGETING for e in inf.edits[:-1])
+        ):
+            _read_as_moved_stops(inf)
         return inf
     inf.sequence = tuple(completed)
     return inf
+
+
+_RETARGETING = ("substitute", "relation", "move")
+"""Edits that keep every stop's step: only where a stop's action points."""
+
+
+def _read_as_moved_stops(inf: Inference) -> None:
+    """Read a rejected re-targeting as moved stops of the same targets (a planning edit).
+
+    A stop dragged toward another object whose substitution the task cannot execute (the
+    other object cannot be opened, or is not reachable in that state) names no other
+    referent; the other reading of the same drag is a stop moved at the same target —
+    another stand, another placement — which is the planner's business. The stops keep
+    their steps (no insertion, deletion or replacement was read), so every matched stop
+    keeps its target.
+    """
+    inf.edits = [
+        InferredEdit("move", e.step, f"{e.detail}: not executable, read as a moved stop")
+        if e.kind in ("substitute", "relation")
+        else e
+        for e in inf.edits
+    ]
+    inf.same_target = [True] * len(inf.same_target)
 
 
 def _dependents(seq: Sequence[Action], i: int) -> list[int]:
