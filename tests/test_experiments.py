@@ -295,3 +295,40 @@ def test_the_ambiguous_attribution_accuracy_reaches_the_csv_and_the_tables(tmp_p
     head, _, row = table({"coactive": runs}, ["coactive"], {"coactive": "Co-active"})
     assert "F right, ambiguous ↑" in head and "F right ↑" in head
     assert row.rstrip(" |").endswith("0.50 ± 0.00 | 0.25 ± 0.00")
+
+
+def test_the_attribution_bars_read_the_ambiguous_items_and_the_others_apart():
+    """+10 points on the ambiguous items (means over seeds); the rest pooled from the confusions."""
+    from coactive_torch.experiments.aggregate import RunResult, accuracy_elsewhere
+    from coactive_torch.experiments.report import quality_bars
+
+    def run(variant: str, amb_acc: float, every: dict, amb: dict) -> RunResult:
+        final = {"attribution_accuracy_ambiguous": amb_acc, "attribution_accuracy": 0.5}
+        return RunResult(variant, 0, final, [], confusion=every, confusion_ambiguous=amb)
+
+    # Heuristic: 6 of 10 right in all, 3 of 5 on the ambiguous items → 3 of 5 elsewhere.
+    heur = run(
+        "heuristic_only",
+        0.6,
+        {"lang": {"lang": 3, "plan": 2}, "plan": {"plan": 3, "neither": 2}},
+        {"lang": {"lang": 2, "plan": 1}, "plan": {"plan": 1, "neither": 1}},
+    )
+    # Combined: 8 of 10 in all, 4 of 5 on the ambiguous items → 4 of 5 elsewhere.
+    comb = run(
+        "coactive",
+        0.75,
+        {"lang": {"lang": 4, "plan": 1}, "plan": {"plan": 4, "neither": 1}},
+        {"lang": {"lang": 2, "plan": 1}, "plan": {"plan": 2}},
+    )
+    assert accuracy_elsewhere([heur]) == 3 / 5 and accuracy_elsewhere([comb]) == 4 / 5
+    bars = {
+        b: (ok, nums)
+        for b, ok, nums in quality_bars({"heuristic_only": [heur], "coactive": [comb]})
+    }
+    ok, nums = bars["combined attribution ≥ heuristic + 10 points on the ambiguous items"]
+    assert ok is True and "+15.0 points" in nums
+    assert bars["combined attribution ≥ heuristic on the other items (pooled)"][0] is True
+    comb_low = run("coactive", 0.65, comb.confusion, comb.confusion_ambiguous)
+    bars = {b: ok for b, ok, _ in quality_bars({"heuristic_only": [heur], "coactive": [comb_low]})}
+    assert bars["combined attribution ≥ heuristic + 10 points on the ambiguous items"] is False
+    assert quality_bars({})[-1][1] is None  # nothing measured: not judged

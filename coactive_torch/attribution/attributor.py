@@ -261,11 +261,11 @@ class Attributor:
             failed the consistency check when the network, trained on the check's outcomes,
             gives it more than :data:`NETWORK_GATE`: one check is one tentative step judged on
             one noisy correction, the network's prediction what the check said of corrections
-            like it. Off = the check alone gates.
+            like it (the default). Off = the check alone gates.
         gate_modules: The modules the network gate may pass (``lang``, ``plan``).
         reread_rejected: φ reads a re-targeting the domain rejects as moved stops of the same
             targets, so the correction becomes a planning edit
-            (:func:`~.inverse.infer_sequence`); off = it has no reading.
+            (:func:`~.inverse.infer_sequence`; the default); off = it has no reading.
     """
 
     def __init__(
@@ -280,9 +280,9 @@ class Attributor:
         replan: bool = True,
         deform: bool = True,
         scope_features: bool = True,
-        network_gate: bool = False,
+        network_gate: bool = True,
         gate_modules: Sequence[str] = ("lang", "plan"),
-        reread_rejected: bool = False,
+        reread_rejected: bool = True,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")

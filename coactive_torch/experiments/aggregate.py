@@ -50,6 +50,7 @@ class RunResult:
             :data:`ATTRIBUTION_KEYS`.
         history: Evaluation records (step, corrections, metrics) over training.
         confusion: ``counts[fault][blamed]`` of the run's decomposed corrections (empty if none).
+        confusion_ambiguous: The same, over the corrections on items tagged ``ambiguous``.
     """
 
     variant: str
@@ -57,6 +58,7 @@ class RunResult:
     final: dict
     history: list[dict]
     confusion: dict = field(default_factory=dict)
+    confusion_ambiguous: dict = field(default_factory=dict)
 
 
 def load_runs(runs_dir: Path) -> list[RunResult]:
@@ -75,6 +77,7 @@ def load_runs(runs_dir: Path) -> list[RunResult]:
                 final=final,
                 history=r.get("history", []),
                 confusion=r.get("attribution_confusion") or {},
+                confusion_ambiguous=r.get("attribution_confusion_ambiguous") or {},
             )
         )
     return out
@@ -127,15 +130,30 @@ def summary(runs: Sequence[RunResult]) -> dict[str, tuple[float, float]]:
     return {m: mean_ci([r.final.get(m, float("nan")) for r in runs]) for m in keys}
 
 
-def confusion(runs: Iterable[RunResult]) -> dict[str, dict[str, int]]:
-    """``counts[fault][blamed]`` summed over ``runs`` (empty if none has any)."""
+def confusion(runs: Iterable[RunResult], *, ambiguous: bool = False) -> dict[str, dict[str, int]]:
+    """``counts[fault][blamed]`` summed over ``runs`` (empty if none has any).
+
+    ``ambiguous``: over the corrections on items tagged ``ambiguous`` only.
+    """
     out: dict[str, dict[str, int]] = {}
     for r in runs:
-        for fault, row in r.confusion.items():
+        for fault, row in (r.confusion_ambiguous if ambiguous else r.confusion).items():
             for blame, n in row.items():
                 out.setdefault(fault, {}).setdefault(blame, 0)
                 out[fault][blame] += int(n)
     return out
+
+
+def accuracy_elsewhere(runs: Iterable[RunResult]) -> float:
+    """F's accuracy pooled over the corrections on items not tagged ``ambiguous`` (NaN: none)."""
+    runs = list(runs)
+    every, amb = confusion(runs), confusion(runs, ambiguous=True)
+
+    def count(c: dict, diagonal: bool) -> int:
+        return sum(n for f, row in c.items() for b, n in row.items() if not diagonal or f == b)
+
+    total = count(every, False) - count(amb, False)
+    return (count(every, True) - count(amb, True)) / total if total > 0 else float("nan")
 
 
 def curve(

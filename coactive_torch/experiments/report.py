@@ -6,7 +6,13 @@ import math
 from collections.abc import Sequence
 from pathlib import Path
 
-from coactive_torch.experiments.aggregate import RunResult, by_variant, confusion, summary
+from coactive_torch.experiments.aggregate import (
+    RunResult,
+    accuracy_elsewhere,
+    by_variant,
+    confusion,
+    summary,
+)
 from coactive_torch.experiments.variants import (
     ABLATIONS,
     ATTRIBUTION,
@@ -143,6 +149,25 @@ def quality_bars(groups: dict[str, list[RunResult]]) -> list[tuple[str, bool | N
                 f"learned {l_:.3f}, combined {c:.3f}, heuristic {h:.3f}",
             )
         )
+    amb = "attribution_accuracy_ambiguous"
+    h, c = m("heuristic_only", amb), m("coactive", amb)
+    ok = None if not (math.isfinite(h) and math.isfinite(c)) else c >= h + 0.10
+    out.append(
+        (
+            "combined attribution ≥ heuristic + 10 points on the ambiguous items",
+            ok,
+            f"combined {c:.3f}, heuristic {h:.3f} ({100 * (c - h):+.1f} points)",
+        )
+    )
+    h, c = (accuracy_elsewhere(groups.get(v, [])) for v in ("heuristic_only", "coactive"))
+    ok = None if not (math.isfinite(h) and math.isfinite(c)) else c >= h
+    out.append(
+        (
+            "combined attribution ≥ heuristic on the other items (pooled)",
+            ok,
+            f"combined {c:.3f}, heuristic {h:.3f}",
+        )
+    )
     return out
 
 

@@ -12,6 +12,6 @@ check: true               # run the consistency check
 replan: true              # map planning corrections by re-planning through them (OMPL)
 deform: true              # ... and by driving the chosen candidate along small path edits
 scope_features: true      # learn from a planning correction only on the features its edit speaks to
-network_gate: false       # also learn from a target the check failed when the network passes it
+network_gate: true        # also learn from a target the check failed when the network passes it
 gate_modules: [lang, plan] # the modules the network gate may pass
-reread_rejected: false    # read a re-targeting the domain rejects as moved stops (a planning edit)
+reread_rejected: true     # read a re-targeting the domain rejects as moved stops (a planning edit)
