@@ -262,7 +262,8 @@ class Attributor:
             gives it more than :data:`NETWORK_GATE`: one check is one tentative step judged on
             one noisy correction, the network's prediction what the check said of corrections
             like it (the default). Off = the check alone gates.
-        gate_modules: The modules the network gate may pass (``lang``, ``plan``).
+        gate_modules: The modules the network gate may pass (``lang``, ``plan``; by default
+            planning only: passing failed language targets lets adversarial corrections in).
         reread_rejected: φ reads a re-targeting the domain rejects as moved stops of the same
             targets, so the correction becomes a planning edit
             (:func:`~.inverse.infer_sequence`; the default); off = it has no reading.
@@ -281,7 +282,7 @@ class Attributor:
         deform: bool = True,
         scope_features: bool = True,
         network_gate: bool = True,
-        gate_modules: Sequence[str] = ("lang", "plan"),
+        gate_modules: Sequence[str] = ("plan",),
         reread_rejected: bool = True,
     ) -> None:
         if mode not in MODES:

@@ -13,5 +13,5 @@ replan: true              # map planning corrections by re-planning through them
 deform: true              # ... and by driving the chosen candidate along small path edits
 scope_features: true      # learn from a planning correction only on the features its edit speaks to
 network_gate: true        # also learn from a target the check failed when the network passes it
-gate_modules: [lang, plan] # the modules the network gate may pass
+gate_modules: [plan]      # the modules the network gate may pass (lang: language targets too)
 reread_rejected: true     # read a re-targeting the domain rejects as moved stops (a planning edit)
