@@ -146,14 +146,15 @@ def confusion(runs: Iterable[RunResult], *, ambiguous: bool = False) -> dict[str
 
 def accuracy_elsewhere(runs: Iterable[RunResult]) -> float:
     """F's accuracy pooled over the corrections on items not tagged ``ambiguous`` (NaN: none)."""
+    from coactive_torch.metrics.attribution import LABELS, AttributionTally
+
     runs = list(runs)
     every, amb = confusion(runs), confusion(runs, ambiguous=True)
-
-    def count(c: dict, diagonal: bool) -> int:
-        return sum(n for f, row in c.items() for b, n in row.items() if not diagonal or f == b)
-
-    total = count(every, False) - count(amb, False)
-    return (count(every, True) - count(amb, True)) / total if total > 0 else float("nan")
+    rest = {
+        f: {b: every.get(f, {}).get(b, 0) - amb.get(f, {}).get(b, 0) for b in LABELS}
+        for f in LABELS
+    }
+    return AttributionTally(counts=rest).accuracy
 
 
 def curve(
