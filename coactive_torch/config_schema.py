@@ -104,6 +104,7 @@ class AttributionSchema:
     network_gate: bool = False  # absent from configs saved before the switch existed
     gate_modules: list[str] = field(default_factory=lambda: ["lang", "plan"])
     reread_rejected: bool = False  # absent from configs saved before the switch existed
+    gate_lang_readings: bool = False  # absent from configs saved before the switch existed
 
 
 @dataclass

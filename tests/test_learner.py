@@ -389,3 +389,63 @@ def test_reread_rejected_reaches_the_inverse_mapping_and_keys_the_reading_memo(
     # Computed once per value, with that value; the repeats come from the memo (or, with
     # caches off, are computed again with their own value).
     assert seen in ([False, True], [False, True, False, True])
+
+
+def test_the_language_gate_needs_the_target_among_the_grounders_readings(run, dataset):
+    """``gate_lang_readings``: a failed language target passes the network gate only when it is
+    one of the grounder's k-best readings of the instruction."""
+    import dataclasses
+
+    from coactive_torch.language.core import Grounding
+
+    att = run.learner.attributor
+    att.mode, att.network_gate, att.gate_modules = "combined", True, ("lang",)
+    att.lang_margin = 1.0  # no re-planned ȳ_lang passes the check: the gate decides alone
+    with torch.no_grad():
+        att.network.net[-1].bias.fill_(10.0)  # the network passes everything
+        att.network.net[-1].weight.zero_()
+
+    def decompose(inter, fb):
+        return att.decompose(
+            interaction=inter,
+            corrected=fb.trajectory,
+            planner=run.learner.planner,
+            robot=run.learner.robot,
+            plan_step=1.0,
+            train_network=False,
+        )
+
+    found = None
+    for _ins, inter, fb in corrections(run, dataset, limit=60):
+        dec = decompose(inter, fb)
+        if dec.lang_target is not None:
+            assert dec.consistent["lang"] is False
+            found = (inter, fb, dec)
+            break
+    assert found is not None, "no correction in the scan has a language target"
+    inter, fb, dec = found
+    target = dec.lang_target
+    readings = {tuple(c.sequence) for c in inter.grounding.candidates}
+    assert dec.lang_read == (target in readings)
+    with_target = dataclasses.replace(
+        inter.grounding, candidates=(*inter.grounding.candidates, Grounding(target, -1.0))
+    )
+    without = dataclasses.replace(
+        inter.grounding,
+        candidates=tuple(c for c in inter.grounding.candidates if tuple(c.sequence) != target)
+        or (Grounding((), 0.0),),
+    )
+    outcomes = {}
+    for name, grounding in (("read", with_target), ("unread", without)):
+        shown = dataclasses.replace(inter, grounding=grounding)
+        for flag in (False, True):
+            att.gate_lang_readings = flag
+            d = decompose(shown, fb)
+            assert d.consistent["lang"] is False and d.lang_read == (name == "read")
+            outcomes[name, flag] = d.weights["lang"] > 0
+    assert outcomes == {
+        ("read", False): True,
+        ("read", True): True,
+        ("unread", False): True,
+        ("unread", True): False,
+    }

@@ -118,6 +118,11 @@ def _reading_key(
     )
 
 
+def _readings(grounding) -> set[tuple[Action, ...]]:
+    """The action sequences of a grounding result's k-best (none for a result without them)."""
+    return {tuple(c.sequence) for c in getattr(grounding, "candidates", ())}
+
+
 def candidate_pool(seg) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """(q (K, T, 9), features (K, F), reached (K,)) of every candidate a segment plan generated.
 
@@ -222,6 +227,8 @@ class Decomposition:
         consistent: Module → consistency outcome (only modules with a target).
         overruled: Modules whose target failed the check but that the network passed
             (``network_gate``).
+        lang_read: Whether ȳ_lang is one of the grounder's own k-best readings of the
+            instruction (``gate_lang_readings``).
         weights: Module → final update weight w_i (0 = no update).
         distances: ``behaviour`` D(y_N, ȳ_N); ``before``/``lang`` the edit distance of y_N / of
             the re-planned ȳ_lang to the user's edits; ``plan_before``/``plan_after``.
@@ -236,6 +243,7 @@ class Decomposition:
     learned: dict[str, float]
     consistent: dict[str, bool] = field(default_factory=dict)
     overruled: tuple[str, ...] = ()
+    lang_read: bool = False
     weights: dict[str, float] = field(default_factory=dict)
     distances: dict[str, float] = field(default_factory=dict)
     network_loss: float = 0.0
@@ -267,6 +275,10 @@ class Attributor:
         reread_rejected: φ reads a re-targeting the domain rejects as moved stops of the same
             targets, so the correction becomes a planning edit
             (:func:`~.inverse.infer_sequence`; the default); off = it has no reading.
+        gate_lang_readings: The network gate passes a failed language target only when it is
+            one of the grounder's own k-best readings of the instruction: a second signal, from
+            the words, beside the network's. A drag onto the other of two cups the sentence
+            could mean is such a reading; a drag onto whatever object stands near is not.
     """
 
     def __init__(
@@ -284,6 +296,7 @@ class Attributor:
         network_gate: bool = True,
         gate_modules: Sequence[str] = ("plan",),
         reread_rejected: bool = True,
+        gate_lang_readings: bool = False,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
@@ -303,6 +316,7 @@ class Attributor:
         self.network_gate = network_gate
         self.gate_modules = tuple(gate_modules)
         self.reread_rejected = reread_rejected
+        self.gate_lang_readings = gate_lang_readings
 
     # ------------------------------------------------------------- features
     @staticmethod
@@ -378,6 +392,7 @@ class Attributor:
             features=feats,
             heuristic={"lang": h_lang, "plan": h_plan},
             learned=self.network.predict(feats),
+            lang_read=inf.sequence is not None and inf.sequence in _readings(interaction.grounding),
         )
         dec.distances["behaviour"] = behaviour_distance(shown, corrected, robot)
         if inf.sequence is not None:
@@ -464,6 +479,7 @@ class Attributor:
             and self.mode != "heuristic"
             and module in self.gate_modules
             and dec.learned[module] > NETWORK_GATE
+            and (module != "lang" or dec.lang_read or not self.gate_lang_readings)
         )
 
     def _weight(self, dec: Decomposition, module: str) -> float:
