@@ -105,6 +105,7 @@ class AttributionSchema:
     gate_modules: list[str] = field(default_factory=lambda: ["lang", "plan"])
     reread_rejected: bool = False  # absent from configs saved before the switch existed
     gate_lang_readings: bool = False  # absent from configs saved before the switch existed
+    network_inputs: str = "deviation"  # absent from configs saved before the switch existed
 
 
 @dataclass
@@ -382,6 +383,7 @@ RANGES[TrainConfig] = (
     ("planner.seed", _integer(0, MAX_SEED)),
     ("planner.initial_weights", _weights),
     ("attribution.mode", _one_of("heuristic", "learned", "combined")),
+    ("attribution.network_inputs", _one_of("deviation", "geometry")),
     ("attribution.hidden", _integer(1)),
     ("attribution.lr", _real(0.0, above=True)),
     ("attribution.lang_margin", _real(0.0)),

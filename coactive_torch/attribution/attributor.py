@@ -40,6 +40,7 @@ from coactive_torch.attribution.distance import (
     edited_stops,
     resampled_xy,
 )
+from coactive_torch.attribution.edit_geometry import edit_geometry
 from coactive_torch.attribution.inverse import Inference, infer_sequence
 from coactive_torch.attribution.network import AttributionNetwork, DeviationFeatures
 from coactive_torch.memo import OwnedMemo
@@ -275,6 +276,9 @@ class Attributor:
         reread_rejected: φ reads a re-targeting the domain rejects as moved stops of the same
             targets, so the correction becomes a planning edit
             (:func:`~.inverse.infer_sequence`; the default); off = it has no reading.
+        network_inputs: The network's inputs: ``deviation`` (the deviation features) or
+            ``geometry`` (also where the largest drag went relative to the scene's objects,
+            :mod:`.edit_geometry`).
         gate_lang_readings: The network gate passes a failed language target only when it is
             one of the grounder's own k-best readings of the instruction: a second signal, from
             the words, beside the network's. A drag onto the other of two cups the sentence
@@ -297,6 +301,7 @@ class Attributor:
         gate_modules: Sequence[str] = ("plan",),
         reread_rejected: bool = True,
         gate_lang_readings: bool = False,
+        network_inputs: str = "deviation",
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
@@ -307,7 +312,7 @@ class Attributor:
                 f"got {list(gate_modules)!r}"
             )
         self.mode = mode
-        self.network = AttributionNetwork(hidden=hidden, lr=lr, seed=seed)
+        self.network = AttributionNetwork(hidden=hidden, lr=lr, seed=seed, inputs=network_inputs)
         self.lang_margin = lang_margin
         self.check = check
         self.replan = replan
@@ -383,6 +388,18 @@ class Attributor:
         feats = self.deviation_features(
             inf, shown, corrected, interaction.parse_margin, interaction.plan.margin
         )
+        if self.network.inputs == "geometry":
+            geometry = edit_geometry(
+                inf,
+                shown_sequence=interaction.sequence,
+                shown=shown,
+                corrected=corrected,
+                ctx=ctx,
+                robot=robot,
+            )
+            feats = DeviationFeatures(
+                torch.cat([feats.values, torch.tensor(geometry, dtype=feats.values.dtype)])
+            )
         h_lang = 1.0 if inf.sequence is not None else 0.0
         h_plan = (1.0 if pairs else 0.0) * (0.5 if h_lang else 1.0)
         dec = Decomposition(

@@ -26,6 +26,18 @@ FEATURE_NAMES: tuple[str, ...] = (
     "stops_added_removed",  # |#stops(ȳ) - #stops(y)|
 )
 MODULES: tuple[str, ...] = ("lang", "plan")
+INPUTS = ("deviation", "geometry")
+"""Input sets: the deviation features alone, or with the drag's geometry relative to the scene's
+objects (``attribution.edit_geometry.GEOMETRY_FEATURE_NAMES`` appended)."""
+
+
+def feature_names(inputs: str = "deviation") -> tuple[str, ...]:
+    """The network's input features for input set ``inputs`` (one of :data:`INPUTS`)."""
+    from coactive_torch.attribution.edit_geometry import GEOMETRY_FEATURE_NAMES
+
+    if inputs not in INPUTS:
+        raise ValueError(f"attribution.network_inputs must be one of {INPUTS}, got {inputs!r}")
+    return FEATURE_NAMES + (GEOMETRY_FEATURE_NAMES if inputs == "geometry" else ())
 
 
 @dataclass(frozen=True)
@@ -33,7 +45,7 @@ class DeviationFeatures:
     """The network's input for one correction.
 
     Attributes:
-        values: (len(FEATURE_NAMES),) feature vector.
+        values: (len(feature_names(inputs)),) feature vector.
     """
 
     values: torch.Tensor
@@ -46,13 +58,19 @@ class AttributionNetwork(nn.Module):
         hidden: Hidden units.
         lr: Learning rate of its online Adam optimiser.
         seed: Initialisation seed.
+        inputs: Its input set (:data:`INPUTS`).
     """
 
-    def __init__(self, *, hidden: int = 16, lr: float = 0.02, seed: int = 0) -> None:
+    def __init__(
+        self, *, hidden: int = 16, lr: float = 0.02, seed: int = 0, inputs: str = "deviation"
+    ) -> None:
         super().__init__()
+        self.inputs = inputs
         gen = torch.Generator().manual_seed(seed)
         self.net = nn.Sequential(
-            nn.Linear(len(FEATURE_NAMES), hidden), nn.Tanh(), nn.Linear(hidden, len(MODULES))
+            nn.Linear(len(feature_names(inputs)), hidden),
+            nn.Tanh(),
+            nn.Linear(hidden, len(MODULES)),
         )
         with torch.no_grad():
             for p in self.net.parameters():

@@ -16,3 +16,4 @@ network_gate: true        # also learn from a target the check failed when the n
 gate_modules: [plan]      # the modules the network gate may pass (lang: language targets too)
 reread_rejected: true     # read a re-targeting the domain rejects as moved stops (a planning edit)
 gate_lang_readings: false # the gate passes a language target only if it is one of the grounder's k-best
+network_inputs: deviation # the network's inputs (geometry: also where the drag went among the objects)
