@@ -391,11 +391,13 @@ def test_reread_rejected_reaches_the_inverse_mapping_and_keys_the_reading_memo(
     assert seen in ([False, True], [False, True, False, True])
 
 
-def test_the_language_gate_needs_the_target_among_the_grounders_readings(run, dataset):
-    """``gate_lang_readings``: a failed language target passes the network gate only when it is
-    one of the grounder's k-best readings of the instruction."""
+def test_the_language_gate_needs_a_retargeting_among_the_grounders_readings(run, dataset):
+    """``gate_lang_readings``: a failed language target that only changes objects or relations
+    passes the network gate only when it is one of the grounder's k-best readings; a target that
+    adds or drops a step is left to the network."""
     import dataclasses
 
+    from coactive_torch.attribution.attributor import _retargets_only
     from coactive_torch.language.core import Grounding
 
     att = run.learner.attributor
@@ -415,37 +417,38 @@ def test_the_language_gate_needs_the_target_among_the_grounders_readings(run, da
             train_network=False,
         )
 
-    found = None
-    for _ins, inter, fb in corrections(run, dataset, limit=60):
+    found: dict[bool, tuple] = {}
+    for _ins, inter, fb in corrections(run, dataset, limit=78):
         dec = decompose(inter, fb)
         if dec.lang_target is not None:
             assert dec.consistent["lang"] is False
-            found = (inter, fb, dec)
+            found.setdefault(_retargets_only(dec.inference), (inter, fb, dec))
+        if len(found) == 2:
             break
-    assert found is not None, "no correction in the scan has a language target"
-    inter, fb, dec = found
-    target = dec.lang_target
-    readings = {tuple(c.sequence) for c in inter.grounding.candidates}
-    assert dec.lang_read == (target in readings)
-    with_target = dataclasses.replace(
-        inter.grounding, candidates=(*inter.grounding.candidates, Grounding(target, -1.0))
-    )
-    without = dataclasses.replace(
-        inter.grounding,
-        candidates=tuple(c for c in inter.grounding.candidates if tuple(c.sequence) != target)
-        or (Grounding((), 0.0),),
-    )
-    outcomes = {}
-    for name, grounding in (("read", with_target), ("unread", without)):
-        shown = dataclasses.replace(inter, grounding=grounding)
-        for flag in (False, True):
-            att.gate_lang_readings = flag
-            d = decompose(shown, fb)
-            assert d.consistent["lang"] is False and d.lang_read == (name == "read")
-            outcomes[name, flag] = d.weights["lang"] > 0
-    assert outcomes == {
-        ("read", False): True,
-        ("read", True): True,
-        ("unread", False): True,
-        ("unread", True): False,
-    }
+    assert set(found) == {True, False}, f"the scan found language targets of kinds {set(found)}"
+    for retargeting, (inter, fb, dec) in found.items():
+        target = dec.lang_target
+        readings = {tuple(c.sequence) for c in inter.grounding.candidates}
+        assert dec.lang_read == (target in readings)
+        with_target = dataclasses.replace(
+            inter.grounding, candidates=(*inter.grounding.candidates, Grounding(target, -1.0))
+        )
+        without = dataclasses.replace(
+            inter.grounding,
+            candidates=tuple(c for c in inter.grounding.candidates if tuple(c.sequence) != target)
+            or (Grounding((), 0.0),),
+        )
+        outcomes = {}
+        for name, grounding in (("read", with_target), ("unread", without)):
+            shown = dataclasses.replace(inter, grounding=grounding)
+            for flag in (False, True):
+                att.gate_lang_readings = flag
+                d = decompose(shown, fb)
+                assert d.consistent["lang"] is False and d.lang_read == (name == "read")
+                outcomes[name, flag] = d.weights["lang"] > 0
+        assert outcomes == {
+            ("read", False): True,
+            ("read", True): True,
+            ("unread", False): True,
+            ("unread", True): not retargeting,
+        }

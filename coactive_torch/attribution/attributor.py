@@ -119,6 +119,12 @@ def _reading_key(
     )
 
 
+def _retargets_only(inf: Inference) -> bool:
+    """Whether φ's symbolic edits only change objects or relations (no step added or dropped)."""
+    kinds = {e.kind for e in inf.edits} & {"substitute", "relation", "insert", "delete", "replace"}
+    return bool(kinds) and kinds <= {"substitute", "relation"}
+
+
 def _readings(grounding) -> set[tuple[Action, ...]]:
     """The action sequences of a grounding result's k-best (none for a result without them)."""
     return {tuple(c.sequence) for c in getattr(grounding, "candidates", ())}
@@ -271,18 +277,20 @@ class Attributor:
             gives it more than :data:`NETWORK_GATE`: one check is one tentative step judged on
             one noisy correction, the network's prediction what the check said of corrections
             like it (the default). Off = the check alone gates.
-        gate_modules: The modules the network gate may pass (``lang``, ``plan``; by default
-            planning only: passing failed language targets lets adversarial corrections in).
+        gate_modules: The modules the network gate may pass (``lang``, ``plan``; both by
+            default).
         reread_rejected: φ reads a re-targeting the domain rejects as moved stops of the same
             targets, so the correction becomes a planning edit
             (:func:`~.inverse.infer_sequence`; the default); off = it has no reading.
-        network_inputs: The network's inputs: ``deviation`` (the deviation features) or
-            ``geometry`` (also where the largest drag went relative to the scene's objects,
-            :mod:`.edit_geometry`).
-        gate_lang_readings: The network gate passes a failed language target only when it is
-            one of the grounder's own k-best readings of the instruction: a second signal, from
-            the words, beside the network's. A drag onto the other of two cups the sentence
-            could mean is such a reading; a drag onto whatever object stands near is not.
+        network_inputs: The network's inputs: ``geometry`` (the deviation features and where
+            the largest drag went among the scene's objects, :mod:`.edit_geometry`; the default)
+            or ``deviation`` (the deviation features alone).
+        gate_lang_readings: The network gate passes a failed language target that only changes
+            objects or relations (a re-targeting) only when it is one of the grounder's own
+            k-best readings of the instruction: a second signal, from the words, beside the
+            network's (the default). A drag onto the other of two cups the sentence could mean is
+            such a reading; a drag onto whatever object stands near is not. A target that adds or
+            drops a step is left to the network (a k-best list rarely holds one).
     """
 
     def __init__(
@@ -298,10 +306,10 @@ class Attributor:
         deform: bool = True,
         scope_features: bool = True,
         network_gate: bool = True,
-        gate_modules: Sequence[str] = ("plan",),
+        gate_modules: Sequence[str] = ("lang", "plan"),
         reread_rejected: bool = True,
-        gate_lang_readings: bool = False,
-        network_inputs: str = "deviation",
+        gate_lang_readings: bool = True,
+        network_inputs: str = "geometry",
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")
@@ -496,7 +504,12 @@ class Attributor:
             and self.mode != "heuristic"
             and module in self.gate_modules
             and dec.learned[module] > NETWORK_GATE
-            and (module != "lang" or dec.lang_read or not self.gate_lang_readings)
+            and (
+                module != "lang"
+                or not self.gate_lang_readings
+                or dec.lang_read
+                or not _retargets_only(dec.inference)
+            )
         )
 
     def _weight(self, dec: Decomposition, module: str) -> float:

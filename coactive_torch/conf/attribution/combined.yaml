@@ -13,7 +13,7 @@ replan: true              # map planning corrections by re-planning through them
 deform: true              # ... and by driving the chosen candidate along small path edits
 scope_features: true      # learn from a planning correction only on the features its edit speaks to
 network_gate: true        # also learn from a target the check failed when the network passes it
-gate_modules: [plan]      # the modules the network gate may pass (lang: language targets too)
+gate_modules: [lang, plan]  # the modules the network gate may pass
 reread_rejected: true     # read a re-targeting the domain rejects as moved stops (a planning edit)
-gate_lang_readings: false # the gate passes a language target only if it is one of the grounder's k-best
-network_inputs: deviation # the network's inputs (geometry: also where the drag went among the objects)
+gate_lang_readings: true  # the gate passes a re-targeting only if it is one of the grounder's k-best
+network_inputs: geometry  # the network's inputs: deviation features and where the drag went among the objects
