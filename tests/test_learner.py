@@ -301,6 +301,18 @@ def test_an_unknown_language_target_mode_is_refused(run):
         )
 
 
+def _decompose(run, inter, fb):
+    """F on one correction by ``run``'s attributor, without the network's training step."""
+    return run.learner.attributor.decompose(
+        interaction=inter,
+        corrected=fb.trajectory,
+        planner=run.learner.planner,
+        robot=run.learner.robot,
+        plan_step=1.0,
+        train_network=False,
+    )
+
+
 def test_the_network_gate_passes_a_failed_check_only_when_the_network_says_so(run, dataset):
     """``network_gate``: a target the check failed is learned from iff the network gives > 0.5.
 
@@ -309,14 +321,7 @@ def test_the_network_gate_passes_a_failed_check_only_when_the_network_says_so(ru
     att = run.learner.attributor
 
     def decompose(inter, fb):
-        return att.decompose(
-            interaction=inter,
-            corrected=fb.trajectory,
-            planner=run.learner.planner,
-            robot=run.learner.robot,
-            plan_step=1.0,
-            train_network=False,
-        )
+        return _decompose(run, inter, fb)
 
     found = None
     for _ins, inter, fb in corrections(run, dataset, limit=40):
@@ -408,14 +413,7 @@ def test_the_language_gate_needs_a_retargeting_among_the_grounders_readings(run,
         att.network.net[-1].weight.zero_()
 
     def decompose(inter, fb):
-        return att.decompose(
-            interaction=inter,
-            corrected=fb.trajectory,
-            planner=run.learner.planner,
-            robot=run.learner.robot,
-            plan_step=1.0,
-            train_network=False,
-        )
+        return _decompose(run, inter, fb)
 
     found: dict[bool, tuple] = {}
     for _ins, inter, fb in corrections(run, dataset, limit=78):
