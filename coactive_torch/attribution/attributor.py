@@ -121,7 +121,7 @@ def _reading_key(
 
 def _retargets_only(inf: Inference) -> bool:
     """Whether φ's symbolic edits only change objects or relations (no step added or dropped)."""
-    kinds = {e.kind for e in inf.edits} & {"substitute", "relation", "insert", "delete", "replace"}
+    kinds = {e.kind for e in inf.edits} - {"move", "reject"}  # as in Inference.changes_language
     return bool(kinds) and kinds <= {"substitute", "relation"}
 
 

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
+from coactive_torch.attribution.edit_geometry import GEOMETRY_FEATURE_NAMES
+
 FEATURE_NAMES: tuple[str, ...] = (
     "endpoint_shift",  # largest displacement of a matched stop (m)
     "target_change",  # 1 if φ inferred a different object/relation/step
@@ -28,13 +30,11 @@ FEATURE_NAMES: tuple[str, ...] = (
 MODULES: tuple[str, ...] = ("lang", "plan")
 INPUTS = ("deviation", "geometry")
 """Input sets: the deviation features alone, or with the drag's geometry relative to the scene's
-objects (``attribution.edit_geometry.GEOMETRY_FEATURE_NAMES`` appended)."""
+objects (:data:`GEOMETRY_FEATURE_NAMES` appended)."""
 
 
 def feature_names(inputs: str = "deviation") -> tuple[str, ...]:
     """The network's input features for input set ``inputs`` (one of :data:`INPUTS`)."""
-    from coactive_torch.attribution.edit_geometry import GEOMETRY_FEATURE_NAMES
-
     if inputs not in INPUTS:
         raise ValueError(f"attribution.network_inputs must be one of {INPUTS}, got {inputs!r}")
     return FEATURE_NAMES + (GEOMETRY_FEATURE_NAMES if inputs == "geometry" else ())
