@@ -166,3 +166,16 @@ def test_grid_clearance_is_differentiable(scenes):
                 assert abs(float(num.detach()) - float(g[i, j])) < 1e-3
     finally:
         ctx.close()
+
+
+def test_stop_objects_are_items_and_furniture_with_a_body(scenes):
+    """What a stop can be about: every item and every solid piece; windows and doors are not."""
+    seen_fixture = False
+    for scene in scenes.values():
+        ids = [o.id for o in scene.stop_objects]
+        assert ids == [o.id for o in scene.objects if o.id in set(ids)]  # file order
+        for o in scene.objects:
+            expected = o.category.kind == "item" or o.category.collides
+            assert (o.id in ids) == expected, (scene.id, o.id)
+            seen_fixture |= o.category.name in ("window", "door")
+    assert seen_fixture  # the shipped scenes hold a wall fixture the property leaves out

@@ -83,13 +83,7 @@ def edit_geometry(
     scene = ctx.scene
     own = scene.object(action.target)
     held = set(action.args[:1]) if action.name in ("PLACE", "POUR") else set()
-    others = [
-        o
-        for o in scene.objects
-        if o.id != own.id
-        and o.id not in held
-        and (o.category.collides or o.category.kind == "item")
-    ]
+    others = [o for o in scene.stop_objects if o.id != own.id and o.id not in held]
     p0, p1 = before.point, after.point
 
     def approach(centre) -> float:

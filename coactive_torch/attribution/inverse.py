@@ -226,7 +226,7 @@ def _action_for_new_stop(ctx: SceneContext, stop: Stop, state: SymbolicState) ->
     """What an added stop performs, read from its kind, its place and the symbolic state."""
     scene, p = ctx.scene, _point(stop)
     if stop.kind == "stop":
-        objs = [o for o in scene.objects if o.category.collides or o.category.kind == "item"]
+        objs = scene.stop_objects
         if not objs:
             return None
         # A stop someone adds faces what it is for: weigh how squarely it faces each object.

@@ -30,7 +30,7 @@ def adversarial_choice(query: Query, *, step: float = 0.8) -> tuple[Trajectory, 
     u = query.utility
     stops = read_stops(shown.q, shown.keyframes, query.robot)
     cands: list[tuple[Trajectory, Intent]] = []
-    objs = [o for o in query.ctx.scene.objects if o.category.collides or o.category.kind == "item"]
+    objs = query.ctx.scene.stop_objects
     for i, s in enumerate(stops):
         point = s.point[:2]
         others = sorted(objs, key=lambda o: float(np.linalg.norm(o.xy - point)))

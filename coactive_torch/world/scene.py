@@ -225,6 +225,15 @@ class Scene:
     def _by_id(self) -> dict[str, SceneObject]:
         return {o.id: o for o in self.objects}
 
+    @cached_property
+    def stop_objects(self) -> tuple[SceneObject, ...]:
+        """The objects a stop of the robot can be about (what a click near it may mean), in order.
+
+        Every item, and every piece of furniture with a collision body; wall fixtures without
+        one (a window, a door) are left out.
+        """
+        return tuple(o for o in self.objects if o.category.collides or o.category.kind == "item")
+
     def object(self, object_id: str) -> SceneObject:
         """The object ``object_id``; ``KeyError`` if the scene lacks it."""
         try:
