@@ -6,7 +6,10 @@ launcher in parallel by default, ``--launcher slurm`` for a cluster — then wri
 ``--out``: ``runs.csv`` (one row per run), ``ied_curve.png`` and ``end_curve.png``
 (learning curves with 95 % bands), and ``RESULTS.md``.
 
-``python -m coactive_torch.experiments report --out DIR`` re-aggregates an existing study.
+``python -m coactive_torch.experiments precision`` runs the pointing-precision study and
+``python -m coactive_torch.experiments side`` the side studies (``experiments/side.py``) into the
+same folder; ``python -m coactive_torch.experiments report --out DIR`` re-aggregates an existing
+study.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ import time
 from pathlib import Path
 
 from coactive_torch.experiments import precision as P
+from coactive_torch.experiments import side as S
 from coactive_torch.experiments import variants as V
 from coactive_torch.experiments.aggregate import load_runs, write_csv
 from coactive_torch.experiments.plots import learning_curve
@@ -123,7 +127,11 @@ def report(
     # A hand-written reading of the numbers (out/notes.md), kept beside the study it describes.
     notes_file = out / "notes.md"
     notes = (
-        ["## Reading the numbers", "", *notes_file.read_text().strip().splitlines()]
+        [
+            "## Reading the numbers",
+            "",
+            *S.fill_marker(notes_file.read_text().strip().splitlines(), out, runs),
+        ]
         if notes_file.exists()
         else []
     )
@@ -242,6 +250,22 @@ def main(argv: list[str] | None = None) -> int:
     )
     pr.add_argument("--tiny", action="store_true", help="a seconds-long check of the plumbing")
     pr.add_argument("overrides", nargs="*", help="extra Hydra overrides for every run")
+    sd = sub.add_parser(
+        "side",
+        help="the side studies (the attribution variants under one change of settings each), "
+        "then the study folder's report",
+    )
+    sd.add_argument(
+        "names",
+        nargs="*",
+        metavar="NAME",
+        help=f"side studies to run (default: all of {', '.join(S.BY_NAME)})",
+    )
+    sd.add_argument("--seeds", type=int, default=10, help="seeds per variant (default 10)")
+    sd.add_argument("--jobs", type=int, default=2, help="parallel runs (joblib launcher)")
+    sd.add_argument("--launcher", default="joblib", choices=LAUNCHERS)
+    sd.add_argument("--out", default="results", help="study folder; runs go to OUT/NAME/")
+    sd.add_argument("--tiny", action="store_true", help="a seconds-long check of the plumbing")
     rp = sub.add_parser("report", help="re-aggregate an existing study folder")
     rp.add_argument("--out", default="results")
     rp.add_argument("--results-md", default=None)
@@ -266,6 +290,8 @@ def main(argv: list[str] | None = None) -> int:
     readme = REPO_ROOT / "README.md" if main_study and not getattr(args, "tiny", False) else None
     if args.command == "precision":
         return _precision(args, out, argv)
+    if args.command == "side":
+        return _side(args, out)
     if args.command == "report":
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
         info = report(
@@ -322,6 +348,31 @@ def main(argv: list[str] | None = None) -> int:
     )
     (out / "study.json").write_text(json.dumps(info, indent=2))
     print(json.dumps(info))
+    return 0
+
+
+def _side(args: argparse.Namespace, out: Path) -> int:
+    """Run the chosen side studies one after another, then refresh the study folder's report."""
+    unknown = [n for n in args.names if n not in S.BY_NAME]
+    if unknown:
+        raise SystemExit(
+            f"error: unknown side study {unknown[0]!r} (known: {', '.join(S.BY_NAME)})"
+        )
+    for name in args.names or list(S.BY_NAME):
+        study_args = S.side_study_args(
+            S.BY_NAME[name],
+            out=out,
+            seeds=args.seeds,
+            jobs=args.jobs,
+            launcher=args.launcher,
+            tiny=args.tiny,
+        )
+        print(f"side study {name}: {' '.join(shlex.quote(a) for a in study_args)}", file=sys.stderr)
+        code = main(study_args)
+        if code != 0:
+            return code
+    if (out / "study.json").exists() and load_runs(out / "runs"):
+        return main(["report", "--out", str(out)])  # the comparison table is part of it
     return 0
 
 
