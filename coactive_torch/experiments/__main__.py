@@ -26,6 +26,8 @@ import sys
 import time
 from pathlib import Path
 
+from coactive_torch.atomic_io import atomic_write_json
+from coactive_torch.experiments import language as L
 from coactive_torch.experiments import precision as P
 from coactive_torch.experiments import side as S
 from coactive_torch.experiments import variants as V
@@ -130,7 +132,9 @@ def report(
         [
             "## Reading the numbers",
             "",
-            *S.fill_marker(notes_file.read_text().strip().splitlines(), out, runs),
+            *L.fill_marker(
+                S.fill_marker(notes_file.read_text().strip().splitlines(), out, runs), out
+            ),
         ]
         if notes_file.exists()
         else []
@@ -266,6 +270,20 @@ def main(argv: list[str] | None = None) -> int:
     sd.add_argument("--launcher", default="joblib", choices=LAUNCHERS)
     sd.add_argument("--out", default="results", help="study folder; runs go to OUT/NAME/")
     sd.add_argument("--tiny", action="store_true", help="a seconds-long check of the plumbing")
+    lg = sub.add_parser(
+        "language",
+        help="each grounder's IED on the test split and the wild set (OUT/language.json), then "
+        "the study folder's report",
+    )
+    lg.add_argument("--out", default="results", help="study folder (default results/)")
+    lg.add_argument(
+        "--checkpoints",
+        nargs="*",
+        default=None,
+        metavar="DIR",
+        help="co-active checkpoints to evaluate (default: OUT/checkpoints/coactive/seed*)",
+    )
+    lg.add_argument("--epochs", type=int, default=10, help="supervised perceptron epochs")
     rp = sub.add_parser("report", help="re-aggregate an existing study folder")
     rp.add_argument("--out", default="results")
     rp.add_argument("--results-md", default=None)
@@ -292,6 +310,8 @@ def main(argv: list[str] | None = None) -> int:
         return _precision(args, out, argv)
     if args.command == "side":
         return _side(args, out)
+    if args.command == "language":
+        return _language(args, out)
     if args.command == "report":
         prev = json.loads((out / "study.json").read_text()) if (out / "study.json").exists() else {}
         info = report(
@@ -348,6 +368,38 @@ def main(argv: list[str] | None = None) -> int:
     )
     (out / "study.json").write_text(json.dumps(info, indent=2))
     print(json.dumps(info))
+    return 0
+
+
+def _language(args: argparse.Namespace, out: Path) -> int:
+    """Write ``out/language.json`` (:func:`~.language.language_study`), then refresh the report."""
+    from coactive_torch.world.paths import INSTRUCTIONS_DIR, SCENES_DIR
+
+    if args.epochs < 1:
+        raise SystemExit(f"error: --epochs must be ≥ 1, got {args.epochs}")
+    checkpoints = (
+        [Path(c) for c in args.checkpoints]
+        if args.checkpoints is not None
+        else sorted(
+            (out / "checkpoints" / "coactive").glob("seed*"), key=lambda p: int(p.name[4:] or 0)
+        )
+    )
+    missing = [c for c in checkpoints if not c.exists()]
+    if missing:
+        raise SystemExit(f"error: no checkpoint at {missing[0]}")
+    study = L.language_study(
+        scenes=SCENES_DIR,
+        train_file=INSTRUCTIONS_DIR / "train.yaml",
+        test_file=INSTRUCTIONS_DIR / "test.yaml",
+        wild_file=INSTRUCTIONS_DIR / "wild.yaml",
+        checkpoints=checkpoints,
+        epochs=args.epochs,
+    )
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_json(out / L.FILE, study)
+    print("\n".join(L.language_markdown(study)))
+    if (out / "study.json").exists() and load_runs(out / "runs"):
+        return main(["report", "--out", str(out)])
     return 0
 
 
