@@ -395,6 +395,10 @@ def _language(args: argparse.Namespace, out: Path) -> int:
         checkpoints=checkpoints,
         epochs=args.epochs,
     )
+    # Paths as the repository names them, so the file reads the same on every machine.
+    study["files"] = {k: rel_to(v, REPO_ROOT) for k, v in study["files"].items()}
+    for run in study["coactive"]:
+        run["checkpoint"] = rel_to(run["checkpoint"], REPO_ROOT)
     out.mkdir(parents=True, exist_ok=True)
     atomic_write_json(out / L.FILE, study)
     print("\n".join(L.language_markdown(study)))
