@@ -78,3 +78,25 @@ def test_all_the_lamps_means_those_not_yet_as_asked(grounder, vocab):
     assert on.understood and on.best.sequence == seq("NAVIGATE(lamp_1) TURN_ON(lamp_1)")
     off = grounder.ground(task("turn off all the lamps"), ctx)
     assert off.best.sequence == seq("NAVIGATE(lamp_2) TURN_OFF(lamp_2)")
+
+
+def test_a_verb_has_one_sense_for_all_its_coordinated_objects():
+    """*nab the blue toy and the remote*: both picked up (or both gone to), never one of each."""
+    from coactive_torch.world.paths import SCENES_DIR
+    from coactive_torch.world.scene_io import load_scenes
+
+    ctx = SceneContext(load_scenes(SCENES_DIR)["living_room_05"])
+    text = "could you nab the blue toy and the remote and set them down on the armchair"
+    g = SeedGrounder()
+    _, _, cands = g._candidates(task(text, "living_room_05"), ctx)
+    assert len(cands) > 1
+    for c in cands:
+        frames: dict = {}
+        for ch in c.choices:
+            if ch.clause.group is not None:
+                frames.setdefault((ch.clause.group, ch.clause.verb), set()).add(ch.frame)
+        assert all(len(f) == 1 for f in frames.values()), (c.sequence, frames)
+    assert g.ground(task(text, "living_room_05"), ctx).best.sequence == seq(
+        "NAVIGATE(toy_2) PICK(toy_2) NAVIGATE(armchair_1) PLACE(toy_2,on,armchair_1) "
+        "NAVIGATE(remote_1) PICK(remote_1) NAVIGATE(armchair_1) PLACE(remote_1,on,armchair_1)"
+    )

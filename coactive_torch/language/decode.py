@@ -442,16 +442,17 @@ class Decoder:
         forced: Sequence[int] | None,
         allowed_actions: frozenset[Action] | None,
         limit: int,
+        frame: str | None = None,
     ) -> list[Choice]:
         """The ``limit`` best ways to fill ``clause`` in state ``st``.
 
-        Frames × objects × relations.
+        Frames × objects × relations; only ``frame`` if given (see :func:`_shared_frame`).
         """
         syntax = clause.syntax
         fidx, fval = self.tables(clause.verb, syntax)
         fscore = sense_scores((theta[fidx] * fval).sum(-1))  # log K·p(frame | verb)
         frames = FRAMES[syntax]
-        allowed = set(frames)
+        allowed = set(frames) if frame is None else {frame} & set(frames)
         prt = next((a for a in clause.args if isinstance(a, Prt)), None)
         if prt is not None:
             allowed &= set(PARTICLE_FRAMES.get(prt.value, ()))
@@ -764,7 +765,11 @@ class Decoder:
                 nxt: list[tuple[float, _State, Choice]] = []
                 for st in beam:
                     # a clause's options depend on the state only through its pronouns' context
+                    # and the sense its verb already took for an earlier conjunct
+                    shared = _shared_frame(st, clause)
                     key = (clause, _pronoun_context(st)) if has_pron else clause
+                    if shared is not None:
+                        key = (key, shared)
                     opts = options.get(key)
                     if opts is None:
                         fill = self._condition_options if isinstance(clause, Condition) else None
@@ -772,7 +777,15 @@ class Decoder:
                             fill(clause, st, sf, theta, cache, forced, allowed_actions)
                             if fill is not None
                             else self._options(
-                                clause, st, sf, theta, cache, forced, allowed_actions, cfg.options
+                                clause,
+                                st,
+                                sf,
+                                theta,
+                                cache,
+                                forced,
+                                allowed_actions,
+                                cfg.options,
+                                shared,
                             )
                         )
                     base = st.score
@@ -877,6 +890,22 @@ def _recent(mentions: Sequence[int], k: int = 3) -> tuple[int, ...]:
             if len(recent) == k:
                 break
     return tuple(recent)
+
+
+def _shared_frame(st: _State, clause: Clause | Condition) -> str | None:
+    """The frame ``clause``'s verb took for the previous conjunct of its coordinated theme.
+
+    One verb occurrence has one sense: *grab the mug and the cup* picks up both, it does not
+    go to the mug and pick up the cup. The clauses a verb distributes over a group are
+    consecutive (:func:`~coactive_torch.language.semantics.saturate`), so the previous choice
+    tells. ``None`` for the first conjunct and for any other clause.
+    """
+    if clause.group is None or not st.choices:
+        return None
+    prev = st.choices[-1]
+    if prev.clause.group == clause.group and prev.clause.verb == clause.verb:
+        return prev.frame
+    return None
 
 
 def _pronoun_context(st: _State) -> tuple:
