@@ -179,3 +179,66 @@ def test_a_noun_used_as_a_verb_puts_the_object_in_or_on_what_it_names(grounder, 
     assert any(lx.word.cls == "denominal" and lx.cat == "S/NP" for lx in parsed.lexical)
     # A noun that cannot hold things is not read as a verb ("mug the cup" is no request).
     assert not any(lx.word.cls == "denominal" for lx in grounder._lex("mug the cup").lexical)
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    """The shipped scenes (read once)."""
+    from coactive_torch.world.paths import SCENES_DIR
+    from coactive_torch.world.scene_io import load_scenes
+
+    return load_scenes(SCENES_DIR)
+
+
+def _ground_in(shipped, scene_id: str, text: str):
+    from coactive_torch.language import SeedGrounder
+    from coactive_torch.world.context import SceneContext
+
+    return SeedGrounder().ground(task(text, scene_id), SceneContext(shipped[scene_id]))
+
+
+def test_a_verbless_conjunct_reuses_the_verb_before_it(shipped):
+    # gapping: "and [put] the white one on the dining table"; "one" is the white mug
+    r = _ground_in(
+        shipped, "kitchen_05", "put the red mug in the sink and the white one on the dining table"
+    )
+    assert r.best.sequence == seq(
+        "NAVIGATE(mug_3) PICK(mug_3) NAVIGATE(sink_1) PLACE(mug_3,in,sink_1) "
+        "NAVIGATE(mug_2) PICK(mug_2) NAVIGATE(dining_table_1) PLACE(mug_2,on,dining_table_1)"
+    )
+
+
+def test_one_stands_for_the_noun_of_the_phrase_in_the_same_role(shipped):
+    # "the yellow one" is the yellow box, not the (yellow) banana
+    r = _ground_in(
+        shipped,
+        "kitchen_05",
+        "move the red box to the counter and the yellow one to the kitchen island",
+    )
+    placed = [a for a in r.best.sequence if a.name == "PLACE"]
+    assert [(a.args[0], a.args[2]) for a in placed] == [
+        ("box_1", "counter_2"),
+        ("box_2", "kitchen_island_1"),
+    ]
+
+
+def test_one_anaphora_and_gapping_are_rules_of_the_meanings():
+    from coactive_torch.language.anaphora import resolve_one_anaphora
+
+    def word(key, cls, at, seed=()):
+        return sm.Word(key, cls, (at, at + 1), seed)
+
+    put = word("put", "verb", 0, ("place",))
+    mug = sm.Ref(nouns=(word("mug", "noun", 2, ("mug",)),), span=(1, 3), det="the")
+    sink = sm.PP(word("in", "rel", 3, ("in",)), sm.Ref(nouns=(word("sink", "noun", 5),)))
+    one = sm.Ref(adjs=(word("white", "adj", 8, ("white",)),), span=(7, 10), det="the")
+    table = sm.PP(word("on", "rel", 10, ("on",)), sm.Ref(nouns=(word("table", "noun", 12),)))
+    left = sm.Plan((sm.Clause(put, "(S/PP)/NP", (mug, sink)),))
+    gapped = sm.verbless(one).apply(table)
+    plan = sm.coordinate(left, sm.Conjoined(word("and", "conj", 6), gapped))
+    second = plan.clauses[1]
+    assert second.verb == put and second.syntax == "(S/PP)/NP"  # the verb before the gap
+    resolved = resolve_one_anaphora(plan).clauses[1].args[0]
+    assert [w.key for w in resolved.nouns] == ["mug"]  # the theme's noun, not the goal's
+    assert resolved.nouns[0].span == (9, 10) and resolved.adjs == one.adjs
+    assert resolve_one_anaphora(left) is left  # nothing to resolve: the same plan

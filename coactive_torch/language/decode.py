@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from coactive_torch.language import features as lex_features
+from coactive_torch.language.anaphora import resolve_one_anaphora
 from coactive_torch.language.chart import Item
 from coactive_torch.language.conditions import STATE_ACTIONS, STATE_AFFORDANCE, state_word
 from coactive_torch.language.grounding import NUMPY_OPS, Ops, ReferenceModel, SceneFeatures
@@ -756,7 +757,7 @@ class Decoder:
             ):
                 continue  # optimistic bound below the beam's worst: cannot enter the k-best
             beam = [_State(0.0)]
-            for clause in root.sem.clauses:
+            for clause in resolve_one_anaphora(root.sem).clauses:
                 has_pron = any(
                     (isinstance(a, Ref) and a.pronoun) or (isinstance(a, PP) and a.ref.pronoun)
                     for a in clause.args

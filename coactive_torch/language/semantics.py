@@ -491,7 +491,7 @@ def coordinate(left: object, right: Conjoined) -> object | None:
     """X CONJ X → X: clause sequences concatenate, noun phrases form a :class:`Group`."""
     r = right.sem
     if isinstance(left, Plan) and isinstance(r, Plan):
-        return Plan(left.clauses + r.clauses)
+        return Plan(left.clauses + _ungapped(left, r).clauses)
     if isinstance(left, (Ref, Group)) and isinstance(r, (Ref, Group)):
         lm = left.members if isinstance(left, Group) else (left,)
         rm = r.members if isinstance(r, Group) else (r,)
@@ -503,6 +503,31 @@ def coordinate(left: object, right: Conjoined) -> object | None:
 
 TOPIC_VERB = "<np>"
 VERBLESS_VERB = "<put>"
+GAPPABLE = frozenset({"(S/PP)/NP", "(S\\NP)/PP"})
+"""Verb categories whose verb a verbless conjunct (``and the white one beside the sink``) reuses."""
+
+
+def _ungapped(left: Plan, right: Plan) -> Plan:
+    """The right conjunct with a leading verbless clause given the verb before it (gapping).
+
+    In *put the black mug into the dishwasher and the white one beside the sink* the second
+    conjunct is an object and a goal whose verb is left out: it is the first conjunct's verb
+    (Steedman 1990, "Gapping as constituent coordination"), so *pour the milk into the mug and
+    the juice into the glass* pours twice. The chart reads such a conjunct with the verbless
+    rule (``NP → S/PP``, an implicit put); coordinating it with a clause of a verb taking an
+    object and a goal puts that verb, its category and its senses in the implicit put's place.
+    """
+    first = right.clauses[0] if right.clauses else None
+    prev = left.clauses[-1] if left.clauses else None
+    if (
+        isinstance(first, Clause)
+        and first.verb.key == VERBLESS_VERB
+        and isinstance(prev, Clause)
+        and prev.syntax in GAPPABLE
+        and prev.verb.key != VERBLESS_VERB
+    ):
+        return Plan((replace(first, verb=prev.verb, syntax=prev.syntax), *right.clauses[1:]))
+    return right
 
 
 def topic(ref: Ref) -> Plan:
