@@ -22,6 +22,12 @@ def test_tokens_are_lemmatised_by_simplemma_and_contractions_split():
     assert [t.lemma for t in toks] == ["grab", "the", "mug", ",", "then", "it", "do"]
     assert [t.surface for t in tokenize("Don't drop it.")] == ["do", "drop", "it"]
     assert tokenize("   ?! ") == []
+    # a dash between words separates clauses as a comma does; a hyphen in a word does not
+    dashed = "wipe the desk - mug and cup to the shelf \u2014 thanks"
+    assert [t.surface for t in tokenize(dashed)] == (
+        ["wipe", "the", "desk", ",", "mug", "and", "cup", "to", "the", "shelf", ",", "thanks"]
+    )
+    assert [t.surface for t in tokenize("the t-shirt")] == ["the", "t", "shirt"]
 
 
 def test_seed_lexicon_has_canonical_names_not_synonyms(vocab):

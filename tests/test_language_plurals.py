@@ -100,3 +100,16 @@ def test_a_verb_has_one_sense_for_all_its_coordinated_objects():
         "NAVIGATE(toy_2) PICK(toy_2) NAVIGATE(armchair_1) PLACE(toy_2,on,armchair_1) "
         "NAVIGATE(remote_1) PICK(remote_1) NAVIGATE(armchair_1) PLACE(remote_1,on,armchair_1)"
     )
+
+
+def test_a_verbless_goal_clause_distributes_over_coordinated_objects():
+    """*the banana and the red box onto the table*: the implicit put moves both."""
+    from coactive_torch.world.paths import SCENES_DIR
+    from coactive_torch.world.scene_io import load_scenes
+
+    ctx = SceneContext(load_scenes(SCENES_DIR)["kitchen_05"])
+    r = SeedGrounder().ground(
+        task("the banana and the red box onto the dining table", "kitchen_05"), ctx
+    )
+    placed = [a for a in r.best.sequence if a.name == "PLACE"]
+    assert placed == list(seq("PLACE(banana_1,on,dining_table_1) PLACE(box_1,on,dining_table_1)"))

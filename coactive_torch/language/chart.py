@@ -338,6 +338,9 @@ class ChartParser:
                     if it.cat == NP and isinstance(it.sem, sm.Ref) and not it.sem.pronoun:
                         add(cell, make("topic", S, sm.topic(it.sem), i, j, (it,)))
                         add(cell, make("verbless", S_PP, sm.verbless(it.sem), i, j, (it,)))
+                    elif it.cat == NP and isinstance(it.sem, sm.Group):
+                        # "the mug and the cup into the sink": the implicit put distributes
+                        add(cell, make("verbless", S_PP, sm.verbless(it.sem), i, j, (it,)))
                 kept = self._prune(cell, cfg)
                 chart[(i, j)] = kept
                 grouped: dict[Cat, list[Item]] = {}

@@ -543,10 +543,15 @@ def topic(ref: Ref) -> Plan:
     )
 
 
-def verbless(ref: Ref) -> Verb:
-    """A noun phrase awaiting a goal (rule NP → S/PP): ``blanket onto the bed``."""
+def verbless(ref: Ref | Group) -> Verb:
+    """A noun phrase awaiting a goal (rule NP → S/PP): ``blanket onto the bed``.
+
+    A coordinated phrase (``the mug and the cup into the sink``) gives one clause per conjunct
+    once the goal is taken, as a verb's object does.
+    """
+    at = (ref.members[0] if isinstance(ref, Group) else ref).span[0]
     return Verb(
-        Word(VERBLESS_VERB, "verb", (ref.span[0], ref.span[0]), ("place", "pour")),
+        Word(VERBLESS_VERB, "verb", (at, at), ("place", "pour")),
         "(S/PP)/NP",
         (ref,),
     )

@@ -1,9 +1,9 @@
 """Tokenisation and lemmatisation of instructions (through ``simplemma``).
 
 An instruction is split into word tokens and the punctuation that can separate
-clauses (``,`` ``;`` ``.`` ``!`` ``?``). Every word is lower-cased and lemmatised with
-simplemma's English model, so ``mugs`` / ``picked`` / ``grabbing`` reach the lexicon as
-``mug`` / ``pick`` / ``grab``. The lexicon matches on lemmas.
+clauses (``,`` ``;`` ``.`` ``!`` ``?``; a dash between words is read as a comma). Every
+word is lower-cased and lemmatised with simplemma's English model, so ``mugs`` / ``picked`` /
+``grabbing`` reach the lexicon as ``mug`` / ``pick`` / ``grab``. The lexicon matches on lemmas.
 """
 
 from __future__ import annotations
@@ -17,6 +17,9 @@ from coactive_torch.memo import pure_lru
 
 _TOKEN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?]")
 PUNCTUATION = frozenset(",;.!?")
+# A dash between words (" - ", an en or em dash) separates clauses as a comma does
+# ("tidy up the table - cup and mug to the shelf"); a hyphen inside a word does not.
+_DASH_RE = re.compile(r"\s[-\u2013\u2014]+\s|\u2014|\u2013")
 # simplemma maps a few closed-class words in ways the grammar does not want
 # ("left" -> "leave", "lying" -> "lie" is fine); keep these surface forms as they are.
 _NEGATIONS = {"can't": "can", "won't": "will", "shan't": "shall"}
@@ -61,7 +64,7 @@ def tokenize(text: str) -> list[Token]:
     Returns:
         The tokens in order (empty for empty or punctuation-free blank text).
     """
-    words = _TOKEN_RE.findall(text.lower().replace("\u2019", "'"))
+    words = _TOKEN_RE.findall(_DASH_RE.sub(" , ", text.lower().replace("\u2019", "'")))
     out: list[Token] = []
     for w in words:
         if "'" in w:  # contractions: keep the word, drop the clitic (it's → it, don't → do)
