@@ -116,3 +116,24 @@ def test_piano_scores_low(grounder, kitchen):  # noqa: F811
     good = grounder.ground(task("bring me the mug"), kitchen).best.score
     bad = grounder.ground(task("bring me the piano"), kitchen).best.score
     assert bad < good - 2.0
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("take yourself to the fridge", "NAVIGATE(fridge_1)"),
+        (
+            "make your way to the sink and turn on the microwave",
+            "NAVIGATE(sink_1) NAVIGATE(microwave_1) TURN_ON(microwave_1)",
+        ),
+    ],
+)
+def test_placing_the_robot_itself_is_going_to_the_goal(text, expected):
+    """``yourself`` / ``your way`` name the robot, not a guessed object to pick up and carry."""
+    from coactive_torch.language import SeedGrounder
+    from coactive_torch.world.paths import SCENES_DIR
+    from coactive_torch.world.scene_io import load_scenes
+
+    ctx = SceneContext(load_scenes(SCENES_DIR)["kitchen_05"])
+    r = SeedGrounder().ground(task(text, "kitchen_05"), ctx)
+    assert r.understood and r.best.sequence == seq(expected)

@@ -465,6 +465,8 @@ class Decoder:
 
         def objects_for(ref: Ref, used: tuple[int, ...], need: np.ndarray | None) -> list[tuple]:
             """(object, score, pronoun features, is-pronoun, members-or-None) candidates."""
+            if ref.addressee:  # the robot is no goal ("put the cup on yourself")
+                return []
             if ref.implicit:
                 return [
                     (o, sc, fs, True, None)
@@ -492,7 +494,7 @@ class Decoder:
         group_w = float(theta[lex_features.g("pron_group")])
 
         def theme_for(frame: str) -> list[tuple]:
-            if np_arg is None:
+            if np_arg is None or np_arg.addressee:  # the robot itself: no object to act on
                 return [(-1, 0.0, (), False, None)]
             key = THEME_NEEDS.get(frame)
             if key not in theme_cache:
@@ -610,6 +612,13 @@ class Decoder:
                     if frame == "nav":
                         if x >= 0:
                             continue
+                        act = Action("NAVIGATE", (ids[y],))
+                        if allowed_actions is None or act in allowed_actions:
+                            combos.append((base + ys, fk, -1, (), y, yf, (), act, 0, None))
+                        continue
+                    if x < 0 and frame == "place" and np_arg is not None and np_arg.addressee:
+                        # "position yourself by the bed", "make your way to the door": placing
+                        # the robot is going there
                         act = Action("NAVIGATE", (ids[y],))
                         if allowed_actions is None or act in allowed_actions:
                             combos.append((base + ys, fk, -1, (), y, yf, (), act, 0, None))

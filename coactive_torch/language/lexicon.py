@@ -61,7 +61,9 @@ FUNCTION_WORDS: dict[str, list[tuple[str, str, tuple[str, ...]]]] = {
     "these": [("NP/N", "det", ("the",))],
     "those": [("NP/N", "det", ("the",))],
     "my": [("NP/N", "det", ("the",))],
-    "your": [("NP/N", "det", ("the",))],
+    # the addressee, the robot itself: "position yourself by the bed", "make your way to the door"
+    "your": [("NP/N", "det", ("self",))],
+    "yourself": [("NP", "pron", ("self",))],
     "it": [("NP", "pron", ("it",))],
     "them": [("NP", "pron", ("them",))],
     "both": [("NP", "pron", ("them",)), ("NP/N", "det", ("every",))],

@@ -145,6 +145,9 @@ class Ref:
         implicit: A container the words leave out (``drop them inside``): one mentioned
             earlier, else one at hand (see ``Decoder._implicit_objects``).
         every: Every object the description fits (``the pillows``, ``every mug``), not one.
+        addressee: The robot itself (``yourself``, ``your way``), no scene object: a placing
+            verb's object that is the robot moves the robot to the goal (``position yourself
+            by the bed``). Always a ``pronoun`` too, so nothing grounds its words.
     """
 
     nouns: tuple[Word, ...] = ()
@@ -158,6 +161,7 @@ class Ref:
     span: tuple[int, int] = (0, 0)
     implicit: bool = False
     every: bool = False
+    addressee: bool = False
 
     def words(self) -> list[Word]:
         """Every entry inside the phrase, landmarks included."""
@@ -255,13 +259,24 @@ class Fn(ABC):
 
 @meaning
 class Det(Fn):
-    """``the`` ⊢ NP/N (``every``, ``each``, ``both``: every object the phrase fits)."""
+    """``the`` ⊢ NP/N (``every``, ``each``, ``both``: every object the phrase fits).
+
+    ``your`` (seed ``self``) makes the phrase the addressee: *your way* is the robot's own path,
+    not a scene object the noun might be guessed to name.
+    """
 
     word: Word
 
     def apply(self, arg: object) -> object | None:
         """Give a bare noun phrase this determiner (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
+            if self.word.seed == ("self",):
+                return Ref(
+                    pronoun=True,
+                    addressee=True,
+                    det=self.word.key,
+                    span=(self.word.span[0], arg.span[1]),
+                )
             return replace(
                 arg,
                 det=self.word.key,
@@ -574,7 +589,13 @@ def lexical_semantics(cat: str, word: Word) -> object:
             return Ref(span=word.span)
         return Ref(nouns=(word,), span=word.span, every=word.plural)
     if cat == "NP":
-        return Ref(pronoun=True, det=word.key, plural=word.seed == ("them",), span=word.span)
+        return Ref(
+            pronoun=True,
+            det=word.key,
+            plural=word.seed == ("them",),
+            span=word.span,
+            addressee=word.seed == ("self",),
+        )
     if cat == "PP":
         if word.seed == ("back",):  # to where the theme came from
             return PP(word, Ref(pronoun=True, origin=True, span=word.span))
