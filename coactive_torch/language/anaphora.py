@@ -1,16 +1,17 @@
 """One-anaphora: ``the white one`` means a white thing of the kind just mentioned.
 
-``one`` (``N``, class ``any``) has no category of its own; in *turn off the yellow lamp, then
-turn on the white one* or *put the black mug in the dishwasher and the white one beside the sink*
-it stands for the head noun of an earlier noun phrase, and only its own adjectives and modifiers
+``one`` (``N``, class ``any``) has no category of its own; in *turn off the red lamp, then
+turn on the white one* or *put the red mug in the sink and the white one on the table* it stands
+for the head noun of an earlier noun phrase, and only its own adjectives and modifiers
 (*white*) tell the two apart. The antecedent is the latest noun phrase in the same role — a
-theme's ``one`` takes the last theme's nouns, a goal's the last goal's (the parallelism of
-coordinated clauses; Hardt 1993, Dalrymple et al. 1991 for ellipsis) — else the latest of the
-other role. With no antecedent ``one`` stays a noun of any kind.
+theme's ``one`` takes the last theme's nouns, a goal's the last goal's (coordinated clauses
+are parallel: the white one of *... the red mug in the sink and the white one on the table* is
+a mug, not a sink) — else the latest of the other role. With no antecedent ``one`` stays a
+noun of any kind.
 
 The resolution is a pure function of a root's plan, applied by the decoder before it grounds
-the plan, so sentences joined by discourse (``... in the dishwasher. not the black one!``) are
-resolved like coordinated clauses.
+the plan, so sentences joined by discourse (``take the red cup to the sink. put the blue one on
+the table.``) are resolved like coordinated clauses.
 """
 
 from __future__ import annotations

@@ -519,14 +519,14 @@ def coordinate(left: object, right: Conjoined) -> object | None:
 TOPIC_VERB = "<np>"
 VERBLESS_VERB = "<put>"
 GAPPABLE = frozenset({"(S/PP)/NP", "(S\\NP)/PP"})
-"""Verb categories whose verb a verbless conjunct (``and the white one beside the sink``) reuses."""
+"""Verb categories whose verb a verbless conjunct (``and the white one on the table``) reuses."""
 
 
 def _ungapped(left: Plan, right: Plan) -> Plan:
     """The right conjunct with a leading verbless clause given the verb before it (gapping).
 
-    In *put the black mug into the dishwasher and the white one beside the sink* the second
-    conjunct is an object and a goal whose verb is left out: it is the first conjunct's verb
+    In *put the red mug in the sink and the white one on the table* the second conjunct is an
+    object and a goal whose verb is left out: it is the first conjunct's verb
     (Steedman 1990, "Gapping as constituent coordination"), so *pour the milk into the mug and
     the juice into the glass* pours twice. The chart reads such a conjunct with the verbless
     rule (``NP → S/PP``, an implicit put); coordinating it with a clause of a verb taking an
