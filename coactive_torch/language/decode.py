@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from coactive_torch.language import features as lex_features
+from coactive_torch.language.anaphora import resolve_one_anaphora
 from coactive_torch.language.chart import Item
 from coactive_torch.language.conditions import STATE_ACTIONS, STATE_AFFORDANCE, state_word
 from coactive_torch.language.grounding import NUMPY_OPS, Ops, ReferenceModel, SceneFeatures
@@ -442,16 +443,17 @@ class Decoder:
         forced: Sequence[int] | None,
         allowed_actions: frozenset[Action] | None,
         limit: int,
+        frame: str | None = None,
     ) -> list[Choice]:
         """The ``limit`` best ways to fill ``clause`` in state ``st``.
 
-        Frames × objects × relations.
+        Frames × objects × relations; only ``frame`` if given (see :func:`_shared_frame`).
         """
         syntax = clause.syntax
         fidx, fval = self.tables(clause.verb, syntax)
         fscore = sense_scores((theta[fidx] * fval).sum(-1))  # log K·p(frame | verb)
         frames = FRAMES[syntax]
-        allowed = set(frames)
+        allowed = set(frames) if frame is None else {frame} & set(frames)
         prt = next((a for a in clause.args if isinstance(a, Prt)), None)
         if prt is not None:
             allowed &= set(PARTICLE_FRAMES.get(prt.value, ()))
@@ -463,6 +465,8 @@ class Decoder:
 
         def objects_for(ref: Ref, used: tuple[int, ...], need: np.ndarray | None) -> list[tuple]:
             """(object, score, pronoun features, is-pronoun, members-or-None) candidates."""
+            if ref.addressee:  # the robot is no goal ("put the cup on yourself")
+                return []
             if ref.implicit:
                 return [
                     (o, sc, fs, True, None)
@@ -490,7 +494,7 @@ class Decoder:
         group_w = float(theta[lex_features.g("pron_group")])
 
         def theme_for(frame: str) -> list[tuple]:
-            if np_arg is None:
+            if np_arg is None or np_arg.addressee:  # the robot itself: no object to act on
                 return [(-1, 0.0, (), False, None)]
             key = THEME_NEEDS.get(frame)
             if key not in theme_cache:
@@ -608,6 +612,13 @@ class Decoder:
                     if frame == "nav":
                         if x >= 0:
                             continue
+                        act = Action("NAVIGATE", (ids[y],))
+                        if allowed_actions is None or act in allowed_actions:
+                            combos.append((base + ys, fk, -1, (), y, yf, (), act, 0, None))
+                        continue
+                    if x < 0 and frame == "place" and np_arg is not None and np_arg.addressee:
+                        # "position yourself by the bed", "make your way to the door": placing
+                        # the robot is going there
                         act = Action("NAVIGATE", (ids[y],))
                         if allowed_actions is None or act in allowed_actions:
                             combos.append((base + ys, fk, -1, (), y, yf, (), act, 0, None))
@@ -755,7 +766,7 @@ class Decoder:
             ):
                 continue  # optimistic bound below the beam's worst: cannot enter the k-best
             beam = [_State(0.0)]
-            for clause in root.sem.clauses:
+            for clause in resolve_one_anaphora(root.sem).clauses:
                 has_pron = any(
                     (isinstance(a, Ref) and a.pronoun) or (isinstance(a, PP) and a.ref.pronoun)
                     for a in clause.args
@@ -764,7 +775,11 @@ class Decoder:
                 nxt: list[tuple[float, _State, Choice]] = []
                 for st in beam:
                     # a clause's options depend on the state only through its pronouns' context
+                    # and the sense its verb already took for an earlier conjunct
+                    shared = _shared_frame(st, clause)
                     key = (clause, _pronoun_context(st)) if has_pron else clause
+                    if shared is not None:
+                        key = (key, shared)
                     opts = options.get(key)
                     if opts is None:
                         fill = self._condition_options if isinstance(clause, Condition) else None
@@ -772,7 +787,15 @@ class Decoder:
                             fill(clause, st, sf, theta, cache, forced, allowed_actions)
                             if fill is not None
                             else self._options(
-                                clause, st, sf, theta, cache, forced, allowed_actions, cfg.options
+                                clause,
+                                st,
+                                sf,
+                                theta,
+                                cache,
+                                forced,
+                                allowed_actions,
+                                cfg.options,
+                                shared,
                             )
                         )
                     base = st.score
@@ -877,6 +900,22 @@ def _recent(mentions: Sequence[int], k: int = 3) -> tuple[int, ...]:
             if len(recent) == k:
                 break
     return tuple(recent)
+
+
+def _shared_frame(st: _State, clause: Clause | Condition) -> str | None:
+    """The frame ``clause``'s verb took for the previous conjunct of its coordinated theme.
+
+    One verb occurrence has one sense: *grab the mug and the cup* picks up both, it does not
+    go to the mug and pick up the cup. The clauses a verb distributes over a group are
+    consecutive (:func:`~coactive_torch.language.semantics.saturate`), so the previous choice
+    tells. ``None`` for the first conjunct and for any other clause.
+    """
+    if clause.group is None or not st.choices:
+        return None
+    prev = st.choices[-1]
+    if prev.clause.group == clause.group and prev.clause.verb == clause.verb:
+        return prev.frame
+    return None
 
 
 def _pronoun_context(st: _State) -> tuple:

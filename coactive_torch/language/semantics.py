@@ -145,6 +145,9 @@ class Ref:
         implicit: A container the words leave out (``drop them inside``): one mentioned
             earlier, else one at hand (see ``Decoder._implicit_objects``).
         every: Every object the description fits (``the pillows``, ``every mug``), not one.
+        addressee: The robot itself (``yourself``, ``your way``), no scene object: a placing
+            verb's object that is the robot moves the robot to the goal (``position yourself
+            by the bed``). Always a ``pronoun`` too, so nothing grounds its words.
     """
 
     nouns: tuple[Word, ...] = ()
@@ -158,6 +161,7 @@ class Ref:
     span: tuple[int, int] = (0, 0)
     implicit: bool = False
     every: bool = False
+    addressee: bool = False
 
     def words(self) -> list[Word]:
         """Every entry inside the phrase, landmarks included."""
@@ -255,13 +259,24 @@ class Fn(ABC):
 
 @meaning
 class Det(Fn):
-    """``the`` ⊢ NP/N (``every``, ``each``, ``both``: every object the phrase fits)."""
+    """``the`` ⊢ NP/N (``every``, ``each``, ``both``: every object the phrase fits).
+
+    ``your`` (seed ``self``) makes the phrase the addressee: *your way* is the robot's own path,
+    not a scene object the noun might be guessed to name.
+    """
 
     word: Word
 
     def apply(self, arg: object) -> object | None:
         """Give a bare noun phrase this determiner (None if it does not apply)."""
         if isinstance(arg, Ref) and arg.det is None and not arg.pronoun:
+            if self.word.seed == ("self",):
+                return Ref(
+                    pronoun=True,
+                    addressee=True,
+                    det=self.word.key,
+                    span=(self.word.span[0], arg.span[1]),
+                )
             return replace(
                 arg,
                 det=self.word.key,
@@ -491,7 +506,7 @@ def coordinate(left: object, right: Conjoined) -> object | None:
     """X CONJ X → X: clause sequences concatenate, noun phrases form a :class:`Group`."""
     r = right.sem
     if isinstance(left, Plan) and isinstance(r, Plan):
-        return Plan(left.clauses + r.clauses)
+        return Plan(left.clauses + _ungapped(left, r).clauses)
     if isinstance(left, (Ref, Group)) and isinstance(r, (Ref, Group)):
         lm = left.members if isinstance(left, Group) else (left,)
         rm = r.members if isinstance(r, Group) else (r,)
@@ -503,6 +518,31 @@ def coordinate(left: object, right: Conjoined) -> object | None:
 
 TOPIC_VERB = "<np>"
 VERBLESS_VERB = "<put>"
+GAPPABLE = frozenset({"(S/PP)/NP", "(S\\NP)/PP"})
+"""Verb categories whose verb a verbless conjunct (``and the white one on the table``) reuses."""
+
+
+def _ungapped(left: Plan, right: Plan) -> Plan:
+    """The right conjunct with a leading verbless clause given the verb before it (gapping).
+
+    In *put the red mug in the sink and the white one on the table* the second conjunct is an
+    object and a goal whose verb is left out: it is the first conjunct's verb
+    (Steedman 1990, "Gapping as constituent coordination"), so *pour the milk into the mug and
+    the juice into the glass* pours twice. The chart reads such a conjunct with the verbless
+    rule (``NP → S/PP``, an implicit put); coordinating it with a clause of a verb taking an
+    object and a goal puts that verb, its category and its senses in the implicit put's place.
+    """
+    first = right.clauses[0] if right.clauses else None
+    prev = left.clauses[-1] if left.clauses else None
+    if (
+        isinstance(first, Clause)
+        and first.verb.key == VERBLESS_VERB
+        and isinstance(prev, Clause)
+        and prev.syntax in GAPPABLE
+        and prev.verb.key != VERBLESS_VERB
+    ):
+        return Plan((replace(first, verb=prev.verb, syntax=prev.syntax), *right.clauses[1:]))
+    return right
 
 
 def topic(ref: Ref) -> Plan:
@@ -518,10 +558,15 @@ def topic(ref: Ref) -> Plan:
     )
 
 
-def verbless(ref: Ref) -> Verb:
-    """A noun phrase awaiting a goal (rule NP → S/PP): ``blanket onto the bed``."""
+def verbless(ref: Ref | Group) -> Verb:
+    """A noun phrase awaiting a goal (rule NP → S/PP): ``blanket onto the bed``.
+
+    A coordinated phrase (``the mug and the cup into the sink``) gives one clause per conjunct
+    once the goal is taken, as a verb's object does.
+    """
+    at = (ref.members[0] if isinstance(ref, Group) else ref).span[0]
     return Verb(
-        Word(VERBLESS_VERB, "verb", (ref.span[0], ref.span[0]), ("place", "pour")),
+        Word(VERBLESS_VERB, "verb", (at, at), ("place", "pour")),
         "(S/PP)/NP",
         (ref,),
     )
@@ -544,7 +589,13 @@ def lexical_semantics(cat: str, word: Word) -> object:
             return Ref(span=word.span)
         return Ref(nouns=(word,), span=word.span, every=word.plural)
     if cat == "NP":
-        return Ref(pronoun=True, det=word.key, plural=word.seed == ("them",), span=word.span)
+        return Ref(
+            pronoun=True,
+            det=word.key,
+            plural=word.seed == ("them",),
+            span=word.span,
+            addressee=word.seed == ("self",),
+        )
     if cat == "PP":
         if word.seed == ("back",):  # to where the theme came from
             return PP(word, Ref(pronoun=True, origin=True, span=word.span))
