@@ -122,3 +122,8 @@ def test_a_missing_checkpoint_is_named(tmp_path):
         main(["language", "--out", str(tmp_path), "--checkpoints", str(tmp_path / "nowhere")])
     with pytest.raises(SystemExit, match="--epochs must be"):
         main(["language", "--out", str(tmp_path), "--epochs", "0"])
+
+
+def test_a_checkpoint_the_evaluation_refuses_is_an_error_naming_the_command(tmp_path):
+    with pytest.raises(RuntimeError, match=r"coactive_torch\.eval checkpoint=.*nothing.*failed"):
+        L.checkpoint_ied(tmp_path / "nothing")

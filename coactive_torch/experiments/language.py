@@ -12,6 +12,9 @@ the line :data:`MARKER`, so a report never needs the checkpoints again.
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
+import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -51,6 +54,30 @@ TAG_LABELS = {
 }
 
 
+def checkpoint_ied(checkpoint: Path, instruction_file: Path | None = None) -> float:
+    """IED of a training checkpoint as ``python -m coactive_torch.eval`` reports it.
+
+    On the run's own test split, or on ``instruction_file``'s (another dataset on purpose).
+
+    Raises:
+        RuntimeError: if the evaluation fails (its stderr's tail in the message).
+    """
+    with tempfile.TemporaryDirectory(prefix="eval_") as tmp:
+        cmd = [
+            sys.executable,
+            "-m",
+            "coactive_torch.eval",
+            f"checkpoint={checkpoint}",
+            f"hydra.run.dir={tmp}",
+        ]
+        if instruction_file is not None:
+            cmd.append(f"data.instruction_files=[{instruction_file}]")
+        res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{res.stderr[-2000:]}")
+    return float(json.loads(res.stdout.strip().splitlines()[-1])["ied"])
+
+
 def _ieds(grounder, items, context) -> list[float]:
     from coactive_torch.metrics.sequence import ied
 
@@ -79,7 +106,8 @@ def language_study(
         test_file: The test split's instructions.
         wild_file: The wild set's instructions.
         checkpoints: Co-active training checkpoints, each evaluated on the test split (its run's
-            final evaluation, again) and on the wild set.
+            final evaluation, again) and on the wild set by ``python -m coactive_torch.eval``
+            (:func:`checkpoint_ied`).
         epochs: The supervised perceptron's passes (``language evaluate``'s default 10).
         lr: Its step size.
         seed: Its shuffling seed.
@@ -91,7 +119,6 @@ def language_study(
     import torch
 
     from coactive_torch.data.dataset import load_dataset
-    from coactive_torch.eval import evaluate_checkpoint
     from coactive_torch.language.model import LanguageGrounder
     from coactive_torch.language.supervised import train_supervised
 
@@ -138,8 +165,8 @@ def language_study(
     out["coactive"] = [
         {
             "checkpoint": str(ck),
-            "test": evaluate_checkpoint(ck)["ied"],
-            "wild": evaluate_checkpoint(ck, data={"instruction_files": [str(wild_file)]})["ied"],
+            "test": checkpoint_ied(ck),
+            "wild": checkpoint_ied(ck, Path(wild_file).resolve()),
         }
         for ck in checkpoints
     ]
