@@ -108,7 +108,7 @@ def test_each_side_study_is_a_study_with_its_own_overrides(tmp_path):
     assert args[args.index("--out") + 1] == str(tmp_path / "gate_plan")
     assert args[args.index("--bench") + 1] == "0" and args[args.index("--seeds") + 1] == "3"
     assert "--tiny" in args
-    assert args[-2:] == ["attribution.gate_modules=[plan]", "attribution.network_inputs=deviation"]
+    assert args[-1:] == ["attribution.gate_modules=[plan]"]
     # Every side study names variants of the main study and overrides it can compose.
     from coactive_torch.experiments.variants import ALL
 

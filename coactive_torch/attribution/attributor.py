@@ -282,9 +282,9 @@ class Attributor:
         reread_rejected: φ reads a re-targeting the domain rejects as moved stops of the same
             targets, so the correction becomes a planning edit
             (:func:`~.inverse.infer_sequence`; the default); off = it has no reading.
-        network_inputs: The network's inputs: ``geometry`` (the deviation features and where
-            the largest drag went among the scene's objects, :mod:`.edit_geometry`; the default)
-            or ``deviation`` (the deviation features alone).
+        network_inputs: The network's inputs: ``deviation`` (the deviation features alone; the
+            default) or ``geometry`` (the deviation features and where the largest drag went
+            among the scene's objects, :mod:`.edit_geometry`).
         gate_lang_readings: The network gate passes a failed language target that only changes
             objects or relations (a re-targeting) only when it is one of the grounder's own
             k-best readings of the instruction: a second signal, from the words, beside the
@@ -309,7 +309,7 @@ class Attributor:
         gate_modules: Sequence[str] = ("lang", "plan"),
         reread_rejected: bool = True,
         gate_lang_readings: bool = True,
-        network_inputs: str = "geometry",
+        network_inputs: str = "deviation",
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"attribution mode must be one of {MODES}, got {mode!r}")

@@ -53,16 +53,16 @@ SIDE_STUDIES = (
         ("attribution.gate_lang_readings=false",),
     ),
     SideStudy(
-        "gate_deviation",
-        "deviation inputs",
+        "gate_geometry",
+        "geometry inputs",
         ATTRIBUTION_VARIANTS,
-        ("attribution.network_inputs=deviation",),
+        ("attribution.network_inputs=geometry",),
     ),
     SideStudy(
         "gate_plan",
-        "gate on planning only, deviation inputs",
+        "gate on planning only",
         ATTRIBUTION_VARIANTS,
-        ("attribution.gate_modules=[plan]", "attribution.network_inputs=deviation"),
+        ("attribution.gate_modules=[plan]",),
     ),
     SideStudy(
         "no_gate", "no gate", ("coactive", "learned_only"), ("attribution.network_gate=false",)
