@@ -67,6 +67,11 @@ def test_the_study_scores_each_grounder_as_the_language_evaluation_does(tmp_path
             trained, by_file[test], ds.context
         )
         assert "wild_by_tag" not in study["grounders"]["supervised"]
+        untemplated = LanguageGrounder(noun_template=False)
+        train_supervised(untemplated, by_file[train], ds, epochs=1, lr=1.0, seed=0)
+        assert study["grounders"]["supervised_no_noun_template"]["wild"] == evaluate_ied(
+            untemplated, by_file[wild], ds.context
+        )
         assert study["grounders"]["supervised"]["label"].startswith(
             "supervised on the train split (1 epochs"
         )

@@ -109,12 +109,23 @@ def test_each_side_study_is_a_study_with_its_own_overrides(tmp_path):
     assert args[args.index("--bench") + 1] == "0" and args[args.index("--seeds") + 1] == "3"
     assert "--tiny" in args
     assert args[-1:] == ["attribution.gate_modules=[plan]"]
-    # Every side study names variants of the main study and overrides it can compose.
-    from coactive_torch.experiments.variants import ALL
+    # Every side study names variants of the main study and overrides it composes with, each
+    # setting a key to a value the default does not have.
+    from hydra import compose, initialize_config_dir
+    from omegaconf import OmegaConf
 
-    for study in S.SIDE_STUDIES:
-        assert set(study.variants) <= set(ALL) and study.overrides
-        assert all(o.startswith("attribution.") and "=" in o for o in study.overrides)
+    from coactive_torch.experiments.variants import ALL
+    from coactive_torch.world.paths import CONF_DIR
+
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        default = compose("config", overrides=["+exp=coactive"])
+        for study in S.SIDE_STUDIES:
+            assert set(study.variants) <= set(ALL) and study.overrides
+            for variant in study.variants:
+                cfg = compose("config", overrides=[f"+exp={variant}", *study.overrides])
+                for override in study.overrides:
+                    key = override.split("=", 1)[0]
+                    assert OmegaConf.select(cfg, key) != OmegaConf.select(default, key), override
     assert len(S.BY_NAME) == len(S.SIDE_STUDIES)
 
 

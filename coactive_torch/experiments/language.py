@@ -1,12 +1,12 @@
 """The language study: each grounder on the test split and on the wild set, IED.
 
-Untrained (with and without the lexical prior), supervised on the train split (projected and
-unprojected) and the study's co-active checkpoints, each scored on the test split and on
-``scenes/instructions/wild.yaml``; for the untrained grounders also the abstention rate on the
-wild set's out-of-vocabulary requests and the IED per phenomenon (the instructions' tags).
-:func:`language_study` computes it (``python -m coactive_torch.experiments language``, written to
-``OUT/language.json``); :func:`language_markdown` renders that file where ``OUT/notes.md`` holds
-the line :data:`MARKER`, so a report never needs the checkpoints again.
+Untrained (with and without the lexical prior), supervised on the train split (projected,
+unprojected, and without the noun template) and the study's co-active checkpoints, each scored
+on the test split and on ``scenes/instructions/wild.yaml``; for the untrained grounders also the
+abstention rate on the wild set's out-of-vocabulary requests and the IED per phenomenon (the
+instructions' tags). :func:`language_study` computes it (``python -m coactive_torch.experiments
+language``, written to ``OUT/language.json``); :func:`language_markdown` renders that file where
+``OUT/notes.md`` holds the line :data:`MARKER`, so a report never needs the checkpoints again.
 """
 
 from __future__ import annotations
@@ -34,6 +34,12 @@ GROUNDERS = (
         "supervised_unprojected",
         "supervised, unprojected (`keep_signs=False`, no radius)",
         {"keep_signs": False, "global_radius": None},
+        True,
+    ),
+    (
+        "supervised_no_noun_template",
+        "supervised, no noun template (`noun_template=False`)",
+        {"noun_template": False},
         True,
     ),
 )

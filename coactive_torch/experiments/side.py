@@ -73,6 +73,12 @@ SIDE_STUDIES = (
         ("coactive", "heuristic_only"),
         ("attribution.reread_rejected=false",),
     ),
+    SideStudy(
+        "no_noun_template",
+        "no noun template",
+        ("coactive", "heuristic_only"),
+        ("grounding.noun_template=false",),
+    ),
 )
 """Every side study ``python -m coactive_torch.experiments side`` runs, in table order."""
 BY_NAME = {s.name: s for s in SIDE_STUDIES}

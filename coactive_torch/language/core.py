@@ -162,6 +162,7 @@ class GroundingCore(ABC):
         wordnet_dir: str | None,
         abstain: bool,
         denominal: bool,
+        noun_template: bool = True,
     ) -> None:
         """Build the lexicon, the shared tables, the parser and the decoder.
 
@@ -174,12 +175,14 @@ class GroundingCore(ABC):
             raise ValueError(f"lexical_prior must be 'wordnet' or null, got {lexical_prior!r}")
         self.abstain = bool(abstain)
         self.denominal = bool(denominal)
-        # θ-independent lookups, shared by every grounder of this vocabulary, prior and switch.
+        self.noun_template = bool(noun_template)
+        # θ-independent lookups, shared by every grounder of this vocabulary, prior and switches.
         self._shared = lexical_tables(
             self.vocab,
             lexical_prior=lexical_prior,
             wordnet_dir=wordnet_dir,
             denominal=self.denominal,
+            noun_template=self.noun_template,
         )
         self.prior_knowledge: LexicalPrior | None = self._shared.prior
         self._frame_verbs = _frame_verbs(self.lexicon)
@@ -215,6 +218,7 @@ class GroundingCore(ABC):
                     prior,
                     self.abstain,
                     self.denominal,
+                    self.noun_template,
                 )
             ).encode()
         )
@@ -250,7 +254,7 @@ class GroundingCore(ABC):
                     word.seed,
                     lx.category_names,
                     lx.category_heads,
-                    template="noun",
+                    template="noun" if self.noun_template else None,
                     relations=prior.relations(
                         word.key, [self.vocab.categories[c].name for c in self._categories], "n"
                     )
@@ -536,6 +540,8 @@ class SeedGrounder(GroundingCore):
         wordnet_dir: The WordNet 3.0 database (default: Debian's ``/usr/share/wordnet``).
         abstain: Act on nothing that is not understood or breaks a precondition.
         denominal: Read a noun in a verb's place as *put the object in/on what it names*.
+        noun_template: Give unknown nouns the learned template weights ``T|noun|category``
+            (as for ``LanguageGrounder``).
     """
 
     def __init__(
@@ -548,6 +554,7 @@ class SeedGrounder(GroundingCore):
         wordnet_dir: str | None = None,
         abstain: bool = True,
         denominal: bool = True,
+        noun_template: bool = True,
     ) -> None:
         self._init_core(
             vocab,
@@ -557,6 +564,7 @@ class SeedGrounder(GroundingCore):
             wordnet_dir=wordnet_dir,
             abstain=abstain,
             denominal=denominal,
+            noun_template=noun_template,
         )
         w = seed_weights()
         w.setflags(write=False)

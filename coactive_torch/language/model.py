@@ -53,6 +53,10 @@ class LanguageGrounder(GroundingCore, nn.Module):
         abstain: Act on nothing that is not understood or breaks a precondition (``False``: the
             best-scoring reading is acted on, whatever it is; ``understood`` is still reported).
         denominal: Read a noun in a verb's place as *put the object in/on what it names*.
+        noun_template: Give every unknown noun the template weights ``T|noun|category``, one
+            per category and shared by all unknown nouns: what unknown words have tended to
+            name (``False``: an unknown noun's category rests on its own word, its spelling and
+            the lexical prior alone).
         global_radius: How far an update may move a global weight from its prior (weight
             units; ``None``: no limit). See :meth:`project_parameters_`.
         keep_signs: Keep every global weight on its prior's side of 0 (see
@@ -77,6 +81,7 @@ class LanguageGrounder(GroundingCore, nn.Module):
         wordnet_dir: str | None = None,
         abstain: bool = True,
         denominal: bool = True,
+        noun_template: bool = True,
         global_radius: float | None = lex_features.GLOBAL_RADIUS,
         keep_signs: bool = True,
     ) -> None:
@@ -89,6 +94,7 @@ class LanguageGrounder(GroundingCore, nn.Module):
             wordnet_dir=wordnet_dir,
             abstain=abstain,
             denominal=denominal,
+            noun_template=noun_template,
         )
         # θ_lang: deviations from the seed grammar's priors, all starting at 0.
         self.theta = nn.Parameter(

@@ -6,6 +6,7 @@ lexical_prior: wordnet
 wordnet_dir: null          # null = Debian's wordnet-base (/usr/share/wordnet)
 abstain: true              # act on nothing not understood or breaking a precondition
 denominal: true            # a noun as a verb: put the object in/on what it names (bin it)
+noun_template: true        # unknown nouns share learned per-category weights (T|noun|category)
 # Projected updates: the named global weights stay on their prior's side of 0 and within
 # global_radius of it (null: no radius); the weights of single words are unbounded.
 global_radius: 4.0
