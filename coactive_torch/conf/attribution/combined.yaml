@@ -16,4 +16,4 @@ network_gate: true        # also learn from a target the check failed when the n
 gate_modules: [lang, plan]  # the modules the network gate may pass
 reread_rejected: true     # read a re-targeting the domain rejects as moved stops (a planning edit)
 gate_lang_readings: true  # the gate passes a re-targeting only if it is one of the grounder's k-best
-network_inputs: deviation  # the network's inputs: the deviation features (geometry: and where the drag went among the objects)
+network_inputs: deviation  # deviation: the seven deviation features; geometry: also where the drag went among the objects
